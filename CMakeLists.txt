@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(pogodrone VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POGO_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(POGO_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the shipped parameter files live, so tests and tools find them from any working directory.
+set(POGO_PARAMS_DIR ${CMAKE_SOURCE_DIR}/deploy/params)
+
+add_subdirectory(common)
+add_subdirectory(tools)
+add_subdirectory(tests)

@@ -1,0 +1,5 @@
+# Pure libraries: no DDS, no clock reads. Time arrives with the samples.
+add_subdirectory(config)
+add_subdirectory(model)
+add_subdirectory(control)
+add_subdirectory(sim)

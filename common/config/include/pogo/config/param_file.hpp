@@ -1,0 +1,75 @@
+#pragma once
+// Validated access to YAML parameter files.
+//
+// Every value is read through a Section, which knows the file name and the dotted key path, so an
+// error always names both ("deploy/params/x.yaml: key 'pogo.spring_k_npm': must be positive, got -3").
+// Sections remember which keys were read; finish() turns any key left unread into an "unknown key"
+// error, so a typo in a parameter file never silently falls back to a default.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+namespace pogo::config {
+
+class ParamError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Section {
+ public:
+  Section(YAML::Node node, std::string file, std::string prefix);
+
+  double finite(std::string_view key);
+  double nonneg(std::string_view key);
+  double positive(std::string_view key);
+  double in_range(std::string_view key, double lo, double hi);
+  int integer_in_range(std::string_view key, int lo, int hi);
+  Eigen::Vector3d vec3(std::string_view key);
+  Eigen::Vector3d vec3_positive(std::string_view key);
+  std::string choice(std::string_view key, const std::vector<std::string>& allowed);
+  Section section(std::string_view key);
+
+  /// Throws ParamError naming the first key of this section that nobody read.
+  void finish() const;
+
+  [[noreturn]] void fail(std::string_view key, std::string_view what) const;
+
+ private:
+  YAML::Node require(std::string_view key);
+  double scalar(std::string_view key, const YAML::Node& n);
+  std::string full(std::string_view key) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string prefix_;
+  std::shared_ptr<std::set<std::string>> read_;
+};
+
+/// A parameter file loaded into memory, with command-line overrides applied before validation.
+class ParamFile {
+ public:
+  static ParamFile load(const std::filesystem::path& path);
+  static ParamFile from_string(std::string_view yaml, std::string name);
+
+  /// Applies "a.b.c=VALUE". The key must already exist in the file; VALUE is parsed as YAML.
+  void set(std::string_view assignment);
+  void set_all(const std::vector<std::string>& assignments);
+
+  Section root() const;
+  const std::string& name() const { return name_; }
+
+ private:
+  ParamFile(YAML::Node root, std::string name) : root_(std::move(root)), name_(std::move(name)) {}
+  YAML::Node root_;
+  std::string name_;
+};
+
+}  // namespace pogo::config

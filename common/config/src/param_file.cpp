@@ -1,0 +1,179 @@
+#include "pogo/config/param_file.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace pogo::config {
+
+namespace {
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+Section::Section(YAML::Node node, std::string file, std::string prefix)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      prefix_(std::move(prefix)),
+      read_(std::make_shared<std::set<std::string>>()) {
+  if (!node_.IsMap()) {
+    throw ParamError(file_ + ": " + (prefix_.empty() ? std::string("the file") : "key '" + prefix_ + "'") +
+                     " must be a mapping of keys to values");
+  }
+}
+
+std::string Section::full(std::string_view key) const {
+  return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+}
+
+void Section::fail(std::string_view key, std::string_view what) const {
+  throw ParamError(file_ + ": key '" + full(key) + "': " + std::string(what));
+}
+
+YAML::Node Section::require(std::string_view key) {
+  const std::string k(key);
+  YAML::Node n = node_[k];
+  if (!n.IsDefined() || n.IsNull()) fail(key, "missing");
+  read_->insert(k);
+  return n;
+}
+
+double Section::scalar(std::string_view key, const YAML::Node& n) {
+  if (!n.IsScalar()) fail(key, "must be a number");
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "must be a number, got '" + n.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) fail(key, "must be finite, got " + n.Scalar());
+  return v;
+}
+
+double Section::finite(std::string_view key) { return scalar(key, require(key)); }
+
+double Section::nonneg(std::string_view key) {
+  const double v = finite(key);
+  if (v < 0.0) fail(key, "must not be negative, got " + format_number(v));
+  return v;
+}
+
+double Section::positive(std::string_view key) {
+  const double v = finite(key);
+  if (v <= 0.0) fail(key, "must be positive, got " + format_number(v));
+  return v;
+}
+
+double Section::in_range(std::string_view key, double lo, double hi) {
+  const double v = finite(key);
+  if (v < lo || v > hi) {
+    fail(key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(v));
+  }
+  return v;
+}
+
+int Section::integer_in_range(std::string_view key, int lo, int hi) {
+  const double v = in_range(key, lo, hi);
+  if (v != std::floor(v)) fail(key, "must be a whole number, got " + format_number(v));
+  return static_cast<int>(v);
+}
+
+Eigen::Vector3d Section::vec3(std::string_view key) {
+  const YAML::Node n = require(key);
+  if (!n.IsSequence() || n.size() != 3) fail(key, "must be a list of 3 numbers");
+  Eigen::Vector3d out;
+  for (int i = 0; i < 3; ++i) out[i] = scalar(key, n[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+Eigen::Vector3d Section::vec3_positive(std::string_view key) {
+  const Eigen::Vector3d v = vec3(key);
+  if ((v.array() <= 0.0).any()) fail(key, "every element must be positive");
+  return v;
+}
+
+std::string Section::choice(std::string_view key, const std::vector<std::string>& allowed) {
+  const YAML::Node n = require(key);
+  if (!n.IsScalar()) fail(key, "must be a word");
+  const std::string v = n.Scalar();
+  for (const auto& a : allowed) {
+    if (a == v) return v;
+  }
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "must be one of " + list + ", got '" + v + "'");
+}
+
+Section Section::section(std::string_view key) {
+  const YAML::Node n = require(key);
+  if (!n.IsMap()) fail(key, "must be a mapping of keys to values");
+  return Section(n, file_, full(key));
+}
+
+void Section::finish() const {
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.as<std::string>();
+    if (!read_->count(k)) throw ParamError(file_ + ": key '" + full(k) + "': unknown key");
+  }
+}
+
+ParamFile ParamFile::load(const std::filesystem::path& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path.string());
+  } catch (const YAML::BadFile&) {
+    throw ParamError(path.string() + ": cannot open the parameter file");
+  } catch (const YAML::Exception& e) {
+    throw ParamError(path.string() + ": not valid YAML: " + e.what());
+  }
+  return ParamFile(root, path.string());
+}
+
+ParamFile ParamFile::from_string(std::string_view yaml, std::string name) {
+  try {
+    return ParamFile(YAML::Load(std::string(yaml)), std::move(name));
+  } catch (const YAML::Exception& e) {
+    throw ParamError(name + ": not valid YAML: " + e.what());
+  }
+}
+
+void ParamFile::set(std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ParamError("parameter override '" + std::string(assignment) + "' must look like KEY=VALUE");
+  }
+  const std::string key(assignment.substr(0, eq));
+  const std::string value(assignment.substr(eq + 1));
+  // Walk with copies of the handles: yaml-cpp nodes are references into the tree, so assigning
+  // through the last handle edits root_ itself.
+  std::vector<YAML::Node> path{root_};
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    YAML::Node parent = path.back();
+    if (!parent.IsMap() || !parent[part].IsDefined()) {
+      throw ParamError(name_ + ": key '" + key + "': unknown key (overrides may only change existing keys)");
+    }
+    path.push_back(parent[part]);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw ParamError(name_ + ": key '" + key + "': cannot parse override value '" + value + "'");
+  }
+  path.back() = parsed;
+}
+
+void ParamFile::set_all(const std::vector<std::string>& assignments) {
+  for (const auto& a : assignments) set(a);
+}
+
+Section ParamFile::root() const { return Section(root_, name_, ""); }
+
+}  // namespace pogo::config

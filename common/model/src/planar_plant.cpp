@@ -1,0 +1,227 @@
+#include "pogo/model/planar_plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "pogo/model/integrators.hpp"
+
+namespace pogo::model {
+namespace {
+
+constexpr int kMaxEventsPerStep = 8;
+// Below this cosine of the tilt the body itself, not the foot, meets the ground.
+constexpr double kCrashCosine = 0.05;
+
+Eigen::Vector2d axis(double theta) { return {-std::sin(theta), std::cos(theta)}; }       // b3
+Eigen::Vector2d axis_perp(double theta) { return {-std::cos(theta), -std::sin(theta)}; }  // d b3 / d theta
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+}  // namespace
+
+PlanarPlant::PlanarPlant(const PlanarParams& params, Integrator integrator, std::uint64_t seed)
+    : p_(params), integrator_(integrator), rng_(seed) {
+  p_.validate();
+  reset(PlanarState{0.0, 1.0, 0.0, 0.0, 0.0, 0.0});
+}
+
+void PlanarPlant::reset(const PlanarState& s) {
+  const double values[] = {s.x_m, s.z_m, s.theta_rad, s.vx_mps, s.vz_mps, s.omega_radps};
+  for (double v : values) {
+    if (!std::isfinite(v)) throw std::invalid_argument("PlanarPlant::reset: state must be finite");
+  }
+  const double foot_z = s.z_m - p_.pogo.rest_length_m * std::max(std::cos(s.theta_rad), 0.0);
+  if (foot_z < 0.0 || s.z_m <= 0.0) {
+    throw std::invalid_argument("PlanarPlant::reset: the vehicle must start in the air (foot above z = 0)");
+  }
+  flight_ << s.x_m, s.z_m, s.theta_rad, s.vx_mps, s.vz_mps, s.omega_radps, p_.pogo.rest_length_m;
+  in_contact_ = false;
+  crashed_ = false;
+  rotors_.setZero();
+  touchdowns_ = 0;
+  hard_stops_ = 0;
+  contact_ = PlanarContact{};
+  contact_.spring_length_m = p_.pogo.rest_length_m;
+}
+
+PlanarPlant::Flight PlanarPlant::flight_rate(const Flight& s, const Input& u) const {
+  const double m = p_.mass_kg;
+  const double relax = std::max(p_.pogo.damping_nspm / p_.pogo.spring_k_npm, 1e-3);
+  Flight d;
+  d << s[3], s[4], s[5], -std::sin(s[2]) * u.thrust_n / m, std::cos(s[2]) * u.thrust_n / m - p_.gravity_mps2,
+      u.torque_nm / p_.inertia_kgm2, -(s[6] - p_.pogo.rest_length_m) / relax;
+  return d;
+}
+
+double PlanarPlant::spring_force(const Contact& c) const {
+  return -p_.pogo.spring_k_npm * (c[2] - p_.pogo.rest_length_m) - p_.pogo.damping_nspm * c[3];
+}
+
+PlanarPlant::Contact PlanarPlant::contact_rate(const Contact& c, const Input& u) const {
+  const double m = p_.mass_kg;
+  const double g = p_.gravity_mps2;
+  const double theta = c[0];
+  const double omega = c[1];
+  const double length = c[2];
+  const double rate = c[3];
+  const double fs = spring_force(c);
+  double length_acc =
+      length * omega * omega + (u.thrust_n + fs * std::cos(ground_angle_rad_) - m * g * std::cos(theta)) / m;
+  if (length <= p_.pogo.min_length_m && rate <= 0.0 && length_acc < 0.0) length_acc = 0.0;  // resting on the stop
+  const double inertia = p_.inertia_kgm2 + m * length * length;
+  const double omega_dot = (u.torque_nm + m * g * length * std::sin(theta) +
+                            length * fs * std::sin(ground_angle_rad_) - 2.0 * m * length * rate * omega) /
+                           inertia;
+  return Contact(omega, omega_dot, rate, length_acc);
+}
+
+Eigen::Vector2d PlanarPlant::ground_force(const Contact& c, const Input& u) const {
+  const Contact d = contact_rate(c, u);
+  const double theta = c[0];
+  const Eigen::Vector2d acc = (d[3] - c[2] * c[1] * c[1]) * axis(theta) + (2.0 * c[3] * c[1] + c[2] * d[1]) * axis_perp(theta);
+  return p_.mass_kg * acc - u.thrust_n * axis(theta) + Eigen::Vector2d(0.0, p_.mass_kg * p_.gravity_mps2);
+}
+
+PlanarPlant::Flight PlanarPlant::flight_from_contact(const Contact& c) const {
+  const Eigen::Vector2d r = Eigen::Vector2d(foot_x_m_, 0.0) + c[2] * axis(c[0]);
+  const Eigen::Vector2d v = c[3] * axis(c[0]) + c[2] * c[1] * axis_perp(c[0]);
+  Flight s;
+  s << r.x(), r.y(), c[0], v.x(), v.y(), c[1], c[2];
+  return s;
+}
+
+void PlanarPlant::enter_contact(const Flight& s) {
+  const double theta = s[2];
+  const double cos_t = std::cos(theta);
+  if (cos_t <= kCrashCosine) {
+    crashed_ = true;
+    return;
+  }
+  const double length = std::clamp(s[1] / cos_t, p_.pogo.min_length_m, p_.pogo.rest_length_m);
+  const Eigen::Vector2d b3 = axis(theta);
+  const Eigen::Vector2d v(s[3], s[4]);
+  foot_x_m_ = s[0] - length * b3.x();
+  // The foot stops dead (no slip): an impulse at the foot conserves angular momentum about it and
+  // keeps the velocity along the stick, which the spring then takes up.
+  const double m = p_.mass_kg;
+  const double omega = (p_.inertia_kgm2 * s[5] + m * length * cross(b3, v)) / (p_.inertia_kgm2 + m * length * length);
+  contact_state_ << theta, omega, length, v.dot(b3);
+  ground_angle_rad_ = p_.noise.ground_sigma_rad > 0.0 ? p_.noise.ground_sigma_rad * rng_.standard_normal() : 0.0;
+  in_contact_ = true;
+  ++touchdowns_;
+}
+
+void PlanarPlant::advance_flight(double h, const Input& u) {
+  const auto rate = [&](const Flight& s) { return flight_rate(s, u); };
+  const auto foot_height = [&](const Flight& s) { return s[1] - s[6] * std::max(std::cos(s[2]), 0.0); };
+  const Flight next = integrate(integrator_, flight_, h, rate);
+  if (foot_height(flight_) > 0.0 && foot_height(next) <= 0.0) {
+    const double a = locate_crossing([&](double f) { return foot_height(integrate(integrator_, flight_, f * h, rate)); });
+    const Flight at = integrate(integrator_, flight_, a * h, rate);
+    enter_contact(at);
+    if (crashed_) flight_ = at;
+    remaining_ -= a * h;
+    return;
+  }
+  flight_ = next;
+  remaining_ = 0.0;
+}
+
+void PlanarPlant::advance_contact(double h, const Input& u) {
+  const auto rate = [&](const Contact& c) { return contact_rate(c, u); };
+  // Each event function is positive while the contact lasts as it is.
+  const auto push = [&](const Contact& c) { return spring_force(c); };
+  const auto ground = [&](const Contact& c) { return ground_force(c, u).y(); };
+  const auto stop = [&](const Contact& c) { return c[3] < 0.0 ? c[2] - p_.pogo.min_length_m : 1.0; };
+  const auto upright = [&](const Contact& c) { return std::cos(c[0]) - kCrashCosine; };
+  const Contact next = integrate(integrator_, contact_state_, h, rate);
+
+  enum Event { kNone, kLiftOff, kStop, kCrash };
+  Event event = kNone;
+  double first = 2.0;
+  const auto check = [&](auto&& g, Event e) {
+    if (g(contact_state_) > 0.0 && g(next) <= 0.0) {
+      const double a = locate_crossing([&](double f) { return g(integrate(integrator_, contact_state_, f * h, rate)); });
+      if (a < first) {
+        first = a;
+        event = e;
+      }
+    }
+  };
+  check(push, kLiftOff);
+  check(ground, kLiftOff);
+  check(stop, kStop);
+  check(upright, kCrash);
+  if (event == kNone) {
+    contact_state_ = next;
+    if (contact_state_[2] < p_.pogo.min_length_m) {
+      contact_state_[2] = p_.pogo.min_length_m;
+      contact_state_[3] = std::max(contact_state_[3], 0.0);
+    }
+    remaining_ = 0.0;
+    return;
+  }
+  contact_state_ = integrate(integrator_, contact_state_, first * h, rate);
+  remaining_ -= first * h;
+  switch (event) {
+    case kLiftOff:
+      flight_ = flight_from_contact(contact_state_);
+      in_contact_ = false;
+      break;
+    case kStop:
+      contact_state_[2] = p_.pogo.min_length_m;
+      contact_state_[3] = -p_.pogo.stop_restitution * contact_state_[3];
+      ++hard_stops_;
+      break;
+    case kCrash:
+      flight_ = flight_from_contact(contact_state_);
+      crashed_ = true;
+      break;
+    case kNone:
+      break;
+  }
+}
+
+void PlanarPlant::step(const Rotors& command_n, double dt_s) {
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw std::invalid_argument("PlanarPlant::step: dt_s must be positive");
+  if (!command_n.allFinite()) throw std::invalid_argument("PlanarPlant::step: rotor commands must be finite");
+  for (int i = 0; i < 2; ++i) {
+    const double target = noisy_rotor_force(command_n[i], p_.noise.rotor_sigma, p_.rotor_force_max_n, rng_);
+    rotors_[i] = lag(rotors_[i], target, p_.motor_time_constant_s, dt_s);
+  }
+  const Input u{rotors_.sum(), p_.rotor_arm_m * (rotors_[1] - rotors_[0])};
+  remaining_ = dt_s;
+  for (int events = 0; remaining_ > 0.0 && !crashed_ && events <= kMaxEventsPerStep; ++events) {
+    if (in_contact_) {
+      advance_contact(remaining_, u);
+    } else {
+      advance_flight(remaining_, u);
+    }
+  }
+  if (crashed_) {
+    in_contact_ = false;
+    flight_.segment<3>(3).setZero();
+  }
+  update_contact_report(u);
+}
+
+void PlanarPlant::update_contact_report(const Input& u) {
+  contact_.in_contact = in_contact_;
+  if (in_contact_) {
+    contact_.spring_length_m = contact_state_[2];
+    contact_.spring_force_n = spring_force(contact_state_);
+    contact_.ground_force_n = ground_force(contact_state_, u);
+  } else {
+    contact_.spring_length_m = flight_[6];
+    contact_.spring_force_n = 0.0;
+    contact_.ground_force_n.setZero();
+  }
+}
+
+PlanarState PlanarPlant::state() const {
+  const Flight s = in_contact_ ? flight_from_contact(contact_state_) : flight_;
+  return PlanarState{s[0], s[1], std::remainder(s[2], 2.0 * M_PI), s[3], s[4], s[5]};
+}
+
+}  // namespace pogo::model

@@ -1,0 +1,297 @@
+#include "pogo/model/quad_plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "pogo/model/integrators.hpp"
+#include "pogo/model/rotor_allocation.hpp"
+
+namespace pogo::model {
+namespace {
+
+constexpr int kMaxEventsPerStep = 8;
+constexpr double kCrashCosine = 0.05;
+
+Eigen::Quaterniond quat(const auto& seg) { return Eigen::Quaterniond(seg[0], seg[1], seg[2], seg[3]).normalized(); }
+
+Eigen::Vector4d quat_rate(const auto& seg, const Eigen::Vector3d& w) {
+  const Eigen::Quaterniond q(seg[0], seg[1], seg[2], seg[3]);
+  const Eigen::Quaterniond d = q * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
+  return 0.5 * Eigen::Vector4d(d.w(), d.x(), d.y(), d.z());
+}
+
+template <class V>
+V normalized_quat(V x, int at) {
+  x.template segment<4>(at).normalize();
+  return x;
+}
+
+const Eigen::Vector3d kLateral(1.0, 1.0, 0.0);  // diag(1, 1, 0) of the parallel-axis term
+
+}  // namespace
+
+QuadPlant::QuadPlant(const QuadParams& params, Integrator integrator, std::uint64_t seed)
+    : p_(params), integrator_(integrator), rng_(seed) {
+  p_.validate();
+  inertia_ = p_.inertia_kgm2.asDiagonal();
+  inertia_inv_ = p_.inertia_kgm2.cwiseInverse().asDiagonal();
+  mix_ = quad_allocation(p_).mixing();
+  RigidState s;
+  s.position_m.z() = 1.0;
+  reset(s);
+}
+
+void QuadPlant::reset(const RigidState& s) {
+  if (!s.position_m.allFinite() || !s.velocity_mps.allFinite() || !s.attitude.coeffs().allFinite() ||
+      !s.angular_velocity_radps.allFinite() || s.attitude.norm() < 1e-9) {
+    throw std::invalid_argument("QuadPlant::reset: state must be finite with a non-zero quaternion");
+  }
+  const Eigen::Quaterniond q = s.attitude.normalized();
+  const double b3z = (q * Eigen::Vector3d::UnitZ()).z();
+  if (s.position_m.z() <= 0.0 || s.position_m.z() - p_.pogo.rest_length_m * std::max(b3z, 0.0) < 0.0) {
+    throw std::invalid_argument("QuadPlant::reset: the vehicle must start in the air (foot above z = 0)");
+  }
+  flight_ << s.position_m, s.velocity_mps, q.w(), q.x(), q.y(), q.z(), s.angular_velocity_radps, p_.pogo.rest_length_m;
+  in_contact_ = false;
+  crashed_ = false;
+  rotors_.setZero();
+  touchdowns_ = 0;
+  hard_stops_ = 0;
+  contact_ = QuadContact{};
+  contact_.spring_length_m = p_.pogo.rest_length_m;
+}
+
+QuadPlant::Flight QuadPlant::flight_rate(const Flight& s, const Input& u) const {
+  const Eigen::Quaterniond q = quat(s.segment<4>(6));
+  const Eigen::Vector3d w = s.segment<3>(10);
+  const double relax = std::max(p_.pogo.damping_nspm / p_.pogo.spring_k_npm, 1e-3);
+  Flight d;
+  d.segment<3>(0) = s.segment<3>(3);
+  d.segment<3>(3) = (u.thrust_n / p_.mass_kg) * (q * Eigen::Vector3d::UnitZ()) - p_.gravity_mps2 * Eigen::Vector3d::UnitZ();
+  d.segment<4>(6) = quat_rate(s.segment<4>(6), w);
+  d.segment<3>(10) = inertia_inv_ * (u.torque_nm - w.cross(inertia_ * w));
+  d[13] = -(s[13] - p_.pogo.rest_length_m) / relax;
+  return d;
+}
+
+double QuadPlant::spring_force(const Contact& c) const {
+  return -p_.pogo.spring_k_npm * (c[7] - p_.pogo.rest_length_m) - p_.pogo.damping_nspm * c[8];
+}
+
+Eigen::Vector3d QuadPlant::lateral_ground_force(const Eigen::Vector3d& b3, double spring_n) const {
+  if (ground_angle_rad_ == 0.0) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d n = ground_tilt_dir_ - ground_tilt_dir_.dot(b3) * b3;
+  const double norm = n.norm();
+  if (norm < 1e-9) return Eigen::Vector3d::Zero();
+  return (spring_n * std::sin(ground_angle_rad_) / norm) * n;
+}
+
+QuadPlant::Contact QuadPlant::contact_rate(const Contact& c, const Input& u) const {
+  const double m = p_.mass_kg;
+  const Eigen::Quaterniond q = quat(c.segment<4>(0));
+  const Eigen::Vector3d w = c.segment<3>(4);
+  const double length = c[7];
+  const double rate = c[8];
+  const Eigen::Vector3d b3 = q * Eigen::Vector3d::UnitZ();
+  const double fs = spring_force(c);
+  double length_acc = length * (w.x() * w.x() + w.y() * w.y()) +
+                      (u.thrust_n + fs * std::cos(ground_angle_rad_) - m * p_.gravity_mps2 * b3.z()) / m;
+  if (length <= p_.pogo.min_length_m && rate <= 0.0 && length_acc < 0.0) length_acc = 0.0;
+  const Eigen::Vector3d inertia_diag = p_.inertia_kgm2 + m * length * length * kLateral;
+  const Eigen::Vector3d inertia_rate = 2.0 * m * length * rate * kLateral;
+  const Eigen::Vector3d external_world = -m * p_.gravity_mps2 * Eigen::Vector3d::UnitZ() + lateral_ground_force(b3, fs);
+  const Eigen::Vector3d moment = u.torque_nm + length * Eigen::Vector3d::UnitZ().cross(q.conjugate() * external_world);
+  const Eigen::Vector3d w_dot = (moment - inertia_rate.cwiseProduct(w) - w.cross(inertia_diag.cwiseProduct(w)))
+                                    .cwiseQuotient(inertia_diag);
+  Contact d;
+  d.segment<4>(0) = quat_rate(c.segment<4>(0), w);
+  d.segment<3>(4) = w_dot;
+  d[7] = rate;
+  d[8] = length_acc;
+  return d;
+}
+
+Eigen::Vector3d QuadPlant::ground_force(const Contact& c, const Input& u) const {
+  const Contact d = contact_rate(c, u);
+  const Eigen::Quaterniond q = quat(c.segment<4>(0));
+  const Eigen::Vector3d b3 = q * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d w = q * Eigen::Vector3d(c.segment<3>(4));
+  const Eigen::Vector3d a = q * Eigen::Vector3d(d.segment<3>(4));
+  const double length = c[7];
+  const double rate = c[8];
+  const Eigen::Vector3d acc =
+      d[8] * b3 + 2.0 * rate * w.cross(b3) + length * a.cross(b3) + length * w.cross(w.cross(b3));
+  return p_.mass_kg * acc - u.thrust_n * b3 + p_.mass_kg * p_.gravity_mps2 * Eigen::Vector3d::UnitZ();
+}
+
+QuadPlant::Flight QuadPlant::flight_from_contact(const Contact& c) const {
+  const Eigen::Quaterniond q = quat(c.segment<4>(0));
+  const Eigen::Vector3d b3 = q * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d w_world = q * Eigen::Vector3d(c.segment<3>(4));
+  Flight s;
+  s.segment<3>(0) = foot_m_ + c[7] * b3;
+  s.segment<3>(3) = c[8] * b3 + c[7] * w_world.cross(b3);
+  s.segment<4>(6) = c.segment<4>(0);
+  s.segment<3>(10) = c.segment<3>(4);
+  s[13] = c[7];
+  return s;
+}
+
+void QuadPlant::enter_contact(const Flight& s) {
+  const Eigen::Quaterniond q = quat(s.segment<4>(6));
+  const Eigen::Vector3d b3 = q * Eigen::Vector3d::UnitZ();
+  if (b3.z() <= kCrashCosine) {
+    crashed_ = true;
+    return;
+  }
+  const double m = p_.mass_kg;
+  const double length = std::clamp(s[2] / b3.z(), p_.pogo.min_length_m, p_.pogo.rest_length_m);
+  const Eigen::Vector3d v = s.segment<3>(3);
+  foot_m_ = s.segment<3>(0) - length * b3;
+  foot_m_.z() = 0.0;
+  // No slip: the foot stops dead. Angular momentum about the foot is conserved through the impulse;
+  // the velocity along the stick is kept and taken up by the spring.
+  const Eigen::Vector3d inertia_diag = p_.inertia_kgm2 + m * length * length * kLateral;
+  const Eigen::Vector3d momentum = inertia_.diagonal().cwiseProduct(Eigen::Vector3d(s.segment<3>(10))) +
+                                   m * length * Eigen::Vector3d::UnitZ().cross(q.conjugate() * v);
+  contact_state_.segment<4>(0) = s.segment<4>(6);
+  contact_state_.segment<3>(4) = momentum.cwiseQuotient(inertia_diag);
+  contact_state_[7] = length;
+  contact_state_[8] = v.dot(b3);
+  if (p_.noise.ground_sigma_rad > 0.0) {
+    ground_angle_rad_ = p_.noise.ground_sigma_rad * rng_.standard_normal();
+    const double heading = 2.0 * M_PI * rng_.uniform01();
+    ground_tilt_dir_ = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+  } else {
+    ground_angle_rad_ = 0.0;
+  }
+  in_contact_ = true;
+  ++touchdowns_;
+}
+
+void QuadPlant::advance_flight(double h, const Input& u) {
+  const auto rate = [&](const Flight& s) { return flight_rate(s, u); };
+  const auto go = [&](double dt) { return normalized_quat(integrate(integrator_, flight_, dt, rate), 6); };
+  const auto foot_height = [&](const Flight& s) {
+    const double b3z = (quat(s.segment<4>(6)) * Eigen::Vector3d::UnitZ()).z();
+    return s[2] - s[13] * std::max(b3z, 0.0);
+  };
+  const Flight next = go(h);
+  if (foot_height(flight_) > 0.0 && foot_height(next) <= 0.0) {
+    const double a = locate_crossing([&](double f) { return foot_height(go(f * h)); });
+    const Flight at = go(a * h);
+    enter_contact(at);
+    if (crashed_) flight_ = at;
+    remaining_ -= a * h;
+    return;
+  }
+  flight_ = next;
+  remaining_ = 0.0;
+}
+
+void QuadPlant::advance_contact(double h, const Input& u) {
+  const auto rate = [&](const Contact& c) { return contact_rate(c, u); };
+  const auto go = [&](double dt) { return normalized_quat(integrate(integrator_, contact_state_, dt, rate), 0); };
+  const auto push = [&](const Contact& c) { return spring_force(c); };
+  const auto ground = [&](const Contact& c) { return ground_force(c, u).z(); };
+  const auto stop = [&](const Contact& c) { return c[8] < 0.0 ? c[7] - p_.pogo.min_length_m : 1.0; };
+  const auto upright = [&](const Contact& c) { return (quat(c.segment<4>(0)) * Eigen::Vector3d::UnitZ()).z() - kCrashCosine; };
+  const Contact next = go(h);
+
+  enum Event { kNone, kLiftOff, kStop, kCrash };
+  Event event = kNone;
+  double first = 2.0;
+  const auto check = [&](auto&& g, Event e) {
+    if (g(contact_state_) > 0.0 && g(next) <= 0.0) {
+      const double a = locate_crossing([&](double f) { return g(go(f * h)); });
+      if (a < first) {
+        first = a;
+        event = e;
+      }
+    }
+  };
+  check(push, kLiftOff);
+  check(ground, kLiftOff);
+  check(stop, kStop);
+  check(upright, kCrash);
+  if (event == kNone) {
+    contact_state_ = next;
+    if (contact_state_[7] < p_.pogo.min_length_m) {
+      contact_state_[7] = p_.pogo.min_length_m;
+      contact_state_[8] = std::max(contact_state_[8], 0.0);
+    }
+    remaining_ = 0.0;
+    return;
+  }
+  contact_state_ = go(first * h);
+  remaining_ -= first * h;
+  switch (event) {
+    case kLiftOff:
+      flight_ = flight_from_contact(contact_state_);
+      in_contact_ = false;
+      break;
+    case kStop:
+      contact_state_[7] = p_.pogo.min_length_m;
+      contact_state_[8] = -p_.pogo.stop_restitution * contact_state_[8];
+      ++hard_stops_;
+      break;
+    case kCrash:
+      flight_ = flight_from_contact(contact_state_);
+      crashed_ = true;
+      break;
+    case kNone:
+      break;
+  }
+}
+
+void QuadPlant::step(const Rotors& command_n, double dt_s) {
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw std::invalid_argument("QuadPlant::step: dt_s must be positive");
+  if (!command_n.allFinite()) throw std::invalid_argument("QuadPlant::step: rotor commands must be finite");
+  for (int i = 0; i < 4; ++i) {
+    const double target = noisy_rotor_force(command_n[i], p_.noise.rotor_sigma, p_.rotor_force_max_n, rng_);
+    rotors_[i] = lag(rotors_[i], target, p_.motor_time_constant_s, dt_s);
+  }
+  const Eigen::Vector4d wrench = mix_ * rotors_;
+  const Input u{wrench[0], wrench.tail<3>()};
+  remaining_ = dt_s;
+  for (int events = 0; remaining_ > 0.0 && !crashed_ && events <= kMaxEventsPerStep; ++events) {
+    if (in_contact_) {
+      advance_contact(remaining_, u);
+    } else {
+      advance_flight(remaining_, u);
+    }
+  }
+  if (crashed_) {
+    in_contact_ = false;
+    flight_.segment<3>(3).setZero();
+    flight_.segment<3>(10).setZero();
+  }
+  update_contact_report(u);
+}
+
+void QuadPlant::update_contact_report(const Input& u) {
+  contact_.in_contact = in_contact_;
+  if (in_contact_) {
+    contact_.spring_length_m = contact_state_[7];
+    contact_.spring_force_n = spring_force(contact_state_);
+    contact_.ground_force_n = ground_force(contact_state_, u);
+    contact_.foot_m = foot_m_;
+  } else {
+    contact_.spring_length_m = flight_[13];
+    contact_.spring_force_n = 0.0;
+    contact_.ground_force_n.setZero();
+  }
+}
+
+RigidState QuadPlant::state() const {
+  const Flight s = in_contact_ ? flight_from_contact(contact_state_) : flight_;
+  RigidState out;
+  out.position_m = s.segment<3>(0);
+  out.velocity_mps = s.segment<3>(3);
+  out.attitude = quat(s.segment<4>(6));
+  out.angular_velocity_radps = s.segment<3>(10);
+  return out;
+}
+
+}  // namespace pogo::model

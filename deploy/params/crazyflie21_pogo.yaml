@@ -1,0 +1,35 @@
+# Crazyflie 2.1 with the PogoDrone pogo stick (paper section II, facts.md section 3).
+vehicle:
+  mass_kg: 0.033                # 29 g Crazyflie with battery + 4 g pogo stick
+  inertia_kgm2: [16.571710e-6, 16.655602e-6, 29.261652e-6]  # firmware's system identification
+  gravity_mps2: 9.81
+  arm_length_m: 0.046
+  thrust_to_torque_m: 0.006993
+  rotor_force_max_n: 0.12       # per rotor, stock 2.1 propellers
+  motor_time_constant_s: 0.0
+pogo:
+  spring_k_npm: 394.58          # measured (paper)
+  damping_nspm: 0.8             # same damping ratio as the planar study's b = 1.0 (not measured)
+  rest_length_m: 0.01788        # spring length (paper)
+  min_length_m: 0.004           # plunger travel end (assumed: not given in the paper)
+  stop_restitution: 0.2
+noise:
+  rotor_sigma: 0.02
+  ground_sigma_rad: 0.1
+controller:                     # the firmware's Lee controller defaults
+  kp_pos_1ps2: [7.0, 7.0, 7.0]
+  kd_pos_1ps: [4.0, 4.0, 4.0]
+  k_rot_nmprad: [0.007, 0.007, 0.008]
+  k_rate_nmsprad: [0.00115, 0.00115, 0.002]
+bhc:
+  sphere_radius_m: 0.1          # the lab code's 0.1 m sphere
+  max_rate_radps: 0.5
+  max_speed_mps: 0.1
+  descend_thrust_n: 0.0326      # four motors at PWM 10000 through the measured thrust curve
+scenario:
+  start_m: [0.0, 0.0, 0.1]
+  goal_m: [0.0, 0.0, 0.3]       # the best real-robot height
+  yaw_rad: 0.0
+  t_final_s: 18.0
+  dt_s: 0.001
+  integrator: rk4

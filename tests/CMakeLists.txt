@@ -1,0 +1,10 @@
+add_executable(pogo_unit_tests
+  test_params.cpp
+  test_planar_plant.cpp
+  test_quad_plant.cpp
+  test_controllers.cpp
+  test_sweep.cpp)
+target_link_libraries(pogo_unit_tests PRIVATE pogo_sim GTest::gtest_main)
+gtest_discover_tests(pogo_unit_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(benchmarks)

@@ -1,0 +1,15 @@
+#pragma once
+// The subcommands of the `pogo` umbrella tool. Each registers its options on the CLI11 app and
+// returns the process exit code when run.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace pogo::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_sim_command(CLI::App& app);
+Runner add_sweep_command(CLI::App& app);
+
+}  // namespace pogo::cli

@@ -1,0 +1,43 @@
+// pogo: the one command-line tool of the PogoDrone stack.
+#include <exception>
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "pogo/config/param_file.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pogo: PogoDrone stack tool (simulation, sweeps; more subcommands arrive with the services)"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, pogo::cli::Runner> runners;
+  const auto add = [&](auto&& adder) {
+    const std::size_t before = app.get_subcommands({}).size();
+    pogo::cli::Runner r = adder(app);
+    runners[app.get_subcommands({}).at(before)] = std::move(r);
+  };
+  add(pogo::cli::add_sim_command);
+  add(pogo::cli::add_sweep_command);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "pogo: error: " << e.what() << " (see pogo --help)\n";
+    return 2;
+  }
+  try {
+    for (auto* sub : app.get_subcommands()) return runners.at(sub)();
+  } catch (const pogo::config::ParamError& e) {
+    std::cerr << "pogo: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "pogo: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pogo: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}

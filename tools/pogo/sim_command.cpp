@@ -1,0 +1,84 @@
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "series_csv.hpp"
+#include "pogo/sim/run.hpp"
+#include "pogo/sim/study_params.hpp"
+
+namespace pogo::cli {
+namespace {
+
+struct SimArgs {
+  std::string model = "planar";
+  std::string mode = "bounce";
+  std::string contact = "paper";
+  std::string params_file;
+  std::vector<std::string> overrides;
+  std::uint64_t seed = 0;
+  double t_final_s = 0.0;
+  std::string integrator;
+  std::string csv;
+};
+
+}  // namespace
+
+Runner add_sim_command(CLI::App& app) {
+  auto args = std::make_shared<SimArgs>();
+  CLI::App* sub = app.add_subcommand("sim", "Run one closed-loop simulation and print a line of JSON");
+  sub->add_option("--model", args->model, "planar (the paper's study) or 3d (Crazyflie 2.1 + pogo)")
+      ->check(CLI::IsMember({"planar", "3d"}));
+  sub->add_option("--mode", args->mode, "hover or bounce")->check(CLI::IsMember({"hover", "bounce"}));
+  sub->add_option("--contact", args->contact, "paper (physical contact) or notebook (the authors' simulator; planar)")
+      ->check(CLI::IsMember({"paper", "notebook"}));
+  sub->add_option("--params", args->params_file, "parameter file (default: deploy/params/ for the model)");
+  sub->add_option("--param", args->overrides, "override KEY=VALUE, e.g. pogo.spring_k_npm=300 (repeatable)");
+  sub->add_option("--seed", args->seed, "noise seed");
+  sub->add_option("--t-final", args->t_final_s, "simulated time [s] (default: the file's scenario.t_final_s)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--integrator", args->integrator, "euler or rk4 (default: the file's)")
+      ->check(CLI::IsMember({"euler", "rk4"}));
+  sub->add_option("--csv", args->csv, "write the time series to this CSV file");
+
+  return [args] {
+    const bool planar = args->model == "planar";
+    const std::filesystem::path file = args->params_file.empty()
+        ? sim::params_dir() / (planar ? "planar_study.yaml" : "crazyflie21_pogo.yaml")
+        : std::filesystem::path(args->params_file);
+    config::ParamFile params = config::ParamFile::load(file);
+    params.set_all(args->overrides);
+    if (args->t_final_s > 0.0) params.set("scenario.t_final_s=" + std::to_string(args->t_final_s));
+    if (!args->integrator.empty()) params.set("scenario.integrator=" + args->integrator);
+
+    sim::RunOptions o;
+    o.mode = args->mode == "hover" ? sim::Mode::kHover : sim::Mode::kBounce;
+    o.contact = args->contact == "notebook" ? control::Variant::kNotebook : control::Variant::kPaper;
+    o.seed = args->seed;
+    o.record = !args->csv.empty();
+    const sim::RunResult r = planar ? sim::run_planar(sim::load_planar_study(params), o)
+                                    : sim::run_quad(sim::load_quad_study(params), o);
+    if (o.record) write_series_csv(args->csv, r);
+
+    nlohmann::ordered_json j;
+    j["model"] = args->model;
+    j["mode"] = args->mode;
+    j["contact"] = args->contact;
+    j["seed"] = args->seed;
+    j["t_final_s"] = r.t_final_s;
+    j["energy_sum"] = r.energy_sum_ns;
+    j["energy_norm"] = r.energy_norm_ns;
+    j["bounces"] = r.bounces;
+    j["touchdowns"] = r.touchdowns;
+    j["hard_stops"] = r.hard_stops;
+    j["max_compression_m"] = r.max_compression_m;
+    j["position_error_m"] = r.position_error_m;
+    j["crashed"] = r.crashed;
+    std::cout << j.dump() << std::endl;
+    return 0;
+  };
+}
+
+}  // namespace pogo::cli

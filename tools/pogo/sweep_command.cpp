@@ -1,0 +1,159 @@
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "plot.hpp"
+#include "series_csv.hpp"
+#include "sweep_report.hpp"
+#include "pogo/sim/study_params.hpp"
+#include "pogo/sim/sweep.hpp"
+
+namespace pogo::cli {
+namespace {
+
+struct SweepArgs {
+  std::string factor;
+  int runs = 20;
+  std::string contact = "paper";
+  int threads = 0;
+  std::uint64_t seed = 0;
+  std::string out;
+  std::string params_file;
+  std::vector<std::string> overrides;
+  bool plots = true;
+};
+
+control::Variant variant_of(const std::string& s) {
+  return s == "notebook" ? control::Variant::kNotebook : control::Variant::kPaper;
+}
+
+// The reference point in both contact models, with the same seeds as the sweep's first factor would use.
+std::vector<ReferencePoint> reference_points(const sim::PlanarStudy& base, const SweepArgs& a) {
+  const std::vector<std::string> contacts{"paper", "notebook"};
+  std::vector<sim::SweepRow> rows;
+  std::vector<std::size_t> contact_of;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    for (sim::Mode mode : {sim::Mode::kHover, sim::Mode::kBounce}) {
+      for (int run = 0; run < a.runs; ++run) {
+        rows.push_back(sim::SweepRow{sim::Factor::kNoise, 0, 0.0, mode, run, {}});
+        contact_of.push_back(c);
+      }
+    }
+  }
+  sim::parallel_for(rows.size(), a.threads, [&](std::size_t i) {
+    sim::RunOptions o;
+    o.mode = rows[i].mode;
+    o.contact = variant_of(contacts[contact_of[i]]);
+    o.seed = sim::run_seed(a.seed ^ 0x5245465ULL, sim::Factor::kNoise, 0, rows[i].run);
+    rows[i].result = sim::run_planar(base, o);
+  });
+  std::vector<ReferencePoint> out;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    std::vector<sim::SweepRow> mine;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (contact_of[i] == c) mine.push_back(rows[i]);
+    }
+    out.push_back(ReferencePoint{contacts[c], summarize(mine, sim::Factor::kNoise).at(0)});
+  }
+  return out;
+}
+
+}  // namespace
+
+Runner add_sweep_command(CLI::App& app) {
+  auto args = std::make_shared<SweepArgs>();
+  CLI::App* sub = app.add_subcommand("sweep", "Reproduce the paper's simulation study (Figs. 5-9)");
+  sub->add_option("--factor", args->factor, "noise, spring, damping, height or all")
+      ->required()
+      ->check(CLI::IsMember({"noise", "spring", "damping", "height", "all"}));
+  sub->add_option("--runs", args->runs, "seeded runs per value and mode")->check(CLI::Range(1, 10000));
+  sub->add_option("--contact", args->contact, "paper or notebook")->check(CLI::IsMember({"paper", "notebook"}));
+  sub->add_option("--threads", args->threads, "worker threads (0 = every core)")->check(CLI::Range(0, 1024));
+  sub->add_option("--seed", args->seed, "base seed");
+  sub->add_option("--out", args->out, "output folder")->required();
+  sub->add_option("--params", args->params_file, "parameter file (default: deploy/params/planar_study.yaml)");
+  sub->add_option("--param", args->overrides, "override KEY=VALUE (repeatable)");
+  sub->add_flag("!--no-plots", args->plots, "write the CSV files and summary only");
+
+  return [args] {
+    const SweepArgs& a = *args;
+    const std::filesystem::path file =
+        a.params_file.empty() ? sim::params_dir() / "planar_study.yaml" : std::filesystem::path(a.params_file);
+    config::ParamFile params = config::ParamFile::load(file);
+    params.set_all(a.overrides);
+    const sim::PlanarStudy base = sim::load_planar_study(params);
+    const std::filesystem::path out(a.out);
+    std::filesystem::create_directories(out);
+
+    sim::SweepRequest req;
+    req.factors = a.factor == "all"
+        ? std::vector<sim::Factor>{sim::Factor::kNoise, sim::Factor::kSpring, sim::Factor::kDamping, sim::Factor::kHeight}
+        : std::vector<sim::Factor>{sim::parse_factor(a.factor)};
+    req.runs = a.runs;
+    req.contact = variant_of(a.contact);
+    req.seed = a.seed;
+    req.threads = a.threads;
+    const int threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+    std::mutex progress_mutex;
+    int last_pct = -1;
+    const auto progress = [&](std::size_t done, std::size_t total) {
+      const int p = static_cast<int>(100 * done / total);
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      if (p != last_pct) {
+        last_pct = p;
+        std::fprintf(stderr, "\rsweep: %zu/%zu runs (%d %%)", done, total, p);
+        if (done == total) std::fprintf(stderr, "\n");
+      }
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<sim::SweepRow> rows = sim::run_sweep(base, req, progress);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "sweep: %zu runs in %.2f s on %d threads (%.0f runs/s)\n", rows.size(), wall, threads,
+                 static_cast<double>(rows.size()) / wall);
+
+    SummaryInput summary;
+    summary.command = "pogo sweep --factor " + a.factor + " --runs " + std::to_string(a.runs) + " --contact " + a.contact +
+                      " --out " + a.out;
+    summary.runs = a.runs;
+    summary.contact = a.contact;
+    summary.threads = threads;
+    summary.wall_s = wall;
+    summary.total_runs = rows.size();
+    for (sim::Factor f : req.factors) {
+      const std::string name = sim::factor_name(f);
+      write_runs_csv(out / (name + ".csv"), rows, f);
+      const auto values = summarize(rows, f);
+      write_factor_table(out / (name + "_stats.csv"), values);
+      summary.factors.emplace_back(f, values);
+    }
+    summary.reference = reference_points(base, a);
+
+    sim::RunOptions ref;
+    ref.mode = sim::Mode::kBounce;
+    ref.contact = req.contact;
+    ref.seed = sim::run_seed(a.seed ^ 0x5245465ULL, sim::Factor::kNoise, 0, 0);
+    ref.record = true;
+    write_series_csv(out / "reference_series.csv", sim::run_planar(base, ref));
+    write_summary(out / "summary.md", summary);
+
+    if (a.plots) {
+      for (sim::Factor f : req.factors) {
+        const std::string name = sim::factor_name(f);
+        plot_factor(f, out / (name + "_stats.csv"), out / (name + ".png"));
+      }
+      plot_reference(out / "reference_series.csv", out / "reference.png",
+                     "Reference bounce run (" + a.contact + " contact): noise 0.02, k 400 N/m, b 1.0 N s/m, height 0.8 m");
+    }
+    std::printf("sweep: wrote %s (%zu runs, %.2f s wall)\n", out.string().c_str(), rows.size(), wall);
+    return 0;
+  };
+}
+
+}  // namespace pogo::cli
