@@ -8,3 +8,5 @@ target_link_libraries(pogo_unit_tests PRIVATE pogo_sim GTest::gtest_main)
 gtest_discover_tests(pogo_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(benchmarks)
+
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:pogo>)

@@ -191,3 +191,24 @@ TEST(Study, HoverEnergyIsWeightTimesTimeWithoutNoise) {
 
 }  // namespace
 }  // namespace pogo
+
+namespace pogo {
+namespace {
+
+TEST(PlanarController, AnUndampedReboundDoesNotFlipTheVehicle) {
+  // After a rebound on a perfect spring the position law asks to fall faster than gravity; the paper
+  // variant keeps the attitude setpoint upright instead of commanding a flip.
+  sim::PlanarStudy st = test::planar_study();
+  st.vehicle.pogo.damping_nspm = 0.0;
+  sim::RunOptions o;
+  o.record = true;
+  const sim::RunResult r = sim::run_planar(st, o);
+  EXPECT_FALSE(r.crashed);
+  EXPECT_GE(r.bounces, 1);
+  double worst_tilt = 0.0;
+  for (const auto& s : r.series) worst_tilt = std::max(worst_tilt, std::abs(s.rpy_rad.y()));
+  EXPECT_LT(worst_tilt, 0.5);
+}
+
+}  // namespace
+}  // namespace pogo

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -33,8 +34,13 @@ control::Variant variant_of(const std::string& s) {
   return s == "notebook" ? control::Variant::kNotebook : control::Variant::kPaper;
 }
 
-// The reference point in both contact models, with the same seeds as the sweep's first factor would use.
-std::vector<ReferencePoint> reference_points(const sim::PlanarStudy& base, const SweepArgs& a) {
+std::uint64_t reference_seed(const SweepArgs& a, int run) {
+  return sim::run_seed(a.seed ^ 0x5245465ULL, sim::Factor::kNoise, 0, run);
+}
+
+// The reference point in both contact models. `median_seed` is the seed of the bounce run whose energy
+// is the median among the runs of the sweep's contact model: the representative run for Fig. 5.
+std::vector<ReferencePoint> reference_points(const sim::PlanarStudy& base, const SweepArgs& a, std::uint64_t& median_seed) {
   const std::vector<std::string> contacts{"paper", "notebook"};
   std::vector<sim::SweepRow> rows;
   std::vector<std::size_t> contact_of;
@@ -50,9 +56,17 @@ std::vector<ReferencePoint> reference_points(const sim::PlanarStudy& base, const
     sim::RunOptions o;
     o.mode = rows[i].mode;
     o.contact = variant_of(contacts[contact_of[i]]);
-    o.seed = sim::run_seed(a.seed ^ 0x5245465ULL, sim::Factor::kNoise, 0, rows[i].run);
+    o.seed = reference_seed(a, rows[i].run);
     rows[i].result = sim::run_planar(base, o);
   });
+  std::vector<std::pair<double, int>> bounce_energy;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (contacts[contact_of[i]] == a.contact && rows[i].mode == sim::Mode::kBounce) {
+      bounce_energy.emplace_back(rows[i].result.energy_sum_ns, rows[i].run);
+    }
+  }
+  std::sort(bounce_energy.begin(), bounce_energy.end());
+  median_seed = reference_seed(a, bounce_energy[(bounce_energy.size() - 1) / 2].second);
   std::vector<ReferencePoint> out;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     std::vector<sim::SweepRow> mine;
@@ -133,12 +147,13 @@ Runner add_sweep_command(CLI::App& app) {
       write_factor_table(out / (name + "_stats.csv"), values);
       summary.factors.emplace_back(f, values);
     }
-    summary.reference = reference_points(base, a);
+    std::uint64_t median_seed = 0;
+    summary.reference = reference_points(base, a, median_seed);
 
     sim::RunOptions ref;
     ref.mode = sim::Mode::kBounce;
     ref.contact = req.contact;
-    ref.seed = sim::run_seed(a.seed ^ 0x5245465ULL, sim::Factor::kNoise, 0, 0);
+    ref.seed = median_seed;
     ref.record = true;
     write_series_csv(out / "reference_series.csv", sim::run_planar(base, ref));
     write_summary(out / "summary.md", summary);
@@ -149,7 +164,7 @@ Runner add_sweep_command(CLI::App& app) {
         plot_factor(f, out / (name + "_stats.csv"), out / (name + ".png"));
       }
       plot_reference(out / "reference_series.csv", out / "reference.png",
-                     "Reference bounce run (" + a.contact + " contact): noise 0.02, k 400 N/m, b 1.0 N s/m, height 0.8 m");
+                     "Reference point, median bounce run (" + a.contact + " contact): noise 0.02, k 400 N/m, b 1.0 N s/m, height 0.8 m");
     }
     std::printf("sweep: wrote %s (%zu runs, %.2f s wall)\n", out.string().c_str(), rows.size(), wall);
     return 0;

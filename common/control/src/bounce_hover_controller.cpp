@@ -6,7 +6,7 @@ namespace pogo::control {
 
 PlanarBounceHoverController::PlanarBounceHoverController(const PlanarGains& gains, const BounceHoverParams& bhc,
                                                          const model::PlanarParams& vehicle, Variant variant)
-    : control_(gains, vehicle.mass_kg, vehicle.inertia_kgm2, vehicle.gravity_mps2),
+    : control_(gains, vehicle.mass_kg, vehicle.inertia_kgm2, vehicle.gravity_mps2, variant == Variant::kPaper),
       logic_(bhc),
       allocation_(model::planar_allocation(vehicle)),
       variant_(variant) {}

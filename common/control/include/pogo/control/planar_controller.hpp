@@ -3,6 +3,9 @@
 //   f_des = m (Kp_x e_x + Kd_x e_vx,  Kp_z e_z + Kd_z e_vz + g)      (e = goal - state)
 //   thrust = b3 . f_des,  theta_d = atan2(-f_des_x, f_des_z),
 //   tau = I (K_theta wrap(theta_d - theta) + K_omega (0 - theta')).
+// With keep_upright, f_des_z is kept at >= 5 % of the weight, as in the 3-D controller: a demand to
+// fall faster than gravity (after an undamped rebound, say) then no longer turns theta_d upside down.
+// The authors' simulator has no such guard, so its reproduction turns it off.
 
 #include "pogo/model/planar_plant.hpp"
 
@@ -26,7 +29,8 @@ struct PlanarWrench {
 
 class PlanarController {
  public:
-  PlanarController(const PlanarGains& gains, double mass_kg, double inertia_kgm2, double gravity_mps2);
+  PlanarController(const PlanarGains& gains, double mass_kg, double inertia_kgm2, double gravity_mps2,
+                   bool keep_upright = true);
 
   /// Position control towards (goal_x, goal_z) at rest.
   PlanarWrench position(const model::PlanarState& s, double goal_x_m, double goal_z_m) const;
@@ -38,6 +42,7 @@ class PlanarController {
   double m_;
   double inertia_;
   double g_;
+  bool keep_upright_;
 };
 
 }  // namespace pogo::control

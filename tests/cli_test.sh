@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The pogo tool as a user meets it: JSON output, files written, errors on misuse.
+set -euo pipefail
+pogo="$1"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+out="$("$pogo" sim --model planar --mode bounce --seed 1 --csv "$tmp/run.csv")"
+for key in energy_sum energy_norm bounces max_compression_m position_error_m; do
+  grep -q "\"$key\":" <<<"$out" || fail "sim JSON lacks $key: $out"
+done
+[ "$(wc -l <<<"$out")" -eq 1 ] || fail "sim must print one line"
+head -1 "$tmp/run.csv" | grep -q '^t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,phase,contact,spring_length_m,spring_force_n,f1_n,f2_n$' \
+  || fail "bad CSV header: $(head -1 "$tmp/run.csv")"
+[ "$(wc -l <"$tmp/run.csv")" -eq 18001 ] || fail "CSV should have 18000 samples"
+
+"$pogo" sim --model 3d --mode hover --t-final 2 | grep -q '"bounces":0' || fail "3-D hover should not bounce"
+"$pogo" sim --model planar --contact notebook --param pogo.spring_k_npm=300 | grep -q '"contact":"notebook"' \
+  || fail "notebook run"
+
+expect_error() {
+  local want="$1"; shift
+  set +e
+  err="$("$pogo" "$@" 2>&1 >/dev/null)"
+  code=$?
+  set -e
+  [ "$code" -eq "$want" ] || fail "'$*' exited $code, wanted $want"
+  [ "$(wc -l <<<"$err")" -eq 1 ] || fail "'$*' should print a one-line error, got: $err"
+  grep -q '^pogo: error: ' <<<"$err" || fail "'$*' error should start with 'pogo: error:': $err"
+}
+expect_error 2 sim --model 4d
+expect_error 2 sim --param pogo.no_such_key=1
+expect_error 2 sim --param pogo.spring_k_npm=-5
+expect_error 2 sim --model 3d --contact notebook
+expect_error 2 frobnicate
+expect_error 2 sweep --factor noise
+"$pogo" sim --help | grep -q -- '--contact' || fail "sim --help"
+
+"$pogo" sweep --factor damping --runs 1 --out "$tmp/sweep" 2>"$tmp/progress" >/dev/null
+grep -q 'runs in' "$tmp/progress" || fail "sweep should report its wall time on stderr"
+for f in damping.csv damping.png reference.png summary.md; do
+  [ -s "$tmp/sweep/$f" ] || fail "sweep did not write $f"
+done
+head -1 "$tmp/sweep/damping.csv" | grep -q '^value,mode,run,energy_sum,energy_norm,bounces' || fail "sweep CSV header"
+[ "$(($(wc -l <"$tmp/sweep/damping.csv") - 1))" -eq 42 ] || fail "21 values x 2 modes x 1 run"
+file "$tmp/sweep/damping.png" 2>/dev/null | grep -q PNG || head -c 4 "$tmp/sweep/damping.png" | grep -q PNG || fail "not a PNG"
+grep -q '12 %' "$tmp/sweep/summary.md" || fail "summary compares with the paper's 12 %"
+echo "cli: 1 passed, 0 failed"
