@@ -115,10 +115,12 @@ void PlanarPlant::enter_contact(const Flight& s) {
 void PlanarPlant::advance_flight(double h, const Input& u) {
   const auto rate = [&](const Flight& s) { return flight_rate(s, u); };
   const auto foot_height = [&](const Flight& s) { return s[1] - s[6] * std::max(std::cos(s[2]), 0.0); };
-  const Flight next = integrate(integrator_, flight_, h, rate);
-  if (foot_height(flight_) > 0.0 && foot_height(next) <= 0.0) {
-    const double a = locate_crossing([&](double f) { return foot_height(integrate(integrator_, flight_, f * h, rate)); });
-    const Flight at = integrate(integrator_, flight_, a * h, rate);
+  const auto go = [&](double dt) { return integrate(integrator_, flight_, dt, rate); };
+  const Flight next = go(h);
+  if (const Crossing hit = earliest_crossing(flight_, next, [&](double f) { return go(f * h); }, foot_height);
+      hit.event >= 0) {
+    const double a = hit.fraction;
+    const Flight at = go(a * h);
     enter_contact(at);
     if (crashed_) flight_ = at;
     remaining_ -= a * h;
@@ -135,25 +137,12 @@ void PlanarPlant::advance_contact(double h, const Input& u) {
   const auto ground = [&](const Contact& c) { return ground_force(c, u).y(); };
   const auto stop = [&](const Contact& c) { return c[3] < 0.0 ? c[2] - p_.pogo.min_length_m : 1.0; };
   const auto upright = [&](const Contact& c) { return std::cos(c[0]) - kCrashCosine; };
-  const Contact next = integrate(integrator_, contact_state_, h, rate);
+  const auto go = [&](double dt) { return integrate(integrator_, contact_state_, dt, rate); };
+  const Contact next = go(h);
 
-  enum Event { kNone, kLiftOff, kStop, kCrash };
-  Event event = kNone;
-  double first = 2.0;
-  const auto check = [&](auto&& g, Event e) {
-    if (g(contact_state_) > 0.0 && g(next) <= 0.0) {
-      const double a = locate_crossing([&](double f) { return g(integrate(integrator_, contact_state_, f * h, rate)); });
-      if (a < first) {
-        first = a;
-        event = e;
-      }
-    }
-  };
-  check(push, kLiftOff);
-  check(ground, kLiftOff);
-  check(stop, kStop);
-  check(upright, kCrash);
-  if (event == kNone) {
+  // Events in the order of the switch below: lift-off (spring or ground would pull), stop, crash.
+  const Crossing hit = earliest_crossing(contact_state_, next, [&](double f) { return go(f * h); }, push, ground, stop, upright);
+  if (hit.event < 0) {
     contact_state_ = next;
     if (contact_state_[2] < p_.pogo.min_length_m) {
       contact_state_[2] = p_.pogo.min_length_m;
@@ -162,23 +151,22 @@ void PlanarPlant::advance_contact(double h, const Input& u) {
     remaining_ = 0.0;
     return;
   }
-  contact_state_ = integrate(integrator_, contact_state_, first * h, rate);
-  remaining_ -= first * h;
-  switch (event) {
-    case kLiftOff:
+  contact_state_ = go(hit.fraction * h);
+  remaining_ -= hit.fraction * h;
+  switch (hit.event) {
+    case 0:
+    case 1:
       flight_ = flight_from_contact(contact_state_);
       in_contact_ = false;
       break;
-    case kStop:
+    case 2:
       contact_state_[2] = p_.pogo.min_length_m;
       contact_state_[3] = -p_.pogo.stop_restitution * contact_state_[3];
       ++hard_stops_;
       break;
-    case kCrash:
+    default:
       flight_ = flight_from_contact(contact_state_);
       crashed_ = true;
-      break;
-    case kNone:
       break;
   }
 }

@@ -178,8 +178,9 @@ void QuadPlant::advance_flight(double h, const Input& u) {
     return s[2] - s[13] * std::max(b3z, 0.0);
   };
   const Flight next = go(h);
-  if (foot_height(flight_) > 0.0 && foot_height(next) <= 0.0) {
-    const double a = locate_crossing([&](double f) { return foot_height(go(f * h)); });
+  if (const Crossing hit = earliest_crossing(flight_, next, [&](double f) { return go(f * h); }, foot_height);
+      hit.event >= 0) {
+    const double a = hit.fraction;
     const Flight at = go(a * h);
     enter_contact(at);
     if (crashed_) flight_ = at;
@@ -199,23 +200,9 @@ void QuadPlant::advance_contact(double h, const Input& u) {
   const auto upright = [&](const Contact& c) { return (quat(c.segment<4>(0)) * Eigen::Vector3d::UnitZ()).z() - kCrashCosine; };
   const Contact next = go(h);
 
-  enum Event { kNone, kLiftOff, kStop, kCrash };
-  Event event = kNone;
-  double first = 2.0;
-  const auto check = [&](auto&& g, Event e) {
-    if (g(contact_state_) > 0.0 && g(next) <= 0.0) {
-      const double a = locate_crossing([&](double f) { return g(go(f * h)); });
-      if (a < first) {
-        first = a;
-        event = e;
-      }
-    }
-  };
-  check(push, kLiftOff);
-  check(ground, kLiftOff);
-  check(stop, kStop);
-  check(upright, kCrash);
-  if (event == kNone) {
+  // Events in the order of the switch below: lift-off (spring or ground would pull), stop, crash.
+  const Crossing hit = earliest_crossing(contact_state_, next, [&](double f) { return go(f * h); }, push, ground, stop, upright);
+  if (hit.event < 0) {
     contact_state_ = next;
     if (contact_state_[7] < p_.pogo.min_length_m) {
       contact_state_[7] = p_.pogo.min_length_m;
@@ -224,23 +211,22 @@ void QuadPlant::advance_contact(double h, const Input& u) {
     remaining_ = 0.0;
     return;
   }
-  contact_state_ = go(first * h);
-  remaining_ -= first * h;
-  switch (event) {
-    case kLiftOff:
+  contact_state_ = go(hit.fraction * h);
+  remaining_ -= hit.fraction * h;
+  switch (hit.event) {
+    case 0:
+    case 1:
       flight_ = flight_from_contact(contact_state_);
       in_contact_ = false;
       break;
-    case kStop:
+    case 2:
       contact_state_[7] = p_.pogo.min_length_m;
       contact_state_[8] = -p_.pogo.stop_restitution * contact_state_[8];
       ++hard_stops_;
       break;
-    case kCrash:
+    default:
       flight_ = flight_from_contact(contact_state_);
       crashed_ = true;
-      break;
-    case kNone:
       break;
   }
 }

@@ -36,4 +36,27 @@ double locate_crossing(G&& at) {
   return hi;
 }
 
+/// Which event happens first within a step: each g_i that is positive at `start` and <= 0 at `end`
+/// is located with locate_crossing(), using `reach(a)` to integrate a fraction a of the step.
+/// Returns the index of the earliest event (-1 for none) and its fraction of the step.
+struct Crossing {
+  int event = -1;
+  double fraction = 1.0;
+};
+
+template <class V, class Reach, class... G>
+Crossing earliest_crossing(const V& start, const V& end, Reach&& reach, G&&... g) {
+  Crossing first;
+  int index = 0;
+  const auto consider = [&](auto&& fn) {
+    if (fn(start) > 0.0 && fn(end) <= 0.0) {
+      const double a = locate_crossing([&](double f) { return fn(reach(f)); });
+      if (first.event < 0 || a < first.fraction) first = Crossing{index, a};
+    }
+    ++index;
+  };
+  (consider(g), ...);
+  return first;
+}
+
 }  // namespace pogo::model
