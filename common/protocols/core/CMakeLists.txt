@@ -1,0 +1,6 @@
+add_library(pogo_protocols_core src/udp_socket.cpp src/tcp_stream.cpp src/result.cpp)
+target_include_directories(pogo_protocols_core PUBLIC include)
+
+add_executable(pogo_protocols_core_tests test/test_bytes.cpp test/test_sockets.cpp)
+target_link_libraries(pogo_protocols_core_tests PRIVATE pogo_protocols_core GTest::gtest_main)
+gtest_discover_tests(pogo_protocols_core_tests DISCOVERY_TIMEOUT 60)
