@@ -11,6 +11,10 @@ endif()
 
 option(POGO_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(POGO_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,0 +1,68 @@
+#pragma once
+// radio://DEVICE/CHANNEL/RATE/ADDRESS over a Crazyradio PA / 2.0.
+//
+// The radio is half-duplex from the host's side: the vehicle can only answer inside the ACK of a packet
+// the host sends. So send() transmits and reads the ACK (queuing any downlink packet for receive()),
+// retransmitting an unacknowledged packet until it is acknowledged; after 100 unacknowledged
+// transmissions in a row the link is declared lost, as cflib does. When the host has nothing to send,
+// idle() polls with null packets: at once while the vehicle keeps answering, every 10 ms after 10 empty
+// ACKs in a row. Safelink (toggle bits in the header) drops duplicated packets in both directions.
+
+#include <deque>
+#include <memory>
+
+#include "pogo/link/link.hpp"
+#include "pogo/link/uri.hpp"
+#include "pogo/link/usb_transport.hpp"
+
+namespace pogo::link {
+
+struct RadioTiming {
+  int usb_timeout_ms = 100;
+  int lost_after_unacked = 100;   ///< consecutive unacknowledged transmissions
+  int empty_acks_before_backoff = 10;
+  double backoff_poll_s = 0.010;
+  int safelink_attempts = 10;
+};
+
+class CrazyradioLink final : public Link {
+ public:
+  /// Configures the dongle (channel, address, rate, power, retries, ACKs) and negotiates safelink.
+  static proto::Result<std::unique_ptr<CrazyradioLink>> open(std::unique_ptr<UsbTransport> usb, const RadioUri& uri,
+                                                             const RadioTiming& timing = {});
+
+  proto::Status send(const crtp::Packet& packet) override;
+  proto::Result<std::optional<crtp::Packet>> receive(int timeout_ms) override;
+  proto::Status idle(double now_s) override;
+  LinkStats stats() const override { return stats_; }
+  std::string uri() const override { return to_string(Uri{uri_}); }
+  bool safelink() const { return safelink_; }
+
+ private:
+  CrazyradioLink(std::unique_ptr<UsbTransport> usb, const RadioUri& uri, const RadioTiming& timing)
+      : usb_(std::move(usb)), uri_(uri), timing_(timing) {}
+
+  struct Ack {
+    bool acked = false;
+    int retries = 0;
+    std::vector<std::uint8_t> downlink;  ///< header + payload, may be empty
+  };
+  proto::Result<Ack> exchange(std::span<const std::uint8_t> bytes);
+  proto::Status configure();
+  void negotiate_safelink();
+  proto::Status transmit(std::vector<std::uint8_t> bytes);
+
+  std::unique_ptr<UsbTransport> usb_;
+  RadioUri uri_;
+  RadioTiming timing_;
+  LinkStats stats_;
+  std::deque<crtp::Packet> inbox_;
+  bool safelink_ = false;
+  std::uint8_t up_toggle_ = 0;
+  std::uint8_t down_toggle_ = 0;
+  int unacked_in_row_ = 0;
+  int empty_acks_in_row_ = 0;
+  double last_poll_s_ = -1e300;
+};
+
+}  // namespace pogo::link
