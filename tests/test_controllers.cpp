@@ -212,3 +212,31 @@ TEST(PlanarController, AnUndampedReboundDoesNotFlipTheVehicle) {
 
 }  // namespace
 }  // namespace pogo
+
+namespace pogo {
+namespace {
+
+TEST(BounceHover, NotebookReengagesAtTouchdownAndThePaperAtRebound) {
+  sim::PlanarStudy st = test::planar_study();
+  st.vehicle.noise = model::NoiseParams{};
+  sim::RunOptions o;
+  o.record = true;
+  const auto compression_thrust = [&](control::Variant v) {
+    o.contact = v;
+    const sim::RunResult r = sim::run_planar(st, o);
+    double most = 0.0;
+    int samples = 0;
+    for (const auto& s : r.series) {
+      if (s.phase != Phase::kCompression) continue;
+      most = std::max(most, s.rotor_n[0] + s.rotor_n[1]);
+      ++samples;
+    }
+    EXPECT_GT(samples, 2);
+    return most;
+  };
+  EXPECT_LT(compression_thrust(control::Variant::kPaper), 0.05) << "the paper: attitude only until rebound";
+  EXPECT_GT(compression_thrust(control::Variant::kNotebook), 0.3) << "the notebook: position control from touchdown";
+}
+
+}  // namespace
+}  // namespace pogo

@@ -200,3 +200,49 @@ TEST(NotebookPlant, TheSpringCanPullAsInTheAuthorsSimulator) {
 
 }  // namespace
 }  // namespace pogo
+
+namespace pogo {
+namespace {
+
+double foot_height(const model::PlanarPlant& plant) {
+  const model::PlanarState s = plant.state();
+  return s.z_m - plant.contact().spring_length_m * std::max(std::cos(s.theta_rad), 0.0);
+}
+
+TEST(PlanarPlant, AFootStartingOnTheGroundTouchesDownAtOnce) {
+  model::PlanarPlant plant(test::quiet_planar(), model::Integrator::kRk4, 1);
+  plant.reset(model::PlanarState{0.0, plant.params().pogo.rest_length_m, 0.0, 0.0, 0.0, 0.0});
+  double lowest = 1.0;
+  for (int k = 0; k < 300; ++k) {
+    plant.step(Eigen::Vector2d::Zero(), 1e-3);
+    lowest = std::min(lowest, plant.state().z_m);
+  }
+  EXPECT_GE(plant.touchdowns(), 1);
+  EXPECT_GE(lowest, plant.params().pogo.min_length_m - 1e-9);
+}
+
+TEST(PlanarPlant, ATumblingLandingNeverPutsTheFootOrBodyUnderground) {
+  // Lift-off while rotating swings the foot back down: it must touch again, not sink.
+  model::PlanarPlant plant(test::quiet_planar(), model::Integrator::kRk4, 1);
+  plant.reset(model::PlanarState{0.0, 0.06, 0.3, 0.0, -0.5, 2.0});
+  double lowest_foot = 1.0;
+  for (int k = 0; k < 3000 && !plant.crashed(); ++k) {
+    plant.step(Eigen::Vector2d::Zero(), 1e-3);
+    if (!plant.contact().in_contact) lowest_foot = std::min(lowest_foot, foot_height(plant));
+    ASSERT_GT(plant.state().z_m, -1e-9) << "the body went underground at step " << k;
+  }
+  EXPECT_GE(plant.touchdowns(), 1);
+  EXPECT_GT(lowest_foot, -1e-3) << "the foot sank into the ground in flight";
+}
+
+TEST(PlanarPlant, ACrashCutsTheMotors) {
+  model::PlanarPlant plant(test::quiet_planar(), model::Integrator::kRk4, 1);
+  plant.reset(model::PlanarState{0.0, 0.5, 2.0, 0.0, 0.0, 0.0});  // upside down: the body lands first
+  for (int k = 0; k < 1000; ++k) plant.step(Eigen::Vector2d(0.1, 0.1), 1e-3);
+  EXPECT_TRUE(plant.crashed());
+  EXPECT_EQ(plant.rotor_forces_n().norm(), 0.0);
+  EXPECT_GE(plant.state().z_m, -1e-9);
+}
+
+}  // namespace
+}  // namespace pogo

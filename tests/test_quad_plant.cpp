@@ -111,8 +111,8 @@ TEST(QuadPlant, MixingFollowsTheCrazyflieLayout) {
   EXPECT_GT(alloc.wrench(Eigen::Vector4d(0.0, 0.0, 0.1, 0.1))[1], 0.0);
   // More thrust on the front rotors (M1, M4) pitches nose up about -y: negative pitch torque.
   EXPECT_LT(alloc.wrench(Eigen::Vector4d(0.1, 0.0, 0.0, 0.1))[2], 0.0);
-  // M1 and M3 turn clockwise, so their drag turns the body counter-clockwise.
-  EXPECT_GT(alloc.wrench(Eigen::Vector4d(0.1, 0.0, 0.1, 0.0))[3], 0.0);
+  // M1 and M3 turn counter-clockwise, so their drag turns the body clockwise.
+  EXPECT_LT(alloc.wrench(Eigen::Vector4d(0.1, 0.0, 0.1, 0.0))[3], 0.0);
   const Eigen::Vector4d w(0.3, 1e-3, -2e-3, 5e-4);
   EXPECT_TRUE(alloc.wrench(alloc.unlimited(w)).isApprox(w, 1e-12));
 }

@@ -24,7 +24,7 @@ void plot_factor(sim::Factor factor, const std::filesystem::path& data, const st
   std::ostringstream g;
   g << "set terminal pngcairo size 900,900 font ',11'\n"
     << "set output '" << png.string() << "'\n"
-    << "set datafile separator ','\n"
+    << "set datafile separator ','\nset datafile missing 'nan'\n"
     << "set key top left\nset grid\nset style fill transparent solid 0.25 noborder\n"
     << "set multiplot layout 2,1 title 'Energy against " << sim::factor_unit(factor)
     << " (mean and one standard deviation)'\n"

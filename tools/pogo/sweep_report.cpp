@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -23,12 +24,14 @@ void close_out(std::ofstream& out, const std::filesystem::path& path) {
 }
 
 std::string pct(double x) {
+  if (!std::isfinite(x)) return "n/a";
   std::ostringstream s;
   s << std::fixed << std::setprecision(1) << 100.0 * x << " %";
   return s.str();
 }
 
 std::string num(double x, int digits = 3) {
+  if (!std::isfinite(x)) return "n/a";
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << x;
   return s.str();
@@ -38,7 +41,10 @@ std::string num(double x, int digits = 3) {
 
 Stats stats_of(const std::vector<double>& v) {
   Stats s;
-  if (v.empty()) return s;
+  if (v.empty()) {
+    s.mean = s.sd = s.min = s.max = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
   s.min = v.front();
   s.max = v.front();
   double total = 0.0;
@@ -65,7 +71,11 @@ std::vector<ValueSummary> summarize(const std::vector<sim::SweepRow>& rows, sim:
     if (r.factor != factor) continue;
     Bucket& b = by_index[r.value_index];
     b.value = r.value;
-    if (r.result.crashed) ++b.crashes;
+    // A crashed run stops early with its motors cut: its energy says nothing about the mode.
+    if (r.result.crashed) {
+      ++b.crashes;
+      continue;
+    }
     if (r.mode == sim::Mode::kHover) {
       b.hs.push_back(r.result.energy_sum_ns);
       b.hn.push_back(r.result.energy_norm_ns);
@@ -122,7 +132,9 @@ void write_summary(const std::filesystem::path& path, const SummaryInput& in) {
       << in.threads << " threads.\n\n"
       << "Energy is reported in both metrics: **eq. 7** is the paper's integral of the sum of rotor forces; "
          "**norm** is the integral of the Euclidean norm of the rotor-force vector, which the authors' simulator "
-         "computes and plots. Saving = 1 - bounce / hover, on the means.\n\n"
+         "computes and plots. Saving = 1 - bounce / hover, on the means over the runs that did not crash "
+         "(a crash stops the run and cuts the motors, so its energy says nothing about the mode); crashed runs "
+         "are counted in their own column.\n\n"
       << "## Reference point (noise 0.02, k = 400 N/m, b = 1.0 N s/m, height 0.8 m)\n\n"
       << "| contact model | hover eq. 7 [N s] | bounce eq. 7 [N s] | saving eq. 7 | hover norm [N s] | bounce norm [N s] "
          "| saving norm | bounces per run | crashed runs |\n|---|---|---|---|---|---|---|---|---|\n";

@@ -4,10 +4,19 @@
 
 namespace pogo::control {
 
+namespace {
+
+BounceHoverParams for_variant(BounceHoverParams p, Variant v) {
+  p.reengage = v == Variant::kNotebook ? Reengage::kTouchdown : Reengage::kRebound;
+  return p;
+}
+
+}  // namespace
+
 PlanarBounceHoverController::PlanarBounceHoverController(const PlanarGains& gains, const BounceHoverParams& bhc,
                                                          const model::PlanarParams& vehicle, Variant variant)
     : control_(gains, vehicle.mass_kg, vehicle.inertia_kgm2, vehicle.gravity_mps2, variant == Variant::kPaper),
-      logic_(bhc),
+      logic_(for_variant(bhc, variant)),
       allocation_(model::planar_allocation(vehicle)),
       variant_(variant) {}
 

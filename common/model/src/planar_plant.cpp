@@ -54,6 +54,8 @@ PlanarPlant::Flight PlanarPlant::flight_rate(const Flight& s, const Input& u) co
   return d;
 }
 
+double PlanarPlant::axial_push(const Contact& c) const { return spring_force(c) * std::cos(ground_angle_rad_); }
+
 double PlanarPlant::spring_force(const Contact& c) const {
   return -p_.pogo.spring_k_npm * (c[2] - p_.pogo.rest_length_m) - p_.pogo.damping_nspm * c[3];
 }
@@ -91,51 +93,70 @@ PlanarPlant::Flight PlanarPlant::flight_from_contact(const Contact& c) const {
   return s;
 }
 
-void PlanarPlant::enter_contact(const Flight& s) {
+bool PlanarPlant::enter_contact(const Flight& s, const Input& u) {
   const double theta = s[2];
   const double cos_t = std::cos(theta);
   if (cos_t <= kCrashCosine) {
+    flight_ = s;
     crashed_ = true;
-    return;
+    return true;
   }
   const double length = std::clamp(s[1] / cos_t, p_.pogo.min_length_m, p_.pogo.rest_length_m);
   const Eigen::Vector2d b3 = axis(theta);
   const Eigen::Vector2d v(s[3], s[4]);
-  foot_x_m_ = s[0] - length * b3.x();
   // The foot stops dead (no slip): an impulse at the foot conserves angular momentum about it and
   // keeps the velocity along the stick, which the spring then takes up.
   const double m = p_.mass_kg;
   const double omega = (p_.inertia_kgm2 * s[5] + m * length * cross(b3, v)) / (p_.inertia_kgm2 + m * length * length);
+  foot_x_m_ = s[0] - length * b3.x();
   contact_state_ << theta, omega, length, v.dot(b3);
-  ground_angle_rad_ = p_.noise.ground_sigma_rad > 0.0 ? p_.noise.ground_sigma_rad * rng_.standard_normal() : 0.0;
+  ground_angle_rad_ = ground_angle(p_.noise.ground_sigma_rad, rng_);
+  if (axial_push(contact_state_) <= 0.0 || ground_force(contact_state_, u).y() <= 0.0) {
+    // A contact that could only pull does not pin the foot: the massless foot slides along the
+    // ground, its free length following the surface, and the body stays in flight.
+    flight_ = s;
+    flight_[6] = length;
+    return false;
+  }
   in_contact_ = true;
   ++touchdowns_;
+  return true;
 }
 
 void PlanarPlant::advance_flight(double h, const Input& u) {
   const auto rate = [&](const Flight& s) { return flight_rate(s, u); };
   const auto foot_height = [&](const Flight& s) { return s[1] - s[6] * std::max(std::cos(s[2]), 0.0); };
+  const auto body_height = [&](const Flight& s) { return s[1]; };
   const auto go = [&](double dt) { return integrate(integrator_, flight_, dt, rate); };
+  // A foot that starts the step on the ground (just after a lift-off, say) and moves down touches at once.
+  const auto sinking = [&] {
+    const Flight d = rate(flight_);
+    return d[1] - (d[6] * std::cos(flight_[2]) - flight_[6] * std::sin(flight_[2]) * d[2]) < 0.0;
+  };
+  if (foot_height(flight_) <= 0.0 && std::cos(flight_[2]) > 0.0 && sinking() && enter_contact(flight_, u)) return;
   const Flight next = go(h);
-  if (const Crossing hit = earliest_crossing(flight_, next, [&](double f) { return go(f * h); }, foot_height);
-      hit.event >= 0) {
-    const double a = hit.fraction;
-    const Flight at = go(a * h);
-    enter_contact(at);
-    if (crashed_) flight_ = at;
-    remaining_ -= a * h;
+  const Crossing hit = earliest_crossing(flight_, next, [&](double f) { return go(f * h); }, foot_height, body_height);
+  if (hit.event < 0) {
+    flight_ = next;
+    remaining_ = 0.0;
     return;
   }
-  flight_ = next;
-  remaining_ = 0.0;
+  const Flight at = go(hit.fraction * h);
+  remaining_ -= hit.fraction * h;
+  flight_ = at;
+  if (hit.event == 0) {
+    enter_contact(at, u);
+  } else {
+    crashed_ = true;
+  }
 }
 
 void PlanarPlant::advance_contact(double h, const Input& u) {
   const auto rate = [&](const Contact& c) { return contact_rate(c, u); };
   // Each event function is positive while the contact lasts as it is.
-  const auto push = [&](const Contact& c) { return spring_force(c); };
+  const auto push = [&](const Contact& c) { return axial_push(c); };
   const auto ground = [&](const Contact& c) { return ground_force(c, u).y(); };
-  const auto stop = [&](const Contact& c) { return c[3] < 0.0 ? c[2] - p_.pogo.min_length_m : 1.0; };
+  const auto stop = [&](const Contact& c) { return c[2] - p_.pogo.min_length_m; };
   const auto upright = [&](const Contact& c) { return std::cos(c[0]) - kCrashCosine; };
   const auto go = [&](double dt) { return integrate(integrator_, contact_state_, dt, rate); };
   const Contact next = go(h);
@@ -174,6 +195,11 @@ void PlanarPlant::advance_contact(double h, const Input& u) {
 void PlanarPlant::step(const Rotors& command_n, double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw std::invalid_argument("PlanarPlant::step: dt_s must be positive");
   if (!command_n.allFinite()) throw std::invalid_argument("PlanarPlant::step: rotor commands must be finite");
+  if (crashed_) {
+    rotors_.setZero();  // a crashed vehicle's motors are cut
+    update_contact_report(Input{0.0, 0.0});
+    return;
+  }
   for (int i = 0; i < 2; ++i) {
     const double target = noisy_rotor_force(command_n[i], p_.noise.rotor_sigma, p_.rotor_force_max_n, rng_);
     rotors_[i] = lag(rotors_[i], target, p_.motor_time_constant_s, dt_s);
@@ -190,6 +216,7 @@ void PlanarPlant::step(const Rotors& command_n, double dt_s) {
   if (crashed_) {
     in_contact_ = false;
     flight_.segment<3>(3).setZero();
+    rotors_.setZero();
   }
   update_contact_report(u);
 }

@@ -75,6 +75,8 @@ QuadPlant::Flight QuadPlant::flight_rate(const Flight& s, const Input& u) const 
   return d;
 }
 
+double QuadPlant::axial_push(const Contact& c) const { return spring_force(c) * std::cos(ground_angle_rad_); }
+
 double QuadPlant::spring_force(const Contact& c) const {
   return -p_.pogo.spring_k_npm * (c[7] - p_.pogo.rest_length_m) - p_.pogo.damping_nspm * c[8];
 }
@@ -138,12 +140,13 @@ QuadPlant::Flight QuadPlant::flight_from_contact(const Contact& c) const {
   return s;
 }
 
-void QuadPlant::enter_contact(const Flight& s) {
+bool QuadPlant::enter_contact(const Flight& s, const Input& u) {
   const Eigen::Quaterniond q = quat(s.segment<4>(6));
   const Eigen::Vector3d b3 = q * Eigen::Vector3d::UnitZ();
   if (b3.z() <= kCrashCosine) {
+    flight_ = s;
     crashed_ = true;
-    return;
+    return true;
   }
   const double m = p_.mass_kg;
   const double length = std::clamp(s[2] / b3.z(), p_.pogo.min_length_m, p_.pogo.rest_length_m);
@@ -159,44 +162,55 @@ void QuadPlant::enter_contact(const Flight& s) {
   contact_state_.segment<3>(4) = momentum.cwiseQuotient(inertia_diag);
   contact_state_[7] = length;
   contact_state_[8] = v.dot(b3);
-  if (p_.noise.ground_sigma_rad > 0.0) {
-    ground_angle_rad_ = p_.noise.ground_sigma_rad * rng_.standard_normal();
+  ground_angle_rad_ = ground_angle(p_.noise.ground_sigma_rad, rng_);
+  if (ground_angle_rad_ != 0.0) {
     const double heading = 2.0 * M_PI * rng_.uniform01();
     ground_tilt_dir_ = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
-  } else {
-    ground_angle_rad_ = 0.0;
+  }
+  if (axial_push(contact_state_) <= 0.0 || ground_force(contact_state_, u).z() <= 0.0) {
+    // A contact that could only pull does not pin the foot: the massless foot slides along the
+    // ground, its free length following the surface, and the body stays in flight.
+    flight_ = s;
+    flight_[13] = length;
+    return false;
   }
   in_contact_ = true;
   ++touchdowns_;
+  return true;
 }
 
 void QuadPlant::advance_flight(double h, const Input& u) {
   const auto rate = [&](const Flight& s) { return flight_rate(s, u); };
   const auto go = [&](double dt) { return normalized_quat(integrate(integrator_, flight_, dt, rate), 6); };
-  const auto foot_height = [&](const Flight& s) {
-    const double b3z = (quat(s.segment<4>(6)) * Eigen::Vector3d::UnitZ()).z();
-    return s[2] - s[13] * std::max(b3z, 0.0);
-  };
+  const auto axis_up = [&](const Flight& s) { return (quat(s.segment<4>(6)) * Eigen::Vector3d::UnitZ()).z(); };
+  const auto foot_height = [&](const Flight& s) { return s[2] - s[13] * std::max(axis_up(s), 0.0); };
+  const auto body_height = [&](const Flight& s) { return s[2]; };
+  // A foot that starts the step on the ground (just after a lift-off, say) and moves down touches at once.
+  const auto sinking = [&] { return foot_height(go(1e-6)) < foot_height(flight_); };
+  if (foot_height(flight_) <= 0.0 && axis_up(flight_) > 0.0 && sinking() && enter_contact(flight_, u)) return;
   const Flight next = go(h);
-  if (const Crossing hit = earliest_crossing(flight_, next, [&](double f) { return go(f * h); }, foot_height);
-      hit.event >= 0) {
-    const double a = hit.fraction;
-    const Flight at = go(a * h);
-    enter_contact(at);
-    if (crashed_) flight_ = at;
-    remaining_ -= a * h;
+  const Crossing hit = earliest_crossing(flight_, next, [&](double f) { return go(f * h); }, foot_height, body_height);
+  if (hit.event < 0) {
+    flight_ = next;
+    remaining_ = 0.0;
     return;
   }
-  flight_ = next;
-  remaining_ = 0.0;
+  const Flight at = go(hit.fraction * h);
+  remaining_ -= hit.fraction * h;
+  flight_ = at;
+  if (hit.event == 0) {
+    enter_contact(at, u);
+  } else {
+    crashed_ = true;
+  }
 }
 
 void QuadPlant::advance_contact(double h, const Input& u) {
   const auto rate = [&](const Contact& c) { return contact_rate(c, u); };
   const auto go = [&](double dt) { return normalized_quat(integrate(integrator_, contact_state_, dt, rate), 0); };
-  const auto push = [&](const Contact& c) { return spring_force(c); };
+  const auto push = [&](const Contact& c) { return axial_push(c); };
   const auto ground = [&](const Contact& c) { return ground_force(c, u).z(); };
-  const auto stop = [&](const Contact& c) { return c[8] < 0.0 ? c[7] - p_.pogo.min_length_m : 1.0; };
+  const auto stop = [&](const Contact& c) { return c[7] - p_.pogo.min_length_m; };
   const auto upright = [&](const Contact& c) { return (quat(c.segment<4>(0)) * Eigen::Vector3d::UnitZ()).z() - kCrashCosine; };
   const Contact next = go(h);
 
@@ -234,6 +248,11 @@ void QuadPlant::advance_contact(double h, const Input& u) {
 void QuadPlant::step(const Rotors& command_n, double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw std::invalid_argument("QuadPlant::step: dt_s must be positive");
   if (!command_n.allFinite()) throw std::invalid_argument("QuadPlant::step: rotor commands must be finite");
+  if (crashed_) {
+    rotors_.setZero();  // a crashed vehicle's motors are cut
+    update_contact_report(Input{0.0, Eigen::Vector3d::Zero()});
+    return;
+  }
   for (int i = 0; i < 4; ++i) {
     const double target = noisy_rotor_force(command_n[i], p_.noise.rotor_sigma, p_.rotor_force_max_n, rng_);
     rotors_[i] = lag(rotors_[i], target, p_.motor_time_constant_s, dt_s);
@@ -252,6 +271,7 @@ void QuadPlant::step(const Rotors& command_n, double dt_s) {
     in_contact_ = false;
     flight_.segment<3>(3).setZero();
     flight_.segment<3>(10).setZero();
+    rotors_.setZero();
   }
   update_contact_report(u);
 }

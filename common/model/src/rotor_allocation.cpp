@@ -17,7 +17,7 @@ RotorAllocation<4> quad_allocation(const QuadParams& p) {
   mix << 1.0, 1.0, 1.0, 1.0,  //
       -d, -d, d, d,           // tau_x = sum y_i f_i
       -d, d, d, -d,           // tau_y = -sum x_i f_i
-      k, -k, k, -k;           // tau_z: M1, M3 clockwise
+      -k, k, -k, k;           // tau_z: M1, M3 turn counter-clockwise, their drag turns the body clockwise
   return RotorAllocation<4>(mix, p.rotor_force_max_n);
 }
 

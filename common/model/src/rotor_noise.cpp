@@ -33,6 +33,12 @@ double noisy_rotor_force(double command_n, double sigma, double max_n, GaussianS
   return std::clamp(f, 0.0, max_n);
 }
 
+double ground_angle(double sigma_rad, GaussianSource& rng) {
+  if (sigma_rad <= 0.0) return 0.0;
+  constexpr double kLimit = M_PI / 3.0;
+  return std::clamp(sigma_rad * rng.standard_normal(), -kLimit, kLimit);
+}
+
 double lag(double current, double target, double time_constant_s, double dt_s) {
   if (time_constant_s <= 0.0) return target;
   return target + (current - target) * std::exp(-dt_s / time_constant_s);

@@ -62,7 +62,7 @@ RunResult planar_loop(Plant& plant, const PlanarStudy& study, const RunOptions& 
       Sample x;
       x.t_s = static_cast<double>(k + 1) * sc.dt_s;
       x.position_m = Eigen::Vector3d(s.x_m, 0.0, s.z_m);
-      x.rpy_rad = Eigen::Vector3d(0.0, s.theta_rad, 0.0);
+      x.rpy_rad = Eigen::Vector3d(0.0, -s.theta_rad, 0.0);  // b3 = (-sin theta, cos theta) is a pitch of -theta
       x.phase = cmd.phase;
       x.contact = plant.contact().in_contact;
       x.spring_length_m = plant.contact().spring_length_m;

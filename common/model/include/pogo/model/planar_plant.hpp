@@ -14,7 +14,9 @@
 //   (at least 1 ms), and that relaxing free length is what the next touchdown meets.
 //   At l_min a hard stop reverses the spring rate with the configured restitution.
 // Touchdown, lift-off, the hard stop and a crash (the body itself reaching the ground) are located
-//   within the step by bisection, so nothing tunnels through at 1 ms steps.
+//   within the step by bisection, so nothing tunnels through at 1 ms steps. A crash freezes the
+//   vehicle and cuts its motors. G is limited to +-60 degrees: a ground force further off the stick
+//   would need more friction than a foot has (the paper's noise sweep draws G up to several radians).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -74,7 +76,8 @@ class PlanarPlant {
   double spring_force(const Contact& c) const;
   Eigen::Vector2d ground_force(const Contact& c, const Input& u) const;
   Flight flight_from_contact(const Contact& c) const;
-  void enter_contact(const Flight& s);
+  bool enter_contact(const Flight& s, const Input& u);  // true: pinned or crashed
+  double axial_push(const Contact& c) const;          // the ground's push along the stick
   void advance_flight(double h, const Input& u);
   void advance_contact(double h, const Input& u);
   void update_contact_report(const Input& u);

@@ -67,7 +67,8 @@ class QuadPlant {
   Eigen::Vector3d lateral_ground_force(const Eigen::Vector3d& b3, double spring_n) const;
   Eigen::Vector3d ground_force(const Contact& c, const Input& u) const;
   Flight flight_from_contact(const Contact& c) const;
-  void enter_contact(const Flight& s);
+  bool enter_contact(const Flight& s, const Input& u);  // true: pinned or crashed
+  double axial_push(const Contact& c) const;
   void advance_flight(double h, const Input& u);
   void advance_contact(double h, const Input& u);
   void update_contact_report(const Input& u);

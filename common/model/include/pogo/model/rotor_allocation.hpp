@@ -3,8 +3,9 @@
 //
 // Planar: rotors at x = -arm, +arm; wrench (f, tau_y-like) with tau = arm (f2 - f1).
 // Quad (X, Crazyflie numbering, body x forward, y left): M1 front-right (+d,-d), M2 back-right (-d,-d),
-// M3 back-left (-d,+d), M4 front-left (+d,+d), d = arm / sqrt(2). M1 and M3 turn clockwise, so their
-// drag torque on the body is +z: tau = (sum y_i f_i, -sum x_i f_i, kappa (f1 - f2 + f3 - f4)).
+// M3 back-left (-d,+d), M4 front-left (+d,+d), d = arm / sqrt(2). M1 and M3 turn counter-clockwise
+// (seen from above), so their drag torque on the body is -z, as in the Crazyflie firmware's power
+// distribution: tau = (sum y_i f_i, -sum x_i f_i, kappa (-f1 + f2 - f3 + f4)).
 
 #include <Eigen/Core>
 #include <Eigen/LU>

@@ -25,6 +25,9 @@ class GaussianSource {
 /// Applies the relative rotor-force error and the [0, max] limits to one commanded force.
 double noisy_rotor_force(double command_n, double sigma, double max_n, GaussianSource& rng);
 
+/// The ground-force direction error G ~ N(0, sigma^2) of one touchdown, limited to +-60 degrees.
+double ground_angle(double sigma_rad, GaussianSource& rng);
+
 /// First-order lag with exact discretisation over dt (time constant 0 = no lag).
 double lag(double current, double target, double time_constant_s, double dt_s);
 

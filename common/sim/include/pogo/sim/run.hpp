@@ -24,7 +24,7 @@ struct RunOptions {
 struct Sample {
   double t_s = 0.0;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw (ZYX); planar: (0, theta, 0)
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw (ZYX); planar: (0, -theta, 0)
   control::Phase phase = control::Phase::kHover;
   bool contact = false;
   double spring_length_m = 0.0;
