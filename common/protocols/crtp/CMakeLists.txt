@@ -1,3 +1,24 @@
-add_library(pogo_crtp src/packet.cpp)
+add_library(pogo_crtp
+  src/packet.cpp
+  src/quaternion.cpp
+  src/commander.cpp
+  src/generic_setpoint.cpp
+  src/localization.cpp
+  src/supervisor.cpp
+  src/link.cpp
+  src/console.cpp
+  src/codec.cpp)
 target_include_directories(pogo_crtp PUBLIC include)
 target_link_libraries(pogo_crtp PUBLIC pogo_protocols_core)
+
+add_executable(pogo_crtp_tests
+  test/test_quaternion.cpp
+  test/test_commander.cpp
+  test/test_generic_setpoint.cpp
+  test/test_localization.cpp
+  test/test_supervisor_link.cpp
+  test/test_codec.cpp)
+target_link_libraries(pogo_crtp_tests PRIVATE pogo_crtp GTest::gtest_main)
+gtest_discover_tests(pogo_crtp_tests DISCOVERY_TIMEOUT 60)
+
+# fuzz/fuzz_crtp.cpp is a libFuzzer entry point; the fuzz build wires it up, not this file.

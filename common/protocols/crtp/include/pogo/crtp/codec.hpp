@@ -1,0 +1,47 @@
+#pragma once
+// One entry point per direction: every host-to-vehicle command the emulated Crazyflie understands, and
+// everything the vehicle sends back in ACK payloads.
+
+#include <variant>
+
+#include "pogo/crtp/commander.hpp"
+#include "pogo/crtp/console.hpp"
+#include "pogo/crtp/generic_setpoint.hpp"
+#include "pogo/crtp/link.hpp"
+#include "pogo/crtp/localization.hpp"
+#include "pogo/crtp/message.hpp"
+#include "pogo/crtp/packet.hpp"
+#include "pogo/crtp/supervisor.hpp"
+
+namespace pogo::crtp {
+
+using Uplink = std::variant<RpytSetpoint, StopSetpoint, VelocityWorldSetpoint, ZDistanceSetpoint, HoverSetpoint,
+                            FullStateSetpoint, PositionSetpoint, NotifySetpointStop, ExternalPosition, ExternalPose,
+                            PackedPose, PackedPosition, LocalizationEmergencyStop, LocalizationEmergencyStopWatchdog,
+                            SupervisorArm, SupervisorRecover, EmergencyStop, EmergencyStopWatchdog,
+                            SupervisorInfoRequest, LinkEcho, NullPacket, SafelinkRequest>;
+
+/// A well-formed packet on a port this library does not model (log, param, memory, platform, ...).
+struct UnknownPacket {
+  Packet packet;
+  bool operator==(const UnknownPacket&) const = default;
+};
+
+using Downlink = std::variant<ConsoleText, LinkEcho, RadioLinkStatus, SafelinkRequest, SupervisorInfoReply,
+                              SupervisorArmReply, SupervisorRecoverReply, UnknownPacket>;
+
+/// Any packet that is not exactly one Uplink message fails (kUnknownType for a port, channel or type
+/// byte no message uses), including traffic this library does not model: the emulator logs and drops it.
+proto::Result<Uplink> decode_uplink(const Packet& packet);
+
+/// Packets on ports and channels no Downlink message uses come back as UnknownPacket; a packet where a
+/// message is expected but malformed fails.
+proto::Result<Downlink> decode_downlink(const Packet& packet);
+
+/// The packet as it is, once its header and size are checked.
+proto::Result<Packet> encode(const UnknownPacket& message);
+
+proto::Result<Packet> encode_uplink(const Uplink& message);
+proto::Result<Packet> encode_downlink(const Downlink& message);
+
+}  // namespace pogo::crtp

@@ -1,0 +1,68 @@
+#pragma once
+// Byte vectors written by hand from the documented layout (vrpn_Connection.C marshall_message,
+// write_vrpn_cookie, pack_*_description; vrpn_Tracker.C encode_to), not produced by our encoder.
+
+#include <cstdint>
+#include <vector>
+
+namespace pogo::vrpn::golden {
+
+using Bytes = std::vector<std::uint8_t>;
+
+/// "vrpn: ver. 07.35  0" and five NULs.
+inline const Bytes kCookie = {'v', 'r', 'p', 'n', ':', ' ', 'v', 'e', 'r', '.', ' ', '0', '7', '.', '3', '5',
+                              ' ', ' ', '0', 0,   0,   0,   0,   0};
+
+/// Sender description: id 1 = "cf1". Body: length 4 (with NUL), "cf1\0"; 8 bytes, no padding.
+inline const Bytes kSenderCf1 = {
+    0x00, 0x00, 0x00, 0x20,  // length 24 + 8
+    0x00, 0x00, 0x00, 0x64,  // tv_sec 100
+    0x00, 0x00, 0x00, 0x05,  // tv_usec 5
+    0x00, 0x00, 0x00, 0x01,  // sender field = the id described
+    0xFF, 0xFF, 0xFF, 0xFF,  // type -1
+    0x00, 0x00, 0x00, 0x00,  // sequence number
+    0x00, 0x00, 0x00, 0x04, 'c', 'f', '1', 0x00};
+
+/// Type description: id 7 = "vrpn_Tracker Pos_Quat" (21 characters). Body 26 bytes, padded to 32.
+inline const Bytes kTypePosQuat = {
+    0x00, 0x00, 0x00, 0x32,  // length 24 + 26
+    0x00, 0x00, 0x00, 0x64, 0x00, 0x00, 0x00, 0x05,
+    0x00, 0x00, 0x00, 0x07,  // id 7
+    0xFF, 0xFF, 0xFF, 0xFE,  // type -2
+    0x00, 0x00, 0x00, 0x01,  // sequence number
+    0x00, 0x00, 0x00, 0x16,  // 22
+    'v',  'r',  'p',  'n',  '_', 'T', 'r', 'a', 'c', 'k', 'e', 'r', ' ', 'P', 'o', 's', '_', 'Q', 'u', 'a', 't', 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00};  // padding to 32
+
+/// Pos_Quat from sender 1, type 7, at 0x12345678 s + 0x0009ABCD us: sensor 2, position (1, -2.5, 0.125) m,
+/// quaternion (x, y, z, w) = (0.5, -0.5, 0.5, 0.5). The padding word repeats the sensor, as VRPN writes it.
+inline const Bytes kPosQuatCf1 = {
+    0x00, 0x00, 0x00, 0x58,  // length 24 + 64
+    0x12, 0x34, 0x56, 0x78,  // tv_sec
+    0x00, 0x09, 0xAB, 0xCD,  // tv_usec 633805
+    0x00, 0x00, 0x00, 0x01,  // sender
+    0x00, 0x00, 0x00, 0x07,  // type
+    0x00, 0x00, 0x00, 0x02,  // sequence number
+    0x00, 0x00, 0x00, 0x02,  // sensor
+    0x00, 0x00, 0x00, 0x02,  // padding
+    0x3F, 0xF0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,   // 1.0
+    0xC0, 0x04, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,   // -2.5
+    0x3F, 0xC0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,   // 0.125
+    0x3F, 0xE0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,   // 0.5
+    0xBF, 0xE0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,   // -0.5
+    0x3F, 0xE0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,   // 0.5
+    0x3F, 0xE0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};  // 0.5
+
+inline constexpr std::size_t kHeaderBytes = 24;
+
+inline Bytes body_of(const Bytes& message, std::size_t body_bytes) {
+  return {message.begin() + kHeaderBytes, message.begin() + static_cast<std::ptrdiff_t>(kHeaderBytes + body_bytes)};
+}
+
+inline Bytes concat(std::initializer_list<const Bytes*> parts) {
+  Bytes out;
+  for (const Bytes* p : parts) out.insert(out.end(), p->begin(), p->end());
+  return out;
+}
+
+}  // namespace pogo::vrpn::golden
