@@ -153,42 +153,20 @@ void PlanarPlant::advance_flight(double h, const Input& u) {
 
 void PlanarPlant::advance_contact(double h, const Input& u) {
   const auto rate = [&](const Contact& c) { return contact_rate(c, u); };
+  const auto go = [&](double dt) { return integrate(integrator_, contact_state_, dt, rate); };
   // Each event function is positive while the contact lasts as it is.
   const auto push = [&](const Contact& c) { return axial_push(c); };
   const auto ground = [&](const Contact& c) { return ground_force(c, u).y(); };
-  const auto stop = [&](const Contact& c) { return c[2] - p_.pogo.min_length_m; };
   const auto upright = [&](const Contact& c) { return std::cos(c[0]) - kCrashCosine; };
-  const auto go = [&](double dt) { return integrate(integrator_, contact_state_, dt, rate); };
-  const Contact next = go(h);
-
-  // Events in the order of the switch below: lift-off (spring or ground would pull), stop, crash.
-  const Crossing hit = earliest_crossing(contact_state_, next, [&](double f) { return go(f * h); }, push, ground, stop, upright);
-  if (hit.event < 0) {
-    contact_state_ = next;
-    if (contact_state_[2] < p_.pogo.min_length_m) {
-      contact_state_[2] = p_.pogo.min_length_m;
-      contact_state_[3] = std::max(contact_state_[3], 0.0);
-    }
-    remaining_ = 0.0;
-    return;
-  }
-  contact_state_ = go(hit.fraction * h);
-  remaining_ -= hit.fraction * h;
-  switch (hit.event) {
-    case 0:
-    case 1:
-      flight_ = flight_from_contact(contact_state_);
-      in_contact_ = false;
-      break;
-    case 2:
-      contact_state_[2] = p_.pogo.min_length_m;
-      contact_state_[3] = -p_.pogo.stop_restitution * contact_state_[3];
-      ++hard_stops_;
-      break;
-    default:
-      flight_ = flight_from_contact(contact_state_);
-      crashed_ = true;
-      break;
+  double used = 0.0;
+  const ContactOutcome outcome =
+      advance_contact_state(contact_state_, h, used, 2, p_.pogo, go, push, ground, upright);
+  remaining_ -= used;
+  if (outcome == ContactOutcome::kStopped) ++hard_stops_;
+  if (outcome == ContactOutcome::kLiftOff || outcome == ContactOutcome::kCrash) {
+    flight_ = flight_from_contact(contact_state_);
+    in_contact_ = false;
+    crashed_ = outcome == ContactOutcome::kCrash;
   }
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Fixed-step integrators and in-step event location shared by the hybrid plants.
 
+#include <algorithm>
+
 #include "pogo/model/params.hpp"
 
 namespace pogo::model {
@@ -57,6 +59,43 @@ Crossing earliest_crossing(const V& start, const V& end, Reach&& reach, G&&... g
   };
   (consider(g), ...);
   return first;
+}
+
+/// What ends a contact step, for the plants' shared contact stepping below.
+enum class ContactOutcome { kContinues, kLiftOff, kStopped, kCrash };
+
+/// Advances a contact state c by up to h: locates the first of lift-off (the spring's push or the
+/// ground's reaction reaching zero), the hard stop at l_min and a crash, applies the stop's
+/// restitution to the spring rate, and returns how much of h it used. The spring length and rate
+/// sit at c[length_index] and c[length_index + 1]; `go(dt)` integrates c by dt.
+template <class Contact, class Go, class Push, class Ground, class Upright>
+ContactOutcome advance_contact_state(Contact& c, double h, double& used, int length_index, const PogoParams& pogo,
+                                     Go&& go, Push&& push, Ground&& ground, Upright&& upright) {
+  const auto stop = [&](const Contact& x) { return x[length_index] - pogo.min_length_m; };
+  const Contact next = go(h);
+  const Crossing hit = earliest_crossing(c, next, [&](double f) { return go(f * h); }, push, ground, stop, upright);
+  if (hit.event < 0) {
+    c = next;
+    if (c[length_index] < pogo.min_length_m) {  // resting on the stop
+      c[length_index] = pogo.min_length_m;
+      c[length_index + 1] = std::max(c[length_index + 1], 0.0);
+    }
+    used = h;
+    return ContactOutcome::kContinues;
+  }
+  c = go(hit.fraction * h);
+  used = hit.fraction * h;
+  switch (hit.event) {
+    case 0:
+    case 1:
+      return ContactOutcome::kLiftOff;
+    case 2:
+      c[length_index] = pogo.min_length_m;
+      c[length_index + 1] = -pogo.stop_restitution * c[length_index + 1];
+      return ContactOutcome::kStopped;
+    default:
+      return ContactOutcome::kCrash;
+  }
 }
 
 }  // namespace pogo::model
