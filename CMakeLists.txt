@@ -49,6 +49,7 @@ include(GoogleTest)
 # Where the shipped parameter files live, so tests and tools find them from any working directory.
 set(POGO_PARAMS_DIR ${CMAKE_SOURCE_DIR}/deploy/params)
 
+add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(tools)
 add_subdirectory(tests)

@@ -1,7 +1,9 @@
-# Pure libraries: no DDS, no clock reads. Time arrives with the samples.
+# Pure libraries (no DDS, no clock reads: time arrives with the samples), except dds/, the DDS layer
+# that only service mains and tools link.
 add_subdirectory(config)
 add_subdirectory(model)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(protocols)
 add_subdirectory(graph)
+add_subdirectory(dds)

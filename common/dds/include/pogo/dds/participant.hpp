@@ -1,0 +1,49 @@
+#pragma once
+// One DDS participant per process, always created from the project's XML profiles (deploy/dds/
+// profiles.xml): a participant built from a default-constructed QoS would ignore the loopback-only
+// profile and multicast discovery on every interface.
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <mutex>
+#include <string>
+
+namespace pogo::dds {
+
+struct DdsConfig {
+  std::string profiles_file;                          ///< empty: $POGO_DDS_PROFILES, else the shipped file
+  std::string participant_profile = "pogo_participant";
+  int domain_id = 0;
+};
+
+/// The shipped profiles file: $POGO_DDS_PROFILES if set, else deploy/dds/profiles.xml of the source tree.
+std::string default_profiles_file();
+
+class Participant {
+ public:
+  /// Throws std::runtime_error naming the file or profile when either cannot be used.
+  explicit Participant(const DdsConfig& config);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// The topic of that name, created on first use; the type is registered under its own name.
+  eprosima::fastdds::dds::Topic* topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type);
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+
+ private:
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace pogo::dds

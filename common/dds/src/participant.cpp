@@ -1,0 +1,54 @@
+#include "pogo/dds/participant.hpp"
+
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <filesystem>
+#include <stdexcept>
+
+namespace pogo::dds {
+
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::string default_profiles_file() {
+  if (const char* env = std::getenv("POGO_DDS_PROFILES"); env != nullptr && *env != '\0') return env;
+  return POGO_DEFAULT_DDS_PROFILES;
+}
+
+Participant::Participant(const DdsConfig& config) {
+  const std::string file = config.profiles_file.empty() ? default_profiles_file() : config.profiles_file;
+  if (!std::filesystem::exists(file)) throw std::runtime_error("DDS profiles file " + file + " does not exist");
+  auto* factory = DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("DDS profiles file " + file + " could not be loaded");
+  }
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(config.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("DDS profiles file " + file + " has no participant profile '" + config.participant_profile + "'");
+  }
+  participant_ = factory->create_participant_with_profile(static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id),
+                                                          config.participant_profile);
+  if (participant_ == nullptr) throw std::runtime_error("cannot create the DDS participant from profile " + config.participant_profile);
+  publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) throw std::runtime_error("cannot create the DDS publisher/subscriber");
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+  type.register_type(participant_);
+  auto* t = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw std::runtime_error("cannot create DDS topic " + name + " of type " + type.get_type_name());
+  topics_[name] = t;
+  return t;
+}
+
+}  // namespace pogo::dds

@@ -1,0 +1,149 @@
+// The DDS layer on loopback: typed round trip, late joiners on latched topics, raw CDR, deadlines, shutdown.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "pogo/dds/endpoints.hpp"
+#include "pogo/dds/raw_reader.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/msg/GoalPubSubTypes.h"
+#include "pogo/msg/MocapPosePubSubTypes.h"
+
+namespace pogo::dds {
+namespace {
+
+using pogo::msg::Goal;
+using pogo::msg::GoalPubSubType;
+using pogo::msg::MocapPose;
+using pogo::msg::MocapPosePubSubType;
+
+// Each test process gets its own topic names so that parallel test runs never cross-talk.
+std::string unique(const std::string& name) { return "test/" + name + "/" + std::to_string(::getpid()); }
+
+template <class Pred>
+bool eventually(Pred&& pred, double timeout_s = 5.0) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return pred();
+}
+
+MocapPose pose(unsigned short id, double x) {
+  MocapPose p;
+  p.vehicle_id(id);
+  p.position_m().x(x);
+  p.attitude().w(1.0);
+  p.tracking_valid(true);
+  p.time().stamp_ns(123456789);
+  return p;
+}
+
+TEST(Dds, ParticipantsComeFromTheProfileAndBadProfilesAreClearErrors) {
+  DdsConfig bad;
+  bad.profiles_file = "/nonexistent/profiles.xml";
+  EXPECT_THROW(Participant p(bad), std::runtime_error);
+  DdsConfig unknown;
+  unknown.participant_profile = "no_such_profile";
+  EXPECT_THROW(Participant p(unknown), std::runtime_error);
+}
+
+TEST(Dds, TypedSamplesCrossBetweenParticipantsAndWakeTheTrigger) {
+  Participant a(DdsConfig{});
+  Participant b(DdsConfig{});
+  const std::string topic = unique("pose");
+  Writer<MocapPosePubSubType> writer(a, topic, "stream");
+  Reader<MocapPosePubSubType> reader(b, topic, "stream");
+  ASSERT_TRUE(eventually([&] { return writer.matched() == 1 && reader.matched() == 1; }));
+  Trigger trigger;
+  trigger.attach(reader.data_condition());
+  EXPECT_TRUE(writer.write(pose(7, 1.25)));
+  ASSERT_EQ(trigger.wait(2.0), Trigger::Wake::kData);
+  const auto got = reader.take_latest();
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->vehicle_id(), 7);
+  EXPECT_EQ(got->position_m().x(), 1.25);
+  EXPECT_EQ(got->time().stamp_ns(), 123456789);
+  EXPECT_EQ(trigger.wait(0.05), Trigger::Wake::kTimeout);
+}
+
+TEST(Dds, ALateJoinerGetsTheLatchedGoalOfEveryVehicle) {
+  Participant a(DdsConfig{});
+  const std::string topic = unique("goal");
+  Writer<GoalPubSubType> writer(a, topic, "latched");
+  for (unsigned short id : {static_cast<unsigned short>(1), static_cast<unsigned short>(2)}) {
+    Goal g;
+    g.vehicle_id(id);
+    g.z_m(0.3 * id);
+    g.mode(pogo::msg::GOAL_BOUNCE);
+    writer.write(g);
+  }
+  Participant b(DdsConfig{});
+  Reader<GoalPubSubType> reader(b, topic, "latched");
+  std::vector<Goal> got;
+  ASSERT_TRUE(eventually([&] {
+    for (auto& g : reader.take_all()) got.push_back(g);
+    return got.size() == 2;
+  }));
+  EXPECT_EQ(got[0].mode(), pogo::msg::GOAL_BOUNCE);
+  EXPECT_NEAR(got[0].z_m() + got[1].z_m(), 0.9, 1e-12);
+}
+
+TEST(Dds, RawReaderDeliversTheSerializedCdrOfTheWriter) {
+  Participant a(DdsConfig{});
+  Participant b(DdsConfig{});
+  const std::string topic = unique("raw");
+  Writer<MocapPosePubSubType> writer(a, topic, "stream");
+  RawReader raw(b, topic, "pogo::msg::MocapPose", true, "stream");
+  MocapPose sample = pose(3, -2.5);
+  std::vector<RawSample> got;
+  // Best effort: keep publishing, as a 60 Hz stream does, until the reader has matched and heard one.
+  ASSERT_TRUE(eventually([&] {
+    writer.write(sample);
+    for (auto& s : raw.take_all()) got.push_back(s);
+    return !got.empty();
+  }));
+  // The same bytes the typed serializer makes, encapsulation header first.
+  MocapPosePubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
+  ASSERT_TRUE(type.serialize(&sample, &payload));
+  ASSERT_EQ(got[0].cdr.size(), payload.length);
+  EXPECT_TRUE(std::equal(got[0].cdr.begin(), got[0].cdr.end(), payload.data));
+  EXPECT_EQ(got[0].cdr[0], 0x00);
+  EXPECT_EQ(got[0].cdr[1], 0x01) << "CDR little-endian";
+  EXPECT_GT(got[0].source_stamp_ns, 0);
+  EXPECT_GE(got[0].reception_stamp_ns, got[0].source_stamp_ns);
+}
+
+TEST(Dds, StreamDeadlineMissesAreCounted) {
+  Participant a(DdsConfig{});
+  Participant b(DdsConfig{});
+  const std::string topic = unique("deadline");
+  Writer<MocapPosePubSubType> writer(a, topic, "stream");
+  Reader<MocapPosePubSubType> reader(b, topic, "stream");
+  ASSERT_TRUE(eventually([&] {
+    writer.write(pose(1, 0.0));
+    return reader.take_latest().has_value();
+  }));
+  const std::uint64_t before = reader.deadline_misses();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // about 9 deadlines of 33 ms
+  EXPECT_GE(reader.deadline_misses() - before, 4u);
+}
+
+// Last: shutdown is process-wide.
+TEST(Dds, ZzShutdownWakesEveryTrigger) {
+  Trigger trigger;
+  std::thread t([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    Shutdown::request();
+  });
+  EXPECT_EQ(trigger.wait(5.0), Trigger::Wake::kShutdown);
+  t.join();
+  EXPECT_TRUE(Shutdown::requested());
+}
+
+}  // namespace
+}  // namespace pogo::dds

@@ -1,0 +1,96 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- Fast DDS profiles of the PogoDrone graph. Every participant is created from `pogo_participant`:
+     builtin transports off, shared memory plus UDPv4 bound to 127.0.0.1 only, 127.0.0.1 as the initial peer
+     and as the metatraffic and default unicast locator, so nothing is multicast and nothing leaves loopback.
+     For a graph spread over hosts, copy this file, whitelist the lab interface and list the peers (or a
+     Discovery Server), and point POGO_DDS_PROFILES (or the services' dds.profiles key) at the copy.
+
+     Data-writer and data-reader profiles by traffic class:
+       stream   the 60 Hz samples: best effort, keep last 1, deadline two mocap periods (33.3 ms)
+       latched  goals and modes: reliable, transient local, keep last 1 per vehicle, so a late joiner gets them
+       event    occasional reliable messages (emulator control, status): reliable, volatile, keep last 16 -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+<profiles>
+  <transport_descriptors>
+    <transport_descriptor>
+      <transport_id>pogo_udp_loopback</transport_id>
+      <type>UDPv4</type>
+      <!-- Participant slots probed on 127.0.0.1: the whole graph plus tools and recorders on one host. -->
+      <maxInitialPeersRange>32</maxInitialPeersRange>
+      <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+    </transport_descriptor>
+    <transport_descriptor>
+      <transport_id>pogo_shm</transport_id>
+      <type>SHM</type>
+    </transport_descriptor>
+  </transport_descriptors>
+
+  <participant profile_name="pogo_participant" is_default_profile="true">
+    <rtps>
+      <useBuiltinTransports>false</useBuiltinTransports>
+      <userTransports>
+        <transport_id>pogo_shm</transport_id>
+        <transport_id>pogo_udp_loopback</transport_id>
+      </userTransports>
+      <defaultUnicastLocatorList>
+        <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+      </defaultUnicastLocatorList>
+      <builtin>
+        <metatrafficUnicastLocatorList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </metatrafficUnicastLocatorList>
+        <initialPeersList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </initialPeersList>
+      </builtin>
+    </rtps>
+  </participant>
+
+  <data_writer profile_name="stream">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <deadline><period><sec>0</sec><nanosec>33333333</nanosec></period></deadline>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+  </data_writer>
+  <data_reader profile_name="stream">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <deadline><period><sec>0</sec><nanosec>33333333</nanosec></period></deadline>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+  </data_reader>
+
+  <data_writer profile_name="latched">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+  </data_writer>
+  <data_reader profile_name="latched">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+  </data_reader>
+
+  <data_writer profile_name="event">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+  </data_writer>
+  <data_reader profile_name="event">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+  </data_reader>
+</profiles>
+</dds>
