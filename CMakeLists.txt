@@ -21,6 +21,18 @@ endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Tests that open sockets run under the workplace's loopback guard when it is there (CI has it beside
+# the checkout): it fails the test on any bind, send or multicast join outside 127.0.0.0/8.
+find_program(POGO_LOOPBACK_GUARD loopback-guard PATHS ${CMAKE_SOURCE_DIR}/../shared/tools NO_DEFAULT_PATH)
+function(pogo_add_network_test target)
+  if(POGO_LOOPBACK_GUARD)
+    add_test(NAME ${target}_under_loopback_guard COMMAND ${POGO_LOOPBACK_GUARD} -- $<TARGET_FILE:${target}>)
+    set_tests_properties(${target}_under_loopback_guard PROPERTIES RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+  endif()
+endfunction()
+
 option(POGO_FUZZ "Build only the protocol decoders and their libFuzzer targets (clang, ASan + UBSan)" OFF)
 if(POGO_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

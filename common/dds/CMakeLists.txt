@@ -6,4 +6,4 @@ target_compile_definitions(pogo_dds PRIVATE POGO_DEFAULT_DDS_PROFILES="${CMAKE_S
 
 add_executable(pogo_dds_tests test/test_dds.cpp)
 target_link_libraries(pogo_dds_tests PRIVATE pogo_dds GTest::gtest_main)
-gtest_discover_tests(pogo_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+pogo_add_network_test(pogo_dds_tests)

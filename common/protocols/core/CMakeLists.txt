@@ -3,4 +3,4 @@ target_include_directories(pogo_protocols_core PUBLIC include)
 
 add_executable(pogo_protocols_core_tests test/test_bytes.cpp test/test_sockets.cpp)
 target_link_libraries(pogo_protocols_core_tests PRIVATE pogo_protocols_core GTest::gtest_main)
-gtest_discover_tests(pogo_protocols_core_tests DISCOVERY_TIMEOUT 60)
+pogo_add_network_test(pogo_protocols_core_tests)

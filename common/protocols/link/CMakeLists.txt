@@ -7,4 +7,4 @@ target_link_libraries(pogo_link PUBLIC pogo_crtp pogo_protocols_core PRIVATE Pkg
 
 add_executable(pogo_link_tests test/test_uri.cpp test/test_udp_link.cpp test/test_crazyradio_link.cpp)
 target_link_libraries(pogo_link_tests PRIVATE pogo_link GTest::gtest_main)
-gtest_discover_tests(pogo_link_tests DISCOVERY_TIMEOUT 60)
+pogo_add_network_test(pogo_link_tests)

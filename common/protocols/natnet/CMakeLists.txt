@@ -29,4 +29,4 @@ add_executable(pogo_natnet_tests
 target_link_libraries(pogo_natnet_tests PRIVATE pogo_natnet GTest::gtest_main)
 target_compile_definitions(pogo_natnet_tests PRIVATE
   POGO_NATNET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
-gtest_discover_tests(pogo_natnet_tests DISCOVERY_TIMEOUT 60)
+pogo_add_network_test(pogo_natnet_tests)

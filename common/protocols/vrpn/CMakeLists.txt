@@ -5,4 +5,4 @@ target_link_libraries(pogo_vrpn PUBLIC pogo_protocols_core)
 # The libFuzzer entry point in fuzz/ is built by the fuzz configuration, not here.
 add_executable(pogo_vrpn_tests test/test_wire.cpp test/test_framer.cpp test/test_session.cpp)
 target_link_libraries(pogo_vrpn_tests PRIVATE pogo_vrpn GTest::gtest_main Threads::Threads)
-gtest_discover_tests(pogo_vrpn_tests DISCOVERY_TIMEOUT 60)
+pogo_add_network_test(pogo_vrpn_tests)
