@@ -63,5 +63,6 @@ set(POGO_PARAMS_DIR ${CMAKE_SOURCE_DIR}/deploy/params)
 
 add_subdirectory(idl)
 add_subdirectory(common)
+add_subdirectory(services)
 add_subdirectory(tools)
 add_subdirectory(tests)

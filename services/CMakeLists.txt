@@ -1,0 +1,2 @@
+# One folder per service: a thin main over a pure core in common/. common/ here is what the mains share.
+add_subdirectory(common)

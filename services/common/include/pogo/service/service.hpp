@@ -1,0 +1,66 @@
+#pragma once
+// What every service main shares: the command line (--config FILE, --set KEY=VALUE, --domain N,
+// --dds-profiles FILE, --log-level L), the YAML parameters with overrides, one DDS participant from the
+// profiles, spdlog logging prefixed with the service name, SIGINT/SIGTERM shutdown, and the
+// once-a-second ServiceStatus heartbeat on pogo/status.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <spdlog/spdlog.h>
+#include <string>
+
+#include "pogo/config/param_file.hpp"
+#include "pogo/dds/endpoints.hpp"
+#include "pogo/msg/ServiceStatusPubSubTypes.h"
+
+namespace pogo::service {
+
+class StatusReporter {
+ public:
+  StatusReporter(dds::Participant& p, std::string service);
+
+  std::uint64_t samples_in = 0;
+  std::uint64_t samples_out = 0;
+  std::uint64_t rejected = 0;
+  std::uint64_t errors = 0;
+  std::uint64_t deadline_misses = 0;
+
+  void error(const std::string& what);
+  /// Publishes when a second has passed since the last status (now_ns: the graph clock).
+  void maybe_publish(std::int64_t now_ns);
+
+ private:
+  dds::Writer<msg::ServiceStatusPubSubType> writer_;
+  std::string service_;
+  std::string last_error_;
+  std::uint64_t heartbeat_ = 0;
+  std::int64_t last_ns_ = 0;
+  std::uint64_t last_in_ = 0;
+};
+
+struct ServiceContext {
+  std::string name;
+  config::ParamFile& params;
+  dds::Participant& participant;
+  std::shared_ptr<spdlog::logger> log;
+  StatusReporter& status;
+};
+
+struct ServiceSpec {
+  std::string name;            ///< e.g. pogo-estimator
+  std::string description;
+  std::string default_config;  ///< file under deploy/, used when --config is not given
+  std::function<void(CLI::App&)> add_options;  ///< service-specific options (may be empty)
+  std::function<int(ServiceContext&)> run;
+};
+
+/// Parses the command line, sets everything up and runs spec.run; returns the process exit code.
+/// Configuration errors give a one-line message and exit 2; runtime failures exit 1.
+int service_main(int argc, char** argv, const ServiceSpec& spec);
+
+/// The folder of the shipped deploy/ files ($POGO_DEPLOY_DIR, else the source tree's deploy/).
+std::string deploy_dir();
+
+}  // namespace pogo::service

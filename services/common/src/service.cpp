@@ -1,0 +1,93 @@
+#include "pogo/service/service.hpp"
+
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <spdlog/sinks/stdout_color_sinks.h>
+
+#include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+
+namespace pogo::service {
+
+std::string deploy_dir() {
+  if (const char* env = std::getenv("POGO_DEPLOY_DIR"); env != nullptr && *env != '\0') return env;
+  return POGO_DEFAULT_DEPLOY_DIR;
+}
+
+StatusReporter::StatusReporter(dds::Participant& p, std::string service)
+    : writer_(p, std::string(dds::kStatusTopic.name), std::string(dds::kStatusTopic.profile)), service_(std::move(service)) {}
+
+void StatusReporter::error(const std::string& what) {
+  ++errors;
+  last_error_ = what.substr(0, 255);
+}
+
+void StatusReporter::maybe_publish(std::int64_t now_ns) {
+  if (last_ns_ != 0 && now_ns - last_ns_ < 1'000'000'000) return;
+  msg::ServiceStatus s;
+  s.service(service_);
+  s.stamp_ns(now_ns);
+  s.heartbeat(++heartbeat_);
+  const double dt = last_ns_ == 0 ? 0.0 : static_cast<double>(now_ns - last_ns_) * 1e-9;
+  s.trigger_rate_hz(dt > 0.0 ? static_cast<double>(samples_in - last_in_) / dt : 0.0);
+  s.samples_in(samples_in);
+  s.samples_out(samples_out);
+  s.deadline_misses(deadline_misses);
+  s.rejected(rejected);
+  s.errors(errors);
+  s.last_error(last_error_);
+  writer_.write(s);
+  last_ns_ = now_ns;
+  last_in_ = samples_in;
+}
+
+int service_main(int argc, char** argv, const ServiceSpec& spec) {
+  dds::Shutdown::install();
+  CLI::App app{spec.description, spec.name};
+  std::string config_file = deploy_dir() + "/" + spec.default_config;
+  std::vector<std::string> overrides;
+  dds::DdsConfig dds_config;
+  std::string level = "info";
+  app.add_option("--config", config_file, "parameter file")->capture_default_str();
+  app.add_option("--set", overrides, "override a parameter: KEY=VALUE (repeatable)");
+  app.add_option("--domain", dds_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--dds-profiles", dds_config.profiles_file, "Fast DDS XML profiles (default: deploy/dds/profiles.xml)");
+  app.add_option("--log-level", level, "trace, debug, info, warn, error")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  if (spec.add_options) spec.add_options(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << spec.name << ": error: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  auto log = spdlog::stderr_color_mt(spec.name);
+  log->set_level(spdlog::level::from_str(level));
+  log->set_pattern("%H:%M:%S.%e %^%l%$ %v");
+  try {
+    config::ParamFile params = config::ParamFile::load(config_file);
+    params.set_all(overrides);
+    dds::Participant participant(dds_config);
+    StatusReporter status(participant, spec.name);
+    ServiceContext ctx{spec.name, params, participant, log, status};
+    log->info("started (config {}, domain {})", config_file, dds_config.domain_id);
+    const int code = spec.run(ctx);
+    log->info("stopped");
+    return code;
+  } catch (const config::ParamError& e) {
+    std::cerr << spec.name << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << spec.name << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 1;
+  }
+}
+
+}  // namespace pogo::service
