@@ -112,6 +112,30 @@ Section Section::section(std::string_view key) {
   return Section(n, file_, full(key));
 }
 
+std::vector<Section> Section::sections(std::string_view key) {
+  const YAML::Node n = require(key);
+  if (!n.IsSequence() || n.size() == 0) fail(key, "must be a non-empty list");
+  std::vector<Section> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string name = full(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) throw ParamError(file_ + ": key '" + name + "': must be a mapping of keys to values");
+    out.emplace_back(n[i], file_, name);
+  }
+  return out;
+}
+
+bool Section::has(std::string_view key) const {
+  const YAML::Node n = node_[std::string(key)];
+  return n.IsDefined() && !n.IsNull();
+}
+
+std::optional<std::string> Section::optional_word(std::string_view key) {
+  if (!has(key)) return std::nullopt;
+  const YAML::Node n = require(key);
+  if (!n.IsScalar() || n.Scalar().empty()) fail(key, "must be a word");
+  return n.Scalar();
+}
+
 void Section::finish() const {
   for (const auto& kv : node_) {
     const std::string k = kv.first.as<std::string>();

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,11 @@ class Section {
   Eigen::Vector3d vec3_positive(std::string_view key);
   std::string choice(std::string_view key, const std::vector<std::string>& allowed);
   Section section(std::string_view key);
+  /// A non-empty list of mappings, each read as its own Section named key[i].
+  std::vector<Section> sections(std::string_view key);
+  /// An optional word: nullopt when the key is absent.
+  std::optional<std::string> optional_word(std::string_view key);
+  bool has(std::string_view key) const;
 
   /// Throws ParamError naming the first key of this section that nobody read.
   void finish() const;

@@ -1,0 +1,130 @@
+#include "pogo/mocap_bridge/pose_mapper.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace pogo::mocap_bridge {
+namespace {
+
+// The mocap's quaternions are single precision: allow for that, then renormalise.
+constexpr double kUnitTolerance = 1e-3;
+
+bool usable(const Eigen::Vector3d& r, const Eigen::Quaterniond& q) {
+  return r.allFinite() && q.coeffs().allFinite() && std::abs(q.norm() - 1.0) < kUnitTolerance;
+}
+
+}  // namespace
+
+PoseMapper::PoseMapper(std::vector<Binding> bindings) : bindings_(std::move(bindings)) {
+  if (bindings_.empty()) throw std::invalid_argument("mocap bridge: no vehicles are configured");
+  std::set<graph::VehicleId> seen;
+  for (const auto& b : bindings_) {
+    if (!seen.insert(b.vehicle_id).second) {
+      throw std::invalid_argument("mocap bridge: vehicle " + std::to_string(b.vehicle_id) + " is bound twice");
+    }
+    if (b.rigid_body_name.empty() && b.rigid_body_id < 0) {
+      throw std::invalid_argument("mocap bridge: vehicle " + std::to_string(b.vehicle_id) + " needs a rigid body name or id");
+    }
+    if (b.rigid_body_name.empty()) by_id_[b.rigid_body_id] = b.vehicle_id;
+  }
+}
+
+void PoseMapper::set_model(const natnet::ModelDef& model) {
+  by_id_.clear();
+  for (const auto& b : bindings_) {
+    if (b.rigid_body_name.empty()) {
+      by_id_[b.rigid_body_id] = b.vehicle_id;
+      continue;
+    }
+    bool found = false;
+    for (const auto& d : model.rigid_bodies) {
+      if (d.name == b.rigid_body_name) {
+        by_id_[d.id] = b.vehicle_id;
+        found = true;
+      }
+    }
+    if (!found) ++stats_.unresolved;
+  }
+}
+
+std::vector<graph::Pose> PoseMapper::map(const natnet::FrameOfData& frame, graph::StampNs arrival_ns) {
+  std::map<graph::VehicleId, graph::Pose> fresh;
+  for (const auto& body : frame.rigid_bodies) {
+    const auto it = by_id_.find(body.id);
+    if (it == by_id_.end()) {
+      ++stats_.unknown_bodies;
+      continue;
+    }
+    graph::Pose p;
+    p.vehicle_id = it->second;
+    p.position_m = Eigen::Vector3d(body.position_m.x, body.position_m.y, body.position_m.z);
+    p.attitude = Eigen::Quaterniond(body.orientation.w, body.orientation.x, body.orientation.y, body.orientation.z);
+    p.mean_error_m = body.mean_error_m;
+    if (!usable(p.position_m, p.attitude)) {
+      ++stats_.rejected;
+      continue;
+    }
+    p.attitude.normalize();
+    p.tracking_valid = body.tracking_valid();
+    fresh[p.vehicle_id] = p;
+  }
+  return finish(fresh, static_cast<std::uint32_t>(frame.frame_number), arrival_ns);
+}
+
+std::vector<graph::Pose> PoseMapper::map(const std::vector<vrpn::Pose>& reports, std::uint32_t frame,
+                                         graph::StampNs arrival_ns) {
+  std::map<graph::VehicleId, graph::Pose> fresh;
+  for (const auto& r : reports) {
+    graph::Pose p;
+    p.vehicle_id = static_cast<graph::VehicleId>(r.vehicle_id);
+    p.position_m = Eigen::Vector3d(r.position_m[0], r.position_m[1], r.position_m[2]);
+    p.attitude = Eigen::Quaterniond(r.quat_xyzw[3], r.quat_xyzw[0], r.quat_xyzw[1], r.quat_xyzw[2]);
+    if (!usable(p.position_m, p.attitude)) {
+      ++stats_.rejected;
+      continue;
+    }
+    p.attitude.normalize();
+    p.tracking_valid = true;  // VRPN reports only tracked bodies
+    fresh[p.vehicle_id] = p;
+  }
+  return finish(fresh, frame, arrival_ns);
+}
+
+std::vector<graph::Pose> PoseMapper::finish(std::map<graph::VehicleId, graph::Pose>& fresh, std::uint32_t frame,
+                                            graph::StampNs arrival_ns) {
+  ++stats_.frames;
+  std::vector<graph::Pose> out;
+  out.reserve(bindings_.size());
+  for (const auto& b : bindings_) {
+    graph::Pose p;
+    if (const auto it = fresh.find(b.vehicle_id); it != fresh.end()) {
+      p = it->second;
+    } else {
+      p = last_.count(b.vehicle_id) ? last_[b.vehicle_id] : graph::Pose{};
+      p.vehicle_id = b.vehicle_id;
+      p.tracking_valid = false;
+    }
+    if (!p.tracking_valid) ++stats_.lost;
+    p.time = graph::Provenance{arrival_ns, arrival_ns, frame};
+    if (p.tracking_valid) last_[b.vehicle_id] = p;
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<Binding> load_bindings(config::Section& section, std::string_view key) {
+  std::vector<Binding> out;
+  for (config::Section& s : section.sections(key)) {
+    Binding b;
+    b.vehicle_id = static_cast<graph::VehicleId>(s.integer_in_range("vehicle_id", 0, 65535));
+    if (auto name = s.optional_word("rigid_body_name")) b.rigid_body_name = *name;
+    if (s.has("rigid_body_id")) b.rigid_body_id = s.integer_in_range("rigid_body_id", 0, 1 << 30);
+    if (b.rigid_body_name.empty() && b.rigid_body_id < 0) s.fail("rigid_body_name", "missing (or give rigid_body_id)");
+    s.finish();
+    out.push_back(b);
+  }
+  return out;
+}
+
+}  // namespace pogo::mocap_bridge

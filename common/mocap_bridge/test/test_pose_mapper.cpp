@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include "pogo/mocap_bridge/pose_mapper.hpp"
+
+namespace pogo::mocap_bridge {
+namespace {
+
+natnet::FrameOfData frame_with(std::int32_t number, std::vector<natnet::RigidBody> bodies) {
+  natnet::FrameOfData f;
+  f.frame_number = number;
+  f.rigid_bodies = std::move(bodies);
+  return f;
+}
+
+natnet::RigidBody body(std::int32_t id, float x, bool valid = true) {
+  natnet::RigidBody b;
+  b.id = id;
+  b.position_m = {x, 0.0f, 0.3f};
+  b.orientation = {0.0f, 0.0f, 0.0f, 1.0f};
+  b.params = valid ? natnet::kRigidBodyTrackingValid : 0;
+  return b;
+}
+
+TEST(PoseMapper, MapsBodiesByNameThroughTheModelDefinitions) {
+  PoseMapper m({{1, "cf1", -1}, {2, "", 9}});
+  natnet::ModelDef model;
+  model.rigid_bodies.push_back({"cf1", 4, -1, {}, {}});
+  m.set_model(model);
+  const auto poses = m.map(frame_with(77, {body(4, 0.5f), body(9, -0.5f), body(5, 0.0f)}), 1000);
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_EQ(poses[0].vehicle_id, 1);
+  EXPECT_FLOAT_EQ(static_cast<float>(poses[0].position_m.x()), 0.5f);
+  EXPECT_EQ(poses[1].vehicle_id, 2);
+  EXPECT_TRUE(poses[0].tracking_valid && poses[1].tracking_valid);
+  EXPECT_EQ(poses[0].time.mocap_frame, 77u);
+  EXPECT_EQ(poses[0].time.mocap_stamp_ns, 1000);
+  EXPECT_EQ(m.stats().unknown_bodies, 1u);
+}
+
+TEST(PoseMapper, TrackingLossIsFlaggedWithTheLastKnownPose) {
+  PoseMapper m({{1, "", 4}});
+  m.map(frame_with(1, {body(4, 0.25f)}), 1);
+  const auto invalid = m.map(frame_with(2, {body(4, 9.0f, false)}), 2);
+  ASSERT_EQ(invalid.size(), 1u);
+  EXPECT_FALSE(invalid[0].tracking_valid);
+  const auto missing = m.map(frame_with(3, {}), 3);
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_FALSE(missing[0].tracking_valid);
+  EXPECT_FLOAT_EQ(static_cast<float>(missing[0].position_m.x()), 0.25f) << "the last good pose, flagged";
+  EXPECT_EQ(m.stats().lost, 2u);
+}
+
+TEST(PoseMapper, GarbageFromTheMocapIsRejectedAndCounted) {
+  PoseMapper m({{1, "", 4}});
+  natnet::RigidBody nan_body = body(4, 0.0f);
+  nan_body.position_m.x = std::numeric_limits<float>::quiet_NaN();
+  natnet::RigidBody bad_quat = body(4, 0.0f);
+  bad_quat.orientation = {0.0f, 0.0f, 0.0f, 3.0f};
+  EXPECT_FALSE(m.map(frame_with(1, {nan_body}), 1)[0].tracking_valid);
+  EXPECT_FALSE(m.map(frame_with(2, {bad_quat}), 2)[0].tracking_valid);
+  EXPECT_EQ(m.stats().rejected, 2u);
+}
+
+TEST(PoseMapper, VrpnReportsCarryTheirVehicle) {
+  PoseMapper m({{3, "cf3", -1}});
+  vrpn::Pose r;
+  r.vehicle_id = 3;
+  r.position_m = {1.0, 2.0, 0.5};
+  const auto poses = m.map(std::vector<vrpn::Pose>{r}, 5, 100);
+  ASSERT_EQ(poses.size(), 1u);
+  EXPECT_TRUE(poses[0].tracking_valid);
+  EXPECT_EQ(poses[0].position_m.y(), 2.0);
+}
+
+TEST(PoseMapper, BadBindingsAreClearErrors) {
+  EXPECT_THROW(PoseMapper({}), std::invalid_argument);
+  EXPECT_THROW(PoseMapper({{1, "a", -1}, {1, "b", -1}}), std::invalid_argument);
+  EXPECT_THROW(PoseMapper({{1, "", -1}}), std::invalid_argument);
+}
+
+TEST(PoseMapper, BindingsLoadFromYamlWithNamedErrors) {
+  auto file = config::ParamFile::from_string("vehicles:\n  - {vehicle_id: 1, rigid_body_name: cf1}\n  - {vehicle_id: 2, rigid_body_id: 7}\n", "b.yaml");
+  config::Section root = file.root();
+  const auto b = load_bindings(root, "vehicles");
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b[1].rigid_body_id, 7);
+  auto bad = config::ParamFile::from_string("vehicles:\n  - {vehicle_id: 1, rigid_body: cf1}\n", "bad.yaml");
+  config::Section bad_root = bad.root();
+  try {
+    load_bindings(bad_root, "vehicles");
+    FAIL();
+  } catch (const config::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("vehicles[0]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pogo::mocap_bridge
