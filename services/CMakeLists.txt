@@ -1,2 +1,3 @@
 # One folder per service: a thin main over a pure core in common/. common/ here is what the mains share.
 add_subdirectory(common)
+add_subdirectory(mocap_bridge)

@@ -129,11 +129,15 @@ bool Section::has(std::string_view key) const {
   return n.IsDefined() && !n.IsNull();
 }
 
-std::optional<std::string> Section::optional_word(std::string_view key) {
-  if (!has(key)) return std::nullopt;
+std::string Section::word(std::string_view key) {
   const YAML::Node n = require(key);
   if (!n.IsScalar() || n.Scalar().empty()) fail(key, "must be a word");
   return n.Scalar();
+}
+
+std::optional<std::string> Section::optional_word(std::string_view key) {
+  if (!has(key)) return std::nullopt;
+  return word(key);
 }
 
 void Section::finish() const {

@@ -39,6 +39,8 @@ class Section {
   Section section(std::string_view key);
   /// A non-empty list of mappings, each read as its own Section named key[i].
   std::vector<Section> sections(std::string_view key);
+  /// A required non-empty string.
+  std::string word(std::string_view key);
   /// An optional word: nullopt when the key is absent.
   std::optional<std::string> optional_word(std::string_view key);
   bool has(std::string_view key) const;

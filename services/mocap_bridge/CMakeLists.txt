@@ -1,0 +1,2 @@
+add_executable(pogo-mocap-bridge main.cpp)
+target_link_libraries(pogo-mocap-bridge PRIVATE pogo_service pogo_mocap_bridge)

@@ -1,0 +1,152 @@
+// pogo-mocap-bridge: OptiTrack NatNet (or VRPN) to pogo/mocap/pose at the mocap rate.
+// The trigger is the mocap socket itself; each frame becomes one pose per configured vehicle.
+#include <chrono>
+#include <thread>
+#include <optional>
+
+#include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/mocap_bridge/pose_mapper.hpp"
+#include "pogo/msg/MocapPosePubSubTypes.h"
+#include "pogo/natnet/client.hpp"
+#include "pogo/service/convert.hpp"
+#include "pogo/service/service.hpp"
+#include "pogo/vrpn/tracker_client.hpp"
+
+namespace {
+
+using namespace pogo;
+
+double steady_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Publisher {
+  pogo::dds::Writer<msg::MocapPosePubSubType> writer;
+  service::StatusReporter& status;
+  void publish(const std::vector<graph::Pose>& poses) {
+    for (const auto& p : poses) {
+      if (writer.write(service::to_msg(p))) ++status.samples_out;
+    }
+  }
+};
+
+natnet::ClientConfig natnet_config(config::Section s) {
+  natnet::ClientConfig c;
+  c.server_address = s.word("server_address");
+  c.command_port = static_cast<std::uint16_t>(s.integer_in_range("command_port", 1, 65535));
+  c.local_address = s.word("local_address");
+  c.transport = s.choice("transport", {"unicast", "multicast"}) == "multicast" ? natnet::Transport::kMulticast
+                                                                             : natnet::Transport::kUnicast;
+  c.multicast_group = s.word("multicast_group");
+  c.multicast_interface = s.word("multicast_interface");
+  c.data_port = static_cast<std::uint16_t>(s.integer_in_range("data_port", 1, 65535));
+  c.axis = s.choice("up_axis", {"y", "z"}) == "y" ? natnet::AxisConversion::kYUpToZUp : natnet::AxisConversion::kNone;
+  s.finish();
+  return c;
+}
+
+int run_natnet(service::ServiceContext& ctx, natnet::ClientConfig cfg, mocap_bridge::PoseMapper& mapper, Publisher& out,
+               double silence_s) {
+  auto client = natnet::Client::open(cfg);
+  if (!client) throw std::runtime_error("NatNet: " + client.error().message);
+  double last_frame_s = steady_s();
+  double last_start_s = -1e9;
+  const natnet::ModelDef* model_seen = nullptr;
+  while (!pogo::dds::Shutdown::requested()) {
+    const double now_s = steady_s();
+    if (!client->ready() || now_s - last_frame_s > silence_s) {
+      if (now_s - last_start_s > silence_s) {
+        if (client->ready()) ctx.log->warn("no mocap frame for {:.1f} s: reconnecting to {}", now_s - last_frame_s, cfg.server_address);
+        if (auto s = client->start(now_s); !s) ctx.status.error("NatNet CONNECT: " + s.error().message);
+        last_start_s = now_s;
+      }
+    } else if (auto s = client->keep_alive(now_s); !s) {
+      ctx.status.error("NatNet KEEPALIVE: " + s.error().message);
+    }
+    auto event = client->receive(100);
+    if (!event) {
+      if (event.error().code != proto::Errc::kTimeout) {
+        ++ctx.status.rejected;
+        ctx.log->debug("NatNet: {}", event.error().message);
+      }
+    } else if (event->kind == natnet::ClientEvent::Kind::kModelDef && client->model_def()) {
+      mapper.set_model(*client->model_def());
+      model_seen = &*client->model_def();
+      ctx.log->info("NatNet {}: {} rigid bodies described", cfg.server_address, client->model_def()->rigid_bodies.size());
+    } else if (event->kind == natnet::ClientEvent::Kind::kFrame && model_seen != nullptr) {
+      const auto arrival = pogo::dds::graph_now_ns();
+      last_frame_s = now_s;
+      ++ctx.status.samples_in;
+      out.publish(mapper.map(event->frame, arrival));
+    }
+    ctx.status.maybe_publish(pogo::dds::graph_now_ns());
+  }
+  if (auto s = client->disconnect(); !s) ctx.log->debug("NatNet DISCONNECT: {}", s.error().message);
+  return 0;
+}
+
+proto::Endpoint vrpn_server(config::Section s) {
+  proto::Endpoint e{s.word("server_address"), static_cast<std::uint16_t>(s.integer_in_range("port", 1, 65535))};
+  s.finish();
+  return e;
+}
+
+int run_vrpn(service::ServiceContext& ctx, const proto::Endpoint& server, mocap_bridge::PoseMapper& mapper, Publisher& out,
+             double retry_s) {
+  vrpn::ClientConfig cfg;
+  cfg.server = server;
+  for (const auto& b : mapper.bindings()) {
+    if (b.rigid_body_name.empty()) throw std::invalid_argument("VRPN needs rigid_body_name (the tracker name) for every vehicle");
+    cfg.bindings.push_back({b.rigid_body_name, 0, b.vehicle_id});
+  }
+  std::uint32_t frame = 0;
+  while (!pogo::dds::Shutdown::requested()) {
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    const auto us = std::chrono::duration_cast<std::chrono::microseconds>(now).count();
+    auto client = vrpn::TrackerClient::connect(cfg, vrpn::TimeVal{static_cast<std::int32_t>(us / 1000000), static_cast<std::int32_t>(us % 1000000)});
+    if (!client) {
+      ctx.status.error("VRPN: " + client.error().message);
+      ctx.log->warn("VRPN {}: {} (retrying)", cfg.server.str(), client.error().message);
+      std::this_thread::sleep_for(std::chrono::duration<double>(retry_s));
+      continue;
+    }
+    while (!pogo::dds::Shutdown::requested()) {
+      auto poses = client->poll(100);
+      if (!poses) {
+        ctx.log->warn("VRPN {}: {}", cfg.server.str(), poses.error().message);
+        break;
+      }
+      if (!poses->empty()) {
+        ++ctx.status.samples_in;
+        out.publish(mapper.map(*poses, ++frame, pogo::dds::graph_now_ns()));
+      }
+      ctx.status.maybe_publish(pogo::dds::graph_now_ns());
+    }
+  }
+  return 0;
+}
+
+int run(service::ServiceContext& ctx) {
+  config::Section root = ctx.params.root();
+  const std::string source = root.choice("source", {"natnet", "vrpn"});
+  mocap_bridge::PoseMapper mapper(mocap_bridge::load_bindings(root, "vehicles"));
+  const double silence_s = root.in_range("reconnect_after_s", 0.1, 60.0);
+  Publisher out{pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, std::string(pogo::dds::kPoseTopic.name),
+                                                      std::string(pogo::dds::kPoseTopic.profile)),
+                ctx.status};
+  // Both sections are validated whichever source is chosen, so that switching is an edit of one key.
+  const natnet::ClientConfig natnet = natnet_config(root.section("natnet"));
+  const proto::Endpoint vrpn = vrpn_server(root.section("vrpn"));
+  root.finish();
+  if (source == "natnet") return run_natnet(ctx, natnet, mapper, out, silence_s);
+  return run_vrpn(ctx, vrpn, mapper, out, silence_s);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return pogo::service::service_main(argc, argv,
+                                     {"pogo-mocap-bridge", "OptiTrack NatNet or VRPN to pogo/mocap/pose", "mocap_bridge.yaml", {}, run});
+}
