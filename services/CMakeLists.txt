@@ -1,3 +1,7 @@
 # One folder per service: a thin main over a pure core in common/. common/ here is what the mains share.
 add_subdirectory(common)
 add_subdirectory(mocap_bridge)
+add_subdirectory(controller)
+add_subdirectory(radio_bridge)
+add_subdirectory(emulator)
+add_subdirectory(estimator)

@@ -117,6 +117,56 @@ TEST(QuadPlant, MixingFollowsTheCrazyflieLayout) {
   EXPECT_TRUE(alloc.wrench(alloc.unlimited(w)).isApprox(w, 1e-12));
 }
 
+TEST(QuadPlant, ImpulseInFlightAddsToTheVelocities) {
+  QuadPlant plant(test::quiet_quad(), Integrator::kRk4, 1);
+  RigidState s = at({0.2, -0.1, 1.0});
+  s.velocity_mps = {0.1, 0.0, -0.2};
+  plant.reset(s);
+  plant.apply_impulse({0.5, -0.25, 1.0}, {2.0, 0.0, -1.0});
+  const RigidState after = plant.state();
+  EXPECT_TRUE(after.position_m.isApprox(s.position_m, 1e-15));
+  EXPECT_TRUE(after.velocity_mps.isApprox(Eigen::Vector3d(0.6, -0.25, 0.8), 1e-15));
+  EXPECT_TRUE(after.angular_velocity_radps.isApprox(Eigen::Vector3d(2.0, 0.0, -1.0), 1e-15));
+  EXPECT_THROW(plant.apply_impulse({NAN, 0.0, 0.0}, Eigen::Vector3d::Zero()), std::invalid_argument);
+}
+
+TEST(QuadPlant, ImpulseInContactKeepsTheFootPinned) {
+  model::QuadParams p = test::quiet_quad();
+  p.noise.ground_sigma_rad = 0.05;  // the touchdown's ground angle must survive the push
+  QuadPlant plant(p, Integrator::kRk4, 7);
+  QuadPlant twin(p, Integrator::kRk4, 7);
+  const double quarter = 0.25 * p.mass_kg * p.gravity_mps2 * 0.9;
+  for (QuadPlant* q : {&plant, &twin}) {
+    q->reset(at({0.0, 0.0, p.pogo.rest_length_m + 0.002}));
+    for (int k = 0; k < 200 && !q->contact().in_contact; ++k) q->step(Eigen::Vector4d::Constant(quarter), 1e-3);
+  }
+  ASSERT_TRUE(plant.contact().in_contact);
+  const Eigen::Vector3d foot = plant.contact().foot_m;
+  const double length = plant.contact().spring_length_m;
+
+  // A zero push changes nothing, so the re-derivation is the touchdown's own.
+  twin.apply_impulse(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  EXPECT_TRUE(twin.state().velocity_mps.isApprox(plant.state().velocity_mps, 1e-12));
+
+  // A sideways push tips the vehicle about its foot, the way it was pushed.
+  plant.apply_impulse({0.05, 0.0, 0.0}, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(plant.contact().in_contact);
+  EXPECT_EQ(plant.touchdowns(), 1);
+  EXPECT_TRUE(plant.contact().foot_m.isApprox(foot, 1e-15));
+  EXPECT_DOUBLE_EQ(plant.contact().spring_length_m, length);
+  EXPECT_GT(plant.state().angular_velocity_radps.y(), 0.0) << "b3 tips toward +x";
+  EXPECT_GT(plant.state().velocity_mps.x(), 0.0);
+  EXPECT_LT(plant.state().velocity_mps.x(), 0.05) << "the pinned foot takes part of the push";
+  for (int k = 0; k < 5; ++k) plant.step(Eigen::Vector4d::Constant(quarter), 1e-3);
+  EXPECT_TRUE(plant.contact().foot_m.isApprox(foot, 1e-15));
+
+  // A push away from the ground cannot be held by a foot that only pushes: it lets go.
+  twin.apply_impulse({0.0, 0.0, 2.0}, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(twin.contact().in_contact);
+  EXPECT_GT(twin.state().velocity_mps.z(), 1.9);
+  EXPECT_EQ(twin.touchdowns(), 1);
+}
+
 TEST(QuadPlant, RejectsBadInput) {
   QuadPlant plant(test::quiet_quad(), Integrator::kRk4, 1);
   EXPECT_THROW(plant.step(Eigen::Vector4d(0.0, INFINITY, 0.0, 0.0), 1e-3), std::invalid_argument);

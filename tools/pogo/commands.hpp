@@ -11,5 +11,6 @@ using Runner = std::function<int()>;
 
 Runner add_sim_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
+Runner add_launch_command(CLI::App& app);
 
 }  // namespace pogo::cli

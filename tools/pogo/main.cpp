@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   };
   add(pogo::cli::add_sim_command);
   add(pogo::cli::add_sweep_command);
+  add(pogo::cli::add_launch_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -140,6 +140,23 @@ QuadPlant::Flight QuadPlant::flight_from_contact(const Contact& c) const {
   return s;
 }
 
+QuadPlant::Contact QuadPlant::pinned(const Flight& s, double length) const {
+  // No slip: the foot stops dead. Angular momentum about the foot is conserved through the impulse;
+  // the velocity along the stick is kept and taken up by the spring.
+  const double m = p_.mass_kg;
+  const Eigen::Quaterniond q = quat(s.segment<4>(6));
+  const Eigen::Vector3d v = s.segment<3>(3);
+  const Eigen::Vector3d inertia_diag = p_.inertia_kgm2 + m * length * length * kLateral;
+  const Eigen::Vector3d momentum = inertia_.diagonal().cwiseProduct(Eigen::Vector3d(s.segment<3>(10))) +
+                                   m * length * Eigen::Vector3d::UnitZ().cross(q.conjugate() * v);
+  Contact c;
+  c.segment<4>(0) = s.segment<4>(6);
+  c.segment<3>(4) = momentum.cwiseQuotient(inertia_diag);
+  c[7] = length;
+  c[8] = v.dot(q * Eigen::Vector3d::UnitZ());
+  return c;
+}
+
 bool QuadPlant::enter_contact(const Flight& s, const Input& u) {
   const Eigen::Quaterniond q = quat(s.segment<4>(6));
   const Eigen::Vector3d b3 = q * Eigen::Vector3d::UnitZ();
@@ -148,20 +165,10 @@ bool QuadPlant::enter_contact(const Flight& s, const Input& u) {
     crashed_ = true;
     return true;
   }
-  const double m = p_.mass_kg;
   const double length = std::clamp(s[2] / b3.z(), p_.pogo.min_length_m, p_.pogo.rest_length_m);
-  const Eigen::Vector3d v = s.segment<3>(3);
   foot_m_ = s.segment<3>(0) - length * b3;
   foot_m_.z() = 0.0;
-  // No slip: the foot stops dead. Angular momentum about the foot is conserved through the impulse;
-  // the velocity along the stick is kept and taken up by the spring.
-  const Eigen::Vector3d inertia_diag = p_.inertia_kgm2 + m * length * length * kLateral;
-  const Eigen::Vector3d momentum = inertia_.diagonal().cwiseProduct(Eigen::Vector3d(s.segment<3>(10))) +
-                                   m * length * Eigen::Vector3d::UnitZ().cross(q.conjugate() * v);
-  contact_state_.segment<4>(0) = s.segment<4>(6);
-  contact_state_.segment<3>(4) = momentum.cwiseQuotient(inertia_diag);
-  contact_state_[7] = length;
-  contact_state_[8] = v.dot(b3);
+  contact_state_ = pinned(s, length);
   ground_angle_rad_ = ground_angle(p_.noise.ground_sigma_rad, rng_);
   if (ground_angle_rad_ != 0.0) {
     const double heading = 2.0 * M_PI * rng_.uniform01();
@@ -251,6 +258,33 @@ void QuadPlant::step(const Rotors& command_n, double dt_s) {
     flight_.segment<3>(3).setZero();
     flight_.segment<3>(10).setZero();
     rotors_.setZero();
+  }
+  update_contact_report(u);
+}
+
+void QuadPlant::apply_impulse(const Eigen::Vector3d& delta_v_mps, const Eigen::Vector3d& delta_w_radps) {
+  if (!delta_v_mps.allFinite() || !delta_w_radps.allFinite()) {
+    throw std::invalid_argument("QuadPlant::apply_impulse: the velocity changes must be finite");
+  }
+  if (crashed_) return;
+  const Eigen::Vector4d wrench = mix_ * rotors_;
+  const Input u{wrench[0], wrench.tail<3>()};
+  if (in_contact_) {
+    Flight free = flight_from_contact(contact_state_);
+    free.segment<3>(3) += delta_v_mps;
+    free.segment<3>(10) += delta_w_radps;
+    const Contact held = pinned(free, contact_state_[7]);
+    // The foot's share of the push, as a linear impulse on the body: the ground may only push up.
+    const double foot_impulse_z = p_.mass_kg * (flight_from_contact(held)[5] - free[5]);
+    if (foot_impulse_z >= -1e-12 && axial_push(held) > 0.0 && ground_force(held, u).z() > 0.0) {
+      contact_state_ = held;
+    } else {
+      flight_ = free;
+      in_contact_ = false;
+    }
+  } else {
+    flight_.segment<3>(3) += delta_v_mps;
+    flight_.segment<3>(10) += delta_w_radps;
   }
   update_contact_report(u);
 }

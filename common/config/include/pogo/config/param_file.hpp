@@ -73,6 +73,8 @@ class ParamFile {
 
   Section root() const;
   const std::string& name() const { return name_; }
+  /// The parsed tree, overrides applied, for loaders that walk it themselves.
+  const YAML::Node& node() const { return root_; }
 
  private:
   ParamFile(YAML::Node root, std::string name) : root_(std::move(root)), name_(std::move(name)) {}

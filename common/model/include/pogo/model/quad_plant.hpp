@@ -43,6 +43,12 @@ class QuadPlant {
 
   void reset(const RigidState& state);
   void step(const Rotors& command_n, double dt_s);
+  /// A push: adds delta_v_mps (world) to the velocity and delta_w_radps (body) to the angular velocity
+  /// at once. In contact the foot keeps its pin and ground-noise angle and the impulse is resolved as a
+  /// touchdown resolves its own (angular momentum about the foot, velocity along the stick), without
+  /// counting one; if the foot would have to pull to hold, it lets go and the body flies off with the
+  /// push unresisted. A crashed vehicle does not move. Throws std::invalid_argument on non-finite input.
+  void apply_impulse(const Eigen::Vector3d& delta_v_mps, const Eigen::Vector3d& delta_w_radps);
 
   RigidState state() const;
   const QuadContact& contact() const { return contact_; }
@@ -67,6 +73,7 @@ class QuadPlant {
   Eigen::Vector3d lateral_ground_force(const Eigen::Vector3d& b3, double spring_n) const;
   Eigen::Vector3d ground_force(const Contact& c, const Input& u) const;
   Flight flight_from_contact(const Contact& c) const;
+  Contact pinned(const Flight& s, double length) const;  // contact coordinates of s with the foot fixed
   bool enter_contact(const Flight& s, const Input& u);  // true: pinned or crashed
   double axial_push(const Contact& c) const;
   void advance_flight(double h, const Input& u);

@@ -1,0 +1,66 @@
+#pragma once
+// The plant emulator's parameters (deploy/emulator_params.yaml): the vehicles, the plant parameter
+// file, the emulated mocap and the onboard attitude controller. Every key is required; an unknown,
+// missing or out-of-range key is a pogo::config::ParamError naming the file and the key.
+//
+// Vehicle i is read from vehicles.vehicle_<i> for i < vehicles.count and takes CRTP datagrams on
+// UDP port vehicles.crtp_base_port + i. Its id is both its graph vehicle id and its NatNet
+// rigid-body streaming id. plant_params_file is relative to the folder of the emulator file.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+#include "pogo/emulator/attitude_controller.hpp"
+#include "pogo/emulator/mocap.hpp"
+#include "pogo/emulator/vehicle_sim.hpp"
+#include "pogo/model/params.hpp"
+#include "pogo/natnet/model_def.hpp"
+
+namespace pogo::emulator {
+
+inline constexpr std::size_t kMaxVehicles = 16;
+
+struct VehicleSlot {
+  VehicleId id = 1;
+  std::string rigid_body_name = "cf1";
+  Eigen::Vector3d start_m{0.0, 0.0, 0.1};
+  double start_yaw_rad = 0.0;
+  std::uint16_t crtp_port = 19950;
+};
+
+struct EmulatorParams {
+  std::vector<VehicleSlot> vehicles;
+  std::uint16_t crtp_base_port = 19950;
+  bool start_on_stand = true;
+  std::filesystem::path plant_params_file;
+  std::uint64_t seed = 1;
+  MocapParams mocap;
+  AttitudeGains attitude;
+  /// Ids, names and ports unique, 1..kMaxVehicles vehicles, ports from the base; throws invalid_argument.
+  void validate() const;
+};
+
+/// The physics the emulator flies: the vehicle (with its noise) and the integrator of the plant file.
+/// Its controller, BHC and scenario sections are read and checked but belong to `pogo sim`; the
+/// emulator always steps at 1 ms.
+struct PlantSetup {
+  model::QuadParams vehicle;
+  model::Integrator integrator = model::Integrator::kRk4;
+};
+
+/// `root` is the parsed file; `file_name` names it in errors; relative paths are taken from base_dir.
+EmulatorParams read_emulator_params(const YAML::Node& root, const std::string& file_name,
+                                    const std::filesystem::path& base_dir);
+EmulatorParams load_emulator_params(const std::filesystem::path& file);
+PlantSetup load_plant(const EmulatorParams& params);
+
+/// The configuration of vehicle `index`, with its own seed derived from the emulator's.
+VehicleConfig vehicle_config(const EmulatorParams& params, std::size_t index, const PlantSetup& plant);
+/// What the emulated Motive describes in MODELDEF: one rigid body per vehicle, no markers.
+natnet::ModelDef model_def(const EmulatorParams& params);
+
+}  // namespace pogo::emulator

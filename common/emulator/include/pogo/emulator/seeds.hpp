@@ -1,0 +1,16 @@
+#pragma once
+// Independent, reproducible random streams from one configured seed (SplitMix64 finaliser), so that
+// adding a noise source to one part never shifts the draws of another.
+
+#include <cstdint>
+
+namespace pogo::emulator {
+
+constexpr std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace pogo::emulator

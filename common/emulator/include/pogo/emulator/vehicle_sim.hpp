@@ -1,0 +1,110 @@
+#pragma once
+// One emulated vehicle: the PogoDrone plant flown by an emulated Crazyflie, in exact 1 ms steps
+// (the firmware's 1 kHz stabilizer loop), with the ground truth the emulator publishes.
+//
+// Time: advance_to(t) runs every whole step that ends at or before t, so the simulation sits on the
+// 1 ms grid at or just before t. A packet received at t is applied after advance_to(t), stamped with
+// that grid time (the firmware stamps setpoints with its 1 ms tick count); a packet older than the
+// simulation is applied at the simulation's time and counted as late. Nothing here reads a clock:
+// the same packets at the same times give bit-identical truth.
+//
+// Launch stand (optional): until its rotors first lift more than its weight the vehicle sits still at
+// its start pose, as on a stand, instead of falling onto its pogo stick and tipping over with its
+// motors off (an unpowered pogo stick cannot stand).
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "pogo/control/energy_meter.hpp"
+#include "pogo/crtp/packet.hpp"
+#include "pogo/emulator/crazyflie.hpp"
+#include "pogo/graph/samples.hpp"
+#include "pogo/model/quad_plant.hpp"
+
+namespace pogo::emulator {
+
+using graph::VehicleId;
+
+struct VehicleConfig {
+  VehicleId id = 1;
+  Eigen::Vector3d start_m{0.0, 0.0, 0.1};
+  double start_yaw_rad = 0.0;
+  bool start_on_stand = true;
+  std::uint64_t seed = 1;
+  model::Integrator integrator = model::Integrator::kRk4;
+  AttitudeGains gains;
+  void validate() const;
+};
+
+/// Injected faults; all off by default.
+struct VehicleFaults {
+  std::array<bool, 4> motor_failed{};  ///< M1..M4 produce no thrust whatever they are commanded
+  bool radio_blackout = false;         ///< every packet is lost (counted), nothing comes back
+  bool operator==(const VehicleFaults&) const = default;
+};
+
+/// Ground truth. There is no flight phase here: phases belong to the off-board controller.
+struct VehicleTruth {
+  VehicleId vehicle_id = 0;
+  StampNs stamp_ns = 0;
+  model::RigidState state;
+  bool contact = false;
+  double spring_length_m = 0.0;
+  double spring_force_n = 0.0;
+  Eigen::Vector4d rotor_force_n = Eigen::Vector4d::Zero();  ///< produced, M1..M4
+  double energy_sum_ns = 0.0;   ///< integral of sum f_i dt since the last reset (paper eq. 7)
+  double energy_norm_ns = 0.0;  ///< integral of |f| dt since the last reset
+  int touchdowns = 0;
+  bool crashed = false;
+  bool on_stand = false;
+};
+
+struct VehicleStats {
+  std::uint64_t late_packets = 0;  ///< stamped before the simulation's time
+  std::uint64_t blacked_out = 0;   ///< lost to VehicleFaults::radio_blackout
+  std::uint64_t resets = 0;
+  std::uint64_t pushes = 0;
+};
+
+class VehicleSim {
+ public:
+  static constexpr StampNs kStepNs = 1'000'000;
+
+  VehicleSim(const VehicleConfig& config, const model::QuadParams& vehicle, StampNs start_ns);
+
+  std::vector<crtp::Packet> receive(const crtp::Packet& packet, StampNs t_ns);
+  void advance_to(StampNs now_ns);
+
+  /// Back to the start pose at rest (on the stand if configured), with a freshly started Crazyflie
+  /// (as after a power cycle: thrust locked, no emergency stop) and the energy meters at zero.
+  void reset();
+  /// A push disturbance, now (see QuadPlant::apply_impulse). Throws on non-finite input.
+  void push(const Eigen::Vector3d& delta_v_mps_world, const Eigen::Vector3d& delta_w_radps_body);
+  void set_faults(const VehicleFaults& faults) { faults_ = faults; }
+
+  VehicleTruth truth() const;
+  StampNs now_ns() const { return now_ns_; }
+  const Crazyflie& crazyflie() const { return crazyflie_; }
+  const VehicleFaults& faults() const { return faults_; }
+  const VehicleStats& stats() const { return stats_; }
+  VehicleId id() const { return config_.id; }
+
+ private:
+  void step();
+  model::RigidState start_state() const;
+
+  VehicleConfig config_;
+  model::QuadParams vehicle_;
+  model::QuadPlant plant_;
+  Crazyflie crazyflie_;
+  StampNs now_ns_;
+  bool on_stand_;
+  Eigen::Vector4d rotor_force_n_ = Eigen::Vector4d::Zero();
+  control::EnergyMeter energy_;
+  VehicleFaults faults_;
+  VehicleStats stats_;
+};
+
+}  // namespace pogo::emulator

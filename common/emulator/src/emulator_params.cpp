@@ -1,0 +1,155 @@
+#include "pogo/emulator/emulator_params.hpp"
+
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "pogo/config/param_file.hpp"
+#include "pogo/emulator/seeds.hpp"
+#include "pogo/sim/study_params.hpp"
+
+namespace pogo::emulator {
+namespace {
+
+using config::ParamError;
+using config::Section;
+
+constexpr std::uint64_t kMocapStream = 0;
+constexpr std::uint64_t kFirstVehicleStream = 1;
+constexpr std::size_t kMaxNameChars = 255;  // NatNet's limit
+
+// Section reads numbers and words from fixed lists; names and paths are free text. They are read
+// from the same YAML mapping and then claimed through choice(), so that finish() still reports
+// unknown keys and a missing or non-scalar key gets Section's own error.
+std::string text(Section& s, const YAML::Node& map, const std::string& key) {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined() || !n.IsScalar()) return s.choice(key, {});
+  return s.choice(key, {n.Scalar()});
+}
+
+VehicleSlot read_vehicle(Section s, const YAML::Node& raw) {
+  VehicleSlot v;
+  v.id = static_cast<VehicleId>(s.integer_in_range("id", 1, std::numeric_limits<VehicleId>::max()));
+  v.rigid_body_name = text(s, raw, "rigid_body_name");
+  if (v.rigid_body_name.empty() || v.rigid_body_name.size() > kMaxNameChars) {
+    s.fail("rigid_body_name", "must be 1 to 255 characters");
+  }
+  v.start_m = s.vec3("start_m");
+  if (v.start_m.z() <= 0.0) s.fail("start_m", "must be above the ground (z > 0)");
+  v.start_yaw_rad = s.in_range("start_yaw_rad", -M_PI, M_PI);
+  s.finish();
+  return v;
+}
+
+void read_vehicles(Section s, const YAML::Node& raw, EmulatorParams& out) {
+  const int count = s.integer_in_range("count", 1, static_cast<int>(kMaxVehicles));
+  out.crtp_base_port = static_cast<std::uint16_t>(s.integer_in_range("crtp_base_port", 1024, 65535 - count + 1));
+  out.start_on_stand = s.choice("start_on_stand", {"true", "false"}) == "true";
+  for (int i = 0; i < count; ++i) {
+    const std::string key = "vehicle_" + std::to_string(i);
+    VehicleSlot v = read_vehicle(s.section(key), raw[key]);
+    v.crtp_port = static_cast<std::uint16_t>(out.crtp_base_port + i);
+    out.vehicles.push_back(std::move(v));
+  }
+  s.finish();
+}
+
+MocapParams read_mocap(Section s) {
+  MocapParams m;
+  m.rate_hz = s.in_range("rate_hz", 1.0, 1000.0);
+  m.latency_s = s.in_range("latency_s", 0.0, 1.0);
+  m.position_noise_m = s.in_range("position_noise_m", 0.0, 0.1);
+  m.drop_probability = s.in_range("drop_probability", 0.0, 0.99);
+  m.y_up = s.choice("up_axis", {"y", "z"}) == "y";
+  m.clock_hz = static_cast<std::uint64_t>(s.integer_in_range("clock_hz", 1000, 1'000'000'000));
+  s.finish();
+  return m;
+}
+
+AttitudeGains read_attitude(Section s) {
+  AttitudeGains g;
+  g.k_rot_nmprad = s.vec3_positive("k_rot_nmprad");
+  g.k_rate_nmsprad = s.vec3_positive("k_rate_nmsprad");
+  g.gyro_noise_radps = s.in_range("gyro_noise_radps", 0.0, 10.0);
+  s.finish();
+  return g;
+}
+
+}  // namespace
+
+void EmulatorParams::validate() const {
+  if (vehicles.empty() || vehicles.size() > kMaxVehicles) {
+    throw std::invalid_argument("vehicles: between 1 and 16 vehicles");
+  }
+  std::set<VehicleId> ids;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    const VehicleSlot& v = vehicles[i];
+    const std::string who = "vehicles.vehicle_" + std::to_string(i);
+    if (!ids.insert(v.id).second) throw std::invalid_argument(who + ".id: " + std::to_string(v.id) + " is used twice");
+    if (!names.insert(v.rigid_body_name).second) {
+      throw std::invalid_argument(who + ".rigid_body_name: '" + v.rigid_body_name + "' is used twice");
+    }
+    if (v.crtp_port != crtp_base_port + i) throw std::invalid_argument(who + ": CRTP port must be crtp_base_port + " + std::to_string(i));
+    VehicleConfig{v.id, v.start_m, v.start_yaw_rad, start_on_stand, 0, model::Integrator::kRk4, attitude}.validate();
+  }
+  mocap.validate();
+  attitude.validate();
+}
+
+EmulatorParams read_emulator_params(const YAML::Node& root, const std::string& file_name,
+                                    const std::filesystem::path& base_dir) {
+  Section s(root, file_name, "");
+  EmulatorParams out;
+  out.seed = static_cast<std::uint64_t>(s.integer_in_range("seed", 0, std::numeric_limits<int>::max()));
+  const std::filesystem::path plant = text(s, root, "plant_params_file");
+  out.plant_params_file = plant.is_absolute() ? plant : base_dir / plant;
+  read_vehicles(s.section("vehicles"), root["vehicles"], out);
+  out.mocap = read_mocap(s.section("mocap"));
+  out.mocap.seed = derive_seed(out.seed, kMocapStream);
+  out.attitude = read_attitude(s.section("attitude_controller"));
+  s.finish();
+  try {
+    out.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ParamError(file_name + ": " + e.what());
+  }
+  return out;
+}
+
+EmulatorParams load_emulator_params(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw ParamError(file.string() + ": cannot open the parameter file");
+  } catch (const YAML::Exception& e) {
+    throw ParamError(file.string() + ": not valid YAML: " + e.what());
+  }
+  return read_emulator_params(root, file.string(), file.parent_path());
+}
+
+PlantSetup load_plant(const EmulatorParams& params) {
+  const sim::QuadStudy study = sim::load_quad_study(config::ParamFile::load(params.plant_params_file));
+  return PlantSetup{study.vehicle, study.scenario.integrator};
+}
+
+VehicleConfig vehicle_config(const EmulatorParams& params, std::size_t index, const PlantSetup& plant) {
+  const VehicleSlot& v = params.vehicles.at(index);
+  return VehicleConfig{v.id,           v.start_m,   v.start_yaw_rad,  params.start_on_stand,
+                       derive_seed(params.seed, kFirstVehicleStream + index), plant.integrator,
+                       params.attitude};
+}
+
+natnet::ModelDef model_def(const EmulatorParams& params) {
+  natnet::ModelDef m;
+  for (const VehicleSlot& v : params.vehicles) {
+    natnet::RigidBodyDescription d;
+    d.name = v.rigid_body_name;
+    d.id = v.id;
+    m.rigid_bodies.push_back(std::move(d));
+  }
+  return m;
+}
+
+}  // namespace pogo::emulator

@@ -1,0 +1,117 @@
+#include "pogo/emulator/vehicle_sim.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pogo/emulator/seeds.hpp"
+
+namespace pogo::emulator {
+namespace {
+
+constexpr std::uint64_t kPlantStream = 0;
+constexpr std::uint64_t kFirmwareStream = 1;
+constexpr double kStepS = static_cast<double>(VehicleSim::kStepNs) * 1e-9;
+
+const VehicleConfig& validated(const VehicleConfig& c) {
+  c.validate();
+  return c;
+}
+
+}  // namespace
+
+void VehicleConfig::validate() const {
+  const std::string who = "vehicle " + std::to_string(id) + ": ";
+  if (!start_m.allFinite() || !(start_m.z() > 0.0)) {
+    throw std::invalid_argument(who + "start_m must be finite and above the ground");
+  }
+  if (!std::isfinite(start_yaw_rad)) throw std::invalid_argument(who + "start_yaw_rad must be finite");
+  gains.validate();
+}
+
+VehicleSim::VehicleSim(const VehicleConfig& config, const model::QuadParams& vehicle, StampNs start_ns)
+    : config_(validated(config)),
+      vehicle_(vehicle),
+      plant_(vehicle, config.integrator, derive_seed(config.seed, kPlantStream)),
+      crazyflie_(vehicle, config.gains, derive_seed(config.seed, kFirmwareStream)),
+      now_ns_(start_ns),
+      on_stand_(config.start_on_stand) {
+  try {
+    plant_.reset(start_state());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("vehicle " + std::to_string(config_.id) + ": start_m: " + e.what());
+  }
+}
+
+model::RigidState VehicleSim::start_state() const {
+  model::RigidState s;
+  s.position_m = config_.start_m;
+  s.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(config_.start_yaw_rad, Eigen::Vector3d::UnitZ()));
+  return s;
+}
+
+std::vector<crtp::Packet> VehicleSim::receive(const crtp::Packet& packet, StampNs t_ns) {
+  if (faults_.radio_blackout) {
+    ++stats_.blacked_out;
+    return {};
+  }
+  if (t_ns < now_ns_) ++stats_.late_packets;
+  advance_to(t_ns);
+  return crazyflie_.receive(packet, now_ns_);
+}
+
+void VehicleSim::advance_to(StampNs now_ns) {
+  while (now_ns - now_ns_ >= kStepNs) step();
+}
+
+void VehicleSim::step() {
+  const model::RigidState truth = plant_.state();
+  Eigen::Vector4d command = crazyflie_.tick(now_ns_, truth).force_n;
+  for (int i = 0; i < 4; ++i) {
+    if (faults_.motor_failed[static_cast<std::size_t>(i)]) command[i] = 0.0;
+  }
+  const double weight_n = vehicle_.mass_kg * vehicle_.gravity_mps2;
+  if (on_stand_ && command.sum() > weight_n) on_stand_ = false;
+  if (on_stand_) {
+    rotor_force_n_ = command;  // spinning on the stand: the energy is spent all the same
+  } else {
+    plant_.step(command, kStepS);
+    rotor_force_n_ = plant_.rotor_forces_n();
+  }
+  energy_.add(rotor_force_n_, kStepS);
+  now_ns_ += kStepNs;
+}
+
+void VehicleSim::reset() {
+  plant_.reset(start_state());
+  crazyflie_ = Crazyflie(vehicle_, config_.gains, derive_seed(config_.seed, kFirmwareStream));
+  on_stand_ = config_.start_on_stand;
+  rotor_force_n_.setZero();
+  energy_ = control::EnergyMeter{};
+  ++stats_.resets;
+}
+
+void VehicleSim::push(const Eigen::Vector3d& delta_v_mps_world, const Eigen::Vector3d& delta_w_radps_body) {
+  plant_.apply_impulse(delta_v_mps_world, delta_w_radps_body);
+  on_stand_ = false;  // knocked off the stand
+  ++stats_.pushes;
+}
+
+VehicleTruth VehicleSim::truth() const {
+  VehicleTruth t;
+  t.vehicle_id = config_.id;
+  t.stamp_ns = now_ns_;
+  t.state = plant_.state();
+  t.contact = plant_.contact().in_contact;
+  t.spring_length_m = plant_.contact().spring_length_m;
+  t.spring_force_n = plant_.contact().spring_force_n;
+  t.rotor_force_n = rotor_force_n_;
+  t.energy_sum_ns = energy_.sum_ns();
+  t.energy_norm_ns = energy_.norm_ns();
+  t.touchdowns = plant_.touchdowns();
+  t.crashed = plant_.crashed();
+  t.on_stand = on_stand_;
+  return t;
+}
+
+}  // namespace pogo::emulator

@@ -1,0 +1,21 @@
+#include "pogo/estimation/counters.hpp"
+
+namespace pogo::estimation {
+
+Counters& Counters::operator+=(const Counters& o) {
+  fused += o.fused;
+  initialised += o.initialised;
+  reinitialised += o.reinitialised;
+  gated += o.gated;
+  tracking_lost += o.tracking_lost;
+  non_finite += o.non_finite;
+  non_unit += o.non_unit;
+  repeated += o.repeated;
+  out_of_order += o.out_of_order;
+  refused += o.refused;
+  impacts += o.impacts;
+  clock_resets += o.clock_resets;
+  return *this;
+}
+
+}  // namespace pogo::estimation

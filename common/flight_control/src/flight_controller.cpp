@@ -1,0 +1,255 @@
+#include "pogo/flight_control/flight_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pogo/flight_control/attitude_setpoint.hpp"
+
+namespace pogo::flight_control {
+namespace {
+
+using graph::Command;
+using graph::CommandKind;
+using graph::GoalMode;
+using graph::StampNs;
+
+// A rotation whose quaternion is this far from unit norm came from a bug or a corrupt sample.
+constexpr double kUnitQuaternionTolerance = 1e-3;
+
+std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+
+// a - b, saturated: stamps come from other processes, and no stamp may make the arithmetic undefined.
+std::int64_t diff_ns(StampNs a, StampNs b) {
+  std::int64_t d = 0;
+  if (__builtin_sub_overflow(a, b, &d)) {
+    return a > b ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
+  }
+  return d;
+}
+
+bool known_mode(GoalMode m) {
+  switch (m) {
+    case GoalMode::kHover:
+    case GoalMode::kBounce:
+    case GoalMode::kLand:
+    case GoalMode::kEmergencyStop:
+      return true;
+  }
+  return false;
+}
+
+bool finite(const graph::State& s) {
+  return s.position_m.allFinite() && s.velocity_mps.allFinite() && s.attitude.coeffs().allFinite() &&
+         s.angular_velocity_radps.allFinite();
+}
+
+// The torque output of the geometric controller is unused (the firmware closes the attitude loop), so
+// the position law needs neither attitude gains nor the real inertia.
+control::GeometricGains position_only(const PositionGains& g) {
+  control::GeometricGains out;
+  out.kp_pos_1ps2 = g.kp_pos_1ps2;
+  out.kd_pos_1ps = g.kd_pos_1ps;
+  out.k_rot_nmprad.setZero();
+  out.k_rate_nmsprad.setZero();
+  return out;
+}
+
+const Params& validated(const Params& p) {
+  p.validate();
+  return p;
+}
+
+}  // namespace
+
+FlightController::FlightController(const Params& params, graph::VehicleId vehicle)
+    : p_(validated(params)),
+      vehicle_(vehicle),
+      position_(position_only(p_.gains), p_.mass_kg, Eigen::Vector3d::Ones(), p_.gravity_mps2),
+      logic_(p_.bhc),
+      max_state_age_ns_(to_ns(p_.safety.max_state_age_s)),
+      safe_level_ns_(to_ns(p_.safety.safe_level_s)),
+      estop_hold_ns_(to_ns(p_.safety.estop_hold_s)) {}
+
+bool FlightController::goal_acceptable(const graph::Goal& g) const {
+  if (!known_mode(g.mode)) return false;
+  if (g.mode == GoalMode::kEmergencyStop) return true;  // never refused over fields it does not use
+  if (!g.position_m.allFinite() || !std::isfinite(g.yaw_rad)) return false;
+  const int axes = g.mode == GoalMode::kLand ? 2 : 3;  // a landing ignores the goal height
+  for (int i = 0; i < axes; ++i) {
+    if (g.position_m[i] < p_.limits.goal_min_m[i] || g.position_m[i] > p_.limits.goal_max_m[i]) return false;
+  }
+  return true;
+}
+
+bool FlightController::on_goal(const graph::Goal& g) {
+  if (g.vehicle_id != vehicle_) {
+    ++stats_.foreign_samples;
+    return false;
+  }
+  if (!goal_acceptable(g)) {
+    ++stats_.rejected_goals;
+    return false;
+  }
+  if (g.mode == GoalMode::kEmergencyStop) {
+    if (hold_ != Hold::kEmergencyStop) {
+      hold_ = Hold::kEmergencyStop;
+      hold_since_ns_ = g.stamp_ns;
+      airborne_ = false;
+      fallback_since_ns_.reset();
+      ramp_.reset();
+      logic_.reset();
+    }
+  } else {
+    if (hold_ == Hold::kEmergencyStop) {
+      if (diff_ns(g.stamp_ns, hold_since_ns_) < estop_hold_ns_) {
+        ++stats_.held_goals;
+        return false;
+      }
+      hold_ = Hold::kNone;
+    }
+    if (hold_ == Hold::kStopped && g.mode != GoalMode::kLand && diff_ns(g.stamp_ns, hold_since_ns_) > 0) {
+      hold_ = Hold::kNone;
+    }
+    if (g.mode != GoalMode::kLand) ramp_.reset();
+  }
+  goal_ = g;
+  ++stats_.goals;
+  return true;
+}
+
+bool FlightController::state_usable(const graph::State& s, StampNs now_ns) {
+  if (!finite(s)) {
+    ++stats_.nonfinite_states;
+    return false;
+  }
+  const bool known = s.validity == graph::StateValidity::kValid || s.validity == graph::StateValidity::kPredicting;
+  if (!known || std::abs(s.attitude.norm() - 1.0) > kUnitQuaternionTolerance) {
+    ++stats_.invalid_states;
+    return false;
+  }
+  const std::int64_t age = diff_ns(now_ns, s.time.stamp_ns);
+  if (age > max_state_age_ns_ || age < -max_state_age_ns_) {
+    ++stats_.stale_states;
+    return false;
+  }
+  return true;
+}
+
+std::optional<Command> FlightController::on_state(const graph::State& s, StampNs now_ns) {
+  if (s.vehicle_id != vehicle_) {
+    ++stats_.foreign_samples;
+    return std::nullopt;
+  }
+  // Only usable states set the order, so one garbage stamp far in the future cannot block the rest.
+  const bool usable = state_usable(s, now_ns);
+  if (usable && last_state_stamp_ns_ && s.time.stamp_ns <= *last_state_stamp_ns_) {
+    ++stats_.out_of_order_states;
+    return std::nullopt;
+  }
+  if (usable) last_state_stamp_ns_ = s.time.stamp_ns;
+  last_answer_ns_ = now_ns;
+  ++stats_.states;
+  if (hold_ != Hold::kNone) return held(now_ns, s.time);
+  if (!usable || !goal_) return fallback(now_ns, s.time);
+  return fly(s, now_ns);
+}
+
+std::optional<Command> FlightController::tick(StampNs now_ns) {
+  if (last_answer_ns_ && diff_ns(now_ns, *last_answer_ns_) <= max_state_age_ns_) return std::nullopt;
+  ++stats_.watchdog_commands;
+  const graph::Provenance none{};
+  if (hold_ != Hold::kNone) return held(now_ns, none);
+  return fallback(now_ns, none);
+}
+
+Command FlightController::make(CommandKind kind, StampNs now_ns, const graph::Provenance& from) const {
+  Command c;
+  c.vehicle_id = vehicle_;
+  c.time.stamp_ns = now_ns;
+  c.time.mocap_stamp_ns = from.mocap_stamp_ns;
+  c.time.mocap_frame = from.mocap_frame;
+  c.kind = kind;
+  c.phase = logic_.phase();
+  return c;
+}
+
+Command FlightController::held(StampNs now_ns, const graph::Provenance& from) const {
+  return make(hold_ == Hold::kEmergencyStop ? CommandKind::kEmergencyStop : CommandKind::kStop, now_ns, from);
+}
+
+Command FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance& from) {
+  hold_ = Hold::kStopped;
+  hold_since_ns_ = now_ns;
+  airborne_ = false;
+  fallback_since_ns_.reset();
+  ramp_.reset();
+  logic_.reset();
+  return make(CommandKind::kStop, now_ns, from);
+}
+
+Command FlightController::fallback(StampNs now_ns, const graph::Provenance& from) {
+  if (!airborne_) return make(CommandKind::kStop, now_ns, from);
+  if (!fallback_since_ns_) {
+    fallback_since_ns_ = now_ns;
+    logic_.reset();  // whatever bounce phase was running, flight resumes from HOVER
+  }
+  if (diff_ns(now_ns, *fallback_since_ns_) >= safe_level_ns_) return stop_and_latch(now_ns, from);
+  Command c = make(CommandKind::kSafeLevel, now_ns, from);
+  c.thrust_n = p_.safety.safe_thrust_n;
+  return c;
+}
+
+Command FlightController::fly(const graph::State& s, StampNs now_ns) {
+  fallback_since_ns_.reset();
+  const graph::Goal& g = *goal_;
+  Eigen::Vector3d target = g.position_m;
+  if (g.mode == GoalMode::kLand) {
+    if (s.position_m.z() <= p_.land.landed_height_m) return stop_and_latch(now_ns, s.time);
+    if (!ramp_) ramp_ = LandRamp{s.time.stamp_ns, s.position_m.z()};
+    // The ramp runs on below the ground so that a mass error cannot leave the vehicle hovering short.
+    target.z() = ramp_->start_z_m - p_.land.speed_mps * 1e-9 * static_cast<double>(diff_ns(s.time.stamp_ns, ramp_->start_ns));
+  }
+
+  model::RigidState rs;
+  rs.position_m = s.position_m;
+  rs.velocity_mps = s.velocity_mps;
+  rs.attitude = s.attitude.normalized();
+  rs.angular_velocity_radps = s.angular_velocity_radps;
+  const Eigen::Matrix3d r = rs.attitude.toRotationMatrix();
+
+  control::Observation obs;
+  obs.position_m = rs.position_m;
+  obs.velocity_mps = rs.velocity_mps;
+  obs.body_axis_up = r(2, 2);
+  obs.rate_norm_radps = rs.angular_velocity_radps.norm();
+  const int drops_before = logic_.drops();
+  const control::Decision d = logic_.update(obs, target, g.mode == GoalMode::kBounce);
+  if (logic_.drops() > drops_before) ++stats_.drops;
+
+  double thrust_n = p_.bhc.descend_thrust_n;
+  Eigen::Vector3d b3_desired = Eigen::Vector3d::UnitZ();  // attitude-only: R_d = Rot_z(psi_d)
+  if (d.position_control) {
+    const control::AttitudeWrench w = position_.position(rs, target, g.yaw_rad);
+    thrust_n = w.thrust_n;
+    b3_desired = w.attitude_setpoint.col(2);
+  }
+  const double limited = std::clamp(thrust_n, p_.limits.min_thrust_n, p_.limits.max_thrust_n);
+  if (limited != thrust_n) ++stats_.thrust_limited;
+
+  const double heading = heading_rad(r);
+  const RollPitch rp = roll_pitch_at_heading(b3_desired, heading, p_.limits.max_tilt_rad);
+  if (rp.tilt_limited) ++stats_.tilt_limited;
+  const double max_rate = p_.heading.max_yaw_rate_radps;
+
+  airborne_ = true;
+  Command c = make(CommandKind::kFly, now_ns, s.time);
+  c.thrust_n = limited;
+  c.roll_rad = rp.roll_rad;
+  c.pitch_rad = rp.pitch_rad;
+  c.yaw_rad = wrap_rad(g.yaw_rad);
+  c.yaw_rate_radps = std::clamp(p_.heading.yaw_gain_1ps * wrap_rad(g.yaw_rad - heading), -max_rate, max_rate);
+  return c;
+}
+
+}  // namespace pogo::flight_control

@@ -1,0 +1,27 @@
+#pragma once
+// Parameters of the radio bridge core (deploy/radio_bridge.yaml). validate() throws std::invalid_argument
+// naming the field; load_params() reports it, and every file problem, as config::ParamError naming the
+// file and the key.
+
+#include "pogo/config/param_file.hpp"
+#include "pogo/radio_bridge/thrust_curve.hpp"
+
+namespace pogo::radio_bridge {
+
+struct Params {
+  ThrustCurveParams curve;
+  ThrustFloor floor;
+  /// Commands beyond these are refused, not clamped: the controller limits itself well inside them, so
+  /// a command outside means a bug upstream.
+  double max_thrust_n = 0.48;
+  double max_angle_rad = 0.6;
+  double max_yaw_rate_radps = 3.5;
+  /// No fresh command for this long: stop setpoints. Also the age beyond which a fly command is refused.
+  double command_timeout_s = 0.1;
+  double pose_rate_hz = 100.0;  ///< external poses forwarded at most this often on average
+  void validate() const;
+};
+
+Params load_params(const config::ParamFile& file);
+
+}  // namespace pogo::radio_bridge

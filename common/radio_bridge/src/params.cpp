@@ -1,0 +1,69 @@
+#include "pogo/radio_bridge/params.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pogo/crtp/commander.hpp"
+
+namespace pogo::radio_bridge {
+namespace {
+
+using config::Section;
+
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+}  // namespace
+
+void Params::validate() const {
+  (void)ThrustCurve(curve);
+  require(std::isfinite(floor.thrust_n) && floor.thrust_n >= 0.0, "thrust_floor.thrust_n must be non-negative and finite");
+  require(floor.pwm >= crtp::kRpytMinThrust && floor.pwm <= crtp::kRpytMaxThrust && floor.pwm == std::floor(floor.pwm),
+          "thrust_floor.pwm must be a whole number in 1000..60000 (below 1000 the firmware cuts the motors)");
+  require(positive(max_thrust_n) && max_thrust_n > floor.thrust_n, "limits.max_thrust_n must exceed thrust_floor.thrust_n");
+  require(positive(max_angle_rad) && max_angle_rad < M_PI / 2, "limits.max_angle_rad must be in (0, pi/2)");
+  require(positive(max_yaw_rate_radps), "limits.max_yaw_rate_radps must be positive and finite");
+  require(positive(command_timeout_s) && command_timeout_s <= 2.0,
+          "command_timeout_s must be in (0, 2] (the firmware itself stops the motors after 2 s)");
+  require(positive(pose_rate_hz) && pose_rate_hz <= 1000.0, "pose_rate_hz must be in (0, 1000]");
+}
+
+Params load_params(const config::ParamFile& file) {
+  try {
+    Section root = file.root();
+    Params p;
+    {
+      Section c = root.section("thrust_curve");
+      p.curve.grams_per_pwm2 = c.finite("grams_per_pwm2");
+      p.curve.grams_per_pwm = c.finite("grams_per_pwm");
+      p.curve.offset_g = c.finite("offset_g");
+      c.finish();
+    }
+    {
+      Section f = root.section("thrust_floor");
+      p.floor.thrust_n = f.nonneg("thrust_n");
+      p.floor.pwm = f.integer_in_range("pwm", static_cast<int>(crtp::kRpytMinThrust), static_cast<int>(crtp::kRpytMaxThrust));
+      f.finish();
+    }
+    {
+      Section l = root.section("limits");
+      p.max_thrust_n = l.positive("max_thrust_n");
+      p.max_angle_rad = l.positive("max_angle_rad");
+      p.max_yaw_rate_radps = l.positive("max_yaw_rate_radps");
+      l.finish();
+    }
+    p.command_timeout_s = root.positive("command_timeout_s");
+    p.pose_rate_hz = root.positive("pose_rate_hz");
+    root.finish();
+    p.validate();
+    return p;
+  } catch (const std::invalid_argument& e) {
+    throw config::ParamError(file.name() + ": " + e.what());
+  }
+}
+
+}  // namespace pogo::radio_bridge

@@ -1,0 +1,190 @@
+#include "pogo/radio_bridge/radio_bridge.hpp"
+
+#include <cmath>
+
+#include "pogo/crtp/codec.hpp"
+#include "stamps.hpp"
+
+namespace pogo::radio_bridge {
+namespace {
+
+using detail::diff_ns;
+using graph::CommandKind;
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+// A pose may arrive this much of a period early and still be sent: mocap at exactly the limit rate,
+// with jitter, is then not thinned out, while the average rate still never exceeds the limit.
+constexpr double kPoseSlackPeriods = 0.1;
+
+const Params& validated(const Params& p) {
+  p.validate();
+  return p;
+}
+
+bool known(CommandKind k) {
+  switch (k) {
+    case CommandKind::kFly:
+    case CommandKind::kSafeLevel:
+    case CommandKind::kStop:
+    case CommandKind::kEmergencyStop:
+      return true;
+  }
+  return false;
+}
+
+float degrees(double rad) { return static_cast<float>(rad * kDegPerRad); }
+
+template <class Message>
+std::optional<crtp::Packet> encoded(const Message& m) {
+  auto p = crtp::encode(m);
+  if (!p) return std::nullopt;
+  return std::move(p).value();
+}
+
+}  // namespace
+
+RadioBridge::RadioBridge(const Params& params, graph::VehicleId vehicle)
+    : p_(validated(params)),
+      vehicle_(vehicle),
+      curve_(p_.curve),
+      timeout_ns_(detail::to_ns(p_.command_timeout_s)),
+      pose_period_ns_(detail::to_ns(1.0 / p_.pose_rate_hz)) {}
+
+bool RadioBridge::fresh(graph::StampNs now_ns) const {
+  return last_command_ns_ && diff_ns(now_ns, *last_command_ns_) < timeout_ns_;
+}
+
+std::optional<crtp::Packet> RadioBridge::flight_setpoint(const graph::Command& c, LegacyThrust& thrust) {
+  const bool fly = c.kind == CommandKind::kFly;
+  const double values[] = {c.thrust_n, c.roll_rad, c.pitch_rad, c.yaw_rate_radps};
+  for (std::size_t i = 0; i < (fly ? 4u : 1u); ++i) {
+    if (!std::isfinite(values[i])) {
+      ++counters_.rejected_nonfinite;
+      return std::nullopt;
+    }
+  }
+  const bool in_range = c.thrust_n >= 0.0 && c.thrust_n <= p_.max_thrust_n &&
+                        (!fly || (std::abs(c.roll_rad) <= p_.max_angle_rad && std::abs(c.pitch_rad) <= p_.max_angle_rad &&
+                                  std::abs(c.yaw_rate_radps) <= p_.max_yaw_rate_radps));
+  if (!in_range) {
+    ++counters_.rejected_range;
+    return std::nullopt;
+  }
+  thrust = legacy_thrust(curve_, p_.floor, c.thrust_n);
+  crtp::RpytSetpoint sp;
+  sp.thrust = thrust.pwm;
+  if (fly) {
+    sp.roll_deg = degrees(c.roll_rad);
+    sp.pitch_deg = degrees(c.pitch_rad);
+    sp.yaw_rate_dps = degrees(kYawRateWireSign * c.yaw_rate_radps);
+  }
+  auto packet = encoded(sp);
+  if (!packet) ++counters_.encode_errors;
+  return packet;
+}
+
+std::vector<crtp::Packet> RadioBridge::on_command(const graph::Command& c, graph::StampNs now_ns) {
+  if (c.vehicle_id != vehicle_) {
+    ++counters_.foreign;
+    return {};
+  }
+  if (!known(c.kind)) {
+    ++counters_.rejected_range;
+    return {};
+  }
+  std::vector<crtp::Packet> out;
+  bool unlocked_after = false;
+  LegacyThrust thrust;
+  if (c.kind == CommandKind::kFly || c.kind == CommandKind::kSafeLevel) {
+    const std::int64_t age = diff_ns(now_ns, c.time.stamp_ns);
+    if (age > timeout_ns_ || age < -timeout_ns_) {
+      ++counters_.rejected_stale;
+      return {};
+    }
+    auto setpoint = flight_setpoint(c, thrust);
+    if (!setpoint) return {};
+    if (!unlocked_) {
+      auto unlock = encoded(crtp::RpytSetpoint{});
+      if (!unlock) {
+        ++counters_.encode_errors;
+        return {};
+      }
+      out.push_back(std::move(*unlock));
+      ++counters_.unlocks;
+    }
+    out.push_back(std::move(*setpoint));
+    unlocked_after = true;
+  } else {
+    auto stop = c.kind == CommandKind::kStop ? encoded(crtp::StopSetpoint{}) : encoded(crtp::EmergencyStop{});
+    if (!stop) {
+      ++counters_.encode_errors;
+      return {};
+    }
+    out.push_back(std::move(*stop));
+  }
+  unlocked_ = unlocked_after;
+  last_command_ns_ = now_ns;
+  last_kind_ = c.kind;
+  ++counters_.commands;
+  if (thrust.clamped) ++counters_.thrust_clamps;
+  if (thrust.floored) ++counters_.thrust_floors;
+  return out;
+}
+
+std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
+  if (fresh(now_ns)) return {};
+  auto stop = encoded(crtp::StopSetpoint{});
+  if (!stop) {
+    ++counters_.encode_errors;
+    return {};
+  }
+  unlocked_ = false;
+  ++counters_.stale_stops;
+  return {std::move(*stop)};
+}
+
+std::optional<crtp::Packet> RadioBridge::on_pose(const graph::Pose& pose, graph::StampNs now_ns) {
+  if (pose.vehicle_id != vehicle_) {
+    ++counters_.foreign;
+    return std::nullopt;
+  }
+  if (!pose.tracking_valid || !pose.position_m.allFinite() || !pose.attitude.coeffs().allFinite()) {
+    ++counters_.poses_rejected;
+    return std::nullopt;
+  }
+  const auto slack_ns = static_cast<std::int64_t>(kPoseSlackPeriods * static_cast<double>(pose_period_ns_));
+  if (next_pose_due_ns_ && diff_ns(*next_pose_due_ns_, now_ns) > slack_ns) {
+    ++counters_.poses_rate_limited;
+    return std::nullopt;
+  }
+  crtp::ExternalPose m;
+  for (int i = 0; i < 3; ++i) m.position_m[static_cast<std::size_t>(i)] = static_cast<float>(pose.position_m[i]);
+  const Eigen::Quaterniond& q = pose.attitude;
+  m.attitude = crtp::Quaternion{static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
+                                static_cast<float>(q.w())};
+  auto packet = encoded(m);  // refuses a position beyond float range or a rotation that is not unit
+  if (!packet) {
+    ++counters_.poses_rejected;
+    return std::nullopt;
+  }
+  // One period per pose sent keeps the average at or below the limit; after a gap the schedule restarts.
+  const bool on_schedule = next_pose_due_ns_ && diff_ns(now_ns, *next_pose_due_ns_) < pose_period_ns_;
+  next_pose_due_ns_ = on_schedule ? *next_pose_due_ns_ + pose_period_ns_ : now_ns + pose_period_ns_;
+  ++counters_.poses_forwarded;
+  return packet;
+}
+
+Status RadioBridge::status(graph::StampNs now_ns, const link::LinkStats& link) {
+  Status s;
+  s.vehicle_id = vehicle_;
+  s.stamp_ns = now_ns;
+  s.command_fresh = fresh(now_ns);
+  s.thrust_unlocked = unlocked_;
+  s.last_kind = last_kind_;
+  s.counters = counters_;
+  s.link = link_.summarise(now_ns, link);
+  return s;
+}
+
+}  // namespace pogo::radio_bridge

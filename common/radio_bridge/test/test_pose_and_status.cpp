@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pogo/crtp/codec.hpp"
+#include "rb_test_support.hpp"
+
+namespace pogo::radio_bridge {
+namespace {
+
+using test::kMs;
+using test::kT0;
+
+graph::Pose pose_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns) {
+  graph::Pose p;
+  p.vehicle_id = test::kVehicle;
+  p.time.stamp_ns = stamp_ns;
+  p.position_m = position_m;
+  p.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  p.tracking_valid = true;
+  return p;
+}
+
+Params with_pose_rate(double hz) {
+  Params p = test::shipped();
+  p.pose_rate_hz = hz;
+  return p;
+}
+
+TEST(PoseForwarding, APoseBecomesAnExternalPosePacket) {
+  RadioBridge bridge(test::shipped(), test::kVehicle);
+  const auto packet = bridge.on_pose(pose_at({1.0, -0.5, 0.25}, kT0), kT0);
+  ASSERT_TRUE(packet.has_value());
+  const test::Bytes wire = test::wire(*packet);
+  ASSERT_EQ(wire.size(), 30u);
+  EXPECT_EQ(wire[0], 0x6D) << "port 6, channel 1";
+  EXPECT_EQ(wire[1], 0x08) << "external pose";
+  // x = 1.0f = 0x3F800000, little-endian.
+  EXPECT_EQ(test::Bytes(wire.begin() + 2, wire.begin() + 6), (test::Bytes{0x00, 0x00, 0x80, 0x3F}));
+  const auto back = crtp::decode<crtp::ExternalPose>(*packet);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->position_m, (crtp::Vec3f{1.0f, -0.5f, 0.25f}));
+  EXPECT_FLOAT_EQ(back->attitude.z, static_cast<float>(std::sin(0.15)));
+  EXPECT_FLOAT_EQ(back->attitude.w, static_cast<float>(std::cos(0.15)));
+  EXPECT_EQ(bridge.counters().poses_forwarded, 1u);
+}
+
+TEST(PoseForwarding, RateLimitHalvesA100HzStreamAt50Hz) {
+  RadioBridge bridge(with_pose_rate(50.0), test::kVehicle);
+  int sent = 0;
+  for (int k = 0; k < 100; ++k) {
+    const std::int64_t t = kT0 + k * 10 * kMs;
+    if (bridge.on_pose(pose_at({0, 0, 0.3}, t), t)) ++sent;
+  }
+  EXPECT_EQ(sent, 50);
+  EXPECT_EQ(bridge.counters().poses_rate_limited, 50u);
+}
+
+TEST(PoseForwarding, AJitteryStreamAtTheLimitRateIsNotThinned) {
+  RadioBridge bridge(with_pose_rate(100.0), test::kVehicle);
+  int sent = 0;
+  for (int k = 0; k < 100; ++k) {
+    const std::int64_t jitter = (k % 2 == 0 ? 1 : -1) * 400'000;  // +-0.4 ms
+    const std::int64_t t = kT0 + k * 10 * kMs + jitter;
+    if (bridge.on_pose(pose_at({0, 0, 0.3}, t), t)) ++sent;
+  }
+  EXPECT_EQ(sent, 100);
+}
+
+TEST(PoseForwarding, TheAverageNeverExceedsTheLimit) {
+  RadioBridge bridge(with_pose_rate(100.0), test::kVehicle);
+  int sent = 0;
+  for (int k = 0; k < 10'000; ++k) {  // 1 kHz for ten seconds
+    const std::int64_t t = kT0 + k * kMs;
+    if (bridge.on_pose(pose_at({0, 0, 0.3}, t), t)) ++sent;
+  }
+  // The slack lets the second pose go 1 ms early; from then on one per 10 ms.
+  EXPECT_EQ(sent, 1001);
+}
+
+TEST(PoseForwarding, UntrackedNonFiniteAndNonUnitPosesAreRejected) {
+  RadioBridge bridge(test::shipped(), test::kVehicle);
+  graph::Pose p = pose_at({0, 0, 0.3}, kT0);
+  p.tracking_valid = false;
+  EXPECT_FALSE(bridge.on_pose(p, kT0));
+  p = pose_at({NAN, 0, 0.3}, kT0);
+  EXPECT_FALSE(bridge.on_pose(p, kT0));
+  p = pose_at({1e40, 0, 0.3}, kT0);
+  EXPECT_FALSE(bridge.on_pose(p, kT0)) << "beyond float: the encoder refuses it";
+  p = pose_at({0, 0, 0.3}, kT0);
+  p.attitude.coeffs() *= 2.0;
+  EXPECT_FALSE(bridge.on_pose(p, kT0)) << "not a rotation: the encoder refuses it";
+  EXPECT_EQ(bridge.counters().poses_rejected, 4u);
+  p = pose_at({0, 0, 0.3}, kT0);
+  p.vehicle_id = test::kVehicle + 1;
+  EXPECT_FALSE(bridge.on_pose(p, kT0));
+  EXPECT_EQ(bridge.counters().foreign, 1u);
+  EXPECT_TRUE(bridge.on_pose(pose_at({0, 0, 0.3}, kT0), kT0)) << "rejections do not use up the rate";
+}
+
+TEST(BridgeStatus, SummarisesTheBridgeAndTheLinkWindow) {
+  RadioBridge bridge(test::shipped(), test::kVehicle);
+  (void)bridge.on_command(test::command(graph::CommandKind::kFly, kT0), kT0);
+  link::LinkStats first;
+  first.sent = 100;
+  first.acked = 95;
+  first.lost = 5;
+  first.retries = 12;
+  const Status s1 = bridge.status(kT0 + 10 * kMs, first);
+  EXPECT_EQ(s1.vehicle_id, test::kVehicle);
+  EXPECT_EQ(s1.stamp_ns, kT0 + 10 * kMs);
+  EXPECT_TRUE(s1.command_fresh);
+  EXPECT_TRUE(s1.thrust_unlocked);
+  EXPECT_EQ(s1.last_kind, graph::CommandKind::kFly);
+  EXPECT_EQ(s1.counters.commands, 1u);
+  EXPECT_EQ(s1.link.total.sent, 100u);
+  EXPECT_EQ(s1.link.window_s, 0.0) << "no window before the second summary";
+
+  link::LinkStats second = first;
+  second.sent = 300;
+  second.acked = 285;
+  second.lost = 15;
+  second.retries = 20;
+  const Status s2 = bridge.status(kT0 + 1010 * kMs, second);
+  EXPECT_FALSE(s2.command_fresh);
+  EXPECT_DOUBLE_EQ(s2.link.window_s, 1.0);
+  EXPECT_EQ(s2.link.window_sent, 200u);
+  EXPECT_EQ(s2.link.window_lost, 10u);
+  EXPECT_EQ(s2.link.window_retries, 8u);
+  EXPECT_DOUBLE_EQ(s2.link.window_loss_ratio, 0.05);
+  EXPECT_DOUBLE_EQ(s2.link.window_sent_per_s, 200.0);
+
+  link::LinkStats reopened;
+  reopened.sent = 10;
+  reopened.lost = 1;
+  reopened.link_lost = true;
+  const Status s3 = bridge.status(kT0 + 2010 * kMs, reopened);
+  EXPECT_EQ(s3.link.window_sent, 10u) << "totals went backwards: a new window from zero";
+  EXPECT_EQ(s3.link.window_lost, 1u);
+  EXPECT_TRUE(s3.link.total.link_lost);
+}
+
+}  // namespace
+}  // namespace pogo::radio_bridge

@@ -1,0 +1,33 @@
+# pogo-controller: the Bounce-Hover Controller over the geometric position law, per vehicle, ending in
+# the firmware's legacy roll/pitch/yaw-rate/thrust interface. Every key is required; units in the names.
+vehicle:
+  mass_kg: 0.033                # 29 g Crazyflie 2.1 with battery + 4 g pogo stick
+  gravity_mps2: 9.81
+position_gains:                 # the firmware Lee controller's defaults (deploy/params/crazyflie21_pogo.yaml)
+  kp_pos_1ps2: [7.0, 7.0, 7.0]
+  kd_pos_1ps: [4.0, 4.0, 4.0]
+bhc:                            # as deploy/params/crazyflie21_pogo.yaml bhc + pogo
+  sphere_radius_m: 0.1          # the lab code's 0.1 m sphere
+  max_rate_radps: 0.5
+  max_speed_mps: 0.1
+  rest_length_m: 0.01788        # spring length (paper): contact is inferred at z / (b3 . e3) <= this
+  min_length_m: 0.004
+  descend_thrust_n: 0.0326      # epsilon: four motors at PWM 10000 through the measured thrust curve
+  reengage: rebound             # the paper: position control from the start of rebound
+heading:
+  yaw_gain_1ps: 2.0             # yaw rate per radian of heading error
+  max_yaw_rate_radps: 1.5       # ~86 deg/s
+limits:
+  max_tilt_rad: 0.35            # ~20 deg cone for the thrust direction
+  min_thrust_n: 0.0
+  max_thrust_n: 0.48            # 4 x 0.12 N
+  goal_min_m: [-3.0, -3.0, 0.05]  # goals outside this box are rejected (land checks x and y only)
+  goal_max_m: [3.0, 3.0, 2.5]
+land:
+  speed_mps: 0.2                # the height setpoint falls at this speed
+  landed_height_m: 0.03         # centre of mass this low (spring touches at 0.018 m): motors off
+safety:
+  max_state_age_s: 0.05         # five mocap frames at 100 Hz
+  safe_thrust_n: 0.29           # level, ~0.9 of the weight (0.324 N): sinks at ~1 m/s^2
+  safe_level_s: 1.0             # then motors off; from 0.3 m the vehicle is down well before this
+  estop_hold_s: 2.0             # an e-stop ignores goals stamped sooner after it

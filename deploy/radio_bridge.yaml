@@ -1,0 +1,15 @@
+# pogo-radio-bridge: Commands to CRTP (legacy RPYT, stop, supervisor e-stop) and mocap poses to the
+# vehicle's estimator. Every key is required; units in the names.
+thrust_curve:                   # measured per-motor force in grams at legacy PWM p: a p^2 + b p + c (facts.md 3)
+  grams_per_pwm2: 1.71479058e-9
+  grams_per_pwm: 8.80284482e-5
+  offset_g: -0.221152097
+thrust_floor:                   # fly thrust at or below thrust_n is sent as pwm, as the lab code did
+  thrust_n: 0.0326              # the BHC's descend epsilon (deploy/controller.yaml bhc.descend_thrust_n)
+  pwm: 10000                    # 0.8306 g per motor: the motors idle through the drop instead of stopping
+limits:                         # commands beyond are refused (the controller stays well inside)
+  max_thrust_n: 0.48            # 4 x 0.12 N; above ~0.441 N the PWM is capped at 60000 (counted)
+  max_angle_rad: 0.6
+  max_yaw_rate_radps: 3.5
+command_timeout_s: 0.1          # no fresh command for this long: stop setpoints every tick
+pose_rate_hz: 100.0             # external poses forwarded at most this often (mocap 60-100 Hz)

@@ -1,0 +1,179 @@
+// pogo-emulator: N emulated Crazyflie 2.1 PogoDrones at 1 kHz, paced to real time, speaking the
+// hardware's protocols: NatNet (as Motive) to the mocap bridge over UDP unicast, CRTP over UDP (one port
+// per vehicle) from the radio bridge. Ground truth goes out on pogo/emulator/truth at the mocap rate;
+// pogo/emulator/control resets, pushes and injects faults.
+//
+// The trigger here is the 1 ms clock of the simulation (the sockets are polled between steps).
+#include <poll.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/emulator/emulator_params.hpp"
+#include "pogo/emulator/mocap.hpp"
+#include "pogo/emulator/vehicle_sim.hpp"
+#include "pogo/msg/EmulatorControlPubSubTypes.h"
+#include "pogo/msg/EmulatorTruthPubSubTypes.h"
+#include "pogo/natnet/server.hpp"
+#include "pogo/protocols/sockets.hpp"
+#include "pogo/service/service.hpp"
+
+namespace {
+
+namespace dds = pogo::dds;
+namespace emu = pogo::emulator;
+
+std::string g_natnet_address = "127.0.0.1";
+int g_natnet_port = 1510;
+int g_natnet_data_port = 1511;
+
+struct Vehicle {
+  emu::VehicleSim sim;
+  pogo::proto::UdpSocket crtp;
+};
+
+pogo::msg::EmulatorTruth to_msg(const emu::VehicleTruth& t) {
+  pogo::msg::EmulatorTruth m;
+  m.vehicle_id(t.vehicle_id);
+  m.stamp_ns(t.stamp_ns);
+  const auto& s = t.state;
+  m.position_m().x(s.position_m.x());
+  m.position_m().y(s.position_m.y());
+  m.position_m().z(s.position_m.z());
+  m.velocity_mps().x(s.velocity_mps.x());
+  m.velocity_mps().y(s.velocity_mps.y());
+  m.velocity_mps().z(s.velocity_mps.z());
+  m.attitude().x(s.attitude.x());
+  m.attitude().y(s.attitude.y());
+  m.attitude().z(s.attitude.z());
+  m.attitude().w(s.attitude.w());
+  m.angular_velocity_radps().x(s.angular_velocity_radps.x());
+  m.angular_velocity_radps().y(s.angular_velocity_radps.y());
+  m.angular_velocity_radps().z(s.angular_velocity_radps.z());
+  m.contact(t.contact);
+  m.spring_length_m(t.spring_length_m);
+  m.spring_force_n(t.spring_force_n);
+  for (int i = 0; i < 4; ++i) m.rotor_force_n()[static_cast<std::size_t>(i)] = t.rotor_force_n[i];
+  m.energy_sum_ns(t.energy_sum_ns);
+  m.energy_norm_ns(t.energy_norm_ns);
+  m.touchdowns(static_cast<std::uint32_t>(t.touchdowns));
+  return m;
+}
+
+void apply(const pogo::msg::EmulatorControl& c, std::vector<Vehicle>& vehicles, emu::MocapEmulator& mocap,
+           pogo::service::ServiceContext& ctx) {
+  for (auto& v : vehicles) {
+    if (v.sim.id() != c.vehicle_id()) continue;
+    switch (c.action()) {
+      case pogo::msg::EMULATOR_RESET: v.sim.reset(); break;
+      case pogo::msg::EMULATOR_PUSH: {
+        const Eigen::Vector3d dv(c.delta_v_mps()[0], c.delta_v_mps()[1], c.delta_v_mps()[2]);
+        const Eigen::Vector3d dw(c.delta_w_radps()[0], c.delta_w_radps()[1], c.delta_w_radps()[2]);
+        if (!dv.allFinite() || !dw.allFinite()) {
+          ++ctx.status.rejected;
+          return;
+        }
+        v.sim.push(dv, dw);
+        break;
+      }
+      case pogo::msg::EMULATOR_FREEZE_MOCAP: mocap.set_fault(v.sim.id(), emu::MocapFault::kFreeze); break;
+      case pogo::msg::EMULATOR_DROP_MOCAP: mocap.set_fault(v.sim.id(), emu::MocapFault::kUntracked); break;
+      case pogo::msg::EMULATOR_RESUME_MOCAP: mocap.set_fault(v.sim.id(), emu::MocapFault::kNone); break;
+      default: ++ctx.status.rejected; return;
+    }
+    ctx.log->info("vehicle {}: control action {}", v.sim.id(), static_cast<int>(c.action()));
+    return;
+  }
+  ++ctx.status.rejected;
+}
+
+int run(pogo::service::ServiceContext& ctx) {
+  const std::filesystem::path file(ctx.params.name());
+  const emu::EmulatorParams params = emu::read_emulator_params(ctx.params.node(), ctx.params.name(), file.parent_path());
+  const emu::PlantSetup plant = emu::load_plant(params);
+  const auto start_ns = dds::graph_now_ns();
+
+  std::vector<Vehicle> vehicles;
+  std::vector<pogo::graph::VehicleId> ids;
+  for (std::size_t i = 0; i < params.vehicles.size(); ++i) {
+    const auto& slot = params.vehicles[i];
+    auto socket = pogo::proto::UdpSocket::bind("127.0.0.1", slot.crtp_port);
+    if (!socket) throw std::runtime_error("CRTP port " + std::to_string(slot.crtp_port) + ": " + socket.error().message);
+    vehicles.push_back(Vehicle{emu::VehicleSim(emu::vehicle_config(params, i, plant), plant.vehicle, start_ns), std::move(*socket)});
+    ids.push_back(slot.id);
+    ctx.log->info("vehicle {} ({}): CRTP on udp://127.0.0.1:{}", slot.id, slot.rigid_body_name, slot.crtp_port);
+  }
+  emu::MocapEmulator mocap(params.mocap, ids, start_ns);
+  pogo::natnet::ServerConfig ncfg;
+  ncfg.bind_address = g_natnet_address;
+  ncfg.command_port = static_cast<std::uint16_t>(g_natnet_port);
+  ncfg.data_port = static_cast<std::uint16_t>(g_natnet_data_port);
+  ncfg.high_res_clock_frequency_hz = params.mocap.clock_hz;
+  auto server = pogo::natnet::Server::open(ncfg);
+  if (!server) throw std::runtime_error("NatNet server: " + server.error().message);
+  server->set_model_def(emu::model_def(params));
+  ctx.log->info("NatNet server on {}:{}", g_natnet_address, server->command_port());
+
+  dds::Writer<pogo::msg::EmulatorTruthPubSubType> truth(ctx.participant, std::string(dds::kTruthTopic.name),
+                                                        std::string(dds::kTruthTopic.profile));
+  dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, std::string(dds::kEmulatorControlTopic.name),
+                                                            std::string(dds::kEmulatorControlTopic.profile));
+  std::vector<pollfd> fds;
+  for (const auto& v : vehicles) fds.push_back(pollfd{v.crtp.fd(), POLLIN, 0});
+
+  std::vector<emu::VehicleTruth> truths(vehicles.size());
+  while (!dds::Shutdown::requested()) {
+    const auto now = dds::graph_now_ns();
+    const double now_s = static_cast<double>(now) * 1e-9;
+    for (auto& v : vehicles) {
+      for (auto d = v.crtp.receive(0); d; d = v.crtp.receive(0)) {
+        ++ctx.status.samples_in;
+        const auto packet = pogo::crtp::parse(d->bytes);
+        if (!packet) {
+          ++ctx.status.rejected;
+          continue;
+        }
+        for (const auto& reply : v.sim.receive(*packet, now)) {
+          if (const auto bytes = pogo::crtp::serialize(reply); bytes) (void)v.crtp.send_to(*bytes, d->from);
+        }
+      }
+      v.sim.advance_to(now);
+    }
+    for (std::size_t i = 0; i < vehicles.size(); ++i) truths[i] = vehicles[i].sim.truth();
+    mocap.capture(now, truths);
+    for (const auto& frame : mocap.frames_due(now)) {
+      if (auto s = server->publish(frame, now_s); !s) ctx.status.error("NatNet: " + s.error().message);
+      ++ctx.status.samples_out;
+      for (const auto& t : truths) truth.write(to_msg(t));
+    }
+    if (auto polled = server->poll(now_s, 0); !polled) ctx.status.error("NatNet: " + polled.error().message);
+    for (const auto& c : control.take_all()) apply(c, vehicles, mocap, ctx);
+    ctx.status.maybe_publish(now);
+    // Sleep to the next millisecond of the simulation, waking early for a CRTP packet.
+    const auto next = vehicles.empty() ? now + 1'000'000 : vehicles.front().sim.now_ns() + emu::VehicleSim::kStepNs;
+    const std::int64_t wait_ns = std::max<std::int64_t>(0, next - dds::graph_now_ns());
+    const timespec ts{static_cast<time_t>(wait_ns / 1'000'000'000), static_cast<long>(wait_ns % 1'000'000'000)};
+    ::ppoll(fds.data(), fds.size(), &ts, nullptr);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return pogo::service::service_main(
+      argc, argv,
+      {"pogo-emulator", "PogoDrone plant emulator: NatNet out, CRTP in, ground truth on DDS", "emulator_params.yaml",
+       [](CLI::App& app) {
+         app.add_option("--natnet-address", g_natnet_address, "address the emulated Motive binds")->capture_default_str();
+         app.add_option("--natnet-port", g_natnet_port, "NatNet command port")->check(CLI::Range(0, 65535))->capture_default_str();
+         app.add_option("--natnet-data-port", g_natnet_data_port, "NatNet data port (frames' source)")
+             ->check(CLI::Range(0, 65535))
+             ->capture_default_str();
+       },
+       run});
+}

@@ -1,0 +1,64 @@
+// pogo-estimator: per vehicle, a Kalman filter from pogo/mocap/pose to pogo/state.
+// Trigger: pogo/mocap/pose; the watchdog timeout lets the core predict, then invalidate, vehicles
+// whose poses stopped coming.
+#include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/estimation/estimator.hpp"
+#include "pogo/estimation/params.hpp"
+#include "pogo/msg/MocapPosePubSubTypes.h"
+#include "pogo/msg/VehicleStatePubSubTypes.h"
+#include "pogo/service/convert.hpp"
+#include "pogo/service/service.hpp"
+
+namespace {
+
+namespace dds = pogo::dds;
+
+// Half a mocap period: a missing frame is noticed before the next one would have arrived.
+constexpr double kWatchdogS = 0.008;
+// Silent vehicles are re-reported at this period, not at every watchdog wake.
+constexpr std::int64_t kSilentReportNs = 20'000'000;
+
+int run(pogo::service::ServiceContext& ctx) {
+  pogo::config::Section root = ctx.params.root();
+  const auto params = pogo::estimation::load_estimator_params(root.section("estimator"));
+  root.finish();
+  pogo::estimation::Estimator estimator(params);
+  dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, std::string(dds::kPoseTopic.name),
+                                                    std::string(dds::kPoseTopic.profile));
+  dds::Writer<pogo::msg::VehicleStatePubSubType> states(ctx.participant, std::string(dds::kStateTopic.name),
+                                                        std::string(dds::kStateTopic.profile));
+  const auto publish = [&](const pogo::graph::State& s) {
+    if (states.write(pogo::service::to_msg(s))) ++ctx.status.samples_out;
+  };
+  dds::Trigger trigger;
+  trigger.attach(poses.data_condition());
+  std::int64_t last_silent_ns = 0;
+  while (trigger.wait(kWatchdogS) != dds::Trigger::Wake::kShutdown) {
+    for (const auto& m : poses.take_all()) {
+      ++ctx.status.samples_in;
+      const auto p = pogo::service::from_msg(m);
+      if (!p) {
+        ++ctx.status.rejected;
+        continue;
+      }
+      publish(estimator.on_pose(*p, dds::graph_now_ns()));
+    }
+    const auto now = dds::graph_now_ns();
+    if (now - last_silent_ns >= kSilentReportNs) {
+      for (const auto& s : estimator.tick(now)) publish(s);
+      last_silent_ns = now;
+    }
+    ctx.status.deadline_misses = poses.deadline_misses();
+    ctx.status.maybe_publish(now);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return pogo::service::service_main(
+      argc, argv, {"pogo-estimator", "Kalman filter: pogo/mocap/pose to pogo/state", "estimator.yaml", {}, run});
+}

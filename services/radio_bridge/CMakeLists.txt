@@ -1,0 +1,2 @@
+add_executable(pogo-radio-bridge main.cpp)
+target_link_libraries(pogo-radio-bridge PRIVATE pogo_service pogo_radio_bridge pogo_link)

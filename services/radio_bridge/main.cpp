@@ -1,0 +1,134 @@
+// pogo-radio-bridge: pogo/command to CRTP over each vehicle's link (udp:// or radio://), mocap poses
+// forwarded as external poses, stop setpoints when commands go stale, link status on pogo/radio/status.
+// Trigger: pogo/command; the poses are read as latest values; the 10 ms watchdog drives staleness and
+// the radio's idle polling.
+#include <map>
+#include <memory>
+
+#include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/link/link.hpp"
+#include "pogo/msg/ControlCommandPubSubTypes.h"
+#include "pogo/msg/MocapPosePubSubTypes.h"
+#include "pogo/msg/RadioLinkStatusPubSubTypes.h"
+#include "pogo/radio_bridge/params.hpp"
+#include "pogo/radio_bridge/radio_bridge.hpp"
+#include "pogo/service/convert.hpp"
+#include "pogo/service/service.hpp"
+
+namespace {
+
+namespace dds = pogo::dds;
+namespace rb = pogo::radio_bridge;
+using pogo::graph::VehicleId;
+
+constexpr double kWatchdogS = 0.01;
+constexpr std::int64_t kStatusPeriodNs = 1'000'000'000;
+
+struct Vehicle {
+  std::unique_ptr<pogo::link::Link> link;
+  rb::RadioBridge core;
+  std::int64_t last_status_ns = 0;
+};
+
+std::vector<std::string> g_links;  // VEHICLE=URI from the command line
+
+int run(pogo::service::ServiceContext& ctx) {
+  const rb::Params params = rb::load_params(ctx.params);
+  std::map<VehicleId, Vehicle> vehicles;
+  for (const auto& spec : g_links) {
+    const auto eq = spec.find('=');
+    int id = -1;
+    try {
+      id = eq == std::string::npos ? -1 : std::stoi(spec.substr(0, eq));
+    } catch (const std::exception&) {
+    }
+    if (id < 0 || id > 65535) throw std::invalid_argument("--link '" + spec + "' must look like VEHICLE=URI");
+    auto link = pogo::link::open_link(spec.substr(eq + 1));
+    if (!link) throw std::runtime_error("vehicle " + std::to_string(id) + ": " + link.error().message);
+    ctx.log->info("vehicle {}: link {}", id, (*link)->uri());
+    vehicles.emplace(static_cast<VehicleId>(id), Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)), 0});
+  }
+  dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, std::string(dds::kCommandTopic.name),
+                                                            std::string(dds::kCommandTopic.profile));
+  dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, std::string(dds::kPoseTopic.name),
+                                                    std::string(dds::kPoseTopic.profile));
+  dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, std::string(dds::kRadioStatusTopic.name),
+                                                           std::string(dds::kRadioStatusTopic.profile));
+  const auto send = [&](Vehicle& v, const std::vector<pogo::crtp::Packet>& packets) {
+    for (const auto& p : packets) {
+      if (auto s = v.link->send(p); s) {
+        ++ctx.status.samples_out;
+      } else {
+        ctx.status.error(v.link->uri() + ": " + s.error().message);
+      }
+    }
+  };
+
+  dds::Trigger trigger;
+  trigger.attach(commands.data_condition());
+  while (trigger.wait(kWatchdogS) != dds::Trigger::Wake::kShutdown) {
+    for (const auto& m : commands.take_all()) {
+      const auto now = dds::graph_now_ns();
+      ++ctx.status.samples_in;
+      const auto c = pogo::service::from_msg(m);
+      const auto it = c ? vehicles.find(c->vehicle_id) : vehicles.end();
+      if (it == vehicles.end()) {
+        ++ctx.status.rejected;
+        continue;
+      }
+      send(it->second, it->second.core.on_command(*c, now));
+    }
+    for (const auto& m : poses.take_all()) {
+      const auto p = pogo::service::from_msg(m);
+      const auto it = p ? vehicles.find(p->vehicle_id) : vehicles.end();
+      if (it == vehicles.end()) continue;
+      if (auto packet = it->second.core.on_pose(*p, dds::graph_now_ns())) send(it->second, {*packet});
+    }
+    const auto now = dds::graph_now_ns();
+    for (auto& [id, v] : vehicles) {
+      send(v, v.core.tick(now));
+      if (auto s = v.link->idle(static_cast<double>(now) * 1e-9); !s) ctx.status.error(s.error().message);
+      for (auto packet = v.link->receive(0); packet && packet->has_value(); packet = v.link->receive(0)) {
+        if ((*packet)->port == 0) {
+          ctx.log->info("vehicle {} console: {}", id, std::string((*packet)->payload.begin(), (*packet)->payload.end()));
+        }
+      }
+      if (now - v.last_status_ns >= kStatusPeriodNs) {
+        const rb::Status st = v.core.status(now, v.link->stats());
+        const pogo::link::LinkStats ls = v.link->stats();
+        pogo::msg::RadioLinkStatus m;
+        m.vehicle_id(id);
+        m.stamp_ns(now);
+        m.uri(v.link->uri());
+        m.sent(ls.sent);
+        m.acked(ls.acked);
+        m.retries(ls.retries);
+        m.lost(ls.lost);
+        m.received(ls.received);
+        m.link_lost(ls.link_lost);
+        m.command_age_s(st.command_fresh ? 0.0 : params.command_timeout_s);
+        m.stop_setpoints(st.counters.stale_stops);
+        status.write(m);
+        v.last_status_ns = now;
+      }
+    }
+    ctx.status.deadline_misses = commands.deadline_misses();
+    ctx.status.maybe_publish(now);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return pogo::service::service_main(
+      argc, argv,
+      {"pogo-radio-bridge", "pogo/command to Crazyflie CRTP over udp:// or radio:// links", "radio_bridge.yaml",
+       [](CLI::App& app) {
+         app.add_option("--link", g_links, "VEHICLE=URI, e.g. 1=radio://0/80/2M/E7E7E7E7E7 or 1=udp://127.0.0.1:19950")
+             ->required();
+       },
+       run});
+}

@@ -1,0 +1,8 @@
+# pogo_launch: the launch-file parser and the process supervisor behind `pogo launch`.
+add_library(pogo_launch STATIC
+  src/launch_file.cpp
+  src/supervisor.cpp)
+target_include_directories(pogo_launch PUBLIC include)
+target_link_libraries(pogo_launch PUBLIC pogo_config)
+
+add_subdirectory(test)

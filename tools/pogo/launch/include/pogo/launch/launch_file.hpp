@@ -1,0 +1,127 @@
+#pragma once
+// Launch files for `pogo launch FILE.yaml`: the process graph to start and supervise.
+//
+// The file is YAML, validated like the parameter files: a missing, unknown, negative or malformed key
+// is an error that names the file and the key, e.g.
+//   demo.yaml: key 'processes[talker].restart': must be one of never, on-failure, always, got 'often'
+// (a process is named processes[NAME] once its name is read, processes[INDEX] before, from 0).
+//
+//   graph: NAME                  required. Name of the graph, shown in the [launch] messages.
+//   grace_period_s: 5            optional, >= 0, default 5. On stop every child's process group gets
+//                                SIGINT, SIGTERM after half of it, SIGKILL when it has passed.
+//                                `pogo launch --grace S` overrides it.
+//   env: {KEY: VALUE, ...}       optional. Added to the environment of every process (over the
+//                                launcher's own). Values are taken as written (7400 -> "7400").
+//   processes:                   required, a non-empty list; started in file order, subject to
+//                                start_after. Each entry:
+//     - name: NAME               required, unique, [A-Za-z0-9_][A-Za-z0-9_.-]*, not "launch". The output
+//                                prefix "[NAME] " and the name for --only/--skip/--set.
+//       command: [EXE, ARG, ...] required, non-empty list of strings, no shell. EXE without a '/' is
+//                                looked up in the folder of the running `pogo` binary (build/bin), then
+//                                in PATH. Any element (EXE or ARG) that starts with "./" is resolved
+//                                against the launch file's folder, so "./params/x.yaml" next to the
+//                                file works from any working directory; other relative paths are
+//                                left to the child, whose working directory is the launcher's.
+//       enabled: true            optional, default true. false: the entry is parsed and validated
+//                                (but its executable is not looked up) and it is not started. The
+//                                place for processes that are not ready yet, e.g. the recorder:
+//                                  - {name: recorder, command: [pogo_recorder, --out, ./runs], enabled: false}
+//       env: {KEY: VALUE, ...}   optional. Added over the graph's env for this process.
+//       required: false          optional, default false. A required process that fails for good
+//                                (exits non-zero or is killed by a signal, no restarts left) stops the
+//                                graph and `pogo launch` exits 1 naming it; one that exits 0 for good
+//                                ends the graph with exit 0. A process that is not required is only
+//                                reported when it ends.
+//       restart: never           optional: never (default), on-failure (after a non-zero exit or a
+//                                signal) or always (after any exit).
+//       max_restarts: N          optional, whole number >= 0, default: no limit. Only with restart
+//                                on-failure or always. The process runs at most N + 1 times.
+//       restart_delay_s: 1       optional, >= 0, default 1. Only with restart on-failure or always.
+//       start_after:             optional. Start only once another process is ready, then wait:
+//         process: NAME          required: a process of this file, not itself, no cycles. "Ready"
+//                                means its ready_line matched, or it was started if it has none. If
+//                                NAME is not started (enabled: false, --only, --skip) there is nothing
+//                                to wait for; if it ends for good before it is ready, this process
+//                                never starts (a required one then fails the graph).
+//         delay_s: 0             optional, >= 0, default 0: seconds to wait after NAME is ready.
+//       ready_line: REGEX        optional. ECMAScript regular expression searched in every stdout and
+//                                stderr line; the first match in a run marks the process ready.
+//
+// Command line edits (see pogo launch --help): --only NAME / --skip NAME choose the processes to start
+// (names must exist; a disabled process cannot be chosen), --set NAME.args+=VALUE appends one argument
+// to NAME's command (not "./"-resolved: it is relative to the caller's working directory).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "pogo/config/param_file.hpp"
+
+namespace pogo::launch {
+
+enum class Restart { kNever, kOnFailure, kAlways };
+
+struct StartAfter {
+  std::string process;
+  double delay_s = 0.0;
+};
+
+struct ProcessSpec {
+  std::string name;
+  std::vector<std::string> command;                      ///< "./" elements already resolved
+  std::vector<std::pair<std::string, std::string>> env;  ///< the graph's env, then the process's
+  bool enabled = true;
+  bool required = false;
+  Restart restart = Restart::kNever;
+  std::optional<int> max_restarts;  ///< empty: no limit
+  double restart_delay_s = 1.0;
+  std::optional<StartAfter> start_after;
+  std::optional<std::string> ready_line;
+};
+
+struct LaunchFile {
+  std::string graph;
+  std::string file;           ///< the name used in error messages
+  std::filesystem::path dir;  ///< absolute folder that "./" paths resolve against
+  double grace_period_s = 5.0;
+  std::vector<ProcessSpec> processes;  ///< file order, disabled ones included
+
+  const ProcessSpec* find(std::string_view name) const;
+  ProcessSpec* find(std::string_view name);
+};
+
+/// Validates launch-file text; `name` is used in errors, `dir` is the folder "./" paths resolve against.
+/// Every error is a config::ParamError naming the file and the key.
+LaunchFile parse_launch_file(std::string_view yaml, const std::string& name, const std::filesystem::path& dir);
+/// Reads and validates a launch file; "./" paths resolve against its folder.
+LaunchFile load_launch_file(const std::filesystem::path& path);
+
+/// Applies one `--set NAME.args+=VALUE`. Throws std::invalid_argument on a bad form or unknown NAME.
+void apply_set(LaunchFile& file, std::string_view assignment);
+
+/// The graph that is actually started: the selected processes with their executables resolved.
+struct Graph {
+  std::string name;
+  std::string file;
+  double grace_period_s = 5.0;
+  std::vector<ProcessSpec> processes;
+  std::vector<std::string> not_started;  ///< disabled or deselected, for the log
+};
+
+/// Chooses the enabled processes (all, or those in `only`, minus those in `skip`) and resolves their
+/// executables (see resolve_executable). Throws std::invalid_argument for names that do not exist,
+/// name a disabled process or leave nothing to start, ParamError for an executable that is not found.
+Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
+                   const std::vector<std::string>& skip, const std::filesystem::path& first_dir);
+
+/// `exe` with a '/' is returned as it is; otherwise the first executable regular file named `exe` in
+/// `first_dir`, then in the folders of PATH. Empty if there is none.
+std::string resolve_executable(const std::string& exe, const std::filesystem::path& first_dir);
+
+/// The folder of the running executable (/proc/self/exe), e.g. build/bin for `pogo`.
+std::filesystem::path self_exe_dir();
+
+}  // namespace pogo::launch
