@@ -30,6 +30,7 @@ struct Vehicle {
   std::unique_ptr<pogo::link::Link> link;
   rb::RadioBridge core;
   std::int64_t last_status_ns = 0;
+  std::vector<std::uint32_t> latency_us;  // since the last status
 };
 
 std::vector<std::string> g_links;  // VEHICLE=URI from the command line
@@ -48,7 +49,7 @@ int run(pogo::service::ServiceContext& ctx) {
     auto link = pogo::link::open_link(spec.substr(eq + 1));
     if (!link) throw std::runtime_error("vehicle " + std::to_string(id) + ": " + link.error().message);
     ctx.log->info("vehicle {}: link {}", id, (*link)->uri());
-    vehicles.emplace(static_cast<VehicleId>(id), Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)), 0});
+    vehicles.emplace(static_cast<VehicleId>(id), Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)), 0, {}});
   }
   dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, std::string(dds::kCommandTopic.name),
                                                             std::string(dds::kCommandTopic.profile));
@@ -79,6 +80,10 @@ int run(pogo::service::ServiceContext& ctx) {
         continue;
       }
       send(it->second, it->second.core.on_command(*c, now));
+      if (c->time.mocap_stamp_ns > 0 && it->second.latency_us.size() < 256) {
+        const auto sent = dds::graph_now_ns();
+        it->second.latency_us.push_back(static_cast<std::uint32_t>(std::max<std::int64_t>(0, sent - c->time.mocap_stamp_ns) / 1000));
+      }
     }
     for (const auto& m : poses.take_all()) {
       const auto p = pogo::service::from_msg(m);
@@ -110,6 +115,8 @@ int run(pogo::service::ServiceContext& ctx) {
         m.link_lost(ls.link_lost);
         m.command_age_s(st.command_fresh ? 0.0 : params.command_timeout_s);
         m.stop_setpoints(st.counters.stale_stops);
+        m.latency_us(v.latency_us);
+        v.latency_us.clear();
         status.write(m);
         v.last_status_ns = now;
       }

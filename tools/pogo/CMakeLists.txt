@@ -2,13 +2,16 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(launch)
 add_library(pogo_cli STATIC
   launch_command.cpp
+  goal_command.cpp
+  topic_command.cpp
+  mission_command.cpp
   sim_command.cpp
   sweep_command.cpp
   sweep_report.cpp
   plot.cpp
   series_csv.cpp)
 target_include_directories(pogo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pogo_cli PUBLIC pogo_sim pogo_launch CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pogo_cli PUBLIC pogo_sim pogo_launch pogo_service CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(pogo main.cpp)
 target_link_libraries(pogo PRIVATE pogo_cli)

@@ -12,5 +12,8 @@ using Runner = std::function<int()>;
 Runner add_sim_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
 Runner add_launch_command(CLI::App& app);
+Runner add_goal_command(CLI::App& app);
+Runner add_topic_command(CLI::App& app);
+Runner add_mission_command(CLI::App& app);
 
 }  // namespace pogo::cli

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   add(pogo::cli::add_sim_command);
   add(pogo::cli::add_sweep_command);
   add(pogo::cli::add_launch_command);
+  add(pogo::cli::add_goal_command);
+  add(pogo::cli::add_topic_command);
+  add(pogo::cli::add_mission_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

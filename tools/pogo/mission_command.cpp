@@ -1,0 +1,217 @@
+// pogo mission: flies the demo through a running graph (hover, bounce, land) and reports what the
+// paper measures: bounces, energy in both metrics against hovering for the same time, the hover's
+// position RMS error, and the end-to-end latency from mocap frame to CRTP packet.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "commands.hpp"
+#include "pogo/dds/endpoints.hpp"
+#include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/msg/ControlCommandPubSubTypes.h"
+#include "pogo/msg/EmulatorTruthPubSubTypes.h"
+#include "pogo/msg/GoalPubSubTypes.h"
+#include "pogo/msg/RadioLinkStatusPubSubTypes.h"
+#include "pogo/service/convert.hpp"
+
+namespace pogo::cli {
+namespace {
+
+struct MissionArgs {
+  int vehicle = 1;
+  double height_m = 0.3;
+  double hover_s = 8.0;
+  int bounces = 5;
+  int domain = 0;
+  double timeout_s = 120.0;
+};
+
+struct Sample {
+  double t_s;
+  Eigen::Vector3d r;
+  Eigen::Vector3d v;
+  double energy_sum;
+  double energy_norm;
+  double rotor_sum;
+};
+
+class Flight {
+ public:
+  Flight(dds::Participant& p, const MissionArgs& a)
+      : a_(a),
+        truth_(p, std::string(dds::kTruthTopic.name), std::string(dds::kTruthTopic.profile)),
+        commands_(p, std::string(dds::kCommandTopic.name), std::string(dds::kCommandTopic.profile)),
+        radio_(p, std::string(dds::kRadioStatusTopic.name), std::string(dds::kRadioStatusTopic.profile)),
+        goals_(p, std::string(dds::kGoalTopic.name), std::string(dds::kGoalTopic.profile)) {
+    trigger_.attach(truth_.data_condition());
+  }
+
+  void goal(graph::GoalMode mode) {
+    graph::Goal g;
+    g.vehicle_id = static_cast<graph::VehicleId>(a_.vehicle);
+    g.stamp_ns = dds::graph_now_ns();
+    g.position_m = Eigen::Vector3d(0.0, 0.0, a_.height_m);
+    g.mode = mode;
+    goals_.write(service::to_msg(g));
+  }
+
+  /// Waits for the next truth sample of our vehicle; throws on shutdown or the overall timeout.
+  const Sample& next() {
+    while (true) {
+      if (dds::Shutdown::requested()) throw std::runtime_error("interrupted");
+      if (elapsed() > a_.timeout_s) throw std::runtime_error("the mission took longer than " + std::to_string(a_.timeout_s) + " s");
+      trigger_.wait(0.2);
+      drain_side_topics();
+      for (const auto& m : truth_.take_all()) {
+        if (m.vehicle_id() != a_.vehicle) continue;
+        const auto& f = m.rotor_force_n();
+        last_ = Sample{static_cast<double>(m.stamp_ns()) * 1e-9,
+                       {m.position_m().x(), m.position_m().y(), m.position_m().z()},
+                       {m.velocity_mps().x(), m.velocity_mps().y(), m.velocity_mps().z()},
+                       m.energy_sum_ns(), m.energy_norm_ns(), f[0] + f[1] + f[2] + f[3]};
+        have_ = true;
+      }
+      if (have_) {
+        have_ = false;
+        return last_;
+      }
+    }
+  }
+
+  int drops() const { return drops_; }
+  int phase() const { return phase_; }
+  std::vector<std::uint32_t>& latencies() { return latency_us_; }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  void drain_side_topics() {
+    for (const auto& c : commands_.take_all()) {
+      if (c.vehicle_id() != a_.vehicle) continue;
+      const int ph = static_cast<int>(c.phase());
+      if (ph == 1 && phase_ != 1) ++drops_;  // entering DESCEND
+      phase_ = ph;
+    }
+    for (const auto& s : radio_.take_all()) {
+      if (s.vehicle_id() != a_.vehicle) continue;
+      latency_us_.insert(latency_us_.end(), s.latency_us().begin(), s.latency_us().end());
+    }
+  }
+
+  MissionArgs a_;
+  dds::Reader<msg::EmulatorTruthPubSubType> truth_;
+  dds::Reader<msg::ControlCommandPubSubType> commands_;
+  dds::Reader<msg::RadioLinkStatusPubSubType> radio_;
+  dds::Writer<msg::GoalPubSubType> goals_;
+  dds::Trigger trigger_;
+  Sample last_{};
+  bool have_ = false;
+  int drops_ = 0;
+  int phase_ = 0;
+  std::vector<std::uint32_t> latency_us_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+double percentile(std::vector<std::uint32_t> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1), std::floor(q * static_cast<double>(v.size()))))];
+}
+
+int fly(const MissionArgs& a) {
+  dds::Shutdown::install();
+  dds::DdsConfig cfg;
+  cfg.domain_id = a.domain;
+  dds::Participant participant(cfg);
+  Flight f(participant, a);
+  const Eigen::Vector3d goal(0.0, 0.0, a.height_m);
+  std::cerr << "mission: waiting for the emulator\n";
+  f.next();
+
+  std::cerr << "mission: take-off to " << a.height_m << " m and hover\n";
+  f.goal(graph::GoalMode::kHover);
+  double settled_since = -1.0;
+  for (Sample s = f.next();; s = f.next()) {
+    const bool close = (s.r - goal).norm() < 0.05 && s.v.norm() < 0.1;
+    if (!close) settled_since = -1.0;
+    if (close && settled_since < 0.0) settled_since = s.t_s;
+    if (close && s.t_s - settled_since > 2.0) break;
+  }
+  Sample h0 = f.next();
+  double sq = 0.0;
+  int n = 0;
+  Sample h1 = h0;
+  while (h1.t_s - h0.t_s < a.hover_s) {
+    h1 = f.next();
+    sq += (h1.r - goal).squaredNorm();
+    ++n;
+  }
+  const double hover_rms = std::sqrt(sq / std::max(n, 1));
+  const double hover_t = h1.t_s - h0.t_s;
+  const double rate_sum = (h1.energy_sum - h0.energy_sum) / hover_t;
+  const double rate_norm = (h1.energy_norm - h0.energy_norm) / hover_t;
+
+  std::cerr << "mission: bounce " << a.bounces << " times\n";
+  const int drops_before = f.drops();
+  f.goal(graph::GoalMode::kBounce);
+  Sample b0 = f.next();
+  // From the first drop to the start of the drop after the last counted bounce: whole bounce cycles.
+  while (f.drops() == drops_before) b0 = f.next();
+  Sample b1 = b0;
+  while (f.drops() - drops_before <= a.bounces) b1 = f.next();
+  const double bounce_t = b1.t_s - b0.t_s;
+  const double bounce_sum = b1.energy_sum - b0.energy_sum;
+  const double bounce_norm = b1.energy_norm - b0.energy_norm;
+
+  std::cerr << "mission: land\n";
+  f.goal(graph::GoalMode::kLand);
+  for (Sample s = f.next(); !(s.rotor_sum < 1e-6 && s.r.z() < 0.05); s = f.next()) {
+  }
+  f.next();  // one more status window of latencies
+  auto& lat = f.latencies();
+  nlohmann::ordered_json j;
+  j["bounces"] = a.bounces;
+  j["bounce_time_s"] = bounce_t;
+  j["energy_sum_bounce_ns"] = bounce_sum;
+  j["energy_sum_hover_same_time_ns"] = rate_sum * bounce_t;
+  j["energy_norm_bounce_ns"] = bounce_norm;
+  j["energy_norm_hover_same_time_ns"] = rate_norm * bounce_t;
+  j["saving_sum"] = 1.0 - bounce_sum / (rate_sum * bounce_t);
+  j["saving_norm"] = 1.0 - bounce_norm / (rate_norm * bounce_t);
+  j["hover_rms_error_m"] = hover_rms;
+  j["latency_samples"] = lat.size();
+  j["latency_p50_us"] = percentile(lat, 0.5);
+  j["latency_p99_us"] = percentile(lat, 0.99);
+  j["latency_max_us"] = percentile(lat, 1.0);
+  std::printf("\nPogoDrone emulated flight: %d bounces from %.2f m in %.1f s\n", a.bounces, a.height_m, bounce_t);
+  std::printf("  energy, eq. 7 (integral of sum f_i): bounce %.3f N s, hover for the same time %.3f N s: saving %.1f %%\n",
+              bounce_sum, rate_sum * bounce_t, 100.0 * j["saving_sum"].get<double>());
+  std::printf("  energy, integral of |f|:             bounce %.3f N s, hover for the same time %.3f N s: saving %.1f %%\n",
+              bounce_norm, rate_norm * bounce_t, 100.0 * j["saving_norm"].get<double>());
+  std::printf("  hover position RMS error: %.1f mm over %.0f s\n", 1000.0 * hover_rms, hover_t);
+  std::printf("  end-to-end latency (mocap frame at the bridge to CRTP packet out), %zu commands: p50 %.0f us, p99 %.0f us, max %.0f us\n",
+              lat.size(), percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0));
+  std::printf("%s\n", j.dump().c_str());
+  return 0;
+}
+
+}  // namespace
+
+Runner add_mission_command(CLI::App& app) {
+  auto a = std::make_shared<MissionArgs>();
+  CLI::App* sub = app.add_subcommand("mission", "Fly take-off, hover, bounces and landing through a running graph; print the summary");
+  sub->add_option("--vehicle", a->vehicle, "vehicle id")->check(CLI::Range(0, 65535))->capture_default_str();
+  sub->add_option("--height", a->height_m, "hover and drop height [m]")->check(CLI::Range(0.1, 2.0))->capture_default_str();
+  sub->add_option("--hover-s", a->hover_s, "seconds of steady hover measured")->check(CLI::Range(1.0, 120.0))->capture_default_str();
+  sub->add_option("--bounces", a->bounces, "bounces to fly")->check(CLI::Range(1, 100))->capture_default_str();
+  sub->add_option("--timeout", a->timeout_s, "give up after S seconds")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
+  return [a] { return fly(*a); };
+}
+
+}  // namespace pogo::cli

@@ -1,0 +1,167 @@
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "commands.hpp"
+#include "pogo/dds/endpoints.hpp"
+#include "pogo/dds/raw_reader.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/msg/ControlCommandPubSubTypes.h"
+#include "pogo/msg/EmulatorControlPubSubTypes.h"
+#include "pogo/msg/EmulatorTruthPubSubTypes.h"
+#include "pogo/msg/GoalPubSubTypes.h"
+#include "pogo/msg/MocapPosePubSubTypes.h"
+#include "pogo/msg/RadioLinkStatusPubSubTypes.h"
+#include "pogo/msg/ServiceStatusPubSubTypes.h"
+#include "pogo/msg/VehicleStatePubSubTypes.h"
+
+namespace pogo::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json j(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+ordered_json j(const msg::Quaternion& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+ordered_json j(const msg::Provenance& p) {
+  return {{"stamp_ns", p.stamp_ns()}, {"mocap_stamp_ns", p.mocap_stamp_ns()}, {"mocap_frame", p.mocap_frame()}};
+}
+ordered_json j(const msg::MocapPose& m) {
+  return {{"vehicle_id", m.vehicle_id()}, {"time", j(m.time())}, {"position_m", j(m.position_m())},
+          {"attitude", j(m.attitude())}, {"mean_error_m", m.mean_error_m()}, {"tracking_valid", m.tracking_valid()}};
+}
+ordered_json j(const msg::VehicleState& m) {
+  return {{"vehicle_id", m.vehicle_id()}, {"time", j(m.time())}, {"position_m", j(m.position_m())},
+          {"velocity_mps", j(m.velocity_mps())}, {"attitude", j(m.attitude())},
+          {"angular_velocity_radps", j(m.angular_velocity_radps())}, {"validity", static_cast<int>(m.validity())}};
+}
+ordered_json j(const msg::ControlCommand& m) {
+  return {{"vehicle_id", m.vehicle_id()}, {"time", j(m.time())}, {"kind", static_cast<int>(m.kind())},
+          {"thrust_n", m.thrust_n()}, {"roll_rad", m.roll_rad()}, {"pitch_rad", m.pitch_rad()}, {"yaw_rad", m.yaw_rad()},
+          {"yaw_rate_radps", m.yaw_rate_radps()}, {"phase", static_cast<int>(m.phase())}};
+}
+ordered_json j(const msg::Goal& m) {
+  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"position_m", {m.x_m(), m.y_m(), m.z_m()}},
+          {"yaw_rad", m.yaw_rad()}, {"mode", static_cast<int>(m.mode())}};
+}
+ordered_json j(const msg::RadioLinkStatus& m) {
+  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"uri", m.uri()}, {"sent", m.sent()},
+          {"acked", m.acked()}, {"retries", m.retries()}, {"lost", m.lost()}, {"received", m.received()},
+          {"link_lost", m.link_lost()}, {"command_age_s", m.command_age_s()}, {"stop_setpoints", m.stop_setpoints()}};
+}
+ordered_json j(const msg::EmulatorTruth& m) {
+  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"position_m", j(m.position_m())},
+          {"velocity_mps", j(m.velocity_mps())}, {"attitude", j(m.attitude())}, {"contact", m.contact()},
+          {"spring_length_m", m.spring_length_m()}, {"spring_force_n", m.spring_force_n()},
+          {"rotor_force_n", m.rotor_force_n()}, {"energy_sum_ns", m.energy_sum_ns()},
+          {"energy_norm_ns", m.energy_norm_ns()}, {"touchdowns", m.touchdowns()}};
+}
+ordered_json j(const msg::EmulatorControl& m) {
+  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"action", static_cast<int>(m.action())}};
+}
+ordered_json j(const msg::ServiceStatus& m) {
+  return {{"service", m.service()}, {"stamp_ns", m.stamp_ns()}, {"heartbeat", m.heartbeat()},
+          {"trigger_rate_hz", m.trigger_rate_hz()}, {"samples_in", m.samples_in()}, {"samples_out", m.samples_out()},
+          {"deadline_misses", m.deadline_misses()}, {"rejected", m.rejected()}, {"errors", m.errors()},
+          {"last_error", m.last_error()}};
+}
+
+template <class PubSub>
+int echo(dds::Participant& p, const dds::TopicInfo& t, int count, double duration_s) {
+  dds::Reader<PubSub> reader(p, std::string(t.name), std::string(t.profile));
+  dds::Trigger trigger;
+  trigger.attach(reader.data_condition());
+  int seen = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+  while ((count <= 0 || seen < count) && (duration_s <= 0 || std::chrono::steady_clock::now() < end)) {
+    if (trigger.wait(0.1) == dds::Trigger::Wake::kShutdown) break;
+    for (const auto& s : reader.take_all()) {
+      std::cout << j(s).dump() << "\n" << std::flush;
+      if (count > 0 && ++seen >= count) break;
+    }
+  }
+  return 0;
+}
+
+int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
+  dds::RawReader reader(p, std::string(t.name), std::string(t.type), true, std::string(t.profile));
+  dds::Trigger trigger;
+  trigger.attach(reader.data_condition());
+  const auto start = std::chrono::steady_clock::now();
+  auto window = start;
+  std::size_t n = 0, bytes = 0, total = 0;
+  while (duration_s <= 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(duration_s)) {
+    if (trigger.wait(0.1) == dds::Trigger::Wake::kShutdown) break;
+    for (const auto& s : reader.take_all()) {
+      ++n;
+      ++total;
+      bytes += s.cdr.size();
+    }
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - window).count();
+    if (dt >= 1.0) {
+      std::cout << t.name << ": " << std::fixed << std::setprecision(1) << static_cast<double>(n) / dt << " Hz, "
+                << (n ? bytes / n : 0) << " B per sample\n" << std::flush;
+      n = bytes = 0;
+      window = std::chrono::steady_clock::now();
+    }
+  }
+  return total > 0 ? 0 : 1;
+}
+
+const dds::TopicInfo& find(const std::string& name) {
+  for (const auto& t : dds::kAllTopics) {
+    if (t.name == name) return t;
+  }
+  throw std::invalid_argument("unknown topic '" + name + "' (see pogo topic list)");
+}
+
+struct TopicArgs {
+  std::string verb;
+  std::string topic;
+  int count = 0;
+  double duration_s = 0.0;
+  int domain = 0;
+};
+
+}  // namespace
+
+Runner add_topic_command(CLI::App& app) {
+  auto a = std::make_shared<TopicArgs>();
+  CLI::App* sub = app.add_subcommand("topic", "List the graph's topics, print their samples, measure their rates");
+  sub->add_option("verb", a->verb, "list, echo or hz")->required()->check(CLI::IsMember({"list", "echo", "hz"}));
+  sub->add_option("topic", a->topic, "topic name (echo, hz)");
+  sub->add_option("-n,--count", a->count, "echo: stop after N samples");
+  sub->add_option("--duration", a->duration_s, "stop after S seconds")->check(CLI::NonNegativeNumber);
+  sub->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
+  return [a] {
+    if (a->verb == "list") {
+      for (const auto& t : dds::kAllTopics) {
+        std::cout << std::left << std::setw(24) << t.name << std::setw(30) << t.type << t.profile << "\n";
+      }
+      return 0;
+    }
+    if (a->topic.empty()) throw std::invalid_argument("topic " + a->verb + " needs a topic name");
+    const dds::TopicInfo& t = find(a->topic);
+    dds::Shutdown::install();
+    dds::DdsConfig cfg;
+    cfg.domain_id = a->domain;
+    dds::Participant p(cfg);
+    if (a->verb == "hz") return hz(p, t, a->duration_s);
+    const std::string type(t.type);
+    if (type == "pogo::msg::MocapPose") return echo<msg::MocapPosePubSubType>(p, t, a->count, a->duration_s);
+    if (type == "pogo::msg::VehicleState") return echo<msg::VehicleStatePubSubType>(p, t, a->count, a->duration_s);
+    if (type == "pogo::msg::ControlCommand") return echo<msg::ControlCommandPubSubType>(p, t, a->count, a->duration_s);
+    if (type == "pogo::msg::Goal") return echo<msg::GoalPubSubType>(p, t, a->count, a->duration_s);
+    if (type == "pogo::msg::RadioLinkStatus") return echo<msg::RadioLinkStatusPubSubType>(p, t, a->count, a->duration_s);
+    if (type == "pogo::msg::EmulatorTruth") return echo<msg::EmulatorTruthPubSubType>(p, t, a->count, a->duration_s);
+    if (type == "pogo::msg::EmulatorControl") return echo<msg::EmulatorControlPubSubType>(p, t, a->count, a->duration_s);
+    return echo<msg::ServiceStatusPubSubType>(p, t, a->count, a->duration_s);
+  };
+}
+
+}  // namespace pogo::cli
