@@ -10,3 +10,12 @@ gtest_discover_tests(pogo_unit_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(benchmarks)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:pogo>)
+
+# The emulated graph as real processes, under the loopback guard when it is there.
+set(graph_test bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/test_graph.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
+if(POGO_LOOPBACK_GUARD)
+  add_test(NAME graph_integration COMMAND ${POGO_LOOPBACK_GUARD} -- ${graph_test})
+else()
+  add_test(NAME graph_integration COMMAND ${graph_test})
+endif()
+set_tests_properties(graph_integration PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)

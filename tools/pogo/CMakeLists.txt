@@ -5,6 +5,7 @@ add_library(pogo_cli STATIC
   goal_command.cpp
   topic_command.cpp
   mission_command.cpp
+  emulator_command.cpp
   sim_command.cpp
   sweep_command.cpp
   sweep_report.cpp

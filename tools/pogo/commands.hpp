@@ -15,5 +15,6 @@ Runner add_launch_command(CLI::App& app);
 Runner add_goal_command(CLI::App& app);
 Runner add_topic_command(CLI::App& app);
 Runner add_mission_command(CLI::App& app);
+Runner add_emulator_command(CLI::App& app);
 
 }  // namespace pogo::cli

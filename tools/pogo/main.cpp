@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(pogo::cli::add_goal_command);
   add(pogo::cli::add_topic_command);
   add(pogo::cli::add_mission_command);
+  add(pogo::cli::add_emulator_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -8,6 +8,7 @@ Counters& Counters::operator+=(const Counters& o) {
   reinitialised += o.reinitialised;
   gated += o.gated;
   tracking_lost += o.tracking_lost;
+  frozen += o.frozen;
   non_finite += o.non_finite;
   non_unit += o.non_unit;
   repeated += o.repeated;

@@ -37,9 +37,16 @@ VehicleFilter::VehicleFilter(graph::VehicleId id, const EstimatorParams& params)
 
 State VehicleFilter::on_pose(const Pose& pose, StampNs now_ns) {
   if (admit_stamp(pose.time.stamp_ns)) {
+    // Real mocap poses carry noise in every bit; a pose identical to the last one is a frozen stream
+    // (a stalled server or bridge) and is treated as lost tracking, not as a vehicle holding still.
+    const bool frozen = last_measured_ && pose.tracking_valid && pose.position_m == last_measured_->position_m &&
+                        pose.attitude.coeffs() == last_measured_->attitude.coeffs();
     if (!pose.tracking_valid) {
       ++counters_.tracking_lost;
+    } else if (frozen) {
+      ++counters_.frozen;
     } else if (const auto z = admit(pose)) {
+      last_measured_ = pose;
       if (!started_ || elapsed_ns(fused_ns_, seen_ns_) > predict_for_ns_) {
         start(*z, pose.time);
         ++counters_.initialised;

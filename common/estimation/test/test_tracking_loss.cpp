@@ -125,3 +125,32 @@ TEST(TrackingLossEdge, AVehicleNeverTrackedIsInvalid) {
 
 }  // namespace
 }  // namespace pogo::estimation
+
+namespace pogo::estimation {
+namespace {
+
+TEST(FrozenStream, IdenticalPosesAreLostTrackingNotAVehicleAtRest) {
+  Estimator est(test::shipped());
+  test::Mocap mocap(test::shipped(), 3);
+  test::Truth still;
+  still.position_m = {0.0, 0.0, 0.3};
+  graph::Pose last;
+  for (int k = 0; k < 60; ++k) {
+    last = mocap.pose(still, k);
+    ASSERT_EQ(est.on_pose(last, test::frame_ns(k)).validity, graph::StateValidity::kValid);
+  }
+  // The stream stalls: the same pose, bit for bit, with fresh stamps.
+  graph::StateValidity v = graph::StateValidity::kValid;
+  int k = 60;
+  for (; k < 120 && v != graph::StateValidity::kInvalid; ++k) {
+    graph::Pose frozen = last;
+    frozen.time = graph::Provenance{test::frame_ns(k), test::frame_ns(k), static_cast<std::uint32_t>(k)};
+    v = est.on_pose(frozen, test::frame_ns(k)).validity;
+  }
+  EXPECT_EQ(v, graph::StateValidity::kInvalid);
+  EXPECT_LE(test::frame_s(k) - test::frame_s(60), test::shipped().predict_for_s + 2.0 / 60.0);
+  EXPECT_GT(est.counters().frozen, 0u);
+}
+
+}  // namespace
+}  // namespace pogo::estimation

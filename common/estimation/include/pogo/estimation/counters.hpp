@@ -12,6 +12,7 @@ struct Counters {
   std::uint64_t reinitialised = 0;  ///< restarted from a pose after reinit_after_rejections - 1 gated ones
   std::uint64_t gated = 0;          ///< rejected by the NIS gate
   std::uint64_t tracking_lost = 0;  ///< tracking_valid = false
+  std::uint64_t frozen = 0;         ///< bit-identical to the last measured pose: a stalled mocap stream
   std::uint64_t non_finite = 0;     ///< a NaN or infinity in the position, attitude or mean error
   std::uint64_t non_unit = 0;       ///< attitude norm further than quaternion_norm_tolerance from 1
   std::uint64_t repeated = 0;       ///< same stamp as the previous pose (a resent frame): ignored
@@ -24,7 +25,7 @@ struct Counters {
                                    ///< counted by what happened to it next)
 
   std::uint64_t poses() const {
-    return fused + initialised + reinitialised + gated + tracking_lost + non_finite + non_unit + repeated +
+    return fused + initialised + reinitialised + gated + tracking_lost + frozen + non_finite + non_unit + repeated +
            out_of_order + refused;
   }
   Counters& operator+=(const Counters& o);

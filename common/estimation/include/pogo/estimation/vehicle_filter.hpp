@@ -53,6 +53,7 @@ class VehicleFilter {
   AttitudeFilter attitude_;
 
   bool started_ = false;         // the halves hold an estimate
+  std::optional<graph::Pose> last_measured_;  // to tell a stalled stream from a vehicle at rest
   graph::StampNs fused_ns_ = 0;  // stamp of the pose the estimate is at
   graph::Provenance fused_from_;
   bool seen_ = false;            // a pose with an in-order stamp has arrived

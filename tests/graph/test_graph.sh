@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# The emulated graph as real processes on loopback: hover within 5 cm RMS, bounces that come back into
+# the sphere, the radio bridge stopping the motors when the controller dies, and the estimator and the
+# controller reacting to frozen mocap. Usage: test_graph.sh BIN_DIR DEPLOY_DIR
+set -euo pipefail
+bin="$1"
+deploy="$2"
+work="$(mktemp -d)"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
+  sleep 1
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "--- $f" >&2; tail -15 "$f" >&2; done; exit 1; }
+
+# A domain and ports of our own, so that a demo or another test run on this host does not cross-talk.
+domain=$((30 + $$ % 150))
+natnet=$((21000 + ($$ % 3000) * 3))
+crtp=$((natnet + 1))
+common=(--domain "$domain")
+start() {
+  local name="$1"; shift
+  "$bin/$name" "${common[@]}" "$@" >"$work/$name.log" 2>&1 &
+  pids+=($!)
+  eval "pid_${name//-/_}=$!"
+}
+py() { python3 -c "$1"; }
+
+start pogo-emulator --config "$deploy/emulator_params.yaml" --natnet-port "$natnet" --natnet-data-port $((natnet + 2)) \
+  --set vehicles.crtp_base_port="$crtp"
+sleep 0.5
+start pogo-mocap-bridge --config "$deploy/mocap_bridge.yaml" --set natnet.command_port="$natnet"
+start pogo-estimator --config "$deploy/estimator.yaml"
+start pogo-controller --config "$deploy/controller.yaml"
+start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp"
+
+# 1. Take-off, hover, three bounces, landing.
+"$bin/pogo" mission --domain "$domain" --bounces 3 --hover-s 5 --timeout 90 >"$work/mission.out" 2>"$work/mission.log" \
+  || fail "the mission did not complete"
+summary="$(tail -1 "$work/mission.out")"
+py "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0.05, d; assert d['bounce_time_s'] < 20.0, d; print('hover RMS %.1f mm, 3 bounces in %.1f s, saving %.1f %%' % (1000*d['hover_rms_error_m'], d['bounce_time_s'], 100*d['saving_sum']))" \
+  || fail "mission figures out of bounds: $summary"
+
+hover() {
+  # A landed pogo stick tips over once its motors stop, so every new flight starts from the stand.
+  "$bin/pogo" emulator reset --domain "$domain" >/dev/null || fail "emulator reset not taken"
+  "$bin/pogo" goal --domain "$domain" --mode hover --z 0.3 >/dev/null || fail "goal not taken"
+  "$bin/pogo" topic echo pogo/emulator/truth --domain "$domain" --duration 12 >"$work/truth_hover.json" &
+  local echo_pid=$!
+  sleep 8
+  kill -INT $echo_pid 2>/dev/null || true
+  wait $echo_pid 2>/dev/null || true
+  py "import json; d=[json.loads(l) for l in open('$work/truth_hover.json')]; z=d[-1]['position_m'][2]; assert abs(z-0.3) < 0.05, z" \
+    || fail "the vehicle did not hover again"
+}
+
+# 2. The controller dies in a hover: the radio bridge must stop the motors within 100 ms.
+hover
+"$bin/pogo" topic echo pogo/emulator/truth --domain "$domain" --duration 8 >"$work/truth_kill.json" &
+echo_pid=$!
+sleep 5  # a new participant takes a few seconds to discover the graph
+killed_ns=$(date +%s%N)
+kill -KILL "$pid_pogo_controller"
+wait $echo_pid || true
+py "
+import json
+d=[json.loads(l) for l in open('$work/truth_kill.json')]
+before=[x for x in d if $killed_ns - 5e8 < x['stamp_ns'] <= $killed_ns]
+assert len(before) > 10 and all(sum(x['rotor_force_n']) > 0.1 for x in before), 'no hover seen before the kill'
+after=[x for x in d if x['stamp_ns'] > $killed_ns]
+off=[x for x in after if sum(x['rotor_force_n']) == 0.0]
+assert off, 'motors never stopped'
+delay=(off[0]['stamp_ns']-$killed_ns)*1e-9
+# 100 ms of staleness, then one mocap period (16.7 ms) of truth sampling, plus scheduling slack.
+assert delay < 0.160, delay
+print('motors stopped %.0f ms after the controller was killed' % (1000*delay))
+" || fail "motors did not stop in time after the controller died"
+
+# 3. Frozen mocap in a hover: the estimator marks the state invalid, the controller takes its safe action.
+start pogo-controller --config "$deploy/controller.yaml"
+sleep 1
+hover
+"$bin/pogo" topic echo pogo/state --domain "$domain" --duration 7 >"$work/state.json" &
+state_pid=$!
+"$bin/pogo" topic echo pogo/command --domain "$domain" --duration 7 >"$work/command.json" &
+command_pid=$!
+sleep 4  # discovery of the two echo participants
+"$bin/pogo" emulator freeze-mocap --domain "$domain" >/dev/null || fail "emulator control not taken"
+wait $state_pid || true
+wait $command_pid || true
+py "
+import json
+s=[json.loads(l)['validity'] for l in open('$work/state.json')]
+c=[json.loads(l)['kind'] for l in open('$work/command.json')]
+assert 0 in s and 2 in s, ('states', sorted(set(s)))
+assert 1 in c, ('commands', sorted(set(c)))
+print('frozen mocap: state invalid, safe level then stop (%s)' % ('stop seen' if 2 in c else 'still levelling'))
+" || fail "frozen mocap was not handled"
+echo "graph: 3 passed, 0 failed"
