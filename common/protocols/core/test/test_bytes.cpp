@@ -47,6 +47,16 @@ TEST(Bytes, CstringNeedsItsTerminatorWithinTheLimit) {
   EXPECT_TRUE(ByteReader(long_name).cstring(s, 3));
 }
 
+TEST(Bytes, EmptyBuffersAreHandledWithoutTouchingTheirStorage) {
+  // A default span has a null data pointer: found by libFuzzer under UBSan (memchr on null).
+  ByteReader empty{std::span<const std::uint8_t>{}};
+  std::string s;
+  EXPECT_FALSE(empty.cstring(s, 8));
+  ByteReader again{std::span<const std::uint8_t>{}};
+  EXPECT_TRUE(again.bytes(std::span<std::uint8_t>{}));
+  EXPECT_TRUE(again.skip(0));
+}
+
 TEST(Bytes, PatchRewritesALengthField) {
   ByteWriter w;
   w.le<std::uint16_t>(0).le<std::uint16_t>(0).zeros(5);

@@ -40,6 +40,7 @@ class ByteReader {
   }
   bool bytes(std::span<std::uint8_t> out) {
     if (failed_ || out.size() > remaining()) return fail();
+    if (out.empty()) return true;  // an empty span may have no storage at all: no memcpy on null
     std::memcpy(out.data(), data_.data() + pos_, out.size());
     pos_ += out.size();
     return true;
@@ -48,6 +49,7 @@ class ByteReader {
   bool cstring(std::string& out, std::size_t max_len) {
     if (failed_) return false;
     const std::size_t limit = std::min(remaining(), max_len + 1);
+    if (limit == 0) return fail();  // nothing left (the buffer may even be null): no terminator
     const auto* start = data_.data() + pos_;
     const void* nul = std::memchr(start, 0, limit);
     if (nul == nullptr) return fail();
