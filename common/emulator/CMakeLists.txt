@@ -11,7 +11,7 @@ add_library(pogo_emulator_core
   src/mocap.cpp
   src/emulator_params.cpp)
 target_include_directories(pogo_emulator_core PUBLIC include)
-target_link_libraries(pogo_emulator_core PUBLIC
+target_link_libraries(pogo_emulator_core PUBLIC pogo_crazyflie
   pogo_model pogo_control pogo_sim pogo_config pogo_crtp pogo_natnet pogo_graph_types Eigen3::Eigen yaml-cpp)
 
 add_executable(pogo_emulator_tests

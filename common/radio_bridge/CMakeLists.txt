@@ -5,7 +5,7 @@ add_library(pogo_radio_bridge src/thrust_curve.cpp src/params.cpp src/link_summa
 target_include_directories(pogo_radio_bridge PUBLIC include)
 # Only pogo::link::LinkStats (plain data) is used: its header, not the library that drives radios.
 target_include_directories(pogo_radio_bridge PUBLIC $<TARGET_PROPERTY:pogo_link,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(pogo_radio_bridge PUBLIC pogo_crtp pogo_graph_types pogo_config)
+target_link_libraries(pogo_radio_bridge PUBLIC pogo_crazyflie pogo_crtp pogo_graph_types pogo_config)
 
 add_executable(pogo_radio_bridge_tests
   test/test_thrust_curve.cpp

@@ -1,4 +1,5 @@
 #include "pogo/flight_control/flight_controller.hpp"
+#include "pogo/graph/stamps.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,16 +18,8 @@ using graph::StampNs;
 // A rotation whose quaternion is this far from unit norm came from a bug or a corrupt sample.
 constexpr double kUnitQuaternionTolerance = 1e-3;
 
-std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
-
-// a - b, saturated: stamps come from other processes, and no stamp may make the arithmetic undefined.
-std::int64_t diff_ns(StampNs a, StampNs b) {
-  std::int64_t d = 0;
-  if (__builtin_sub_overflow(a, b, &d)) {
-    return a > b ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
-  }
-  return d;
-}
+using graph::diff_ns;
+using graph::to_ns;
 
 bool known_mode(GoalMode m) {
   switch (m) {

@@ -1,6 +1,6 @@
 #include "pogo/radio_bridge/link_summary.hpp"
 
-#include "stamps.hpp"
+#include "pogo/graph/stamps.hpp"
 
 namespace pogo::radio_bridge {
 namespace {
@@ -15,7 +15,7 @@ LinkSummary LinkSummariser::summarise(graph::StampNs now_ns, const link::LinkSta
   if (previous_ && now_ns > previous_->stamp_ns) {
     const link::LinkStats& before = previous_->stats;
     const bool reset = stats.sent < before.sent;
-    out.window_s = 1e-9 * static_cast<double>(detail::diff_ns(now_ns, previous_->stamp_ns));
+    out.window_s = 1e-9 * static_cast<double>(graph::diff_ns(now_ns, previous_->stamp_ns));
     out.window_sent = reset ? stats.sent : delta(stats.sent, before.sent);
     out.window_lost = reset ? stats.lost : delta(stats.lost, before.lost);
     out.window_retries = reset ? stats.retries : delta(stats.retries, before.retries);

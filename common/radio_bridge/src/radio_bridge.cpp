@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "pogo/crtp/codec.hpp"
-#include "stamps.hpp"
+#include "pogo/graph/stamps.hpp"
 
 namespace pogo::radio_bridge {
 namespace {
 
-using detail::diff_ns;
+using graph::diff_ns;
 using graph::CommandKind;
 
 constexpr double kDegPerRad = 180.0 / M_PI;
@@ -48,8 +48,8 @@ RadioBridge::RadioBridge(const Params& params, graph::VehicleId vehicle)
     : p_(validated(params)),
       vehicle_(vehicle),
       curve_(p_.curve),
-      timeout_ns_(detail::to_ns(p_.command_timeout_s)),
-      pose_period_ns_(detail::to_ns(1.0 / p_.pose_rate_hz)) {}
+      timeout_ns_(graph::to_ns(p_.command_timeout_s)),
+      pose_period_ns_(graph::to_ns(1.0 / p_.pose_rate_hz)) {}
 
 bool RadioBridge::fresh(graph::StampNs now_ns) const {
   return last_command_ns_ && diff_ns(now_ns, *last_command_ns_) < timeout_ns_;

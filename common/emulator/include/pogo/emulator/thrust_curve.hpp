@@ -1,15 +1,17 @@
 #pragma once
 // The Crazyflie 2.1 motor's measured PWM -> thrust curve (facts.md section 3), per motor:
-//   grams(p) = 1.71479058e-9 p^2 + 8.80284482e-5 p - 0.221152097,  p in 0..65535,
+//   grams(p) = a p^2 + b p + c (pogo/crazyflie/thrust_curve.hpp, the one copy), p in 0..65535,
 // clamped at 0 below the zero crossing (p ~ 2460: the propeller spins but lifts nothing).
 // Grams are gram-force (the curve was measured on a scale), so 1 g = 9.80665e-3 N whatever gravity
 // the plant uses.
 
 #include <cstdint>
 
+#include "pogo/crazyflie/thrust_curve.hpp"
+
 namespace pogo::emulator {
 
-inline constexpr double kMaxMotorPwm = 65535.0;
+inline constexpr double kMaxMotorPwm = crazyflie::kPwmMax;
 
 /// The force of one motor at this PWM [N]; PWM outside 0..65535 is clamped first.
 double motor_thrust_n(double pwm);

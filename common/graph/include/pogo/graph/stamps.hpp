@@ -1,14 +1,16 @@
 #pragma once
-// Arithmetic on stamps from other processes: no stamp may make it undefined.
+// Arithmetic on stamps that come from other processes: no stamp may make it undefined.
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-namespace pogo::radio_bridge::detail {
+#include "pogo/graph/samples.hpp"
 
-/// a - b, saturated at the int64 limits.
-inline std::int64_t diff_ns(std::int64_t a, std::int64_t b) {
+namespace pogo::graph {
+
+/// a - b [ns], saturated at the int64 limits.
+inline std::int64_t diff_ns(StampNs a, StampNs b) {
   std::int64_t d = 0;
   if (__builtin_sub_overflow(a, b, &d)) {
     return a > b ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
@@ -16,6 +18,7 @@ inline std::int64_t diff_ns(std::int64_t a, std::int64_t b) {
   return d;
 }
 
+/// Seconds to nanoseconds, rounded.
 inline std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
-}  // namespace pogo::radio_bridge::detail
+}  // namespace pogo::graph
