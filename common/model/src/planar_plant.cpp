@@ -178,10 +178,8 @@ void PlanarPlant::step(const Rotors& command_n, double dt_s) {
     update_contact_report(Input{0.0, 0.0});
     return;
   }
-  for (int i = 0; i < 2; ++i) {
-    const double target = noisy_rotor_force(command_n[i], p_.noise.rotor_sigma, p_.rotor_force_max_n, rng_);
-    rotors_[i] = lag(rotors_[i], target, p_.motor_time_constant_s, dt_s);
-  }
+  produce_rotor_forces(rotors_, command_n, p_.noise.rotor_sigma, p_.rotor_force_max_n, p_.motor_time_constant_s,
+                       dt_s, rng_);
   const Input u{rotors_.sum(), p_.rotor_arm_m * (rotors_[1] - rotors_[0])};
   remaining_ = dt_s;
   for (int events = 0; remaining_ > 0.0 && !crashed_ && events <= kMaxEventsPerStep; ++events) {

@@ -239,10 +239,8 @@ void QuadPlant::step(const Rotors& command_n, double dt_s) {
     update_contact_report(Input{0.0, Eigen::Vector3d::Zero()});
     return;
   }
-  for (int i = 0; i < 4; ++i) {
-    const double target = noisy_rotor_force(command_n[i], p_.noise.rotor_sigma, p_.rotor_force_max_n, rng_);
-    rotors_[i] = lag(rotors_[i], target, p_.motor_time_constant_s, dt_s);
-  }
+  produce_rotor_forces(rotors_, command_n, p_.noise.rotor_sigma, p_.rotor_force_max_n, p_.motor_time_constant_s,
+                       dt_s, rng_);
   const Eigen::Vector4d wrench = mix_ * rotors_;
   const Input u{wrench[0], wrench.tail<3>()};
   remaining_ = dt_s;

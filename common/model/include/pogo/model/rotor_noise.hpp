@@ -31,4 +31,14 @@ double ground_angle(double sigma_rad, GaussianSource& rng);
 /// First-order lag with exact discretisation over dt (time constant 0 = no lag).
 double lag(double current, double target, double time_constant_s, double dt_s);
 
+/// What the motors produce this step for the commanded forces: each through noisy_rotor_force() and
+/// then the first-order lag, in rotor order (so the noise draws are in a fixed order).
+template <class Forces>
+void produce_rotor_forces(Forces& produced_n, const Forces& command_n, double sigma, double max_n,
+                          double time_constant_s, double dt_s, GaussianSource& rng) {
+  for (int i = 0; i < produced_n.size(); ++i) {
+    produced_n[i] = lag(produced_n[i], noisy_rotor_force(command_n[i], sigma, max_n, rng), time_constant_s, dt_s);
+  }
+}
+
 }  // namespace pogo::model
