@@ -31,6 +31,7 @@ struct Vehicle {
   rb::RadioBridge core;
   std::int64_t last_status_ns = 0;
   std::vector<std::uint32_t> latency_us;  // since the last status
+  std::int64_t last_command_ns = 0;       // when the newest command for this vehicle arrived
 };
 
 std::vector<std::string> g_links;  // VEHICLE=URI from the command line
@@ -49,7 +50,7 @@ int run(pogo::service::ServiceContext& ctx) {
     auto link = pogo::link::open_link(spec.substr(eq + 1));
     if (!link) throw std::runtime_error("vehicle " + std::to_string(id) + ": " + link.error().message);
     ctx.log->info("vehicle {}: link {}", id, (*link)->uri());
-    vehicles.emplace(static_cast<VehicleId>(id), Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)), 0, {}});
+    vehicles.emplace(static_cast<VehicleId>(id), Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)), 0, {}, 0});
   }
   dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, std::string(dds::kCommandTopic.name),
                                                             std::string(dds::kCommandTopic.profile));
@@ -80,6 +81,7 @@ int run(pogo::service::ServiceContext& ctx) {
         continue;
       }
       send(it->second, it->second.core.on_command(*c, now));
+      it->second.last_command_ns = now;
       if (c->time.mocap_stamp_ns > 0 && it->second.latency_us.size() < 256) {
         const auto sent = dds::graph_now_ns();
         it->second.latency_us.push_back(static_cast<std::uint32_t>(std::max<std::int64_t>(0, sent - c->time.mocap_stamp_ns) / 1000));
@@ -113,7 +115,8 @@ int run(pogo::service::ServiceContext& ctx) {
         m.lost(ls.lost);
         m.received(ls.received);
         m.link_lost(ls.link_lost);
-        m.command_age_s(st.command_fresh ? 0.0 : params.command_timeout_s);
+        // Seconds since the newest command arrived; -1 before any has.
+        m.command_age_s(v.last_command_ns == 0 ? -1.0 : static_cast<double>(now - v.last_command_ns) * 1e-9);
         m.stop_setpoints(st.counters.stale_stops);
         m.latency_us(v.latency_us);
         v.latency_us.clear();

@@ -28,6 +28,8 @@ start() {
   eval "pid_${name//-/_}=$!"
 }
 py() { python3 -c "$1"; }
+# A new participant (each pogo tool call, a restarted service) takes a few seconds to discover the
+# graph, so the tools are given up to 15 s to find their peer.
 
 start pogo-emulator --config "$deploy/emulator_params.yaml" --natnet-port "$natnet" --natnet-data-port $((natnet + 2)) \
   --set vehicles.crtp_base_port="$crtp"
@@ -46,8 +48,8 @@ py "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0
 
 hover() {
   # A landed pogo stick tips over once its motors stop, so every new flight starts from the stand.
-  "$bin/pogo" emulator reset --domain "$domain" >/dev/null || fail "emulator reset not taken"
-  "$bin/pogo" goal --domain "$domain" --mode hover --z 0.3 >/dev/null || fail "goal not taken"
+  "$bin/pogo" emulator reset --domain "$domain" --wait 15 >/dev/null || fail "emulator reset not taken"
+  "$bin/pogo" goal --domain "$domain" --mode hover --z 0.3 --wait 15 >/dev/null || fail "goal not taken"
   "$bin/pogo" topic echo pogo/emulator/truth --domain "$domain" --duration 12 >"$work/truth_hover.json" &
   local echo_pid=$!
   sleep 8
@@ -88,7 +90,7 @@ state_pid=$!
 "$bin/pogo" topic echo pogo/command --domain "$domain" --duration 7 >"$work/command.json" &
 command_pid=$!
 sleep 4  # discovery of the two echo participants
-"$bin/pogo" emulator freeze-mocap --domain "$domain" >/dev/null || fail "emulator control not taken"
+"$bin/pogo" emulator freeze-mocap --domain "$domain" --wait 15 >/dev/null || fail "emulator control not taken"
 wait $state_pid || true
 wait $command_pid || true
 py "

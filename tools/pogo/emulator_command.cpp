@@ -18,6 +18,7 @@ struct EmulatorArgs {
   std::vector<double> dv{0.0, 0.0, 0.0};
   std::vector<double> dw{0.0, 0.0, 0.0};
   int domain = 0;
+  double wait_s = 3.0;
 };
 
 }  // namespace
@@ -32,6 +33,7 @@ Runner add_emulator_command(CLI::App& app) {
   sub->add_option("--dv", a->dv, "push: velocity change [m/s], world x y z")->expected(3);
   sub->add_option("--dw", a->dw, "push: angular-rate change [rad/s], body x y z")->expected(3);
   sub->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
+  sub->add_option("--wait", a->wait_s, "seconds to wait for the emulator to be discovered")->check(CLI::NonNegativeNumber)->capture_default_str();
   return [a] {
     msg::EmulatorControl c;
     c.vehicle_id(static_cast<std::uint16_t>(a->vehicle));
@@ -50,7 +52,7 @@ Runner add_emulator_command(CLI::App& app) {
     dds::Participant participant(cfg);
     dds::Writer<msg::EmulatorControlPubSubType> writer(participant, std::string(dds::kEmulatorControlTopic.name),
                                                        std::string(dds::kEmulatorControlTopic.profile));
-    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(a->wait_s);
     while (writer.matched() == 0 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (writer.matched() == 0) {
       std::cerr << "pogo: error: no emulator is running\n";
