@@ -29,7 +29,7 @@ using nlohmann::ordered_json;
 ordered_json j(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 ordered_json j(const msg::Quaternion& q) { return {q.x(), q.y(), q.z(), q.w()}; }
 ordered_json j(const msg::Provenance& p) {
-  return {{"stamp_ns", p.stamp_ns()}, {"mocap_stamp_ns", p.mocap_stamp_ns()}, {"mocap_frame", p.mocap_frame()}};
+  return {{"stamp_ns", p.stamp_ns()}, {"mocap_stamp_ns", p.mocap_stamp_ns()}, {"mocap_frame", p.mocap_frame()}, {"trigger_stamp_ns", p.trigger_stamp_ns()}};
 }
 ordered_json j(const msg::MocapPose& m) {
   return {{"vehicle_id", m.vehicle_id()}, {"time", j(m.time())}, {"position_m", j(m.position_m())},
@@ -43,7 +43,7 @@ ordered_json j(const msg::VehicleState& m) {
 ordered_json j(const msg::ControlCommand& m) {
   return {{"vehicle_id", m.vehicle_id()}, {"time", j(m.time())}, {"kind", static_cast<int>(m.kind())},
           {"thrust_n", m.thrust_n()}, {"roll_rad", m.roll_rad()}, {"pitch_rad", m.pitch_rad()}, {"yaw_rad", m.yaw_rad()},
-          {"yaw_rate_radps", m.yaw_rate_radps()}, {"phase", static_cast<int>(m.phase())}};
+          {"yaw_rate_radps", m.yaw_rate_radps()}, {"phase", static_cast<int>(m.phase())}, {"goal_stamp_ns", m.goal_stamp_ns()}};
 }
 ordered_json j(const msg::Goal& m) {
   return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"position_m", {m.x_m(), m.y_m(), m.z_m()}},

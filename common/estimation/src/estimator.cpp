@@ -11,7 +11,7 @@ graph::State Estimator::on_pose(const graph::Pose& pose, graph::StampNs now_ns) 
       ++refused_;
       graph::State s;
       s.vehicle_id = pose.vehicle_id;
-      s.time = graph::Provenance{now_ns, pose.time.mocap_stamp_ns, pose.time.mocap_frame};
+      s.time = graph::Provenance{now_ns, pose.time.mocap_stamp_ns, pose.time.mocap_frame, pose.time.stamp_ns};
       return s;
     }
     it = vehicles_.emplace(pose.vehicle_id, VehicleFilter(pose.vehicle_id, params_)).first;

@@ -55,7 +55,9 @@ State VehicleFilter::on_pose(const Pose& pose, StampNs now_ns) {
       }
     }
   }
-  return state_at(seen_ns_, now_ns, pose.time);
+  State s = state_at(seen_ns_, now_ns, pose.time);
+  s.time.trigger_stamp_ns = pose.time.stamp_ns;
+  return s;
 }
 
 std::optional<State> VehicleFilter::stale_state(StampNs now_ns) const {

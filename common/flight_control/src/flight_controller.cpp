@@ -162,6 +162,8 @@ Command FlightController::make(CommandKind kind, StampNs now_ns, const graph::Pr
   c.time.stamp_ns = now_ns;
   c.time.mocap_stamp_ns = from.mocap_stamp_ns;
   c.time.mocap_frame = from.mocap_frame;
+  c.time.trigger_stamp_ns = from.stamp_ns;
+  c.goal_stamp_ns = goal_ ? goal_->stamp_ns : 0;
   c.kind = kind;
   c.phase = logic_.phase();
   return c;

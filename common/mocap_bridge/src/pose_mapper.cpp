@@ -106,7 +106,7 @@ std::vector<graph::Pose> PoseMapper::finish(std::map<graph::VehicleId, graph::Po
       p.tracking_valid = false;
     }
     if (!p.tracking_valid) ++stats_.lost;
-    p.time = graph::Provenance{arrival_ns, arrival_ns, frame};
+    p.time = graph::Provenance{arrival_ns, arrival_ns, frame, arrival_ns};
     if (p.tracking_valid) last_[b.vehicle_id] = p;
     out.push_back(p);
   }

@@ -36,10 +36,11 @@ msg::Provenance prov(const graph::Provenance& p) {
   m.stamp_ns(p.stamp_ns);
   m.mocap_stamp_ns(p.mocap_stamp_ns);
   m.mocap_frame(p.mocap_frame);
+  m.trigger_stamp_ns(p.trigger_stamp_ns);
   return m;
 }
 
-graph::Provenance prov(const msg::Provenance& m) { return {m.stamp_ns(), m.mocap_stamp_ns(), m.mocap_frame()}; }
+graph::Provenance prov(const msg::Provenance& m) { return {m.stamp_ns(), m.mocap_stamp_ns(), m.mocap_frame(), m.trigger_stamp_ns()}; }
 
 bool finite(std::initializer_list<double> values) {
   for (double v : values) {
@@ -109,6 +110,7 @@ msg::ControlCommand to_msg(const graph::Command& c) {
   m.yaw_rad(c.yaw_rad);
   m.yaw_rate_radps(c.yaw_rate_radps);
   m.phase(static_cast<msg::BhcPhase>(c.phase));
+  m.goal_stamp_ns(c.goal_stamp_ns);
   return m;
 }
 
@@ -129,6 +131,7 @@ std::optional<graph::Command> from_msg(const msg::ControlCommand& m) {
   c.yaw_rad = m.yaw_rad();
   c.yaw_rate_radps = m.yaw_rate_radps();
   c.phase = static_cast<control::Phase>(phase);
+  c.goal_stamp_ns = m.goal_stamp_ns();
   return c;
 }
 

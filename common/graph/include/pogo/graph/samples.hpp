@@ -22,6 +22,7 @@ struct Provenance {
   StampNs stamp_ns = 0;        ///< when this sample was made
   StampNs mocap_stamp_ns = 0;  ///< when the mocap frame it derives from arrived at the mocap bridge
   std::uint32_t mocap_frame = 0;
+  StampNs trigger_stamp_ns = 0;  ///< the input sample whose arrival made this one; 0: made by a watchdog
 };
 
 /// One rigid body of one mocap frame, in the Z-up world frame.
@@ -68,6 +69,7 @@ struct Command {
   double yaw_rad = 0.0;         ///< the heading the yaw rate steers to (for logs)
   double yaw_rate_radps = 0.0;
   control::Phase phase = control::Phase::kHover;
+  StampNs goal_stamp_ns = 0;  ///< the goal in force when this command was made; 0: none yet
 };
 
 enum class GoalMode : std::uint8_t {
