@@ -5,10 +5,19 @@
 graph: emulator
 grace_period_s: 3
 processes:
+  # First, then the cores, then the emulator whose poses start the data flow: every subscription is
+  # matched before the first pose, so the recording holds each core's whole input history (pogo replay
+  # needs it). Every topic to runs/<POGO_RUN_NAME or start time>.mcap
+  # (deploy/recorder.yaml). Not required: a full disk mid-flight ends the recording, not the flight;
+  # a recorder that cannot start at all keeps the graph from starting.
+  - name: recorder
+    command: [pogo-recorder, --config, ./recorder.yaml, --out, ./../runs]
+    ready_line: "recording [0-9]+ topics"
   - name: emulator
     command: [pogo-emulator, --config, ./emulator_params.yaml, --natnet-port, "1510"]
     required: true
     ready_line: "NatNet server on"
+    start_after: {process: recorder, delay_s: 4}
   - name: mocap-bridge
     command: [pogo-mocap-bridge, --config, ./mocap_bridge.yaml, --set, natnet.server_address=127.0.0.1]
     required: true
@@ -20,18 +29,16 @@ processes:
     required: true
     restart: on-failure
     max_restarts: 3
+    start_after: {process: recorder, delay_s: 1}
   - name: controller
     command: [pogo-controller, --config, ./controller.yaml]
     required: true
     restart: on-failure
     max_restarts: 3
+    start_after: {process: recorder, delay_s: 1}
   - name: radio-bridge
     command: [pogo-radio-bridge, --config, ./radio_bridge.yaml, --link, "1=udp://127.0.0.1:19950"]
     required: true
     restart: on-failure
     max_restarts: 3
     start_after: {process: emulator}
-  # The recorder arrives with the recording issue: every topic to runs/<time>.mcap.
-  - name: recorder
-    command: [pogo-recorder, --out, ./../runs]
-    enabled: false

@@ -25,3 +25,6 @@ add_library(pogo_msgs ${gen_sources})
 target_compile_options(pogo_msgs PRIVATE -w)
 target_include_directories(pogo_msgs SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/idl_gen)
 target_link_libraries(pogo_msgs PUBLIC fastcdr fastrtps)
+
+# The same files as self-contained IDL texts for recordings (MCAP "omgidl" schemas); links no DDS.
+add_subdirectory(schemas)

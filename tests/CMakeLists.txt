@@ -8,6 +8,7 @@ target_link_libraries(pogo_unit_tests PRIVATE pogo_sim GTest::gtest_main)
 gtest_discover_tests(pogo_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(benchmarks)
+add_subdirectory(interop)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:pogo>)
 
@@ -18,4 +19,6 @@ if(POGO_LOOPBACK_GUARD)
 else()
   add_test(NAME graph_integration COMMAND ${graph_test})
 endif()
-set_tests_properties(graph_integration PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+set_tests_properties(graph_integration PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
+                     ENVIRONMENT POGO_KEEP_RECORDING=${CMAKE_CURRENT_BINARY_DIR}/graph/flight.mcap)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/graph)

@@ -35,6 +35,8 @@ expect_error 2 sim --param pogo.spring_k_npm=-5
 expect_error 2 sim --model 3d --contact notebook
 expect_error 2 frobnicate
 expect_error 2 sweep --factor noise
+expect_error 2 info
+expect_error 1 info "$tmp/no-such-recording.mcap"
 "$pogo" sim --help | grep -q -- '--contact' || fail "sim --help"
 
 "$pogo" sweep --factor damping --runs 1 --out "$tmp/sweep" 2>"$tmp/progress" >/dev/null

@@ -5,10 +5,19 @@
      For a graph spread over hosts, copy this file, whitelist the lab interface and list the peers (or a
      Discovery Server), and point POGO_DDS_PROFILES (or the services' dds.profiles key) at the copy.
 
+     What carries the samples: UDPv4 on 127.0.0.1. The default unicast locator makes each participant
+     announce that locator only, so the SHM transport is registered but carries nothing. Left so on
+     purpose with Fast DDS 2.9: without the list both transports are announced, 2.9 keeps both in every
+     endpoint's locators and sends each sample twice (SHM, then UDP; the reader drops the copy), which the
+     latency benchmark (tests/benchmarks/latency) measured slower; and data sharing, which would bypass
+     the transports, refuses keyed types (ours are keyed by vehicle_id).
+
      Data-writer and data-reader profiles by traffic class:
        stream   the 60 Hz samples: best effort, keep last 1, deadline two mocap periods (33.3 ms)
        latched  goals and modes: reliable, transient local, keep last 1 per vehicle, so a late joiner gets them
-       event    occasional reliable messages (emulator control, status): reliable, volatile, keep last 16 -->
+       event    occasional reliable messages (emulator control, status): reliable, volatile, keep last 16
+     The recorder reads each class with its record_* reader profile: the same reliability and durability
+     (so it matches the same writers) but a deep history, so a burst between two wakes is not overwritten. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
 <profiles>
   <transport_descriptors>
@@ -36,6 +45,12 @@
         <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
       </defaultUnicastLocatorList>
       <builtin>
+        <!-- A new participant announces itself 40 times at 50 ms (default 5 at 100 ms): with the default, a
+             participant started into a running graph was matched ~1.8 s after it started (the recorder missed its
+             first ~110 poses); with this ~0.2-0.6 s (/work/notes/discovery_probe.sh). -->
+        <discovery_config>
+          <initialAnnouncements><count>40</count><period><sec>0</sec><nanosec>50000000</nanosec></period></initialAnnouncements>
+        </discovery_config>
         <metatrafficUnicastLocatorList>
           <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
         </metatrafficUnicastLocatorList>
@@ -91,6 +106,27 @@
       <durability><kind>VOLATILE</kind></durability>
     </qos>
     <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+  </data_reader>
+  <data_reader profile_name="record_stream">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+  </data_reader>
+  <data_reader profile_name="record_latched">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+  </data_reader>
+  <data_reader profile_name="record_event">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
   </data_reader>
 </profiles>
 </dds>

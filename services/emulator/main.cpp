@@ -3,7 +3,8 @@
 // per vehicle) from the radio bridge. Ground truth goes out on pogo/emulator/truth at the mocap rate;
 // pogo/emulator/control resets, pushes and injects faults.
 //
-// The trigger here is the 1 ms clock of the simulation (the sockets are polled between steps).
+// The trigger here is the 1 ms clock of the simulation; a CRTP datagram wakes it early. NatNet requests
+// (connects, keep-alives) are answered within 10 ms.
 #include <poll.h>
 
 #include <chrono>
@@ -26,6 +27,8 @@ namespace {
 
 namespace dds = pogo::dds;
 namespace emu = pogo::emulator;
+
+constexpr std::int64_t kNatNetPollPeriodNs = 10'000'000;
 
 std::string g_natnet_address = "127.0.0.1";
 int g_natnet_port = 1510;
@@ -126,19 +129,24 @@ int run(pogo::service::ServiceContext& ctx) {
   for (const auto& v : vehicles) fds.push_back(pollfd{v.crtp.fd(), POLLIN, 0});
 
   std::vector<emu::VehicleTruth> truths(vehicles.size());
+  std::int64_t last_natnet_poll_ns = 0;
   while (!dds::Shutdown::requested()) {
     const auto now = dds::graph_now_ns();
     const double now_s = static_cast<double>(now) * 1e-9;
-    for (auto& v : vehicles) {
-      for (auto d = v.crtp.receive(0); d; d = v.crtp.receive(0)) {
-        ++ctx.status.samples_in;
-        const auto packet = pogo::crtp::parse(d->bytes);
-        if (!packet) {
-          ++ctx.status.rejected;
-          continue;
-        }
-        for (const auto& reply : v.sim.receive(*packet, now)) {
-          if (const auto bytes = pogo::crtp::serialize(reply); bytes) (void)v.crtp.send_to(*bytes, d->from);
+    for (std::size_t i = 0; i < vehicles.size(); ++i) {
+      auto& v = vehicles[i];
+      // Only after the wait said so: a poll per socket and step would be most of the host's system calls.
+      if ((fds[i].revents & POLLIN) != 0) {
+        for (auto d = v.crtp.receive(0); d; d = v.crtp.receive(0)) {
+          ++ctx.status.samples_in;
+          const auto packet = pogo::crtp::parse(d->bytes);
+          if (!packet) {
+            ++ctx.status.rejected;
+            continue;
+          }
+          for (const auto& reply : v.sim.receive(*packet, now)) {
+            if (const auto bytes = pogo::crtp::serialize(reply); bytes) (void)v.crtp.send_to(*bytes, d->from);
+          }
         }
       }
       v.sim.advance_to(now);
@@ -150,13 +158,17 @@ int run(pogo::service::ServiceContext& ctx) {
       ++ctx.status.samples_out;
       for (const auto& t : truths) truth.write(to_msg(t));
     }
-    if (auto polled = server->poll(now_s, 0); !polled) ctx.status.error("NatNet: " + polled.error().message);
+    if (now - last_natnet_poll_ns >= kNatNetPollPeriodNs) {
+      if (auto polled = server->poll(now_s, 0); !polled) ctx.status.error("NatNet: " + polled.error().message);
+      last_natnet_poll_ns = now;
+    }
     for (const auto& c : control.take_all()) apply(c, vehicles, mocap, ctx);
     ctx.status.maybe_publish(now);
     // Sleep to the next millisecond of the simulation, waking early for a CRTP packet.
     const auto next = vehicles.empty() ? now + 1'000'000 : vehicles.front().sim.now_ns() + emu::VehicleSim::kStepNs;
     const std::int64_t wait_ns = std::max<std::int64_t>(0, next - dds::graph_now_ns());
     const timespec ts{static_cast<time_t>(wait_ns / 1'000'000'000), static_cast<long>(wait_ns % 1'000'000'000)};
+    for (auto& f : fds) f.revents = 0;
     ::ppoll(fds.data(), fds.size(), &ts, nullptr);
   }
   return 0;

@@ -1,6 +1,8 @@
 // pogo-estimator: per vehicle, a Kalman filter from pogo/mocap/pose to pogo/state.
 // Trigger: pogo/mocap/pose; the watchdog timeout lets the core predict, then invalidate, vehicles
 // whose poses stopped coming.
+#include <algorithm>
+
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
@@ -15,10 +17,11 @@ namespace {
 
 namespace dds = pogo::dds;
 
-// Half a mocap period: a missing frame is noticed before the next one would have arrived.
-constexpr double kWatchdogS = 0.008;
-// Silent vehicles are re-reported at this period, not at every watchdog wake.
+// Silent vehicles are looked for, and re-reported, at this period. The watchdog waits exactly until the
+// next look is due rather than waking on a short fixed period: every wake costs the host a context switch
+// and a few system calls (under the loopback guard's strace, each one a stop) while poses are flowing.
 constexpr std::int64_t kSilentReportNs = 20'000'000;
+constexpr std::int64_t kMinWaitNs = 1'000'000;
 
 int run(pogo::service::ServiceContext& ctx) {
   pogo::config::Section root = ctx.params.root();
@@ -34,8 +37,13 @@ int run(pogo::service::ServiceContext& ctx) {
   };
   dds::Trigger trigger;
   trigger.attach(poses.data_condition());
-  std::int64_t last_silent_ns = 0;
-  while (trigger.wait(kWatchdogS) != dds::Trigger::Wake::kShutdown) {
+  std::int64_t last_silent_ns = dds::graph_now_ns();
+  const auto until_next_look_s = [&] {
+    // Clamped: a step of the graph clock (CLOCK_REALTIME) never stretches the watchdog.
+    const std::int64_t wait_ns = std::clamp(last_silent_ns + kSilentReportNs - dds::graph_now_ns(), kMinWaitNs, kSilentReportNs);
+    return static_cast<double>(wait_ns) * 1e-9;
+  };
+  while (trigger.wait(until_next_look_s()) != dds::Trigger::Wake::kShutdown) {
     for (const auto& m : poses.take_all()) {
       ++ctx.status.samples_in;
       const auto p = pogo::service::from_msg(m);

@@ -4,6 +4,7 @@
 // the radio's idle polling.
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
@@ -15,6 +16,7 @@
 #include "pogo/radio_bridge/params.hpp"
 #include "pogo/radio_bridge/radio_bridge.hpp"
 #include "pogo/service/convert.hpp"
+#include "pogo/service/hop_trace.hpp"
 #include "pogo/service/service.hpp"
 
 namespace {
@@ -35,6 +37,7 @@ struct Vehicle {
 };
 
 std::vector<std::string> g_links;  // VEHICLE=URI from the command line
+std::string g_hop_trace;          // --hop-trace FILE: every command's stamps, for the latency benchmark
 
 int run(pogo::service::ServiceContext& ctx) {
   const rb::Params params = rb::load_params(ctx.params);
@@ -58,6 +61,8 @@ int run(pogo::service::ServiceContext& ctx) {
                                                     std::string(dds::kPoseTopic.profile));
   dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, std::string(dds::kRadioStatusTopic.name),
                                                            std::string(dds::kRadioStatusTopic.profile));
+  std::optional<pogo::service::HopTraceWriter> trace;
+  if (!g_hop_trace.empty()) trace.emplace(g_hop_trace);
   const auto send = [&](Vehicle& v, const std::vector<pogo::crtp::Packet>& packets) {
     for (const auto& p : packets) {
       if (auto s = v.link->send(p); s) {
@@ -80,10 +85,12 @@ int run(pogo::service::ServiceContext& ctx) {
         ++ctx.status.rejected;
         continue;
       }
-      send(it->second, it->second.core.on_command(*c, now));
+      const auto packets = it->second.core.on_command(*c, now);
+      send(it->second, packets);
+      const auto sent = dds::graph_now_ns();
       it->second.last_command_ns = now;
+      if (trace && !packets.empty()) trace->add(pogo::service::hop_stamps(*c, now, sent));
       if (c->time.mocap_stamp_ns > 0 && it->second.latency_us.size() < 256) {
-        const auto sent = dds::graph_now_ns();
         it->second.latency_us.push_back(static_cast<std::uint32_t>(std::max<std::int64_t>(0, sent - c->time.mocap_stamp_ns) / 1000));
       }
     }
@@ -122,6 +129,7 @@ int run(pogo::service::ServiceContext& ctx) {
         v.latency_us.clear();
         status.write(m);
         v.last_status_ns = now;
+        if (trace) trace->flush();
       }
     }
     ctx.status.deadline_misses = commands.deadline_misses();
@@ -139,6 +147,7 @@ int main(int argc, char** argv) {
        [](CLI::App& app) {
          app.add_option("--link", g_links, "VEHICLE=URI, e.g. 1=radio://0/80/2M/E7E7E7E7E7 or 1=udp://127.0.0.1:19950")
              ->required();
+         app.add_option("--hop-trace", g_hop_trace, "write every command's hop stamps to FILE (CSV, for the latency benchmark)");
        },
        run});
 }

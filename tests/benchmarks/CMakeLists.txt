@@ -1,3 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(pogo_bench bench_sim.cpp)
 target_link_libraries(pogo_bench PRIVATE pogo_sim benchmark::benchmark)
+add_executable(pogo_bench_mcap bench_mcap.cpp)
+target_link_libraries(pogo_bench_mcap PRIVATE pogo_mcap benchmark::benchmark)
+add_subdirectory(latency)

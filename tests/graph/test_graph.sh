@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The emulated graph as real processes on loopback: hover within 5 cm RMS, bounces that come back into
 # the sphere, the radio bridge stopping the motors when the controller dies, and the estimator and the
-# controller reacting to frozen mocap. Usage: test_graph.sh BIN_DIR DEPLOY_DIR
+# controller reacting to frozen mocap; the recording of the flight replays bit for bit through the
+# estimator and the controller, and a SIGKILLed recorder leaves a readable file.
+# Usage: test_graph.sh BIN_DIR DEPLOY_DIR
 set -euo pipefail
 bin="$1"
 deploy="$2"
@@ -31,12 +33,18 @@ py() { python3 -c "$1"; }
 # A new participant (each pogo tool call, a restarted service) takes a few seconds to discover the
 # graph, so the tools are given up to 15 s to find their peer.
 
+# The recorder first, then the cores, and the pose stream last, as deploy/emulator.yaml orders them:
+# the recording must hold each core's whole input history for a bit-identical replay, so every
+# subscription is matched before the first pose flows.
+start pogo-recorder --config "$deploy/recorder.yaml" --out "$work" --name flight
+sleep 1
+start pogo-estimator --config "$deploy/estimator.yaml"
+start pogo-controller --config "$deploy/controller.yaml"
+sleep 3
 start pogo-emulator --config "$deploy/emulator_params.yaml" --natnet-port "$natnet" --natnet-data-port $((natnet + 2)) \
   --set vehicles.crtp_base_port="$crtp"
 sleep 0.5
 start pogo-mocap-bridge --config "$deploy/mocap_bridge.yaml" --set natnet.command_port="$natnet"
-start pogo-estimator --config "$deploy/estimator.yaml"
-start pogo-controller --config "$deploy/controller.yaml"
 start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp"
 
 # 1. Take-off, hover, three bounces, landing.
@@ -45,6 +53,38 @@ start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127
 summary="$(tail -1 "$work/mission.out")"
 py "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0.05, d; assert d['bounce_time_s'] < 20.0, d; print('hover RMS %.1f mm, 3 bounces in %.1f s, saving %.1f %%' % (1000*d['hover_rms_error_m'], d['bounce_time_s'], 100*d['saving_sum']))" \
   || fail "mission figures out of bounds: $summary"
+
+# 2. The recording of that flight: intact, and bit-identical through the cores built now.
+kill -INT "$pid_pogo_recorder"
+wait "$pid_pogo_recorder" || fail "the recorder did not close its file cleanly"
+"$bin/pogo" info "$work/flight.mcap" >"$work/info.out" || fail "pogo info: $(cat "$work/info.out")"
+for topic in pogo/mocap/pose pogo/state pogo/command pogo/goal pogo/emulator/truth pogo/radio/status; do
+  grep -q "$topic" "$work/info.out" || fail "the recording has no $topic"
+done
+for core in estimator controller; do
+  "$bin/pogo" replay "$work/flight.mcap" --through $core >"$work/replay_$core.out" \
+    || fail "replay through the $core not bit-identical: $(cat "$work/replay_$core.out")"
+  grep -E "outputs compared: [1-9]" "$work/replay_$core.out" >/dev/null || fail "replay through the $core compared nothing"
+done
+set +e
+"$bin/pogo" replay "$work/flight.mcap" --through controller --param bhc.sphere_radius_m=0.15 >"$work/replay_changed.out"
+changed=$?
+set -e
+[ $changed -eq 1 ] || fail "a changed BHC sphere did not change the commands (exit $changed)"
+# Kept for the mcap_interop test, which reads it with Foxglove's reference reader.
+[ -n "${POGO_KEEP_RECORDING:-}" ] && cp "$work/flight.mcap" "$POGO_KEEP_RECORDING"
+echo "recording: $(grep -c . "$work/info.out") lines of pogo info; replays through estimator and controller bit-identical"
+
+# A recorder killed with SIGKILL mid-flight: everything up to its last closed chunk is readable.
+start pogo-recorder --config "$deploy/recorder.yaml" --out "$work" --name killed
+sleep 6
+kill -KILL "$pid_pogo_recorder"
+set +e
+"$bin/pogo" info "$work/killed.mcap" >"$work/killed.out" 2>&1
+killed=$?
+set -e
+[ $killed -eq 1 ] || fail "pogo info on a killed recording: exit $killed, $(cat "$work/killed.out")"
+grep -Eq "recovered [1-9][0-9]* messages" "$work/killed.out" || fail "nothing recovered: $(cat "$work/killed.out")"
 
 hover() {
   # A landed pogo stick tips over once its motors stop, so every new flight starts from the stand.
@@ -59,7 +99,7 @@ hover() {
     || fail "the vehicle did not hover again"
 }
 
-# 2. The controller dies in a hover: the radio bridge must stop the motors within 100 ms.
+# 3. The controller dies in a hover: the radio bridge must stop the motors within 100 ms.
 hover
 "$bin/pogo" topic echo pogo/emulator/truth --domain "$domain" --duration 8 >"$work/truth_kill.json" &
 echo_pid=$!
@@ -81,7 +121,7 @@ assert delay < 0.160, delay
 print('motors stopped %.0f ms after the controller was killed' % (1000*delay))
 " || fail "motors did not stop in time after the controller died"
 
-# 3. Frozen mocap in a hover: the estimator marks the state invalid, the controller takes its safe action.
+# 4. Frozen mocap in a hover: the estimator marks the state invalid, the controller takes its safe action.
 start pogo-controller --config "$deploy/controller.yaml"
 sleep 1
 hover
@@ -101,4 +141,4 @@ assert 0 in s and 2 in s, ('states', sorted(set(s)))
 assert 1 in c, ('commands', sorted(set(c)))
 print('frozen mocap: state invalid, safe level then stop (%s)' % ('stop seen' if 2 in c else 'still levelling'))
 " || fail "frozen mocap was not handled"
-echo "graph: 3 passed, 0 failed"
+echo "graph: 5 passed, 0 failed"

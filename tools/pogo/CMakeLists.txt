@@ -1,5 +1,8 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(launch)
+add_subdirectory(info)
+add_subdirectory(play)
+add_subdirectory(report)
 add_library(pogo_cli STATIC
   launch_command.cpp
   goal_command.cpp
@@ -7,12 +10,18 @@ add_library(pogo_cli STATIC
   mission_command.cpp
   emulator_command.cpp
   sim_command.cpp
+  info_command.cpp
   sweep_command.cpp
   sweep_report.cpp
   plot.cpp
-  series_csv.cpp)
+  series_csv.cpp
+  play_command.cpp
+  flight_recording.cpp
+  report_figures.cpp
+  report_command.cpp
+  replay_command.cpp)
 target_include_directories(pogo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pogo_cli PUBLIC pogo_sim pogo_launch pogo_service CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pogo_cli PUBLIC pogo_info_report pogo_player pogo_replay pogo_mcap pogo_report pogo_sim pogo_launch pogo_service CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(pogo main.cpp)
 target_link_libraries(pogo PRIVATE pogo_cli)

@@ -16,5 +16,9 @@ Runner add_goal_command(CLI::App& app);
 Runner add_topic_command(CLI::App& app);
 Runner add_mission_command(CLI::App& app);
 Runner add_emulator_command(CLI::App& app);
+Runner add_info_command(CLI::App& app);
+Runner add_play_command(CLI::App& app);
+Runner add_report_command(CLI::App& app);
+Runner add_replay_command(CLI::App& app);
 
 }  // namespace pogo::cli

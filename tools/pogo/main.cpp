@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
   add(pogo::cli::add_topic_command);
   add(pogo::cli::add_mission_command);
   add(pogo::cli::add_emulator_command);
+  add(pogo::cli::add_info_command);
+  add(pogo::cli::add_play_command);
+  add(pogo::cli::add_report_command);
+  add(pogo::cli::add_replay_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -18,6 +18,7 @@
 #include "pogo/msg/EmulatorTruthPubSubTypes.h"
 #include "pogo/msg/GoalPubSubTypes.h"
 #include "pogo/msg/RadioLinkStatusPubSubTypes.h"
+#include "pogo/report/flight_summary.hpp"
 #include "pogo/service/convert.hpp"
 
 namespace pogo::cli {
@@ -84,8 +85,7 @@ class Flight {
     }
   }
 
-  int drops() const { return drops_; }
-  int phase() const { return phase_; }
+  int drops() const { return drops_.drops(); }
   std::vector<std::uint32_t>& latencies() { return latency_us_; }
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
@@ -93,9 +93,7 @@ class Flight {
   void drain_side_topics() {
     for (const auto& c : commands_.take_all()) {
       if (c.vehicle_id() != a_.vehicle) continue;
-      const int ph = static_cast<int>(c.phase());
-      if (ph == 1 && phase_ != 1) ++drops_;  // entering DESCEND
-      phase_ = ph;
+      drops_.update(static_cast<control::Phase>(c.phase()));
     }
     for (const auto& s : radio_.take_all()) {
       if (s.vehicle_id() != a_.vehicle) continue;
@@ -111,17 +109,12 @@ class Flight {
   dds::Trigger trigger_;
   Sample last_{};
   bool have_ = false;
-  int drops_ = 0;
-  int phase_ = 0;
+  report::DropCounter drops_;
   std::vector<std::uint32_t> latency_us_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-double percentile(std::vector<std::uint32_t> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1), std::floor(q * static_cast<double>(v.size()))))];
-}
+report::EnergyReading meter(const Sample& s) { return {s.t_s, s.energy_sum, s.energy_norm}; }
 
 int fly(const MissionArgs& a) {
   dds::Shutdown::install();
@@ -135,26 +128,16 @@ int fly(const MissionArgs& a) {
 
   std::cerr << "mission: take-off to " << a.height_m << " m and hover\n";
   f.goal(graph::GoalMode::kHover);
-  double settled_since = -1.0;
-  for (Sample s = f.next();; s = f.next()) {
-    const bool close = (s.r - goal).norm() < 0.05 && s.v.norm() < 0.1;
-    if (!close) settled_since = -1.0;
-    if (close && settled_since < 0.0) settled_since = s.t_s;
-    if (close && s.t_s - settled_since > 2.0) break;
+  report::SettleDetector settle;
+  for (Sample s = f.next(); !settle.update(s.t_s, s.r, s.v, goal); s = f.next()) {
   }
   Sample h0 = f.next();
-  double sq = 0.0;
-  int n = 0;
+  report::RmsError hover_error;
   Sample h1 = h0;
   while (h1.t_s - h0.t_s < a.hover_s) {
     h1 = f.next();
-    sq += (h1.r - goal).squaredNorm();
-    ++n;
+    hover_error.add(h1.r - goal);
   }
-  const double hover_rms = std::sqrt(sq / std::max(n, 1));
-  const double hover_t = h1.t_s - h0.t_s;
-  const double rate_sum = (h1.energy_sum - h0.energy_sum) / hover_t;
-  const double rate_norm = (h1.energy_norm - h0.energy_norm) / hover_t;
 
   std::cerr << "mission: bounce " << a.bounces << " times\n";
   const int drops_before = f.drops();
@@ -164,39 +147,35 @@ int fly(const MissionArgs& a) {
   while (f.drops() == drops_before) b0 = f.next();
   Sample b1 = b0;
   while (f.drops() - drops_before <= a.bounces) b1 = f.next();
-  const double bounce_t = b1.t_s - b0.t_s;
-  const double bounce_sum = b1.energy_sum - b0.energy_sum;
-  const double bounce_norm = b1.energy_norm - b0.energy_norm;
+  report::FlightSummary summary;
+  summary.bounces = a.bounces;
+  summary.height_m = a.height_m;
+  summary.energy = report::compare_energy(meter(h0), meter(h1), meter(b0), meter(b1));
+  summary.hover_rms_error_m = hover_error.rms_m();
+  summary.hover_time_s = h1.t_s - h0.t_s;
 
   std::cerr << "mission: land\n";
   f.goal(graph::GoalMode::kLand);
   for (Sample s = f.next(); !(s.rotor_sum < 1e-6 && s.r.z() < 0.05); s = f.next()) {
   }
   f.next();  // one more status window of latencies
-  auto& lat = f.latencies();
+  summary.latency = report::summarize_latency(f.latencies());
+  const report::EnergyComparison& e = summary.energy;
   nlohmann::ordered_json j;
-  j["bounces"] = a.bounces;
-  j["bounce_time_s"] = bounce_t;
-  j["energy_sum_bounce_ns"] = bounce_sum;
-  j["energy_sum_hover_same_time_ns"] = rate_sum * bounce_t;
-  j["energy_norm_bounce_ns"] = bounce_norm;
-  j["energy_norm_hover_same_time_ns"] = rate_norm * bounce_t;
-  j["saving_sum"] = 1.0 - bounce_sum / (rate_sum * bounce_t);
-  j["saving_norm"] = 1.0 - bounce_norm / (rate_norm * bounce_t);
-  j["hover_rms_error_m"] = hover_rms;
-  j["latency_samples"] = lat.size();
-  j["latency_p50_us"] = percentile(lat, 0.5);
-  j["latency_p99_us"] = percentile(lat, 0.99);
-  j["latency_max_us"] = percentile(lat, 1.0);
-  std::printf("\nPogoDrone emulated flight: %d bounces from %.2f m in %.1f s\n", a.bounces, a.height_m, bounce_t);
-  std::printf("  energy, eq. 7 (integral of sum f_i): bounce %.3f N s, hover for the same time %.3f N s: saving %.1f %%\n",
-              bounce_sum, rate_sum * bounce_t, 100.0 * j["saving_sum"].get<double>());
-  std::printf("  energy, integral of |f|:             bounce %.3f N s, hover for the same time %.3f N s: saving %.1f %%\n",
-              bounce_norm, rate_norm * bounce_t, 100.0 * j["saving_norm"].get<double>());
-  std::printf("  hover position RMS error: %.1f mm over %.0f s\n", 1000.0 * hover_rms, hover_t);
-  std::printf("  end-to-end latency (mocap frame at the bridge to CRTP packet out), %zu commands: p50 %.0f us, p99 %.0f us, max %.0f us\n",
-              lat.size(), percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0));
-  std::printf("%s\n", j.dump().c_str());
+  j["bounces"] = summary.bounces;
+  j["bounce_time_s"] = e.bounce_time_s;
+  j["energy_sum_bounce_ns"] = e.bounce_sum_ns;
+  j["energy_sum_hover_same_time_ns"] = e.hover_same_time_sum_ns();
+  j["energy_norm_bounce_ns"] = e.bounce_norm_ns;
+  j["energy_norm_hover_same_time_ns"] = e.hover_same_time_norm_ns();
+  j["saving_sum"] = e.saving_sum();
+  j["saving_norm"] = e.saving_norm();
+  j["hover_rms_error_m"] = summary.hover_rms_error_m;
+  j["latency_samples"] = summary.latency.samples;
+  j["latency_p50_us"] = summary.latency.p50_us;
+  j["latency_p99_us"] = summary.latency.p99_us;
+  j["latency_max_us"] = summary.latency.max_us;
+  std::printf("\n%s%s\n", report::format_flight_summary(summary).c_str(), j.dump().c_str());
   return 0;
 }
 

@@ -124,6 +124,17 @@ std::vector<Section> Section::sections(std::string_view key) {
   return out;
 }
 
+std::vector<std::string> Section::words(std::string_view key) {
+  const YAML::Node n = require(key);
+  if (!n.IsSequence()) fail(key, "must be a list of words ([] for none)");
+  std::vector<std::string> out;
+  for (const auto& item : n) {
+    if (!item.IsScalar() || item.Scalar().empty()) fail(key, "must be a list of words ([] for none)");
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
 bool Section::has(std::string_view key) const {
   const YAML::Node n = node_[std::string(key)];
   return n.IsDefined() && !n.IsNull();

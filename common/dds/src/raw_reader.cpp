@@ -8,10 +8,13 @@ namespace pogo::dds {
 
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
-RawType::RawType(const std::string& type_name, bool keyed, std::uint32_t max_bytes) {
+RawType::RawType(const std::string& type_name, bool keyed, std::uint32_t max_bytes)
+    : RawType(type_name, keyed ? KeyLayout::opaque() : KeyLayout::none(), max_bytes) {}
+
+RawType::RawType(const std::string& type_name, const KeyLayout& key, std::uint32_t max_bytes) : key_(key) {
   setName(type_name.c_str());
   m_typeSize = max_bytes;
-  m_isGetKeyDefined = keyed;
+  m_isGetKeyDefined = key.keyed();
 }
 
 bool RawType::serialize(void* data, SerializedPayload_t* payload) {
@@ -38,17 +41,40 @@ void* RawType::createData() { return new RawSample(); }
 
 void RawType::deleteData(void* data) { delete static_cast<RawSample*>(data); }
 
-bool RawType::getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool) {
-  // Without the type we cannot compute the key; writers of keyed topics send the key hash with each
-  // sample, and that is what instances are told apart by.
-  *handle = eprosima::fastrtps::rtps::InstanceHandle_t();
-  return m_isGetKeyDefined;
+bool RawType::getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool force_md5) {
+  if (key_.kind == KeyLayout::Kind::kOpaque) {
+    // Reading needs no key of ours: writers of keyed topics send the key hash with each sample, and that
+    // is what instances are told apart by.
+    *handle = eprosima::fastrtps::rtps::InstanceHandle_t();
+    return true;
+  }
+  if (!key_.keyed()) return false;
+  const auto hash = key_hash(key_, static_cast<RawSample*>(data)->cdr, force_md5);
+  if (!hash) return false;
+  for (std::size_t i = 0; i < hash->size(); ++i) handle->value[i] = (*hash)[i];
+  return true;
+}
+
+eprosima::fastdds::dds::Topic* raw_topic(Participant& p, const std::string& topic_name,
+                                         const eprosima::fastdds::dds::TypeSupport& type) {
+  const std::string type_name = type.get_type_name();
+  const eprosima::fastdds::dds::TypeSupport registered = p.get()->find_type(type_name);
+  if (!registered.empty() && dynamic_cast<RawType*>(registered.get()) == nullptr) {
+    throw std::runtime_error("cannot make a raw endpoint on " + topic_name + ": this participant already has typed " +
+                             type_name + " endpoints (use another participant)");
+  }
+  auto* topic = p.topic(topic_name, type);
+  if (topic->get_type_name() != type_name) {
+    throw std::runtime_error("cannot make a raw endpoint on " + topic_name + " of type " + type_name +
+                             ": the topic has type " + topic->get_type_name());
+  }
+  return topic;
 }
 
 RawReader::RawReader(Participant& p, const std::string& topic_name, const std::string& type_name, bool keyed,
                      const std::string& profile)
     : participant_(p), type_name_(type_name), type_(new RawType(type_name, keyed)) {
-  auto* topic = p.topic(topic_name, type_);
+  auto* topic = raw_topic(p, topic_name, type_);
   reader_ = p.subscriber()->create_datareader_with_profile(topic, profile);
   if (reader_ == nullptr) throw std::runtime_error("cannot create a raw reader on " + topic_name);
   reader_->get_statuscondition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());

@@ -5,9 +5,11 @@
 #include <iostream>
 #include <spdlog/sinks/stdout_color_sinks.h>
 
+#include "pogo/dds/cdr_codec.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
+#include "pogo/schemas/schemas.hpp"
 
 namespace pogo::service {
 
@@ -16,8 +18,19 @@ std::string deploy_dir() {
   return POGO_DEFAULT_DEPLOY_DIR;
 }
 
-StatusReporter::StatusReporter(dds::Participant& p, std::string service)
-    : writer_(p, std::string(dds::kStatusTopic.name), std::string(dds::kStatusTopic.profile)), service_(std::move(service)) {}
+StatusReporter::StatusReporter(dds::Participant& p, std::string service, bool raw) : service_(std::move(service)) {
+  const std::string topic(dds::kStatusTopic.name);
+  const std::string profile(dds::kStatusTopic.profile);
+  if (!raw) {
+    typed_ = std::make_unique<dds::Writer<msg::ServiceStatusPubSubType>>(p, topic, profile);
+    return;
+  }
+  const auto* schema = schemas::find(dds::kStatusTopic.type);
+  if (schema == nullptr) throw std::logic_error("no schema for " + std::string(dds::kStatusTopic.type));
+  const auto key = dds::key_layout_from_idl(schema->idl_text, dds::kStatusTopic.type);
+  if (!key) throw std::logic_error(key.error().message);
+  raw_ = std::make_unique<dds::RawWriter>(p, topic, std::string(dds::kStatusTopic.type), *key, profile);
+}
 
 void StatusReporter::error(const std::string& what) {
   ++errors;
@@ -38,7 +51,11 @@ void StatusReporter::maybe_publish(std::int64_t now_ns) {
   s.rejected(rejected);
   s.errors(errors);
   s.last_error(last_error_);
-  writer_.write(s);
+  if (typed_) {
+    typed_->write(s);
+  } else {
+    raw_->write(dds::encode_cdr<msg::ServiceStatusPubSubType>(s));
+  }
   last_ns_ = now_ns;
   last_in_ = samples_in;
 }
@@ -72,7 +89,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     config::ParamFile params = config::ParamFile::load(config_file);
     params.set_all(overrides);
     dds::Participant participant(dds_config);
-    StatusReporter status(participant, spec.name);
+    StatusReporter status(participant, spec.name, spec.raw_endpoints);
     ServiceContext ctx{spec.name, params, participant, log, status};
     log->info("started (config {}, domain {})", config_file, dds_config.domain_id);
     const int code = spec.run(ctx);

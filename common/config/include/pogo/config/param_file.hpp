@@ -43,6 +43,8 @@ class Section {
   std::string word(std::string_view key);
   /// An optional word: nullopt when the key is absent.
   std::optional<std::string> optional_word(std::string_view key);
+  /// A required list of non-empty strings; it may be empty ([]).
+  std::vector<std::string> words(std::string_view key);
   bool has(std::string_view key) const;
 
   /// Throws ParamError naming the first key of this section that nobody read.

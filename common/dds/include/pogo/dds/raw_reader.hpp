@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pogo/dds/participant.hpp"
+#include "pogo/dds/raw_key.hpp"
 
 namespace pogo::dds {
 
@@ -22,8 +23,11 @@ struct RawSample {
 
 class RawType final : public eprosima::fastdds::dds::TopicDataType {
  public:
-  /// keyed must match the IDL type (a keyed and an unkeyed endpoint never match).
+  /// keyed must match the IDL type (a keyed and an unkeyed endpoint never match). A keyed type made this
+  /// way computes no key hash (KeyLayout::opaque()): enough for reading, not for writing.
   RawType(const std::string& type_name, bool keyed, std::uint32_t max_bytes = 64 * 1024);
+  /// With the key's layout, getKey computes the same key hash as the typed type (what a writer needs).
+  RawType(const std::string& type_name, const KeyLayout& key, std::uint32_t max_bytes = 64 * 1024);
 
   bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override;
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override;
@@ -31,7 +35,18 @@ class RawType final : public eprosima::fastdds::dds::TopicDataType {
   void* createData() override;
   void deleteData(void* data) override;
   bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool force_md5) override;
+
+  const KeyLayout& key_layout() const { return key_; }
+
+ private:
+  KeyLayout key_;
 };
+
+/// The topic of a raw endpoint. A participant registers one type per name, so it cannot hold typed and
+/// raw endpoints of the same type (the typed code would be handed raw samples): throws
+/// std::runtime_error when it already has the typed one, or the topic exists with another type.
+eprosima::fastdds::dds::Topic* raw_topic(Participant& p, const std::string& topic_name,
+                                         const eprosima::fastdds::dds::TypeSupport& type);
 
 class RawReader {
  public:

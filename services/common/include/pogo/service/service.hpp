@@ -13,13 +13,16 @@
 
 #include "pogo/config/param_file.hpp"
 #include "pogo/dds/endpoints.hpp"
+#include "pogo/dds/raw_writer.hpp"
 #include "pogo/msg/ServiceStatusPubSubTypes.h"
 
 namespace pogo::service {
 
 class StatusReporter {
  public:
-  StatusReporter(dds::Participant& p, std::string service);
+  /// raw: publish through a raw writer, for a process whose participant reads pogo/status raw (the
+  /// recorder): a participant cannot hold typed and raw endpoints of one type.
+  StatusReporter(dds::Participant& p, std::string service, bool raw = false);
 
   std::uint64_t samples_in = 0;
   std::uint64_t samples_out = 0;
@@ -32,7 +35,8 @@ class StatusReporter {
   void maybe_publish(std::int64_t now_ns);
 
  private:
-  dds::Writer<msg::ServiceStatusPubSubType> writer_;
+  std::unique_ptr<dds::Writer<msg::ServiceStatusPubSubType>> typed_;
+  std::unique_ptr<dds::RawWriter> raw_;
   std::string service_;
   std::string last_error_;
   std::uint64_t heartbeat_ = 0;
@@ -54,6 +58,7 @@ struct ServiceSpec {
   std::string default_config;  ///< file under deploy/, used when --config is not given
   std::function<void(CLI::App&)> add_options;  ///< service-specific options (may be empty)
   std::function<int(ServiceContext&)> run;
+  bool raw_endpoints = false;  ///< the service reads topics raw (see StatusReporter)
 };
 
 /// Parses the command line, sets everything up and runs spec.run; returns the process exit code.

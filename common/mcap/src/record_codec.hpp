@@ -1,0 +1,75 @@
+#pragma once
+// Encoding and decoding of MCAP record bodies. Encoders append a whole record (opcode, uint64 length,
+// body) to a buffer; decoders take the body and return nullopt when it is malformed. Decoders accept
+// bodies longer than the fields they know (the specification lets records grow at the end).
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "pogo/mcap/records.hpp"
+
+namespace pogo::mcap::detail {
+
+inline constexpr std::size_t kRecordPrefixBytes = 9;   // opcode + uint64 length
+inline constexpr std::size_t kFooterBodyBytes = 20;    // summary_start, summary_offset_start, summary_crc
+inline constexpr std::size_t kMessageFixedBytes = 22;  // channel_id, sequence, log_time, publish_time
+
+using Buffer = std::vector<std::uint8_t>;
+
+/// The fields of a Chunk before its records, and the records (still compressed) as a view.
+struct ChunkHeader {
+  std::uint64_t message_start_time = 0;
+  std::uint64_t message_end_time = 0;
+  std::uint64_t uncompressed_size = 0;
+  std::uint32_t uncompressed_crc = 0;
+  std::string compression;
+  std::span<const std::uint8_t> records;
+};
+
+struct Footer {
+  std::uint64_t summary_start = 0;
+  std::uint64_t summary_offset_start = 0;
+  std::uint32_t summary_crc = 0;
+};
+
+struct MessageIndexEntry {
+  std::uint64_t log_time = 0;
+  std::uint64_t offset = 0;  ///< of the Message record inside the uncompressed chunk records
+};
+
+void append_header(Buffer& out, const Header& h);
+void append_schema(Buffer& out, const Schema& s);
+void append_channel(Buffer& out, const Channel& c);
+void append_message(Buffer& out, std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
+                    std::uint64_t publish_time, std::span<const std::uint8_t> data);
+void append_chunk(Buffer& out, std::uint64_t start, std::uint64_t end, std::uint64_t uncompressed_size,
+                  std::uint32_t uncompressed_crc, std::string_view compression,
+                  std::span<const std::uint8_t> records);
+void append_message_index(Buffer& out, std::uint16_t channel_id, std::span<const MessageIndexEntry> entries);
+void append_chunk_index(Buffer& out, const ChunkIndex& c);
+void append_statistics(Buffer& out, const Statistics& s);
+void append_metadata(Buffer& out, const Metadata& m);
+void append_metadata_index(Buffer& out, const MetadataIndex& m);
+void append_summary_offset(Buffer& out, const SummaryOffset& s);
+void append_data_end(Buffer& out, std::uint32_t data_section_crc);
+/// Footer without its summary_crc (the CRC covers these bytes), then finish_footer adds the CRC.
+void append_footer_prefix(Buffer& out, std::uint64_t summary_start, std::uint64_t summary_offset_start);
+void finish_footer(Buffer& out, std::uint32_t summary_crc);
+
+std::optional<Header> decode_header(std::span<const std::uint8_t> body);
+std::optional<Schema> decode_schema(std::span<const std::uint8_t> body);
+std::optional<Channel> decode_channel(std::span<const std::uint8_t> body);
+/// The message's data is a view into `body`.
+std::optional<Message> decode_message(std::span<const std::uint8_t> body);
+std::optional<ChunkHeader> decode_chunk(std::span<const std::uint8_t> body);
+std::optional<std::uint16_t> decode_message_index_channel(std::span<const std::uint8_t> body);
+std::optional<ChunkIndex> decode_chunk_index(std::span<const std::uint8_t> body);
+std::optional<Statistics> decode_statistics(std::span<const std::uint8_t> body);
+std::optional<Metadata> decode_metadata(std::span<const std::uint8_t> body);
+std::optional<MetadataIndex> decode_metadata_index(std::span<const std::uint8_t> body);
+std::optional<std::uint32_t> decode_data_end(std::span<const std::uint8_t> body);
+std::optional<Footer> decode_footer(std::span<const std::uint8_t> body);
+
+}  // namespace pogo::mcap::detail

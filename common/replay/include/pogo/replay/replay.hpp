@@ -1,0 +1,30 @@
+#pragma once
+// Deterministic re-simulation of a recorded run through a core built now. Every output sample names
+// the input whose arrival made it (Provenance::trigger_stamp_ns, 0 for a watchdog output), its own
+// stamp is the `now` its core was called with, and a command names the goal in force
+// (goal_stamp_ns). So the core can be called exactly as the service called it, input by input, and
+// with unchanged code and parameters it must give the recorded outputs bit for bit.
+//
+// Inputs are the decoded samples in recorded order. Pure: no files, no DDS, no clock.
+
+#include <vector>
+
+#include "pogo/estimation/params.hpp"
+#include "pogo/flight_control/params.hpp"
+#include "pogo/graph/samples.hpp"
+#include "pogo/replay/comparison.hpp"
+
+namespace pogo::replay {
+
+/// pogo-estimator: each recorded state is re-made from the pose it names (on_pose), or by the
+/// watchdog (tick) when it names none.
+Comparison replay_estimator(const estimation::EstimatorParams& params, const std::vector<graph::Pose>& poses,
+                            const std::vector<graph::State>& states);
+
+/// pogo-controller: one controller per vehicle; before each recorded command every recorded goal of
+/// that vehicle stamped no later than the command's goal is offered, then the command is re-made from
+/// the state it names (on_state), or by the watchdog (tick).
+Comparison replay_controller(const flight_control::Params& params, const std::vector<graph::State>& states,
+                             const std::vector<graph::Goal>& goals, const std::vector<graph::Command>& commands);
+
+}  // namespace pogo::replay

@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pogo/config/param_file.hpp"
+#include "pogo/estimation/estimator.hpp"
+#include "pogo/flight_control/flight_controller.hpp"
+#include "pogo/replay/replay.hpp"
+
+namespace pogo::replay {
+namespace {
+
+using graph::StampNs;
+
+estimation::EstimatorParams estimator_params() {
+  auto file = config::ParamFile::load(POGO_DEPLOY_DIR "/estimator.yaml");
+  return estimation::load_estimator_params(file.root().section("estimator"));
+}
+
+flight_control::Params controller_params(const std::vector<std::string>& overrides = {}) {
+  auto file = config::ParamFile::load(POGO_DEPLOY_DIR "/controller.yaml");
+  file.set_all(overrides);
+  return flight_control::load_params(file);
+}
+
+// A run as the services make it: poses of two vehicles at 60 Hz with a gap (the watchdogs speak),
+// the estimator answering each pose a little later, the controller each state, goals in between.
+struct Recorded {
+  std::vector<graph::Pose> poses;
+  std::vector<graph::State> states;
+  std::vector<graph::Goal> goals;
+  std::vector<graph::Command> commands;
+};
+
+Recorded make_run(const flight_control::Params& fc_params) {
+  Recorded run;
+  estimation::Estimator est(estimator_params());
+  std::map<graph::VehicleId, flight_control::FlightController> ctl;
+  for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) ctl.emplace(v, flight_control::FlightController(fc_params, v));
+  const StampNs t0 = 1'700'000'000'000'000'000;
+  const auto goal = [&](graph::VehicleId v, StampNs t, graph::GoalMode mode) {
+    graph::Goal g;
+    g.vehicle_id = v;
+    g.stamp_ns = t;
+    g.position_m = {0.1 * v, 0.0, 0.5};
+    g.mode = mode;
+    run.goals.push_back(g);
+    ctl.at(v).on_goal(g);
+  };
+  const auto answer = [&](const graph::State& s, StampNs now) {
+    run.states.push_back(s);
+    if (auto c = ctl.at(s.vehicle_id).on_state(s, now)) run.commands.push_back(*c);
+  };
+  goal(1, t0, graph::GoalMode::kHover);
+  goal(2, t0 + 1000, graph::GoalMode::kHover);
+  for (int k = 0; k < 240; ++k) {
+    const StampNs t = t0 + static_cast<StampNs>(k) * 16'666'667;
+    if (k == 120) goal(1, t - 5'000'000, graph::GoalMode::kBounce);
+    if (k >= 150 && k < 160) {  // mocap gap: the estimator's watchdog predicts, the controller's stands in
+      for (const auto& s : est.tick(t + 200'000)) answer(s, t + 300'000);
+      for (auto& [v, c] : ctl) {
+        if (auto cmd = c.tick(t + 400'000)) run.commands.push_back(*cmd);
+      }
+      continue;
+    }
+    for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) {
+      graph::Pose p;
+      p.vehicle_id = v;
+      p.time = {t, t, static_cast<std::uint32_t>(k), t};
+      const double s = static_cast<double>(k) / 60.0;
+      p.position_m = {0.1 * v + 0.01 * std::sin(s), 0.02 * std::cos(3 * s), 0.4 + 0.1 * s / 4.0};
+      p.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.05 * std::sin(2 * s), Eigen::Vector3d::UnitX()));
+      p.tracking_valid = true;
+      run.poses.push_back(p);
+      const StampNs now = t + 50'000 + v * 1000;
+      answer(est.on_pose(p, now), now + 30'000);
+    }
+  }
+  return run;
+}
+
+TEST(Replay, UnchangedCoresReproduceEveryOutputBitForBit) {
+  const auto params = controller_params();
+  const Recorded run = make_run(params);
+  ASSERT_GT(run.commands.size(), 400u);
+
+  const Comparison est = replay_estimator(estimator_params(), run.poses, run.states);
+  EXPECT_EQ(est.compared(), run.states.size());
+  EXPECT_TRUE(est.bit_identical());
+
+  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands);
+  EXPECT_EQ(ctl.compared(), run.commands.size());
+  EXPECT_TRUE(ctl.bit_identical());
+  for (const auto& [name, d] : ctl.fields()) EXPECT_EQ(d.differing, 0u) << name;
+}
+
+TEST(Replay, AChangedGainShowsWhereAndByHowMuchTheCommandsDiffer) {
+  const Recorded run = make_run(controller_params());
+  const Comparison ctl = replay_controller(controller_params({"position_gains.kp_pos_1ps2=[9.0, 9.0, 9.0]"}), run.states,
+                                           run.goals, run.commands);
+  EXPECT_FALSE(ctl.bit_identical());
+  EXPECT_EQ(ctl.inputs_missing(), 0u);
+  EXPECT_GT(ctl.fields().at("thrust_n").differing, 0u);
+  EXPECT_GT(ctl.fields().at("thrust_n").max_abs, 0.0);
+  EXPECT_LT(ctl.fields().at("thrust_n").max_abs, 0.5);
+  EXPECT_EQ(ctl.fields().at("time.mocap_frame").differing, 0u);  // same inputs, other outputs
+}
+
+TEST(Replay, AnInputTheRecordingLostIsCountedAndTheRunDiverges) {
+  Recorded run = make_run(controller_params());
+  run.poses.erase(run.poses.begin() + 40);
+  const Comparison est = replay_estimator(estimator_params(), run.poses, run.states);
+  EXPECT_EQ(est.inputs_missing(), 1u);
+  EXPECT_FALSE(est.bit_identical());
+
+  Recorded run2 = make_run(controller_params());
+  run2.goals.erase(run2.goals.begin() + 2);  // the bounce goal
+  const Comparison ctl = replay_controller(controller_params(), run2.states, run2.goals, run2.commands);
+  EXPECT_FALSE(ctl.bit_identical());
+  EXPECT_GT(ctl.fields().at("goal_stamp_ns").differing, 0u);
+}
+
+TEST(Replay, ARecorderThatSubscribedLateSkipsTheFirstOutputsApartFromGaps) {
+  Recorded run = make_run(controller_params());
+  // The controller answered these states before the recorder's subscription to pogo/state matched.
+  run.states.erase(run.states.begin(), run.states.begin() + 4);
+  const Comparison ctl = replay_controller(controller_params(), run.states, run.goals, run.commands);
+  EXPECT_EQ(ctl.late_start_skipped(), 4u);
+  EXPECT_EQ(ctl.inputs_missing(), 0u);
+  EXPECT_EQ(ctl.compared(), run.commands.size() - 4);
+  // In a hover the first states leave nothing the later commands depend on.
+  EXPECT_TRUE(ctl.bit_identical());
+}
+
+}  // namespace
+}  // namespace pogo::replay

@@ -1,0 +1,61 @@
+# Runs generate_schemas.cmake on the fixtures and checks what it wrote.
+#   cmake -DGENERATOR=... -DFIXTURES=... -DWORK=... -P test_generator.cmake
+file(MAKE_DIRECTORY "${WORK}")
+set(out "${WORK}/fixtures.cpp")
+execute_process(COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${FIXTURES} -DIDL_NAMES=Base,Mid,Top -DOUTPUT=${out}
+                        -P ${GENERATOR} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "generator failed on the fixtures: ${err}")
+endif()
+file(READ "${out}" cpp)
+
+function(expect_contains what)
+  string(FIND "${cpp}" "${what}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "expected in the generated source: ${what}\n--- generated:\n${cpp}")
+  endif()
+endfunction()
+function(expect_absent what)
+  string(FIND "${cpp}" "${what}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "not expected in the generated source: ${what}\n--- generated:\n${cpp}")
+  endif()
+endfunction()
+
+expect_contains("TypeSchema{\"fx::Track\", kIdlTop, true}")
+expect_contains("TypeSchema{\"fx::Unkeyed\", kIdlTop, false}")
+expect_contains("std::array<TypeSchema, 2>")
+expect_absent("\"fx::Point\"")          # a member type, not top-level
+expect_absent("\"fx::inner::Segment\"")
+expect_absent("\"fx::Ghost\"")         # a struct only in a comment
+
+string(REGEX MATCH "kIdlTop = R\"pogo_idl\\(([^)]*(\\)[^p][^)]*)*)\\)pogo_idl\"" ignored "${cpp}")
+set(top "${CMAKE_MATCH_1}")
+if(top STREQUAL "")
+  message(FATAL_ERROR "no kIdlTop text in the generated source:\n${cpp}")
+endif()
+string(FIND "${top}" "#" hash)
+if(NOT hash EQUAL -1)
+  message(FATAL_ERROR "preprocessor text left in the schema:\n${top}")
+endif()
+foreach(definition "struct Point" "struct Segment" "enum Mode" "struct Track" "struct Unkeyed")
+  string(REGEX MATCHALL "${definition}" found "${top}")
+  list(LENGTH found n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "'${definition}' appears ${n} times in the Top schema (want 1):\n${top}")
+  endif()
+endforeach()
+# Inlined where the include stood: Point before Segment before Track.
+string(FIND "${top}" "struct Point" p)
+string(FIND "${top}" "struct Segment" s)
+string(FIND "${top}" "struct Track" t)
+if(NOT (p LESS s AND s LESS t))
+  message(FATAL_ERROR "definitions out of include order (${p} ${s} ${t}):\n${top}")
+endif()
+
+execute_process(COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${FIXTURES} -DIDL_NAMES=BadInclude -DOUTPUT=${WORK}/bad.cpp
+                        -P ${GENERATOR} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "Missing.idl\" not found")
+  message(FATAL_ERROR "a missing include must fail naming it; rc=${rc} stderr: ${err}")
+endif()
+message(STATUS "generate_schemas fixtures: ok")

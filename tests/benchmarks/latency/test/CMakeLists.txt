@@ -1,0 +1,3 @@
+add_executable(pogo_latency_figures_tests test_latency_figures.cpp)
+target_link_libraries(pogo_latency_figures_tests PRIVATE pogo_latency_figures GTest::gtest_main)
+gtest_discover_tests(pogo_latency_figures_tests DISCOVERY_TIMEOUT 60)

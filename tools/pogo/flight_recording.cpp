@@ -1,0 +1,125 @@
+#include "flight_recording.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "pogo/dds/cdr_codec.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/mcap/reader.hpp"
+#include "pogo/msg/ControlCommandPubSubTypes.h"
+#include "pogo/msg/EmulatorControlPubSubTypes.h"
+#include "pogo/msg/EmulatorTruthPubSubTypes.h"
+#include "pogo/msg/GoalPubSubTypes.h"
+#include "pogo/msg/MocapPosePubSubTypes.h"
+#include "pogo/msg/RadioLinkStatusPubSubTypes.h"
+#include "pogo/msg/ServiceStatusPubSubTypes.h"
+#include "pogo/msg/VehicleStatePubSubTypes.h"
+#include "pogo/service/convert.hpp"
+
+namespace pogo::cli {
+namespace {
+
+Eigen::Vector3d vec(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+std::optional<report::Truth> truth_of(const msg::EmulatorTruth& m) {
+  report::Truth t;
+  t.vehicle_id = m.vehicle_id();
+  t.stamp_ns = m.stamp_ns();
+  t.position_m = vec(m.position_m());
+  t.velocity_mps = vec(m.velocity_mps());
+  t.contact = m.contact();
+  t.spring_length_m = m.spring_length_m();
+  t.spring_force_n = m.spring_force_n();
+  bool finite = t.position_m.allFinite() && t.velocity_mps.allFinite() && std::isfinite(t.spring_length_m) &&
+                std::isfinite(t.spring_force_n) && std::isfinite(m.energy_sum_ns()) && std::isfinite(m.energy_norm_ns());
+  for (std::size_t i = 0; i < 4; ++i) {
+    t.rotor_force_n[i] = m.rotor_force_n()[i];
+    finite = finite && std::isfinite(t.rotor_force_n[i]);
+  }
+  t.energy_sum_ns = m.energy_sum_ns();
+  t.energy_norm_ns = m.energy_norm_ns();
+  if (!finite) return std::nullopt;
+  return t;
+}
+
+std::optional<report::RadioStatus> radio_of(const msg::RadioLinkStatus& m) {
+  if (!std::isfinite(m.command_age_s())) return std::nullopt;
+  return report::RadioStatus{m.vehicle_id(), m.stamp_ns(), m.command_age_s(), {m.latency_us().begin(), m.latency_us().end()}};
+}
+
+/// Decodes one message of a graph type; false when it is not valid CDR of the type or is refused.
+template <class PubSubType, class Sample, class Convert>
+bool take(const mcap::Message& m, std::vector<Sample>& out, Convert convert) {
+  const auto msg = pogo::dds::decode_cdr<PubSubType>(m.data);
+  if (!msg) return false;
+  const auto sample = convert(*msg);
+  if (!sample) return false;
+  out.push_back(*sample);
+  return true;
+}
+
+template <class PubSubType>
+bool decodes(const mcap::Message& m) {
+  return pogo::dds::decode_cdr<PubSubType>(m.data).has_value();
+}
+
+const auto kFromMsg = [](const auto& m) { return service::from_msg(m); };
+
+bool take_message(const std::string& topic, const mcap::Message& m, report::Recording& rec) {
+  namespace d = pogo::dds;
+  if (topic == d::kPoseTopic.name) return take<msg::MocapPosePubSubType>(m, rec.poses, kFromMsg);
+  if (topic == d::kStateTopic.name) return take<msg::VehicleStatePubSubType>(m, rec.states, kFromMsg);
+  if (topic == d::kCommandTopic.name) return take<msg::ControlCommandPubSubType>(m, rec.commands, kFromMsg);
+  if (topic == d::kGoalTopic.name) return take<msg::GoalPubSubType>(m, rec.goals, kFromMsg);
+  if (topic == d::kTruthTopic.name) return take<msg::EmulatorTruthPubSubType>(m, rec.truth, truth_of);
+  if (topic == d::kRadioStatusTopic.name) return take<msg::RadioLinkStatusPubSubType>(m, rec.radio, radio_of);
+  if (topic == d::kStatusTopic.name) return decodes<msg::ServiceStatusPubSubType>(m);
+  if (topic == d::kEmulatorControlTopic.name) return decodes<msg::EmulatorControlPubSubType>(m);
+  return true;  // not a graph topic: counted, not decoded
+}
+
+}  // namespace
+
+report::Recording read_flight_recording(const std::string& path) {
+  auto reader = mcap::Reader::open(path);
+  if (!reader) throw std::runtime_error(path + ": " + reader.error().message);
+  const mcap::FileInfo& info = reader->info();
+  report::Recording rec;
+  // Channels of one topic (a recording split or resumed) share a tally.
+  std::map<std::uint16_t, std::size_t> tally_of_channel;
+  std::map<std::string, std::size_t> tally_of_topic;
+  const auto tally = [&](const mcap::Channel& ch) -> report::TopicTally& {
+    const auto known = tally_of_channel.find(ch.id);
+    if (known != tally_of_channel.end()) return rec.topics[known->second];
+    auto [it, fresh] = tally_of_topic.emplace(ch.topic, rec.topics.size());
+    if (fresh) {
+      const auto schema = info.schemas.find(ch.schema_id);
+      rec.topics.push_back({ch.topic, schema == info.schemas.end() ? std::string("(no schema)") : schema->second.name});
+    }
+    tally_of_channel[ch.id] = it->second;
+    return rec.topics[it->second];
+  };
+  for (const auto& entry : info.channels) tally(entry.second);  // channels without messages are listed too
+  bool first = true;
+  const auto status = reader->for_each_message([&](const mcap::Channel& c, const mcap::Message& m) {
+    const auto log_ns = static_cast<report::StampNs>(m.log_time_ns);
+    if (first || log_ns < rec.start_ns) rec.start_ns = log_ns;
+    if (first || log_ns > rec.end_ns) rec.end_ns = log_ns;
+    first = false;
+    report::TopicTally& t = tally(c);
+    t.add(log_ns);
+    if (!take_message(c.topic, m, rec)) ++t.rejected;
+    return true;
+  });
+  if (info.damage) {
+    rec.damaged = true;
+    rec.damage = info.damage->message;
+  } else if (!status) {
+    rec.damaged = true;
+    rec.damage = status.error().message;
+  }
+  return rec;
+}
+
+}  // namespace pogo::cli

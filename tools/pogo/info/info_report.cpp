@@ -1,0 +1,185 @@
+#include "info_report.hpp"
+
+#include <cinttypes>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+
+namespace pogo::cli {
+
+namespace {
+
+using pogo::mcap::FileInfo;
+using pogo::mcap::ReadProblem;
+
+double duration_s(const FileInfo& info) {
+  const auto& st = info.statistics;
+  return st.message_count == 0 ? 0.0 : static_cast<double>(st.message_end_time - st.message_start_time) * 1e-9;
+}
+
+std::string printf_string(const char* format, auto... args) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, args...);
+  return buf;
+}
+
+std::string compression_label(const std::string& name) { return name.empty() ? "none" : name; }
+
+/// "" when the file is intact; otherwise the problem that ends the account.
+std::optional<pogo::proto::Error> problem(const InfoInput& in) {
+  if (in.info.damage) return in.info.damage;
+  if (in.verification && !in.verification->ok()) return in.verification->error();
+  return std::nullopt;
+}
+
+}  // namespace
+
+int info_exit_code(const InfoInput& in) { return problem(in) ? 1 : 0; }
+
+std::string info_status_line(const InfoInput& in) {
+  const FileInfo& info = in.info;
+  const auto p = problem(in);
+  if (!p) {
+    if (info.has_summary) return in.verification ? "complete (summary intact; every chunk verified)" : "complete (summary intact)";
+    return "complete (no summary section: " + std::to_string(info.statistics.message_count) + " messages in " +
+           std::to_string(info.statistics.chunk_count) + " chunks found by scanning)";
+  }
+  if (info.has_summary) {
+    // The summary is intact but a chunk it indexes is not (found by --verify).
+    return "summary intact, but reading the messages failed: " + p->message;
+  }
+  std::string lead = "summary missing";
+  if (info.summary_problem && mcap::read_problem_of(*info.summary_problem) != ReadProblem::kNoSummary) {
+    lead = "summary unusable (" + info.summary_problem->message + ")";
+  }
+  return lead + ": recovered " + std::to_string(info.statistics.message_count) + " messages in " +
+         std::to_string(info.statistics.chunk_count) + " chunks up to byte " + std::to_string(info.readable_bytes) +
+         " of " + std::to_string(info.file_size) + "; then: " + p->message;
+}
+
+std::string format_utc_ns(std::uint64_t ns) {
+  const std::time_t s = static_cast<std::time_t>(ns / 1'000'000'000ull);
+  std::tm tm{};
+  if (gmtime_r(&s, &tm) == nullptr) return std::to_string(ns) + " ns";
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  return printf_string("%s.%09" PRIu64 "Z", buf, ns % 1'000'000'000ull);
+}
+
+std::string format_bytes(std::uint64_t bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
+  double v = static_cast<double>(bytes);
+  int u = 0;
+  while (v >= 1024.0 && u < 4) {
+    v /= 1024.0;
+    ++u;
+  }
+  return u == 0 ? std::to_string(bytes) + " B" : printf_string("%.2f %s", v, units[u]);
+}
+
+std::string format_info_text(const InfoInput& in) {
+  const FileInfo& info = in.info;
+  const auto& st = info.statistics;
+  std::ostringstream o;
+  o << "file:        " << in.path << " (" << format_bytes(info.file_size) << ")\n";
+  o << "status:      " << info_status_line(in) << "\n";
+  o << "library:     " << info.header.library << "\n";
+  o << "profile:     " << info.header.profile << "\n";
+  o << "messages:    " << st.message_count << "\n";
+  if (st.message_count > 0) {
+    o << "duration:    " << printf_string("%.9f s", duration_s(info)) << "\n";
+    o << "start:       " << format_utc_ns(st.message_start_time) << " (" << st.message_start_time << " ns)\n";
+    o << "end:         " << format_utc_ns(st.message_end_time) << " (" << st.message_end_time << " ns)\n";
+  }
+  o << "chunks:      " << info.chunk_indexes.size() << "\n";
+  if (!info.compression_chunks.empty()) {
+    o << "compression:\n";
+    for (const auto& [name, count] : info.compression_chunks) {
+      const auto& b = info.compression_bytes.at(name);
+      o << "    " << compression_label(name) << ": " << count << " chunks, " << format_bytes(b.uncompressed)
+        << " uncompressed, " << format_bytes(b.compressed) << " compressed";
+      if (b.compressed > 0) o << printf_string(", ratio %.2f", static_cast<double>(b.uncompressed) / static_cast<double>(b.compressed));
+      o << "\n";
+    }
+  }
+  o << "channels:    " << info.channels.size() << "\n";
+  const double d = duration_s(info);
+  for (const auto& [id, ch] : info.channels) {
+    const auto count_it = st.channel_message_counts.find(id);
+    const std::uint64_t count = count_it == st.channel_message_counts.end() ? 0 : count_it->second;
+    o << "    (" << id << ") " << ch.topic << "  " << count << " msgs";
+    if (d > 0.0) o << printf_string(" (%.2f Hz)", static_cast<double>(count) / d);
+    const auto schema = info.schemas.find(ch.schema_id);
+    if (schema != info.schemas.end()) {
+      o << "  : " << schema->second.name << " [" << schema->second.encoding << "]";
+    } else {
+      o << "  : <no schema>";
+    }
+    o << "  " << ch.message_encoding << "\n";
+  }
+  o << "attachments: " << st.attachment_count << "\n";
+  o << "metadata:    " << info.metadata.size();
+  for (std::size_t i = 0; i < info.metadata.size(); ++i) o << (i == 0 ? " (" : ", ") << info.metadata[i].name;
+  o << (info.metadata.empty() ? "" : ")") << "\n";
+  return o.str();
+}
+
+nlohmann::ordered_json info_json(const InfoInput& in) {
+  const FileInfo& info = in.info;
+  const auto& st = info.statistics;
+  nlohmann::ordered_json j;
+  j["file"] = in.path;
+  j["size_bytes"] = info.file_size;
+  j["complete"] = info_exit_code(in) == 0;
+  j["has_summary"] = info.has_summary;
+  j["status"] = info_status_line(in);
+  j["library"] = info.header.library;
+  j["profile"] = info.header.profile;
+  j["messages"] = st.message_count;
+  j["start_ns"] = st.message_start_time;
+  j["end_ns"] = st.message_end_time;
+  j["duration_s"] = duration_s(info);
+  j["chunks"] = info.chunk_indexes.size();
+  nlohmann::ordered_json compression = nlohmann::ordered_json::object();
+  for (const auto& [name, count] : info.compression_chunks) {
+    const auto& b = info.compression_bytes.at(name);
+    compression[compression_label(name)] = {
+        {"chunks", count},
+        {"uncompressed_bytes", b.uncompressed},
+        {"compressed_bytes", b.compressed},
+        {"ratio", b.compressed > 0 ? static_cast<double>(b.uncompressed) / static_cast<double>(b.compressed) : 0.0}};
+  }
+  j["compression"] = compression;
+  nlohmann::ordered_json channels = nlohmann::ordered_json::array();
+  const double d = duration_s(info);
+  for (const auto& [id, ch] : info.channels) {
+    const auto count_it = st.channel_message_counts.find(id);
+    const std::uint64_t count = count_it == st.channel_message_counts.end() ? 0 : count_it->second;
+    const auto schema = info.schemas.find(ch.schema_id);
+    nlohmann::ordered_json c;
+    c["id"] = id;
+    c["topic"] = ch.topic;
+    c["messages"] = count;
+    c["rate_hz"] = d > 0.0 ? static_cast<double>(count) / d : 0.0;
+    c["schema"] = schema != info.schemas.end() ? schema->second.name : "";
+    c["schema_encoding"] = schema != info.schemas.end() ? schema->second.encoding : "";
+    c["message_encoding"] = ch.message_encoding;
+    channels.push_back(std::move(c));
+  }
+  j["channels"] = channels;
+  j["attachments"] = st.attachment_count;
+  nlohmann::ordered_json metadata = nlohmann::ordered_json::array();
+  for (const auto& m : info.metadata) metadata.push_back(m.name);
+  j["metadata"] = metadata;
+  if (const auto p = problem(in)) {
+    const auto kind = mcap::read_problem_of(*p);
+    j["damage"] = {{"problem", kind ? mcap::problem_name(*kind) : "error"},
+                   {"message", p->message},
+                   {"readable_bytes", info.readable_bytes}};
+  } else {
+    j["damage"] = nullptr;
+  }
+  return j;
+}
+
+}  // namespace pogo::cli

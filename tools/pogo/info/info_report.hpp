@@ -1,0 +1,37 @@
+#pragma once
+// The report of `pogo info FILE`, like `mcap info`: header, time range, compression per kind, chunks,
+// messages, and per channel its topic, count, rate, schema and encodings; metadata names. For a cut or
+// damaged file it leads with what was recovered and what stopped the reader.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "pogo/mcap/reader.hpp"
+
+namespace pogo::cli {
+
+struct InfoInput {
+  std::string path;
+  pogo::mcap::FileInfo info;
+  /// The result of reading every message (pogo info --verify); nullopt when not verified.
+  std::optional<pogo::proto::Status> verification;
+};
+
+/// 0 for an intact file (and, if verified, every chunk checked out), 1 otherwise.
+int info_exit_code(const InfoInput& in);
+
+/// One line: "complete (summary intact)", or "summary missing: recovered N messages in K chunks up to
+/// byte B of S; then: <problem>".
+std::string info_status_line(const InfoInput& in);
+
+std::string format_info_text(const InfoInput& in);
+nlohmann::ordered_json info_json(const InfoInput& in);
+
+/// "2023-11-14T22:13:20.123456789Z" (UTC) from ns since the Unix epoch.
+std::string format_utc_ns(std::uint64_t ns);
+/// "512 B", "1.50 KiB", "21.96 MiB", ...
+std::string format_bytes(std::uint64_t bytes);
+
+}  // namespace pogo::cli

@@ -1,0 +1,117 @@
+// The `pogo info` report on an intact recording, a cut one and one with a damaged chunk.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "info_report.hpp"
+#include "pogo/mcap/writer.hpp"
+
+namespace pogo::cli {
+namespace {
+
+constexpr std::uint64_t kStartNs = 1'700'000'000'000'000'000ull;  // 2023-11-14T22:13:20Z
+
+class InfoReport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (std::filesystem::path(::testing::TempDir()) / ("pogo_info_" + std::to_string(::getpid()) + ".mcap")).string();
+    mcap::WriterOptions o;
+    o.compression = mcap::Compression::kNone;  // so a flipped byte is a CRC error, not a decompression one
+    o.chunk_size_bytes = 4096;
+    auto w = mcap::Writer::open(path_, o);
+    ASSERT_TRUE(w.ok());
+    const auto pose = *w->add_schema("pogo::msg::MocapPose", "omgidl", "module pogo { module msg { struct MocapPose { double x; }; }; };");
+    const auto a = *w->add_channel(pose, "pogo/mocap/pose", "cdr");
+    const auto b = *w->add_channel(0, "pogo/status", "json");
+    ASSERT_TRUE(w->add_metadata("run", {{"mode", "bounce"}}).ok());
+    ASSERT_TRUE(w->add_metadata("params", {}).ok());
+    const std::vector<std::uint8_t> data(60, 5);
+    // 10 s: pose at 60 Hz (601 samples), status at 1 Hz (11).
+    for (int i = 0; i <= 600; ++i) ASSERT_TRUE(w->write(a, 0, kStartNs + static_cast<std::uint64_t>(i) * 1'000'000'000ull / 60, 0, data).ok());
+    for (int i = 0; i <= 10; ++i) ASSERT_TRUE(w->write(b, 0, kStartNs + static_cast<std::uint64_t>(i) * 1'000'000'000ull, 0, data).ok());
+    ASSERT_TRUE(w->close().ok());
+    std::ifstream in(path_, std::ios::binary);
+    bytes_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+
+  InfoInput input(std::vector<std::uint8_t> bytes, bool verify = false) const {
+    auto r = mcap::Reader::from_bytes(std::move(bytes), "rec.mcap");
+    EXPECT_TRUE(r.ok());
+    InfoInput in{"rec.mcap", r->info(), std::nullopt};
+    if (verify) in.verification = r->for_each_message([](const auto&, const auto&) { return true; });
+    return in;
+  }
+
+  std::string path_;
+  std::vector<std::uint8_t> bytes_;
+};
+
+TEST_F(InfoReport, AnIntactRecordingLikeMcapInfo) {
+  const InfoInput in = input(bytes_, true);
+  EXPECT_EQ(info_exit_code(in), 0);
+  const std::string text = format_info_text(in);
+  EXPECT_NE(text.find("status:      complete (summary intact; every chunk verified)"), std::string::npos) << text;
+  EXPECT_NE(text.find("library:     pogodrone"), std::string::npos);
+  EXPECT_NE(text.find("messages:    612"), std::string::npos);
+  EXPECT_NE(text.find("duration:    10.000000000 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("start:       2023-11-14T22:13:20.000000000Z"), std::string::npos) << text;
+  EXPECT_NE(text.find("none: "), std::string::npos);
+  EXPECT_NE(text.find("(1) pogo/mocap/pose  601 msgs (60.10 Hz)  : pogo::msg::MocapPose [omgidl]  cdr"), std::string::npos) << text;
+  EXPECT_NE(text.find("(2) pogo/status  11 msgs (1.10 Hz)  : <no schema>  json"), std::string::npos) << text;
+  EXPECT_NE(text.find("metadata:    2 (run, params)"), std::string::npos) << text;
+
+  const auto j = info_json(in);
+  EXPECT_TRUE(j["complete"].get<bool>());
+  EXPECT_TRUE(j["damage"].is_null());
+  EXPECT_EQ(j["messages"].get<std::uint64_t>(), 612u);
+  EXPECT_EQ(j["channels"][0]["topic"], "pogo/mocap/pose");
+  EXPECT_NEAR(j["channels"][0]["rate_hz"].get<double>(), 60.1, 1e-9);
+  EXPECT_EQ(j["channels"][0]["schema"], "pogo::msg::MocapPose");
+  EXPECT_EQ(j["channels"][1]["message_encoding"], "json");
+  EXPECT_GT(j["compression"]["none"]["chunks"].get<int>(), 5);
+  EXPECT_EQ(j["metadata"][1], "params");
+}
+
+TEST_F(InfoReport, ACutRecordingSaysWhatWasRecoveredAndWhatStoppedIt) {
+  const std::size_t cut = bytes_.size() / 2;
+  const InfoInput in = input({bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(cut)});
+  EXPECT_EQ(info_exit_code(in), 1);
+  const std::string line = info_status_line(in);
+  const std::string expected_lead = "summary missing: recovered " + std::to_string(in.info.statistics.message_count) +
+                                    " messages in " + std::to_string(in.info.statistics.chunk_count) + " chunks up to byte " +
+                                    std::to_string(in.info.readable_bytes) + " of " + std::to_string(cut) + "; then: truncated: rec.mcap: ";
+  EXPECT_EQ(line.substr(0, expected_lead.size()), expected_lead) << line;
+  EXPECT_GT(in.info.statistics.message_count, 200u);
+  const auto j = info_json(in);
+  EXPECT_FALSE(j["complete"].get<bool>());
+  EXPECT_EQ(j["damage"]["problem"], "truncated");
+  EXPECT_EQ(j["damage"]["readable_bytes"].get<std::uint64_t>(), in.info.readable_bytes);
+  EXPECT_NE(format_info_text(in).find("status:      summary missing: recovered"), std::string::npos);
+}
+
+TEST_F(InfoReport, VerifyFindsADamagedChunkBehindAnIntactSummary) {
+  auto bytes = bytes_;
+  bytes[bytes.size() / 3] ^= 0x01;  // inside a chunk's records
+  const InfoInput unverified = input(bytes);
+  EXPECT_EQ(info_exit_code(unverified), 0);  // the summary alone cannot tell
+  const InfoInput verified = input(bytes, true);
+  EXPECT_EQ(info_exit_code(verified), 1);
+  EXPECT_NE(info_status_line(verified).find("summary intact, but reading the messages failed: bad-crc: rec.mcap: Chunk record at byte"), std::string::npos)
+      << info_status_line(verified);
+  EXPECT_EQ(info_json(verified)["damage"]["problem"], "bad-crc");
+}
+
+TEST(InfoFormat, BytesAndTimes) {
+  EXPECT_EQ(format_bytes(512), "512 B");
+  EXPECT_EQ(format_bytes(1536), "1.50 KiB");
+  EXPECT_EQ(format_bytes(3u << 20), "3.00 MiB");
+  EXPECT_EQ(format_utc_ns(kStartNs + 5), "2023-11-14T22:13:20.000000005Z");
+  EXPECT_EQ(format_utc_ns(0), "1970-01-01T00:00:00.000000000Z");
+}
+
+}  // namespace
+}  // namespace pogo::cli
