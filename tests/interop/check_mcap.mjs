@@ -585,6 +585,7 @@ async function main() {
   const perTopic = new Map();
   let nonFinite = 0;
   let byteDiffers = 0;
+  let padded = 0;
   for (let i = 0; i < streamed.messages.length; ++i) {
     const m = streamed.messages[i];
     const channel = indexed.channelsById.get(m.channelId) ?? streamed.channels.get(m.channelId);
@@ -620,7 +621,12 @@ async function main() {
     // Decoded completely: the reference encoder gives back as many bytes (no trailing bytes left unread).
     const { value: sized, replaced } = withAsciiStrings(value);
     const again = decoder.writer.writeMessage(sized);
-    if (again.byteLength !== m.data.byteLength) {
+    // A DDS writer may pad the payload to a multiple of 4 (RTPS serialized payload padding, announced in
+    // the encapsulation options): up to 3 bytes more than the reference encoder writes are not trailing data.
+    const padding = m.data.byteLength - again.byteLength;
+    if (padding > 0 && padding < 4 && m.data.byteLength % 4 === 0) {
+      ++padded;
+    } else if (again.byteLength !== m.data.byteLength) {
       fail(`${where}: ${m.data.byteLength} bytes, the decoded value re-encodes to ${again.byteLength}`);
     } else if (!replaced && Buffer.compare(again, m.data) !== 0) {
       ++byteDiffers;
@@ -637,6 +643,7 @@ async function main() {
     }
   }
   if (nonFinite > 0) notes.push(`${nonFinite} non-finite floating-point values`);
+  if (padded > 0) notes.push(`${padded} messages padded to a multiple of 4 bytes by their writer`);
   if (byteDiffers > 0) notes.push(`${byteDiffers} messages re-encode to other bytes of the same length (alignment padding)`);
 
   const compressions = [...new Set(structure.chunks?.map((c) => c.compression || "none") ?? [])].join(", ");
