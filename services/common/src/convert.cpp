@@ -24,11 +24,14 @@ msg::Quaternion quat(const Eigen::Quaterniond& q) {
   return m;
 }
 
-// A quaternion from the wire must be finite and close to unit norm; it is renormalised.
+// A quaternion from the wire must be finite and close to unit norm. It is kept bit for bit, not
+// renormalised: the conversion is then the exact inverse of to_msg, so a replay compares a core's output
+// with what it published (renormalising moves ~1 in 1,000 unit quaternions by an ulp) and feeds a core
+// exactly what it received. The cores normalise what they use.
 std::optional<Eigen::Quaterniond> quat(const msg::Quaternion& m) {
   const Eigen::Quaterniond q(m.w(), m.x(), m.y(), m.z());
   if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) return std::nullopt;
-  return q.normalized();
+  return q;
 }
 
 msg::Provenance prov(const graph::Provenance& p) {

@@ -51,6 +51,20 @@ TEST(Convert, StateAndCommandAndGoalRoundTrip) {
   EXPECT_EQ(gb->mode, graph::GoalMode::kBounce);
 }
 
+TEST(Convert, StateRoundTripIsBitExact) {
+  // What a replay compares: the state read back from a recording must be the one that was published.
+  graph::State s;
+  // A unit quaternion that normalized() would move by an ulp (about one in seven of these do).
+  s.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.003, Eigen::Vector3d(1, 2, 3).normalized()));
+  ASSERT_NE(s.attitude.normalized().coeffs(), s.attitude.coeffs());
+  const auto back = from_msg(to_msg(s));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->attitude.w(), s.attitude.w());
+  EXPECT_EQ(back->attitude.x(), s.attitude.x());
+  EXPECT_EQ(back->attitude.y(), s.attitude.y());
+  EXPECT_EQ(back->attitude.z(), s.attitude.z());
+}
+
 TEST(Convert, NonFiniteOrMalformedSamplesAreRefused) {
   graph::Pose p;
   p.position_m.x() = NAN;
