@@ -1,11 +1,12 @@
 # The DDS layer: participants from the XML profiles, typed and raw endpoints, the WaitSet trigger.
-add_library(pogo_dds src/participant.cpp src/trigger.cpp src/raw_reader.cpp src/raw_key.cpp src/raw_writer.cpp)
+add_library(pogo_dds src/participant.cpp src/trigger.cpp src/raw_reader.cpp src/raw_key.cpp src/raw_writer.cpp
+            src/profile_qos.cpp src/deadline_monitor.cpp)
 target_include_directories(pogo_dds PUBLIC include)
 target_link_libraries(pogo_dds PUBLIC pogo_msgs pogo_protocols_core fastrtps fastcdr Threads::Threads)
 target_compile_definitions(pogo_dds PRIVATE POGO_DEFAULT_DDS_PROFILES="${CMAKE_SOURCE_DIR}/deploy/dds/profiles.xml")
 
-# Key hashes against the generated types: no participants, a plain unit test.
-add_executable(pogo_dds_key_tests test/test_raw_key.cpp)
+# Key hashes against the generated types and the deadline arithmetic: no participants, plain unit tests.
+add_executable(pogo_dds_key_tests test/test_raw_key.cpp test/test_deadline_monitor.cpp)
 target_link_libraries(pogo_dds_key_tests PRIVATE pogo_dds GTest::gtest_main)
 target_compile_definitions(pogo_dds_key_tests PRIVATE POGO_IDL_DIR="${CMAKE_SOURCE_DIR}/idl")
 gtest_discover_tests(pogo_dds_key_tests DISCOVERY_TIMEOUT 60)

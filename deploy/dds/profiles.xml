@@ -13,7 +13,11 @@
      the transports, refuses keyed types (ours are keyed by vehicle_id).
 
      Data-writer and data-reader profiles by traffic class:
-       stream   the 60 Hz samples: best effort, keep last 1, deadline two mocap periods (33.3 ms)
+       stream   the 60 Hz samples: best effort, keep last 1, deadline two mocap periods (33.3 ms). The deadline
+                is read from here but counted by the project's DDS layer (common/dds deadline_monitor.hpp), not
+                by Fast DDS: 2.9 re-arms a timer through its event thread for every sample a deadline endpoint
+                writes or reads, which doubled the one-hop latency (raw pair, 60 Hz: 110-140 us p50 with it,
+                53-65 us without). The entities are created without it, so they offer and request none.
        latched  goals and modes: reliable, transient local, keep last 1 per vehicle, so a late joiner gets them
        event    occasional reliable messages (emulator control, status): reliable, volatile, keep last 16
      The recorder reads each class with its record_* reader profile: the same reliability and durability

@@ -4,6 +4,8 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <stdexcept>
 
+#include "pogo/dds/profile_qos.hpp"
+
 namespace pogo::dds {
 
 using eprosima::fastrtps::rtps::SerializedPayload_t;
@@ -75,7 +77,8 @@ RawReader::RawReader(Participant& p, const std::string& topic_name, const std::s
                      const std::string& profile)
     : participant_(p), type_name_(type_name), type_(new RawType(type_name, keyed)) {
   auto* topic = raw_topic(p, topic_name, type_);
-  reader_ = p.subscriber()->create_datareader_with_profile(topic, profile);
+  std::int64_t deadline_ns = 0;  // the recorder's profiles have none; a raw reader does not report misses
+  reader_ = p.subscriber()->create_datareader(topic, reader_qos(p, profile, deadline_ns));
   if (reader_ == nullptr) throw std::runtime_error("cannot create a raw reader on " + topic_name);
   reader_->get_statuscondition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
 }

@@ -3,6 +3,8 @@
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <stdexcept>
 
+#include "pogo/dds/profile_qos.hpp"
+
 namespace pogo::dds {
 
 RawWriter::RawWriter(Participant& p, const std::string& topic_name, const std::string& type_name,
@@ -13,7 +15,7 @@ RawWriter::RawWriter(Participant& p, const std::string& topic_name, const std::s
   }
   type_.reset(new RawType(type_name, key, max_bytes));
   auto* topic = raw_topic(p, topic_name, type_);
-  writer_ = p.publisher()->create_datawriter_with_profile(topic, profile);
+  writer_ = p.publisher()->create_datawriter(topic, writer_qos(p, profile));
   if (writer_ == nullptr) throw std::runtime_error("cannot create a raw writer on " + topic_name + " with profile " + profile);
 }
 

@@ -3,9 +3,13 @@
 //              write it (from_ns to_ns) to a file; fails if the vehicle is not hovering at the end
 //   dds-writer the raw Fast DDS pair's writer: MocapPose samples on pogo/bench/one_hop at a rate
 //   dds-reader its reader, in another process, woken by a WaitSet as the services are; logs each sample
+//   wake-probe what this machine charges to wake an idle process: one process writes a stamp into a pipe
+//              at a rate, another blocked in read() takes it (no DDS); the floor under every hop
 //   report     the figures from the radio bridge's hop trace, the one-hop log and the window
 #include <CLI/CLI.hpp>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -120,6 +124,16 @@ int hover(const HoverArgs& a) {
   return error_m < pogo::report::kSettleRadiusM ? 0 : 1;
 }
 
+// Sleeps to an absolute CLOCK_MONOTONIC deadline one period after the last.
+void sleep_one_period(timespec& next, std::int64_t period_ns) {
+  next.tv_nsec += period_ns;
+  while (next.tv_nsec >= 1'000'000'000) {
+    next.tv_nsec -= 1'000'000'000;
+    ++next.tv_sec;
+  }
+  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+}
+
 int dds_writer(int domain, double rate_hz) {
   dds::Participant participant(dds_config(domain));
   dds::Writer<pogo::msg::MocapPosePubSubType> writer(participant, std::string(kOneHopTopic.name), std::string(kOneHopTopic.profile));
@@ -133,12 +147,7 @@ int dds_writer(int domain, double rate_hz) {
   clock_gettime(CLOCK_MONOTONIC, &next);
   std::uint32_t seq = 0;
   while (!dds::Shutdown::requested()) {
-    next.tv_nsec += period_ns;
-    while (next.tv_nsec >= 1'000'000'000) {
-      next.tv_nsec -= 1'000'000'000;
-      ++next.tv_sec;
-    }
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    sleep_one_period(next, period_ns);
     p.time.mocap_frame = ++seq;
     p.time.stamp_ns = p.time.mocap_stamp_ns = dds::graph_now_ns();
     writer.write(pogo::service::to_msg(p));
@@ -162,6 +171,39 @@ int dds_reader(int domain, const std::string& out) {
   f << pogo::bench::kOneHopHeader << "\n";
   for (const auto& s : samples) f << pogo::bench::to_csv_line(s) << "\n";
   return f ? 0 : 1;
+}
+
+int wake_probe(double rate_hz, int samples) {
+  int pipe_fd[2];
+  if (pipe(pipe_fd) != 0) throw std::runtime_error("wake-probe: pipe() failed");
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("wake-probe: fork() failed");
+  if (child == 0) {
+    close(pipe_fd[1]);
+    std::vector<std::uint32_t> us;
+    std::int64_t sent_ns = 0;
+    while (read(pipe_fd[0], &sent_ns, sizeof sent_ns) == static_cast<ssize_t>(sizeof sent_ns)) {
+      us.push_back(pogo::bench::to_us(sent_ns, dds::graph_now_ns()));
+    }
+    const auto l = pogo::report::summarize_latency(us);
+    std::printf("process wake (pipe, %.0f Hz, %zu samples): p50 %5.0f us  p99 %5.0f us  max %6.0f us\n", rate_hz, l.samples, l.p50_us,
+                l.p99_us, l.max_us);
+    std::fflush(stdout);
+    _exit(l.samples > 0 ? 0 : 1);
+  }
+  close(pipe_fd[0]);
+  const auto period_ns = static_cast<std::int64_t>(1e9 / rate_hz);
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  for (int i = 0; i < samples && !dds::Shutdown::requested(); ++i) {
+    sleep_one_period(next, period_ns);
+    const std::int64_t now = dds::graph_now_ns();
+    if (write(pipe_fd[1], &now, sizeof now) != static_cast<ssize_t>(sizeof now)) break;
+  }
+  close(pipe_fd[1]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
 struct ReportArgs {
@@ -217,6 +259,12 @@ int main(int argc, char** argv) {
   auto* reader_cmd = app.add_subcommand("dds-reader", "raw pair: take them in a WaitSet thread until SIGINT, then log");
   reader_cmd->add_option("--out", reader_out, "one-hop log (CSV)")->required();
 
+  double probe_hz = 60.0;
+  int probe_samples = 600;
+  auto* probe_cmd = app.add_subcommand("wake-probe", "the cost of waking an idle process here (a pipe, no DDS)");
+  probe_cmd->add_option("--rate-hz", probe_hz)->check(CLI::Range(1.0, 10000.0))->capture_default_str();
+  probe_cmd->add_option("--samples", probe_samples)->check(CLI::Range(1, 1'000'000))->capture_default_str();
+
   ReportArgs r;
   auto* report_cmd = app.add_subcommand("report", "print the figures");
   report_cmd->add_option("--trace", r.trace, "the radio bridge's --hop-trace file")->required();
@@ -237,6 +285,7 @@ int main(int argc, char** argv) {
     if (*hover_cmd) return hover(h);
     if (*writer_cmd) return dds_writer(domain, rate_hz);
     if (*reader_cmd) return dds_reader(domain, reader_out);
+    if (*probe_cmd) return wake_probe(probe_hz, probe_samples);
     return report(r);
   } catch (const std::exception& e) {
     std::cerr << "pogo_bench_latency: error: " << e.what() << "\n";

@@ -5,8 +5,9 @@
 # the same profile and payload) beside it, flies a hover and, once it has settled, measures for FRAMES
 # mocap frames; then prints end-to-end and per-hop p50/p99/max, the frame accounting and the raw one hop.
 #
-#   /work/shared/tools/loopback-guard -- tests/benchmarks/latency/bench_latency.sh build/bin deploy [--frames 10000]
-#       [--rate-hz 60] [--out DIR] [--recorder]
+#   tests/benchmarks/latency/in_loopback_netns.sh tests/benchmarks/latency/bench_latency.sh build/bin deploy
+#       [--frames 10000] [--rate-hz 60] [--out DIR] [--recorder]
+#   (deploy/pogo bench-latency runs it so; --guard there runs it under the loopback guard instead)
 #   --recorder also runs pogo-recorder (as deploy/emulator.yaml does); POGO_DDS_PROFILES=FILE runs every
 #   participant on another profiles file.
 set -euo pipefail
@@ -50,6 +51,12 @@ start() {
 window_s=$(python3 -c "print($frames / $rate_hz * 1.02 + 1.0)")
 echo "bench_latency: $frames frames at $rate_hz Hz (${window_s} s after the hover settles); logs in $out" >&2
 
+# The floor under every hop, on this machine as it is now: waking an idle process through a pipe, at the
+# mocap rate and at 1 kHz (an idle CPU is slower to wake, on a VM much slower: the halted vCPU must be
+# scheduled by the host).
+"$bin/pogo_bench_latency" wake-probe --rate-hz "$rate_hz" --samples "$(python3 -c "print(int(10 * $rate_hz))")" >"$out/wake.txt"
+"$bin/pogo_bench_latency" wake-probe --rate-hz 1000 --samples 3000 >>"$out/wake.txt"
+
 if [ "$recorder" = 1 ]; then  # first, as in deploy/emulator.yaml: every topic to $out/latency.mcap
   start recorder "$bin/pogo-recorder" "${dds[@]}" --config "$deploy/recorder.yaml" --out "$out" --name latency
   sleep 1
@@ -78,8 +85,9 @@ pids=()
 # no shared-memory locator, so the SHM transport, though registered, carries nothing.
 profiles="${POGO_DDS_PROFILES:-$deploy/dds/profiles.xml}"
 if grep -q '<defaultUnicastLocatorList>' "$profiles"; then transport="UDPv4 127.0.0.1"; else transport="SHM (and UDPv4: Fast DDS 2.9 sends to both)"; fi
-grep -q '<deadline>' "$profiles" || transport="$transport, no deadline QoS"
 "$bin/pogo_bench_latency" report --trace "$out/hop_trace.csv" --one-hop "$out/one_hop.csv" --window "$out/window.txt" \
   --rate-hz "$rate_hz" --z 0.3 --min-frames "$frames" --transport "$transport" $([ "$recorder" = 1 ] && echo --recorder) \
   | tee "$out/report.txt"
+echo "this machine, idle, before the graph started (no DDS):" | tee -a "$out/report.txt"
+sed 's/^/  /' "$out/wake.txt" | tee -a "$out/report.txt"
 [ "$hover_ok" = 1 ] || { echo "bench_latency: the vehicle was not hovering at the end of the window (see $out/hover.log)" >&2; exit 1; }

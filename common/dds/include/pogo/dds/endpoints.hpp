@@ -1,9 +1,10 @@
 #pragma once
 // Typed writers and readers over a Participant, with their QoS from a named XML profile
-// (stream, latched, event: see deploy/dds/profiles.xml), never from code.
+// (stream, latched, event: see deploy/dds/profiles.xml), never from code; a profile's deadline is
+// counted by the reader itself (deadline_monitor.hpp).
 
+#include <chrono>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
-#include <fastdds/dds/core/status/DeadlineMissedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -12,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "pogo/dds/deadline_monitor.hpp"
 #include "pogo/dds/participant.hpp"
+#include "pogo/dds/profile_qos.hpp"
 
 namespace pogo::dds {
 
@@ -24,7 +27,7 @@ class Writer {
   Writer(Participant& p, const std::string& topic_name, const std::string& profile)
       : participant_(p), type_(new PubSubType()) {
     auto* topic = p.topic(topic_name, type_);
-    writer_ = p.publisher()->create_datawriter_with_profile(topic, profile);
+    writer_ = p.publisher()->create_datawriter(topic, writer_qos(p, profile));
     if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name + " with profile " + profile);
   }
   ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
@@ -60,7 +63,10 @@ class Reader {
   Reader(Participant& p, const std::string& topic_name, const std::string& profile)
       : participant_(p), type_(new PubSubType()) {
     auto* topic = p.topic(topic_name, type_);
-    reader_ = p.subscriber()->create_datareader_with_profile(topic, profile);
+    std::int64_t deadline_ns = 0;
+    const auto qos = reader_qos(p, profile, deadline_ns);
+    deadline_ = DeadlineMonitor(deadline_ns);
+    reader_ = p.subscriber()->create_datareader(topic, qos);
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name + " with profile " + profile);
     reader_->get_statuscondition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
   }
@@ -74,7 +80,12 @@ class Reader {
     Sample s;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) out.push_back(s);
+      if (!info.valid_data) continue;
+      DeadlineMonitor::Instance instance;
+      const auto& handle = info.instance_handle.value;
+      for (std::size_t i = 0; i < instance.size(); ++i) instance[i] = handle[i];
+      deadline_.on_sample(instance, steady_now_ns());
+      out.push_back(s);
     }
     return out;
   }
@@ -89,12 +100,9 @@ class Reader {
   /// What wakes a WaitSet when data arrives.
   eprosima::fastdds::dds::StatusCondition& data_condition() { return reader_->get_statuscondition(); }
 
-  /// Deadline misses of this reader since it was created (the deadline is the profile's).
-  std::uint64_t deadline_misses() const {
-    eprosima::fastdds::dds::RequestedDeadlineMissedStatus st;
-    reader_->get_requested_deadline_missed_status(st);
-    return static_cast<std::uint64_t>(st.total_count);
-  }
+  /// Deadline misses of this reader since it was created (the deadline is the profile's; a sample counts
+  /// when it is taken, so a reader must be taken from promptly, as the services' triggers do).
+  std::uint64_t deadline_misses() { return deadline_.misses(steady_now_ns()); }
 
   std::size_t matched() const {
     eprosima::fastdds::dds::SubscriptionMatchedStatus st;
@@ -105,7 +113,12 @@ class Reader {
  private:
   Participant& participant_;
   eprosima::fastdds::dds::TypeSupport type_;
+  static std::int64_t steady_now_ns() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  DeadlineMonitor deadline_;
 };
 
 }  // namespace pogo::dds
