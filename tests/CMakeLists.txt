@@ -22,3 +22,12 @@ endif()
 set_tests_properties(graph_integration PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
                      ENVIRONMENT POGO_KEEP_RECORDING=${CMAKE_CURRENT_BINARY_DIR}/graph/flight.mcap)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/graph)
+
+# Two vehicles in one emulated graph (deploy/emulator_two_vehicles.yaml), under the guard too.
+set(two_vehicles_test bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/test_two_vehicles.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
+if(POGO_LOOPBACK_GUARD)
+  add_test(NAME graph_two_vehicles COMMAND ${POGO_LOOPBACK_GUARD} -- ${two_vehicles_test})
+else()
+  add_test(NAME graph_two_vehicles COMMAND ${two_vehicles_test})
+endif()
+set_tests_properties(graph_two_vehicles PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)

@@ -26,6 +26,7 @@ namespace {
 
 struct MissionArgs {
   int vehicle = 1;
+  std::vector<double> at_m{0.0, 0.0};  ///< x, y of the hover and bounce goal
   double height_m = 0.3;
   double hover_s = 8.0;
   int bounces = 5;
@@ -42,6 +43,8 @@ struct Sample {
   double rotor_sum;
 };
 
+Eigen::Vector3d goal_position(const MissionArgs& a) { return {a.at_m[0], a.at_m[1], a.height_m}; }
+
 class Flight {
  public:
   Flight(dds::Participant& p, const MissionArgs& a)
@@ -57,7 +60,7 @@ class Flight {
     graph::Goal g;
     g.vehicle_id = static_cast<graph::VehicleId>(a_.vehicle);
     g.stamp_ns = dds::graph_now_ns();
-    g.position_m = Eigen::Vector3d(0.0, 0.0, a_.height_m);
+    g.position_m = goal_position(a_);
     g.mode = mode;
     goals_.write(service::to_msg(g));
   }
@@ -122,7 +125,7 @@ int fly(const MissionArgs& a) {
   cfg.domain_id = a.domain;
   dds::Participant participant(cfg);
   Flight f(participant, a);
-  const Eigen::Vector3d goal(0.0, 0.0, a.height_m);
+  const Eigen::Vector3d goal = goal_position(a);
   std::cerr << "mission: waiting for the emulator\n";
   f.next();
 
@@ -185,6 +188,11 @@ Runner add_mission_command(CLI::App& app) {
   auto a = std::make_shared<MissionArgs>();
   CLI::App* sub = app.add_subcommand("mission", "Fly take-off, hover, bounces and landing through a running graph; print the summary");
   sub->add_option("--vehicle", a->vehicle, "vehicle id")->check(CLI::Range(0, 65535))->capture_default_str();
+  sub->add_option("--at", a->at_m, "x,y of the hover and bounce goal [m] (the vehicle's own spot when several fly)")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(CLI::Range(-10.0, 10.0))
+      ->capture_default_str();
   sub->add_option("--height", a->height_m, "hover and drop height [m]")->check(CLI::Range(0.1, 2.0))->capture_default_str();
   sub->add_option("--hover-s", a->hover_s, "seconds of steady hover measured")->check(CLI::Range(1.0, 120.0))->capture_default_str();
   sub->add_option("--bounces", a->bounces, "bounces to fly")->check(CLI::Range(1, 100))->capture_default_str();

@@ -1,0 +1,29 @@
+# The plant emulator with two PogoDrones 0.6 m apart (deploy/emulator_two_vehicles.yaml); otherwise as
+# deploy/emulator_params.yaml. Every key is required.
+seed: 1                                          # every random stream of the emulator derives from it
+plant_params_file: ../params/crazyflie21_pogo.yaml  # vehicle, pogo stick, noise, integrator; relative to this file
+vehicles:
+  count: 2
+  crtp_base_port: 19950   # vehicle_<i> takes CRTP datagrams (udp://) on crtp_base_port + i
+  start_on_stand: true    # held at the start pose until the rotors lift more than the weight
+  vehicle_0:
+    id: 1                 # graph vehicle id and NatNet rigid-body streaming id
+    rigid_body_name: cf1
+    start_m: [0.0, 0.0, 0.1]
+    start_yaw_rad: 0.0
+  vehicle_1:
+    id: 2
+    rigid_body_name: cf2
+    start_m: [0.6, 0.0, 0.1]
+    start_yaw_rad: 0.0
+mocap:
+  rate_hz: 60.0
+  latency_s: 0.005        # exposure to transmit
+  position_noise_m: 0.0002
+  drop_probability: 0.0
+  up_axis: y              # Motive's default, which deploy/mocap_bridge.yaml converts to Z-up
+  clock_hz: 1000000       # NatNet high_res_clock_frequency of the timing suffix
+attitude_controller:      # the firmware's Lee controller defaults (facts.md section 3)
+  k_rot_nmprad: [0.007, 0.007, 0.008]
+  k_rate_nmsprad: [0.00115, 0.00115, 0.002]
+  gyro_noise_radps: 0.0

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Two PogoDrones in one emulated graph (the configuration of deploy/emulator_two_vehicles.yaml): one
+# emulator, one of each service, the per-vehicle topics keyed by vehicle id. Both fly a mission at the
+# same time, each at its own spot 0.6 m from the other; each must hover within 5 cm RMS of its own goal
+# (which a vehicle commanded from the other's samples could not) and bounce.
+# Usage: test_two_vehicles.sh BIN_DIR DEPLOY_DIR
+set -euo pipefail
+bin="$1"
+deploy="$2"
+work="$(mktemp -d)"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
+  sleep 1
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "--- $f" >&2; tail -15 "$f" >&2; done; exit 1; }
+
+domain=$((30 + ($$ + 77) % 150))
+natnet=$((27000 + ($$ % 2000) * 4))
+crtp=$((natnet + 1))  # vehicle 1 on crtp, vehicle 2 on crtp + 1
+common=(--domain "$domain")
+start() {
+  local name="$1"; shift
+  "$bin/$name" "${common[@]}" "$@" >"$work/$name.log" 2>&1 &
+  pids+=($!)
+}
+
+start pogo-estimator --config "$deploy/estimator.yaml"
+start pogo-controller --config "$deploy/controller.yaml"
+sleep 2
+start pogo-emulator --config "$deploy/two_vehicles/emulator_params.yaml" --natnet-port "$natnet" \
+  --natnet-data-port $((natnet + 3)) --set vehicles.crtp_base_port="$crtp"
+sleep 0.5
+start pogo-mocap-bridge --config "$deploy/two_vehicles/mocap_bridge.yaml" --set natnet.command_port="$natnet"
+start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp" --link "2=udp://127.0.0.1:$((crtp + 1))"
+
+"$bin/pogo" mission --domain "$domain" --vehicle 1 --bounces 3 --hover-s 5 --timeout 90 >"$work/mission1.out" 2>"$work/mission1.log" &
+m1=$!
+"$bin/pogo" mission --domain "$domain" --vehicle 2 --at 0.6,0 --bounces 3 --hover-s 5 --timeout 90 >"$work/mission2.out" 2>"$work/mission2.log" &
+m2=$!
+wait $m1 || fail "vehicle 1's mission did not complete"
+wait $m2 || fail "vehicle 2's mission did not complete"
+for v in 1 2; do
+  summary="$(tail -1 "$work/mission$v.out")"
+  python3 -c "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0.05, d; assert d['bounce_time_s'] < 20.0, d; print('vehicle $v: hover RMS %.1f mm, 3 bounces in %.1f s, saving %.1f %%' % (1000*d['hover_rms_error_m'], d['bounce_time_s'], 100*d['saving_sum']))" \
+    || fail "vehicle $v: mission figures out of bounds: $summary"
+done
+grep -q "vehicle 1: controller started" "$work/pogo-controller.log" || fail "the controller never started vehicle 1"
+grep -q "vehicle 2: controller started" "$work/pogo-controller.log" || fail "the controller never started vehicle 2"
+echo "two vehicles flew their missions at the same time"
