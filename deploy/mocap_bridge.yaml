@@ -1,6 +1,9 @@
 # pogo-mocap-bridge: where the poses come from and which rigid body is which vehicle.
 source: natnet                  # natnet (OptiTrack Motive) or vrpn
 reconnect_after_s: 1.0          # re-CONNECT (or reconnect VRPN) after this long without a frame
+wait_for_subscribers:           # before streaming, so that a recording holds the estimator's whole input
+  count: 3                      # pogo/mocap/pose readers in the graph: estimator, radio bridge, recorder
+  timeout_s: 5.0                # then stream anyway (logged): a graph without a recorder costs this once
 natnet:
   server_address: 127.0.0.1     # Motive's address (the emulator in deploy/emulator.yaml)
   command_port: 1510

@@ -128,11 +128,36 @@ int run_vrpn(service::ServiceContext& ctx, const proto::Endpoint& server, mocap_
   return 0;
 }
 
+// The pose stream starts the graph's data flow, and its writer is new when it starts: subscribers match it
+// one by one, each a little later. A pose sent before the recorder has matched is in the estimator's
+// history but not in the recording, which then cannot replay the estimator bit for bit. So the bridge
+// waits for the subscribers the graph is known to have, for a bounded time, before it streams.
+void wait_for_subscribers(service::ServiceContext& ctx, const pogo::dds::Writer<msg::MocapPosePubSubType>& writer,
+                          std::size_t want, double wait_s) {
+  if (want == 0) return;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
+  while (writer.matched() < want && std::chrono::steady_clock::now() < give_up && !pogo::dds::Shutdown::requested()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const std::size_t got = writer.matched();
+  if (got < want) {
+    ctx.log->warn("{}: {} of {} subscribers matched after {:.1f} s; streaming anyway", pogo::dds::kPoseTopic.name, got, want, wait_s);
+    return;
+  }
+  // Matching is seen by each side of a pair at its own moment: a short settle lets the readers' side catch up.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ctx.log->info("{}: {} subscribers matched; streaming", pogo::dds::kPoseTopic.name, got);
+}
+
 int run(service::ServiceContext& ctx) {
   config::Section root = ctx.params.root();
   const std::string source = root.choice("source", {"natnet", "vrpn"});
   mocap_bridge::PoseMapper mapper(mocap_bridge::load_bindings(root, "vehicles"));
   const double silence_s = root.in_range("reconnect_after_s", 0.1, 60.0);
+  config::Section wait = root.section("wait_for_subscribers");
+  const auto want = static_cast<std::size_t>(wait.integer_in_range("count", 0, 64));
+  const double wait_s = wait.in_range("timeout_s", 0.0, 60.0);
+  wait.finish();
   Publisher out{pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, std::string(pogo::dds::kPoseTopic.name),
                                                       std::string(pogo::dds::kPoseTopic.profile)),
                 ctx.status};
@@ -140,6 +165,7 @@ int run(service::ServiceContext& ctx) {
   const natnet::ClientConfig natnet = natnet_config(root.section("natnet"));
   const proto::Endpoint vrpn = vrpn_server(root.section("vrpn"));
   root.finish();
+  wait_for_subscribers(ctx, out.writer, want, wait_s);
   if (source == "natnet") return run_natnet(ctx, natnet, mapper, out, silence_s);
   return run_vrpn(ctx, vrpn, mapper, out, silence_s);
 }
