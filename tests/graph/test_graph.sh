@@ -54,6 +54,16 @@ summary="$(tail -1 "$work/mission.out")"
 py "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0.05, d; assert d['bounce_time_s'] < 20.0, d; print('hover RMS %.1f mm, 3 bounces in %.1f s, saving %.1f %%' % (1000*d['hover_rms_error_m'], d['bounce_time_s'], 100*d['saving_sum']))" \
   || fail "mission figures out of bounds: $summary"
 
+# The live graph as discovery shows it (pogo topic list): who writes and reads the data path.
+"$bin/pogo" topic list --domain "$domain" >"$work/topics.out" || fail "pogo topic list failed"
+check_topic() {  # TOPIC WRITERS MIN_READERS
+  awk -v t="$1" -v w="$2" -v r="$3" '$1 == t { found = 1; if ($3 != w || $4 < r) exit 1 } END { exit found ? 0 : 1 }' "$work/topics.out" \
+    || fail "pogo topic list: $1 should have $2 writer(s) and at least $3 readers: $(cat "$work/topics.out")"
+}
+check_topic pogo/mocap/pose 1 3  # estimator, radio bridge, recorder
+check_topic pogo/state 1 2       # controller, recorder
+check_topic pogo/command 1 2     # radio bridge, recorder
+
 # 2. The recording of that flight: intact, and bit-identical through the cores built now.
 kill -INT "$pid_pogo_recorder"
 wait "$pid_pogo_recorder" || fail "the recorder did not close its file cleanly"

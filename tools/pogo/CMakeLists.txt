@@ -7,6 +7,7 @@ add_library(pogo_cli STATIC
   launch_command.cpp
   goal_command.cpp
   topic_command.cpp
+  topic_census.cpp
   mission_command.cpp
   emulator_command.cpp
   sim_command.cpp
@@ -25,3 +26,7 @@ target_link_libraries(pogo_cli PUBLIC pogo_info_report pogo_player pogo_replay p
 
 add_executable(pogo main.cpp)
 target_link_libraries(pogo PRIVATE pogo_cli)
+
+add_executable(pogo_cli_tests test/test_topic_census.cpp)
+target_link_libraries(pogo_cli_tests PRIVATE pogo_cli GTest::gtest_main)
+gtest_discover_tests(pogo_cli_tests DISCOVERY_TIMEOUT 60)

@@ -4,10 +4,12 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "commands.hpp"
+#include "topic_census.hpp"
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/raw_reader.hpp"
 #include "pogo/dds/topics.hpp"
@@ -113,6 +115,54 @@ int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
   return total > 0 ? 0 : 1;
 }
 
+// Discovery callbacks come on Fast DDS's threads; the census is read once the listening time is over.
+class CensusListener final : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    if (info.status == S::CHANGED_QOS_WRITER) return;
+    record(TopicCensus::Side::kWriter, info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
+           info.status == S::DISCOVERED_WRITER);
+  }
+  void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERY_STATUS;
+    if (info.status == S::CHANGED_QOS_READER) return;
+    record(TopicCensus::Side::kReader, info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
+           info.status == S::DISCOVERED_READER);
+  }
+  std::vector<TopicCensus::Row> rows() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return census_.rows();
+  }
+
+ private:
+  void record(TopicCensus::Side side, const std::string& topic, const std::string& type, const eprosima::fastrtps::rtps::GUID_t& guid,
+              bool present) {
+    TopicCensus::Guid g{};
+    for (std::size_t i = 0; i < 12; ++i) g[i] = guid.guidPrefix.value[i];
+    for (std::size_t i = 0; i < 4; ++i) g[12 + i] = guid.entityId.value[i];
+    const std::lock_guard<std::mutex> lock(mutex_);
+    census_.update(side, topic, type, g, present);
+  }
+
+  std::mutex mutex_;
+  TopicCensus census_;
+};
+
+int list_live(int domain, double listen_s) {
+  CensusListener listener;
+  dds::DdsConfig cfg;
+  cfg.domain_id = domain;
+  cfg.discovery_listener = &listener;
+  {
+    dds::Participant p(cfg);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(listen_s);
+    while (std::chrono::steady_clock::now() < end && !dds::Shutdown::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::cout << format_census(listener.rows());
+  return 0;
+}
+
 const dds::TopicInfo& find(const std::string& name) {
   for (const auto& t : dds::kAllTopics) {
     if (t.name == name) return t;
@@ -126,6 +176,7 @@ struct TopicArgs {
   int count = 0;
   double duration_s = 0.0;
   int domain = 0;
+  bool table = false;
 };
 
 }  // namespace
@@ -136,14 +187,19 @@ Runner add_topic_command(CLI::App& app) {
   sub->add_option("verb", a->verb, "list, echo or hz")->required()->check(CLI::IsMember({"list", "echo", "hz"}));
   sub->add_option("topic", a->topic, "topic name (echo, hz)");
   sub->add_option("-n,--count", a->count, "echo: stop after N samples");
-  sub->add_option("--duration", a->duration_s, "stop after S seconds")->check(CLI::NonNegativeNumber);
+  sub->add_option("--duration", a->duration_s, "stop after S seconds (list: listen for S seconds, default 2)")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--table", a->table, "list: the project's topic table, without joining the domain");
   sub->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
   return [a] {
     if (a->verb == "list") {
-      for (const auto& t : dds::kAllTopics) {
-        std::cout << std::left << std::setw(24) << t.name << std::setw(30) << t.type << t.profile << "\n";
+      if (a->table) {
+        for (const auto& t : dds::kAllTopics) {
+          std::cout << std::left << std::setw(24) << t.name << std::setw(30) << t.type << t.profile << "\n";
+        }
+        return 0;
       }
-      return 0;
+      dds::Shutdown::install();
+      return list_live(a->domain, a->duration_s > 0.0 ? a->duration_s : 2.0);
     }
     if (a->topic.empty()) throw std::invalid_argument("topic " + a->verb + " needs a topic name");
     const dds::TopicInfo& t = find(a->topic);

@@ -28,7 +28,8 @@ Participant::Participant(const DdsConfig& config) {
     throw std::runtime_error("DDS profiles file " + file + " has no participant profile '" + config.participant_profile + "'");
   }
   participant_ = factory->create_participant_with_profile(static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id),
-                                                          config.participant_profile);
+                                                          config.participant_profile, config.discovery_listener,
+                                                          eprosima::fastdds::dds::StatusMask::none());
   if (participant_ == nullptr) throw std::runtime_error("cannot create the DDS participant from profile " + config.participant_profile);
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);

@@ -4,6 +4,7 @@
 // profile and multicast discovery on every interface.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -18,6 +19,9 @@ struct DdsConfig {
   std::string profiles_file;                          ///< empty: $POGO_DDS_PROFILES, else the shipped file
   std::string participant_profile = "pogo_participant";
   int domain_id = 0;
+  /// Told of the remote writers and readers discovered (tools: `pogo topic list`); not owned, must
+  /// outlive the participant. Services leave it null: they act on samples from WaitSets only.
+  eprosima::fastdds::dds::DomainParticipantListener* discovery_listener = nullptr;
 };
 
 /// The shipped profiles file: $POGO_DDS_PROFILES if set, else deploy/dds/profiles.xml of the source tree.
