@@ -5,6 +5,7 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
 #include <stdexcept>
+#include <typeinfo>
 
 namespace pogo::dds {
 
@@ -44,6 +45,13 @@ Participant::~Participant() {
 
 eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  // One type name maps to one TopicDataType per participant: a second kind under the same name (typed
+  // after raw, or raw after typed) would be handed the first kind's samples and misread them.
+  const eprosima::fastdds::dds::TypeSupport registered = participant_->find_type(type.get_type_name());
+  if (!registered.empty() && typeid(*registered.get()) != typeid(*type.get())) {
+    throw std::runtime_error("cannot make an endpoint on " + name + ": this participant already has " + type.get_type_name() +
+                             " endpoints of another kind (typed and raw endpoints of one type need separate participants)");
+  }
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;
   type.register_type(participant_);
   auto* t = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);

@@ -166,6 +166,10 @@ TEST_F(RawWriterTest, MalformedSamplesAreRefusedAndCounted) {
   Writer<msg::GoalPubSubType> typed(c, unique("typed_goal"), "event");
   EXPECT_THROW(RawWriter(c, unique("raw_goal"), "pogo::msg::Goal", KeyLayout::leading_integer(2), "event"), std::runtime_error);
   EXPECT_THROW(RawReader(c, unique("raw_goal"), "pogo::msg::Goal", true, "event"), std::runtime_error);
+  // Nor the other way round: typed endpoints after raw ones of the type in one participant.
+  RawReader raw_first(a, unique("raw_first"), "pogo::msg::ServiceStatus", true, "event");
+  EXPECT_THROW((Reader<msg::ServiceStatusPubSubType>(a, unique("typed_after"), "event")), std::runtime_error);
+  EXPECT_THROW((Writer<msg::ServiceStatusPubSubType>(a, unique("typed_after"), "event")), std::runtime_error);
   EXPECT_THROW(RawWriter(a, unique("malformed"), "pogo::msg::Goal", KeyLayout::leading_integer(2), "event"),
                std::runtime_error)
       << "the topic exists with another type";
