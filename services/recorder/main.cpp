@@ -85,11 +85,12 @@ std::vector<pogo::mcap::Metadata> run_metadata(const pogo::config::ParamFile& pa
 
 struct Subscription {
   std::string topic;
+  std::string type;  ///< the IDL type, for the channel
   std::unique_ptr<dds::RawReader> reader;
 };
 
 struct Pending {
-  const std::string* topic;
+  const Subscription* from;
   dds::RawSample sample;
 };
 
@@ -123,7 +124,7 @@ int run(pogo::service::ServiceContext& ctx) {
     auto reader = std::make_unique<dds::RawReader>(ctx.participant, std::string(t.name), std::string(t.type),
                                                    schema != nullptr && schema->keyed, "record_" + std::string(t.profile));
     trigger.attach(reader->data_condition());
-    subs.push_back({std::string(t.name), std::move(reader)});
+    subs.push_back({std::string(t.name), std::string(t.type), std::move(reader)});
   }
   ctx.log->info("recording {} topics to {}", subs.size(), recording.files().back().string());
 
@@ -133,7 +134,7 @@ int run(pogo::service::ServiceContext& ctx) {
   const auto drain = [&]() -> bool {
     batch.clear();
     for (auto& s : subs) {
-      for (auto& sample : s.reader->take_all()) batch.push_back({&s.topic, std::move(sample)});
+      for (auto& sample : s.reader->take_all()) batch.push_back({&s, std::move(sample)});
     }
     // One wake can hold samples of several topics: in the file they go in the order they arrived.
     std::stable_sort(batch.begin(), batch.end(), [](const Pending& a, const Pending& b) {
@@ -141,9 +142,7 @@ int run(pogo::service::ServiceContext& ctx) {
     });
     for (const auto& p : batch) {
       ++ctx.status.samples_in;
-      const auto& type = *std::find_if(dds::kAllTopics.begin(), dds::kAllTopics.end(),
-                                       [&](const auto& t) { return t.name == *p.topic; });
-      const auto s = recording.record(*p.topic, type.type, p.sample.cdr, p.sample.source_stamp_ns,
+      const auto s = recording.record(p.from->topic, p.from->type, p.sample.cdr, p.sample.source_stamp_ns,
                                       p.sample.reception_stamp_ns);
       if (!s) {
         ctx.log->error("{}", s.error().message);
