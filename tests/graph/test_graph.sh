@@ -7,28 +7,13 @@
 set -euo pipefail
 bin="$1"
 deploy="$2"
-work="$(mktemp -d)"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
-  sleep 1
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "--- $f" >&2; tail -15 "$f" >&2; done; exit 1; }
+source "$(dirname "$0")/graph_lib.sh"
 
 # A domain and ports of our own, so that a demo or another test run on this host does not cross-talk.
 domain=$((30 + $$ % 150))
 natnet=$((21000 + ($$ % 3000) * 3))
 crtp=$((natnet + 1))
 common=(--domain "$domain")
-start() {
-  local name="$1"; shift
-  "$bin/$name" "${common[@]}" "$@" >"$work/$name.log" 2>&1 &
-  pids+=($!)
-  eval "pid_${name//-/_}=$!"
-}
 py() { python3 -c "$1"; }
 # A new participant (each pogo tool call, a restarted service) takes a few seconds to discover the
 # graph, so the tools are given up to 15 s to find their peer.

@@ -7,26 +7,12 @@
 set -euo pipefail
 bin="$1"
 deploy="$2"
-work="$(mktemp -d)"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
-  sleep 1
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "--- $f" >&2; tail -15 "$f" >&2; done; exit 1; }
+source "$(dirname "$0")/graph_lib.sh"
 
 domain=$((30 + ($$ + 77) % 150))
 natnet=$((27000 + ($$ % 2000) * 4))
 crtp=$((natnet + 1))  # vehicle 1 on crtp, vehicle 2 on crtp + 1
 common=(--domain "$domain")
-start() {
-  local name="$1"; shift
-  "$bin/$name" "${common[@]}" "$@" >"$work/$name.log" 2>&1 &
-  pids+=($!)
-}
 
 start pogo-estimator --config "$deploy/estimator.yaml"
 start pogo-controller --config "$deploy/controller.yaml"
