@@ -79,6 +79,17 @@ std::vector<Segment> segments_of(std::vector<graph::Goal> goals, StampNs start_n
   return out;
 }
 
+// The energy meters at both ends of a segment's window, when the recording has them there.
+template <class SegmentFigures>
+void read_energy(SegmentFigures& f, const std::vector<Meter>& meters, const FlightReport& rep) {
+  const auto e0 = meter_at(meters, f.window_start_ns, rep);
+  const auto e1 = meter_at(meters, f.window_end_ns, rep);
+  if (!e0 || !e1) return;
+  f.has_energy = true;
+  f.energy_start = *e0;
+  f.energy_end = *e1;
+}
+
 HoverSegment analyze_hover(const Segment& seg, const std::vector<Kin>& kin, const std::vector<Meter>& meters,
                            const FlightReport& rep) {
   HoverSegment h;
@@ -101,13 +112,7 @@ HoverSegment analyze_hover(const Segment& seg, const std::vector<Kin>& kin, cons
     return h;
   }
   h.rms_error_m = err.rms_m();
-  const auto e0 = meter_at(meters, h.window_start_ns, rep);
-  const auto e1 = meter_at(meters, h.window_end_ns, rep);
-  if (e0 && e1) {
-    h.has_energy = true;
-    h.energy_start = *e0;
-    h.energy_end = *e1;
-  }
+  read_energy(h, meters, rep);
   return h;
 }
 
@@ -136,13 +141,7 @@ BounceSegment analyze_bounce(const Segment& seg, const std::vector<StampNs>& dro
   }
   b.has_window = b.window_end_ns > b.window_start_ns;
   if (!b.has_window) return b;
-  const auto e0 = meter_at(meters, b.window_start_ns, rep);
-  const auto e1 = meter_at(meters, b.window_end_ns, rep);
-  if (e0 && e1) {
-    b.has_energy = true;
-    b.energy_start = *e0;
-    b.energy_end = *e1;
-  }
+  read_energy(b, meters, rep);
   return b;
 }
 
