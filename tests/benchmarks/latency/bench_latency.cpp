@@ -6,6 +6,7 @@
 //   wake-probe what this machine charges to wake an idle process: one process writes a stamp into a pipe
 //              at a rate, another blocked in read() takes it (no DDS); the floor under every hop
 //   report     the figures from the radio bridge's hop trace, the one-hop log and the window
+//   one-hop    the raw pair's figures alone, from its log (raw_pair.sh: the pair with no graph beside it)
 #include <CLI/CLI.hpp>
 #include <sys/wait.h>
 #include <time.h>
@@ -235,6 +236,17 @@ int report(const ReportArgs& a) {
   return 0;
 }
 
+// After the first second (discovery, first-sample mapping) to the end of the log.
+int one_hop_only(const std::string& path) {
+  const auto raw = pogo::bench::read_one_hop_log(path);
+  if (!raw) throw std::runtime_error(raw.error().message);
+  if (raw->empty()) throw std::runtime_error(path + ": no samples");
+  const auto f = pogo::bench::one_hop_figures(*raw, raw->front().written_ns + 1'000'000'000, raw->back().written_ns);
+  std::printf("raw Fast DDS, one hop, no graph: p50 %.0f us  p99 %.0f us  max %.0f us; %zu of %zu samples delivered\n", f.hop.p50_us,
+              f.hop.p99_us, f.hop.max_us, f.samples.delivered, f.samples.expected);
+  return f.samples.delivered > 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -265,6 +277,10 @@ int main(int argc, char** argv) {
   probe_cmd->add_option("--rate-hz", probe_hz)->check(CLI::Range(1.0, 10000.0))->capture_default_str();
   probe_cmd->add_option("--samples", probe_samples)->check(CLI::Range(1, 1'000'000))->capture_default_str();
 
+  std::string one_hop_log;
+  auto* one_hop_cmd = app.add_subcommand("one-hop", "the raw pair's figures alone, from the dds-reader's log");
+  one_hop_cmd->add_option("--one-hop", one_hop_log, "the dds-reader's log")->required();
+
   ReportArgs r;
   auto* report_cmd = app.add_subcommand("report", "print the figures");
   report_cmd->add_option("--trace", r.trace, "the radio bridge's --hop-trace file")->required();
@@ -286,6 +302,7 @@ int main(int argc, char** argv) {
     if (*writer_cmd) return dds_writer(domain, rate_hz);
     if (*reader_cmd) return dds_reader(domain, reader_out);
     if (*probe_cmd) return wake_probe(probe_hz, probe_samples);
+    if (*one_hop_cmd) return one_hop_only(one_hop_log);
     return report(r);
   } catch (const std::exception& e) {
     std::cerr << "pogo_bench_latency: error: " << e.what() << "\n";
