@@ -25,6 +25,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const FileInfo& info = reader->info();
   require(info.damage.has_value() == info.damage_problem.has_value());
   require(info.readable_bytes <= size);
+  // A stop or a stepped-over chunk is damage; stepped-over chunks lie whole before where reading stopped.
+  require(!info.scan_stop || info.damage);
+  require(info.skipped_chunks.empty() || (info.damage && !info.complete));
+  for (const auto& k : info.skipped_chunks) require(k.offset + k.length <= info.readable_bytes);
 
   std::uint64_t delivered = 0;
   std::uint64_t last = 0;

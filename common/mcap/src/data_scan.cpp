@@ -37,10 +37,20 @@ class Scan {
   void finish_statistics();
 
  private:
-  void damage(Error e) {
+  void note_damage(const Error& e) {
+    if (info_.damage) return;
     info_.damage_problem = read_problem_of(e);
-    info_.damage = std::move(e);
+    info_.damage = e;
   }
+  /// Ends the scan here.
+  void damage(const Error& e) {
+    note_damage(e);
+    info_.scan_stop = e;
+  }
+  /// A chunk with damaged contents can be stepped over only when its record's length leads to another
+  /// record: otherwise the length itself may be what is damaged.
+  bool resumes_at(std::uint64_t pos) const;
+  void skip_chunk(const RecordView& r, const Error& e);
   Status chunk(const RecordView& r);
   Status loose_message(const RecordView& r);
   Status attachment(const RecordView& r);
@@ -60,6 +70,18 @@ void Scan::count_message(const Message& m, std::map<std::uint16_t, std::uint64_t
   start = std::min(start, m.log_time_ns);
   end = std::max(end, m.log_time_ns);
   ++n;
+}
+
+bool Scan::resumes_at(std::uint64_t pos) const {
+  if (pos == bytes_.size()) return true;  // cut after the chunk: the next step reports the truncation
+  const auto next = record_at_offset(bytes_, pos, file_, "the file");
+  return next && next->opcode >= static_cast<std::uint8_t>(Opcode::kHeader) &&
+         next->opcode <= static_cast<std::uint8_t>(Opcode::kDataEnd);
+}
+
+void Scan::skip_chunk(const RecordView& r, const Error& e) {
+  note_damage(e);
+  info_.skipped_chunks.push_back(SkippedChunk{r.offset, r.end() - r.offset, e, {}});
 }
 
 Status Scan::chunk(const RecordView& r) {
@@ -176,7 +198,9 @@ std::optional<std::uint64_t> Scan::data_section() {
   }
   info_.header = *header;
   std::uint64_t pos = header_record->end();
-  bool after_chunk = false;  // MessageIndex records that follow a chunk belong to it
+  // MessageIndex records that follow a chunk belong to it (a skipped one, when after_skipped)
+  bool after_chunk = false;
+  bool after_skipped = false;
   while (true) {
     info_.readable_bytes = pos;
     if (pos == bytes_.size()) {
@@ -191,6 +215,7 @@ std::optional<std::uint64_t> Scan::data_section() {
     }
     Status s = pogo::proto::ok_status();
     bool was_message_index = false;
+    bool skipped = false;
     switch (static_cast<Opcode>(r->opcode)) {
       case Opcode::kSchema: {
         auto schema = decode_schema(r->body);
@@ -211,13 +236,22 @@ std::optional<std::uint64_t> Scan::data_section() {
         break;
       }
       case Opcode::kMessage: s = loose_message(*r); break;
-      case Opcode::kChunk: s = chunk(*r); break;
+      case Opcode::kChunk:
+        s = chunk(*r);
+        if (!s && resumes_at(r->end())) {
+          skip_chunk(*r, s.error());
+          s = pogo::proto::ok_status();
+          skipped = true;
+        }
+        break;
       case Opcode::kMessageIndex: {
-        const auto channel = decode_message_index_channel(r->body);
-        if (!channel) {
+        const auto head = decode_message_index_head(r->body);
+        if (!head) {
           s = read_error(R::kBadRecord, file_, record_at("MessageIndex", pos) + " is malformed");
+        } else if (after_skipped) {
+          info_.skipped_chunks.back().indexed_messages[head->channel_id] += head->entries;
         } else if (after_chunk) {
-          info_.chunk_indexes.back().message_index_offsets[*channel] = pos;
+          info_.chunk_indexes.back().message_index_offsets[head->channel_id] = pos;
           info_.chunk_indexes.back().message_index_length += r->end() - pos;
         }
         was_message_index = true;
@@ -238,10 +272,13 @@ std::optional<std::uint64_t> Scan::data_section() {
         const auto crc = decode_data_end(r->body);
         if (!crc) {
           s = read_error(R::kBadRecord, file_, record_at("DataEnd", pos) + " is malformed");
-        } else if (*crc != 0 && crc32(bytes_.first(pos)) != *crc) {
-          s = read_error(R::kBadCrc, file_, "the data section (bytes 0 to " + std::to_string(pos) +
-                                                ") does not match DataEnd's CRC32");
         } else {
+          // Every chunk was checked on its own; a mismatch here is damage somewhere else in the data
+          // section (or the skipped chunks), not a reason to stop before the summary.
+          if (*crc != 0 && crc32(bytes_.first(pos)) != *crc) {
+            note_damage(read_error(R::kBadCrc, file_, "the data section (bytes 0 to " + std::to_string(pos) +
+                                                          ") does not match DataEnd's CRC32"));
+          }
           return r->end();
         }
         break;
@@ -260,7 +297,9 @@ std::optional<std::uint64_t> Scan::data_section() {
       damage(s.error());
       return std::nullopt;
     }
-    after_chunk = r->opcode == static_cast<std::uint8_t>(Opcode::kChunk) || (after_chunk && was_message_index);
+    const bool was_chunk = r->opcode == static_cast<std::uint8_t>(Opcode::kChunk);
+    after_chunk = (was_chunk && !skipped) || (after_chunk && was_message_index);
+    after_skipped = skipped || (after_skipped && was_message_index);
     pos = r->end();
   }
 }
@@ -290,7 +329,7 @@ void Scan::summary_section(std::uint64_t from, const std::optional<Error>& summa
         return;
       }
       info_.readable_bytes = bytes_.size();
-      info_.complete = true;
+      info_.complete = !info_.damage;
       return;
     }
     pos = r->end();

@@ -3,6 +3,7 @@
 // Only the chunks that overlap the delivery point are held in memory.
 
 #include <algorithm>
+#include <optional>
 #include <queue>
 
 #include "chunk_read.hpp"
@@ -104,6 +105,8 @@ Status Delivery::load(const ChunkIndex& c) {
     free_slots_.push_back(slot);
     return records.error();
   }
+  // Held back until the whole chunk has checked out: a damaged chunk delivers nothing.
+  std::vector<Pending> found;
   auto s = for_each_chunk_record(*records, c.chunk_start_offset, file_, [&](const RecordView& rec) -> Status {
     if (rec.opcode == static_cast<std::uint8_t>(Opcode::kChannel)) {
       // The first definition wins (the specification requires repeats to be identical), so a pointer
@@ -121,12 +124,13 @@ Status Delivery::load(const ChunkIndex& c) {
                         record_at("Chunk", c.chunk_start_offset) + ": " + (m ? "Message on an unknown channel" : "malformed Message") +
                             " at offset " + std::to_string(rec.offset));
     }
-    if (wanted(*ch, m->log_time_ns)) {
-      heap_.push(Pending{m->log_time_ns, c.chunk_start_offset, rec.offset, *m, ch, slot});
-      ++slots_[slot].pending;
-    }
+    if (wanted(*ch, m->log_time_ns)) found.push_back(Pending{m->log_time_ns, c.chunk_start_offset, rec.offset, *m, ch, slot});
     return pogo::proto::ok_status();
   });
+  if (s) {
+    for (auto& p : found) heap_.push(std::move(p));
+    slots_[slot].pending = found.size();
+  }
   if (slots_[slot].pending == 0) free_slots_.push_back(slot);
   return s;
 }
@@ -147,20 +151,11 @@ Status Delivery::run(const std::vector<std::uint64_t>& loose,
     return a->message_start_time < b->message_start_time;
   });
 
+  std::optional<pogo::proto::Error> first_failure;  // of a chunk the index points at: left out, reported at the end
   std::size_t next = 0;
   while (true) {
     while (next < chunks.size() && (heap_.empty() || chunks[next]->message_start_time <= heap_.top().log_time)) {
-      const ChunkIndex& c = *chunks[next];
-      if (auto s = load(c); !s) {
-        // Deliver what sorts before the damaged chunk, then report it.
-        const Pending limit{c.message_start_time, c.chunk_start_offset, 0, {}, nullptr, kNoSlot};
-        while (!heap_.empty() && Later{}(limit, heap_.top())) {
-          const Pending p = heap_.top();
-          heap_.pop();
-          if (!visit(*p.channel, p.message)) return pogo::proto::ok_status();
-        }
-        return s;
-      }
+      if (auto s = load(*chunks[next]); !s && !first_failure) first_failure = s.error();
       ++next;
     }
     if (heap_.empty()) break;
@@ -170,6 +165,7 @@ Status Delivery::run(const std::vector<std::uint64_t>& loose,
     if (p.slot != kNoSlot && --slots_[p.slot].pending == 0) free_slots_.push_back(p.slot);
   }
   if (info_.damage) return *info_.damage;
+  if (first_failure) return *first_failure;
   return pogo::proto::ok_status();
 }
 

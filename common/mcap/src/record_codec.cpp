@@ -221,13 +221,13 @@ std::optional<ChunkHeader> decode_chunk(std::span<const std::uint8_t> body) {
   return if_ok(r, std::move(c));
 }
 
-std::optional<std::uint16_t> decode_message_index_channel(std::span<const std::uint8_t> body) {
+std::optional<MessageIndexHead> decode_message_index_head(std::span<const std::uint8_t> body) {
   ByteReader r(body);
   const std::uint16_t channel = r.u16();
   const std::uint32_t n = r.u32();
   r.bytes(n);
   if (!r.ok() || n % 16 != 0) return std::nullopt;
-  return channel;
+  return MessageIndexHead{channel, n / 16};
 }
 
 std::optional<ChunkIndex> decode_chunk_index(std::span<const std::uint8_t> body) {

@@ -64,7 +64,12 @@ std::optional<Channel> decode_channel(std::span<const std::uint8_t> body);
 /// The message's data is a view into `body`.
 std::optional<Message> decode_message(std::span<const std::uint8_t> body);
 std::optional<ChunkHeader> decode_chunk(std::span<const std::uint8_t> body);
-std::optional<std::uint16_t> decode_message_index_channel(std::span<const std::uint8_t> body);
+/// A MessageIndex's channel and how many messages of the chunk before it it lists.
+struct MessageIndexHead {
+  std::uint16_t channel_id = 0;
+  std::uint64_t entries = 0;
+};
+std::optional<MessageIndexHead> decode_message_index_head(std::span<const std::uint8_t> body);
 std::optional<ChunkIndex> decode_chunk_index(std::span<const std::uint8_t> body);
 std::optional<Statistics> decode_statistics(std::span<const std::uint8_t> body);
 std::optional<Metadata> decode_metadata(std::span<const std::uint8_t> body);

@@ -1,6 +1,7 @@
-// Damaged bytes give the documented ReadProblem, deliver what precedes the damage, and never crash.
+// Damaged bytes give the documented ReadProblem, deliver everything the damage spares, and never crash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -45,6 +46,31 @@ std::vector<Written> messages_before_chunk(const Sample& s, std::uint32_t n) {
   return in_log_time_order(out);
 }
 
+std::vector<Written> messages_except_chunk(const Sample& s, std::uint32_t skipped, std::uint32_t last) {
+  std::vector<Written> out;
+  for (const auto& m : s.rec.messages) {
+    if (m.chunk != skipped && m.chunk <= last) out.push_back(m);
+  }
+  return in_log_time_order(out);
+}
+
+std::uint64_t messages_in_chunk(const Sample& s, std::uint32_t n) {
+  return static_cast<std::uint64_t>(std::count_if(s.rec.messages.begin(), s.rec.messages.end(),
+                                                  [&](const Written& m) { return m.chunk == n; }));
+}
+
+/// The scan stepped over chunk `n` of `s`, and only over it.
+void expect_skipped_only(const FileInfo& info, const Sample& s, std::size_t n, ReadProblem problem) {
+  ASSERT_EQ(info.skipped_chunks.size(), 1u);
+  const SkippedChunk& k = info.skipped_chunks[0];
+  EXPECT_EQ(k.offset, s.chunks[n].chunk_start_offset);
+  EXPECT_EQ(k.length, s.chunks[n].chunk_length);
+  EXPECT_EQ(read_problem_of(k.error), problem) << k.error.message;
+  ASSERT_TRUE(info.damage_problem);
+  EXPECT_EQ(*info.damage_problem, problem);  // the first damage is the skipped chunk's
+  EXPECT_FALSE(info.complete);
+}
+
 /// Offset of the records field of a Chunk record (after its fixed fields and compression string).
 std::uint64_t chunk_records_offset(const std::vector<std::uint8_t>& bytes, const ChunkIndex& c) {
   const std::uint64_t compression_at = c.chunk_start_offset + 9 + 8 + 8 + 8 + 4;
@@ -53,7 +79,7 @@ std::uint64_t chunk_records_offset(const std::vector<std::uint8_t>& bytes, const
   return compression_at + 4 + len + 8;
 }
 
-TEST(Corruption, AFlippedByteInAnIndexedChunkIsABadCrcAfterTheEarlierMessages) {
+TEST(Corruption, AFlippedByteInAnIndexedChunkLosesThatChunkOnly) {
   Sample s = sample(Compression::kNone);
   ASSERT_GT(s.chunks.size(), 10u);
   auto bytes = s.bytes;
@@ -65,25 +91,65 @@ TEST(Corruption, AFlippedByteInAnIndexedChunkIsABadCrcAfterTheEarlierMessages) {
   ASSERT_FALSE(back.status.ok());
   EXPECT_EQ(read_problem_of(back.status.error()), ReadProblem::kBadCrc) << back.status.error().message;
   EXPECT_NE(back.status.error().message.find(std::to_string(s.chunks[5].chunk_start_offset)), std::string::npos);
-  const auto before = messages_before_chunk(s, 5);
-  ASSERT_GT(before.size(), 100u);  // the sample has no jitter: chunk 5's messages all come after these
-  EXPECT_EQ(back.messages, before);
+  const auto expected = messages_except_chunk(s, 5, static_cast<std::uint32_t>(s.chunks.size()));
+  ASSERT_GT(expected.size(), s.rec.messages.size() - 200);
+  EXPECT_EQ(back.messages, expected);
 }
 
-TEST(Corruption, AFlippedByteInAScannedChunkStopsTheScanThere) {
+TEST(Corruption, AFlippedByteInAScannedChunkSkipsThatChunk) {
   Sample s = sample(Compression::kNone);
   auto bytes = cut_after_chunk(s, 8);
   bytes[chunk_records_offset(bytes, s.chunks[4]) + 10] ^= 0x80;
   auto reader = Reader::from_bytes(bytes);
   ASSERT_TRUE(reader.ok());
   const FileInfo& info = reader->info();
-  ASSERT_TRUE(info.damage_problem);
-  EXPECT_EQ(*info.damage_problem, ReadProblem::kBadCrc);
+  expect_skipped_only(info, s, 4, ReadProblem::kBadCrc);
+  std::uint64_t indexed = 0;
+  for (const auto& [channel, n] : info.skipped_chunks[0].indexed_messages) indexed += n;
+  EXPECT_EQ(indexed, messages_in_chunk(s, 4));  // what was lost, from the chunk's message indexes
+  EXPECT_EQ(info.statistics.chunk_count, 8u);
+  EXPECT_EQ(info.statistics.message_count, messages_except_chunk(s, 4, 8).size());
+  ASSERT_TRUE(info.scan_stop);  // the cut at the end
+  EXPECT_EQ(read_problem_of(*info.scan_stop), ReadProblem::kTruncated);
+  EXPECT_EQ(info.readable_bytes, bytes.size());
+  const ReadBack back = read_all(*reader);
+  EXPECT_EQ(back.messages, messages_except_chunk(s, 4, 8));
+  EXPECT_EQ(read_problem_of(back.status.error()), ReadProblem::kBadCrc);
+}
+
+TEST(Corruption, ADamagedChunkInAFileWithoutUsableSummaryIsSkippedAndTheRestIsComplete) {
+  Sample s = sample(Compression::kZstd);
+  auto bytes = s.bytes;
+  bytes[chunk_records_offset(bytes, s.chunks[3]) + 20] ^= 0x04;
+  bytes[bytes.size() - 8 - 4] ^= 0x10;  // in the Footer's summary CRC (before the closing magic): not trusted
+  auto reader = Reader::from_bytes(bytes);
+  ASSERT_TRUE(reader.ok());
+  const FileInfo& info = reader->info();
+  EXPECT_FALSE(info.has_summary);
+  ASSERT_EQ(info.skipped_chunks.size(), 1u);
+  EXPECT_EQ(info.skipped_chunks[0].offset, s.chunks[3].chunk_start_offset);
+  EXPECT_EQ(info.statistics.chunk_count, s.chunks.size() - 1);
+  const auto last = static_cast<std::uint32_t>(s.chunks.size());
+  EXPECT_EQ(read_all(*reader).messages, messages_except_chunk(s, 3, last));
+}
+
+TEST(Corruption, DamagedFramingAfterAChunkEndsTheScanAtThatChunk) {
+  Sample s = sample(Compression::kNone);
+  auto bytes = cut_after_chunk(s, 8);
+  // The chunk's contents are damaged and its length now leads into the middle of the next record.
+  bytes[chunk_records_offset(bytes, s.chunks[4]) + 10] ^= 0x80;
+  std::uint64_t length = 0;
+  std::memcpy(&length, bytes.data() + s.chunks[4].chunk_start_offset + 1, 8);
+  length += 3;
+  std::memcpy(bytes.data() + s.chunks[4].chunk_start_offset + 1, &length, 8);
+  auto reader = Reader::from_bytes(bytes);
+  ASSERT_TRUE(reader.ok());
+  const FileInfo& info = reader->info();
+  EXPECT_TRUE(info.skipped_chunks.empty());
+  ASSERT_TRUE(info.scan_stop);
   EXPECT_EQ(info.readable_bytes, s.chunks[4].chunk_start_offset);
   EXPECT_EQ(info.statistics.chunk_count, 4u);
-  const ReadBack back = read_all(*reader);
-  EXPECT_EQ(back.messages, messages_before_chunk(s, 4));
-  EXPECT_EQ(read_problem_of(back.status.error()), ReadProblem::kBadCrc);
+  EXPECT_EQ(read_all(*reader).messages, messages_before_chunk(s, 4));
 }
 
 TEST(Corruption, BadMagicIsNotMcap) {
@@ -129,8 +195,8 @@ TEST(Corruption, GarbageLengthsAreTruncatedOrBadRecord) {
     for (int i = 0; i < 8; ++i) bytes[at + static_cast<std::uint64_t>(i)] = 0x7F;
     auto reader = Reader::from_bytes(bytes);
     ASSERT_TRUE(reader.ok());
-    EXPECT_EQ(*reader->info().damage_problem, ReadProblem::kBadRecord);
-    EXPECT_EQ(reader->info().statistics.chunk_count, 2u);
+    expect_skipped_only(reader->info(), s, 2, ReadProblem::kBadRecord);
+    EXPECT_EQ(reader->info().statistics.chunk_count, 6u);
   }
   {
     // Zeros where a record should start (a file system that extended the file before the crash).
@@ -152,7 +218,7 @@ TEST(Corruption, UnknownCompressionAndFailedDecompression) {
     bytes[name_at + 3] = 'x';
     auto reader = Reader::from_bytes(bytes);
     ASSERT_TRUE(reader.ok());
-    EXPECT_EQ(*reader->info().damage_problem, ReadProblem::kUnknownCompression);
+    expect_skipped_only(reader->info(), s, 2, ReadProblem::kUnknownCompression);
     EXPECT_NE(reader->info().damage->message.find("zstx"), std::string::npos);
   }
   {
@@ -161,8 +227,8 @@ TEST(Corruption, UnknownCompressionAndFailedDecompression) {
     for (int i = 0; i < 16; ++i) bytes[records_at + static_cast<std::uint64_t>(i)] = 0;  // no zstd frame
     auto reader = Reader::from_bytes(bytes);
     ASSERT_TRUE(reader.ok());
-    EXPECT_EQ(*reader->info().damage_problem, ReadProblem::kDecompressFailed);
-    EXPECT_EQ(reader->info().statistics.chunk_count, 2u);
+    expect_skipped_only(reader->info(), s, 2, ReadProblem::kDecompressFailed);
+    EXPECT_EQ(reader->info().statistics.chunk_count, 6u);
   }
   {
     Sample l = sample(Compression::kLz4);
@@ -171,7 +237,7 @@ TEST(Corruption, UnknownCompressionAndFailedDecompression) {
     for (int i = 0; i < 16; ++i) bytes[records_at + static_cast<std::uint64_t>(i)] ^= 0x5A;
     auto reader = Reader::from_bytes(bytes);
     ASSERT_TRUE(reader.ok());
-    EXPECT_EQ(*reader->info().damage_problem, ReadProblem::kDecompressFailed);
+    expect_skipped_only(reader->info(), l, 2, ReadProblem::kDecompressFailed);
   }
 }
 

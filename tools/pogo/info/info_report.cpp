@@ -52,10 +52,35 @@ std::string info_status_line(const InfoInput& in) {
   if (info.summary_problem && mcap::read_problem_of(*info.summary_problem) != ReadProblem::kNoSummary) {
     lead = "summary unusable (" + info.summary_problem->message + ")";
   }
-  return lead + ": recovered " + std::to_string(info.statistics.message_count) + " messages in " +
-         std::to_string(info.statistics.chunk_count) + " chunks up to byte " + std::to_string(info.readable_bytes) +
-         " of " + std::to_string(info.file_size) + "; then: " + p->message;
+  std::string line = lead + ": recovered " + std::to_string(info.statistics.message_count) + " messages in " +
+                     std::to_string(info.statistics.chunk_count) + " chunks up to byte " +
+                     std::to_string(info.readable_bytes) + " of " + std::to_string(info.file_size);
+  if (!info.skipped_chunks.empty()) {
+    line += ", stepping over " + std::to_string(info.skipped_chunks.size()) + " damaged chunk" +
+            (info.skipped_chunks.size() == 1 ? "" : "s") + " (" + std::to_string(indexed_messages_lost(info)) +
+            " messages by their indexes; first: " + info.skipped_chunks.front().error.message + ")";
+  }
+  if (info.scan_stop) return line + "; then: " + info.scan_stop->message;
+  if (info.skipped_chunks.empty()) return line + "; then: " + p->message;
+  return line;
 }
+
+std::uint64_t indexed_messages_lost(const FileInfo& info) {
+  std::uint64_t n = 0;
+  for (const auto& k : info.skipped_chunks) {
+    for (const auto& [channel, count] : k.indexed_messages) n += count;
+  }
+  return n;
+}
+
+namespace {
+
+std::string topic_of(const FileInfo& info, std::uint16_t channel_id) {
+  const auto it = info.channels.find(channel_id);
+  return it != info.channels.end() ? it->second.topic : "channel " + std::to_string(channel_id);
+}
+
+}  // namespace
 
 std::string format_utc_ns(std::uint64_t ns) {
   const std::time_t s = static_cast<std::time_t>(ns / 1'000'000'000ull);
@@ -83,6 +108,14 @@ std::string format_info_text(const InfoInput& in) {
   std::ostringstream o;
   o << "file:        " << in.path << " (" << format_bytes(info.file_size) << ")\n";
   o << "status:      " << info_status_line(in) << "\n";
+  for (const auto& k : info.skipped_chunks) {
+    o << "    skipped chunk at byte " << k.offset << " (" << format_bytes(k.length) << "): ";
+    if (k.indexed_messages.empty()) o << "no message index after it";
+    for (auto it = k.indexed_messages.begin(); it != k.indexed_messages.end(); ++it) {
+      o << (it == k.indexed_messages.begin() ? "" : ", ") << it->second << " on " << topic_of(info, it->first);
+    }
+    o << "; " << k.error.message << "\n";
+  }
   o << "library:     " << info.header.library << "\n";
   o << "profile:     " << info.header.profile << "\n";
   o << "messages:    " << st.message_count << "\n";
@@ -179,6 +212,18 @@ nlohmann::ordered_json info_json(const InfoInput& in) {
   } else {
     j["damage"] = nullptr;
   }
+  nlohmann::ordered_json skipped = nlohmann::ordered_json::array();
+  for (const auto& k : info.skipped_chunks) {
+    nlohmann::ordered_json lost = nlohmann::ordered_json::object();
+    for (const auto& [channel, count] : k.indexed_messages) lost[topic_of(info, channel)] = count;
+    const auto kind = mcap::read_problem_of(k.error);
+    skipped.push_back({{"offset", k.offset},
+                       {"length", k.length},
+                       {"problem", kind ? mcap::problem_name(*kind) : "error"},
+                       {"message", k.error.message},
+                       {"indexed_messages", lost}});
+  }
+  j["skipped_chunks"] = skipped;
   return j;
 }
 

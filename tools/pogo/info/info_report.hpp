@@ -23,8 +23,11 @@ struct InfoInput {
 int info_exit_code(const InfoInput& in);
 
 /// One line: "complete (summary intact)", or "summary missing: recovered N messages in K chunks up to
-/// byte B of S; then: <problem>".
+/// byte B of S[, stepping over D damaged chunks (...)]; then: <problem>".
 std::string info_status_line(const InfoInput& in);
+
+/// Messages in the chunks the scan stepped over, as their MessageIndex records count them.
+std::uint64_t indexed_messages_lost(const pogo::mcap::FileInfo& info);
 
 std::string format_info_text(const InfoInput& in);
 nlohmann::ordered_json info_json(const InfoInput& in);

@@ -124,7 +124,9 @@ PlayReport play(const PlayerConfig& config, std::ostream& log) {
   const mcap::FileInfo& info = reader.info();
   if (info.damage) {
     log << "pogo play: warning: " << config.file << ": " << info.damage->message << "; playing the "
-        << info.statistics.message_count << " readable messages\n";
+        << info.statistics.message_count << " readable messages";
+    if (!info.skipped_chunks.empty()) log << " (" << info.skipped_chunks.size() << " damaged chunks left out)";
+    log << "\n";
   }
 
   std::vector<std::string> recorded_topics;
@@ -215,9 +217,8 @@ PlayReport play(const PlayerConfig& config, std::ostream& log) {
       report.interrupted = true;
       break;
     }
-    if (!status.ok() && (!info.damage || status.error().message != info.damage->message)) {
-      report.read_error = status.error().message;
-      break;
+    if (!status.ok() && (!info.damage || status.error().message != info.damage->message) && !report.read_error) {
+      report.read_error = status.error().message;  // that chunk was left out; the rest was played
     }
     if (!schedule) {  // the selected topics have no message in the window
       log << "pogo play: no message of the selected topics in the window\n";
@@ -251,7 +252,7 @@ std::string summary_line(const PlayReport& r) {
   o << buf;
   if (r.failures > 0) o << "; " << r.failures << " refused by the writer";
   if (r.interrupted) o << "; interrupted";
-  if (r.read_error) o << "; stopped: " << *r.read_error;
+  if (r.read_error) o << "; left out a damaged chunk: " << *r.read_error;
   return o.str();
 }
 

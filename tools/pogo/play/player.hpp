@@ -37,7 +37,8 @@ struct PlayReport {
   double duration_s = 0.0;                          ///< from the start instant to the last write
   TimingSummary timing;                             ///< publish instant minus due instant
   bool interrupted = false;                         ///< shutdown (SIGINT, SIGTERM) stopped it
-  /// Reading stopped at damage the file showed only while playing (damage found at open is a warning).
+  /// Damage the file showed only while playing, behind an intact summary: the damaged chunk was left
+  /// out, every other message played (damage found at open is a warning).
   std::optional<std::string> read_error;
 };
 

@@ -1,4 +1,4 @@
-// The `pogo info` report on an intact recording, a cut one and one with a damaged chunk.
+// The `pogo info` report on an intact recording, a cut one, and ones with a damaged chunk.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -103,6 +103,34 @@ TEST_F(InfoReport, VerifyFindsADamagedChunkBehindAnIntactSummary) {
   EXPECT_NE(info_status_line(verified).find("summary intact, but reading the messages failed: bad-crc: rec.mcap: Chunk record at byte"), std::string::npos)
       << info_status_line(verified);
   EXPECT_EQ(info_json(verified)["damage"]["problem"], "bad-crc");
+}
+
+TEST_F(InfoReport, ACutRecordingWithADamagedChunkNamesWhatWasSkippedAndWhatWasLost) {
+  auto chunks = mcap::Reader::from_bytes(bytes_)->info().chunk_indexes;
+  ASSERT_GT(chunks.size(), 4u);
+  const std::size_t cut = static_cast<std::size_t>(chunks[3].chunk_start_offset + chunks[3].chunk_length + chunks[3].message_index_length);
+  std::vector<std::uint8_t> bytes(bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(cut));
+  bytes[chunks[1].chunk_start_offset + chunks[1].chunk_length / 2] ^= 0x01;  // inside chunk 1's records
+  const InfoInput in = input(bytes);
+  EXPECT_EQ(info_exit_code(in), 1);
+  ASSERT_EQ(in.info.skipped_chunks.size(), 1u);
+  const std::uint64_t lost = indexed_messages_lost(in.info);
+  EXPECT_GT(lost, 10u);
+  const std::string line = info_status_line(in);
+  EXPECT_NE(line.find("in 3 chunks up to byte " + std::to_string(cut) + " of " + std::to_string(cut) +
+                      ", stepping over 1 damaged chunk (" + std::to_string(lost) + " messages by their indexes; first: bad-crc: rec.mcap: Chunk record at byte " +
+                      std::to_string(chunks[1].chunk_start_offset)),
+            std::string::npos)
+      << line;
+  EXPECT_NE(line.find("; then: truncated: "), std::string::npos) << line;
+  EXPECT_NE(format_info_text(in).find("    skipped chunk at byte " + std::to_string(chunks[1].chunk_start_offset)), std::string::npos);
+  const auto j = info_json(in);
+  ASSERT_EQ(j["skipped_chunks"].size(), 1u);
+  EXPECT_EQ(j["skipped_chunks"][0]["problem"], "bad-crc");
+  EXPECT_EQ(j["skipped_chunks"][0]["indexed_messages"]["pogo/mocap/pose"].get<std::uint64_t>() +
+                j["skipped_chunks"][0]["indexed_messages"].value("pogo/status", std::uint64_t{0}),
+            lost);
+  EXPECT_EQ(j["damage"]["problem"], "bad-crc");  // the first damage
 }
 
 TEST(InfoFormat, BytesAndTimes) {

@@ -25,6 +25,7 @@
 
 #include "pogo/dds/raw_reader.hpp"
 #include "pogo/dds/trigger.hpp"
+#include "pogo/mcap/reader.hpp"
 #include "pogo/mcap/writer.hpp"
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/GoalPubSubTypes.h"
@@ -538,6 +539,28 @@ TEST(PogoPlay, ACutRecordingPlaysWhatIsReadableWithAWarning) {
   EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
   const long played = summary_total(r.out);
   EXPECT_GT(played, 0) << r.out;
+  EXPECT_LT(played, 400) << r.out;
+}
+
+TEST(PogoPlay, ADamagedChunkBehindAnIntactSummaryIsLeftOutAndTheRestPlays) {
+  TempDir d;
+  const std::string file = d.file("damaged.mcap");
+  write_recording(file, 400, 5'000'000);  // 2 s: two chunks at least (closed every second)
+  auto bytes = read_text(file);
+  std::vector<mcap::ChunkIndex> chunks;
+  {
+    auto r = mcap::Reader::open(file);
+    ASSERT_TRUE(r.ok());
+    chunks = r->info().chunk_indexes;
+  }
+  ASSERT_GE(chunks.size(), 2u);
+  bytes[chunks[0].chunk_start_offset + chunks[0].chunk_length - 10] ^= 0x20;  // in the first chunk's records
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  const Done r = pogo_play(d, {file, "--rate", "20"});
+  EXPECT_EQ(r.code, 1) << r.err;  // the summary could not tell; playing showed it
+  EXPECT_NE(r.out.find("left out a damaged chunk: "), std::string::npos) << r.out;
+  const long played = summary_total(r.out);
+  EXPECT_GT(played, 0) << r.out;  // the chunks after the damaged one still played
   EXPECT_LT(played, 400) << r.out;
 }
 

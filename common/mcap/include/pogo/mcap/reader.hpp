@@ -6,7 +6,11 @@
 // Otherwise (a recorder that was killed, a cut or damaged file, a file written without a summary) it
 // scans the data section from the start, decompressing and CRC-checking every chunk, and keeps
 // everything up to the last intact record; FileInfo::damage then says what stopped the scan and where.
-// The scan does not resynchronise after damage: what follows the first bad record is not read.
+// A chunk whose record is whole but whose contents are damaged (a bad CRC, a failed decompression, a
+// malformed record inside) is stepped over when the record after it is a valid MCAP record, so a few
+// bad bytes in the middle of a recording cost one chunk, not the rest of the file; such chunks are
+// listed in FileInfo::skipped_chunks. Damage to the record framing itself (a length, an opcode) ends the
+// scan: nothing after it can be located without guessing.
 // With an intact summary open() reads no chunk: a damaged chunk shows when for_each_message reaches it
 // (the DataEnd CRC of the data section is checked by the scan only).
 //
@@ -58,6 +62,15 @@ struct ChunkBytes {
   std::uint64_t uncompressed = 0;
 };
 
+/// A chunk the scan stepped over: its record was whole, its contents were not.
+struct SkippedChunk {
+  std::uint64_t offset = 0;  ///< of the Chunk record, bytes from the start of the file
+  std::uint64_t length = 0;  ///< of the whole record, bytes
+  pogo::proto::Error error;  ///< what was wrong inside it
+  /// Messages it held per channel id, from the MessageIndex records after it (empty when it had none).
+  std::map<std::uint16_t, std::uint64_t> indexed_messages;
+};
+
 struct FileInfo {
   std::uint64_t file_size = 0;
   Header header;
@@ -75,11 +88,17 @@ struct FileInfo {
 
   bool has_summary = false;  ///< the summary was read (Footer intact, summary CRC checked) and used
   bool complete = false;     ///< the whole file was read or indexed without finding damage
-  /// Bytes from the start of the file known intact: the whole file when complete, else where the scan stopped.
+  /// Where reading stopped: the whole file when complete, else where the scan stopped (the chunks in
+  /// skipped_chunks lie before it and were not read).
   std::uint64_t readable_bytes = 0;
-  /// The first damage found (nullopt when none), with damage_problem its kind.
+  /// The first damage found (nullopt when none), with damage_problem its kind: a skipped chunk's, or
+  /// else what stopped the scan.
   std::optional<pogo::proto::Error> damage;
   std::optional<ReadProblem> damage_problem;
+  /// Chunks the scan stepped over, in file order; their messages are not in statistics or delivered.
+  std::vector<SkippedChunk> skipped_chunks;
+  /// What stopped the scan before the end of the file (nullopt when it reached the end).
+  std::optional<pogo::proto::Error> scan_stop;
   /// Why the summary was not used (nullopt when has_summary): kNoSummary when the file has none,
   /// kTruncated / kBadCrc / kBadRecord when it is cut or damaged.
   std::optional<pogo::proto::Error> summary_problem;
@@ -112,9 +131,9 @@ class Reader {
   /// Every message in log_time order (equal times in file order), CRC-checking each chunk as it is
   /// decompressed. Several threads may read one Reader at once. Messages outside chunks are delivered
   /// for files without chunk indexes; in an indexed file the index is authoritative (as the
-  /// specification says). `visit` returns false to stop early (then the result is ok). At damage it
-  /// stops with the error, having delivered every message that sorts before the damaged chunk's; a file
-  /// whose open() found damage delivers what the scan recovered, then returns info().damage.
+  /// specification says). `visit` returns false to stop early (then the result is ok). A damaged chunk
+  /// is left out: every message of every other chunk is delivered, then the first damage is returned.
+  /// A file whose open() found damage delivers what the scan recovered, then returns info().damage.
   pogo::proto::Status for_each_message(const std::function<bool(const Channel&, const Message&)>& visit,
                                        std::uint64_t start_ns = 0,
                                        std::uint64_t end_ns = std::numeric_limits<std::uint64_t>::max()) const;
