@@ -32,7 +32,7 @@ if(NOT POGO_FUZZ)
     test/test_writer_errors.cpp
     test/test_fuzz_corpus.cpp)
   target_include_directories(pogo_mcap_tests PRIVATE src)
-  target_link_libraries(pogo_mcap_tests PRIVATE pogo_mcap GTest::gtest_main)
+  target_link_libraries(pogo_mcap_tests PRIVATE pogo_mcap pogo_test_support GTest::gtest_main)
   target_compile_definitions(pogo_mcap_tests PRIVATE
     POGO_MCAP_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
   gtest_discover_tests(pogo_mcap_tests DISCOVERY_TIMEOUT 60)

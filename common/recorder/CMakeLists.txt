@@ -4,5 +4,5 @@ target_include_directories(pogo_recorder PUBLIC include)
 target_link_libraries(pogo_recorder PUBLIC pogo_mcap pogo_config)
 
 add_executable(pogo_recorder_tests test/test_recording.cpp)
-target_link_libraries(pogo_recorder_tests PRIVATE pogo_recorder GTest::gtest_main)
+target_link_libraries(pogo_recorder_tests PRIVATE pogo_recorder pogo_test_support GTest::gtest_main)
 gtest_discover_tests(pogo_recorder_tests DISCOVERY_TIMEOUT 60)

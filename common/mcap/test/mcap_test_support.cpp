@@ -10,20 +10,6 @@
 
 namespace pogo::mcap::test {
 
-ScratchDir::ScratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() : "mcap";
-  std::replace(name.begin(), name.end(), '/', '_');
-  path_ = std::filesystem::path(::testing::TempDir()) / ("pogo_mcap_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
 Recording write_recording(const std::string& path, const RecordingSpec& spec) {
   Recording rec;
   auto opened = Writer::open(path, spec.options);

@@ -9,6 +9,7 @@
 
 #include "pogo/mcap/reader.hpp"
 #include "pogo/mcap/writer.hpp"
+#include "pogo/test_support/temp_dir.hpp"
 
 namespace pogo::mcap::test {
 
@@ -27,15 +28,8 @@ struct Written {
 };
 
 /// A fresh folder under the test temp dir, removed by the destructor.
-class ScratchDir {
- public:
-  ScratchDir();
-  ~ScratchDir();
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+/// A folder of its own per test, removed afterwards.
+using ScratchDir = pogo::test_support::TempDir;
 
 struct Recording {
   std::vector<Written> messages;  ///< in the order written

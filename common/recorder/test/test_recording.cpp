@@ -7,22 +7,14 @@
 #include "pogo/recorder/params.hpp"
 #include "pogo/recorder/recording.hpp"
 #include "pogo/recorder/topic_filter.hpp"
+#include "pogo/test_support/temp_dir.hpp"
 
 namespace pogo::recorder {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("pogo_recorder_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using pogo::test_support::TempDir;
 
 std::optional<std::string_view> known_schemas(std::string_view type) {
   if (type == "pogo::msg::A") return std::string_view("module pogo { module msg { struct A { long x; }; }; };");

@@ -2,7 +2,7 @@ add_executable(pogo_launch_tests
   test_launch_file.cpp
   test_supervisor.cpp
   test_cli.cpp)
-target_link_libraries(pogo_launch_tests PRIVATE pogo_launch GTest::gtest_main)
+target_link_libraries(pogo_launch_tests PRIVATE pogo_launch pogo_test_support GTest::gtest_main)
 # The CLI tests run the real `pogo launch`.
 target_compile_definitions(pogo_launch_tests PRIVATE POGO_BIN="$<TARGET_FILE:pogo>")
 add_dependencies(pogo_launch_tests pogo)

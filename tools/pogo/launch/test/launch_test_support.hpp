@@ -22,6 +22,8 @@
 
 #include "pogo/launch/launch_file.hpp"
 #include "pogo/launch/supervisor.hpp"
+#include "pogo/test_support/child_process.hpp"
+#include "pogo/test_support/temp_dir.hpp"
 
 namespace pogo::launch::test {
 
@@ -29,27 +31,11 @@ using Clock = std::chrono::steady_clock;
 
 inline double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "pogo_launch_XXXXXX").string();
-    path = ::mkdtemp(tmpl.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
-inline std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-inline void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using pogo::test_support::read_text;
+using pogo::test_support::TempDir;
+using pogo::test_support::wait_exit;
+using pogo::test_support::wait_until;
+using pogo::test_support::write_text;
 
 inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -107,29 +93,6 @@ inline pid_t fork_launcher(const Graph& g, const TempDir& dir, RunOptions o = {}
     ::_exit(code);
   }
   return pid;
-}
-
-/// The exit code (128 + signal if killed) of a child, or -1 (after SIGKILLing it) on timeout.
-inline int wait_exit(pid_t pid, double timeout_s) {
-  const auto t0 = Clock::now();
-  while (since(t0) < timeout_s) {
-    int status = 0;
-    const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  return -1;
-}
-
-inline bool wait_until(const std::function<bool()>& ok, double timeout_s) {
-  const auto t0 = Clock::now();
-  while (!ok()) {
-    if (since(t0) > timeout_s) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
 }
 
 /// True while the process exists and is not a zombie.

@@ -12,32 +12,12 @@ namespace {
 
 using namespace test;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using CliRun = pogo::test_support::Finished;
 
 // Runs POGO_BIN with the arguments; `after_start`, if given, runs with the pid while it runs.
 CliRun pogo(const std::vector<std::string>& args, const TempDir& d,
             const std::function<void(pid_t)>& after_start = nullptr) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int out = ::open(d.file("cli.out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(d.file("cli.err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(out, 1);
-    ::dup2(err, 2);
-    std::vector<char*> argv{const_cast<char*>(POGO_BIN)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(POGO_BIN, argv.data());
-    ::_exit(126);
-  }
-  if (after_start) after_start(pid);
-  CliRun r;
-  r.code = wait_exit(pid, 10.0);
-  r.out = read_text(d.file("cli.out"));
-  r.err = read_text(d.file("cli.err"));
-  return r;
+  return pogo::test_support::run_to_end(POGO_BIN, args, d, 10.0, after_start);
 }
 
 const char* const kGraph = R"(graph: cli

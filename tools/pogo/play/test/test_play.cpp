@@ -32,6 +32,8 @@
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/schemas/schemas.hpp"
+#include "pogo/test_support/child_process.hpp"
+#include "pogo/test_support/temp_dir.hpp"
 #include "timing_stats.hpp"
 
 namespace pogo::play {
@@ -39,23 +41,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "pogo_play_XXXXXX").string();
-    path = ::mkdtemp(tmpl.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using pogo::test_support::read_text;
+using pogo::test_support::TempDir;
 
 // Each test process plays on its own topics and DDS domain, so parallel runs never cross-talk.
 std::string unique(const std::string& name) { return "test/play/" + std::to_string(::getpid()) + "/" + name; }
@@ -151,52 +138,12 @@ std::vector<Recorded> write_recording(const std::string& path, std::size_t count
 
 // ---- the pogo binary ----
 
-struct PlayProcess {
-  pid_t pid = -1;
-  std::string out_path, err_path;
-};
+using PlayProcess = pogo::test_support::Child;
+using Done = pogo::test_support::Finished;
+using pogo::test_support::finish;
 
 PlayProcess start_pogo(const TempDir& d, const std::vector<std::string>& args) {
-  PlayProcess r{-1, d.file("play.out"), d.file("play.err")};
-  r.pid = ::fork();
-  if (r.pid == 0) {
-    const int out = ::open(r.out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(r.err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(out, 1);
-    ::dup2(err, 2);
-    std::vector<char*> argv{const_cast<char*>(POGO_BIN)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(POGO_BIN, argv.data());
-    ::_exit(126);
-  }
-  return r;
-}
-
-/// Exit code, or -1 when it had not exited within the timeout (then it is killed).
-int wait_exit(pid_t pid, double timeout_s) {
-  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-  int status = 0;
-  while (Clock::now() < end) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
-  return -1;
-}
-
-struct Done {
-  int code = -1;
-  std::string out, err;
-};
-
-Done finish(const PlayProcess& r, double timeout_s) {
-  Done d;
-  d.code = wait_exit(r.pid, timeout_s);
-  d.out = read_text(r.out_path);
-  d.err = read_text(r.err_path);
-  return d;
+  return pogo::test_support::spawn(POGO_BIN, args, d.file("play.out"), d.file("play.err"));
 }
 
 Done pogo_play(const TempDir& d, std::vector<std::string> args, double timeout_s = 30.0) {

@@ -6,7 +6,7 @@ gtest_discover_tests(pogo_report_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI tests run the real `pogo report` on recordings they write with the MCAP writer.
 add_executable(pogo_report_cli_tests test_report_cli.cpp)
-target_link_libraries(pogo_report_cli_tests PRIVATE pogo_report pogo_mcap pogo_service GTest::gtest_main)
+target_link_libraries(pogo_report_cli_tests PRIVATE pogo_report pogo_mcap pogo_service pogo_test_support GTest::gtest_main)
 target_compile_definitions(pogo_report_cli_tests PRIVATE POGO_BIN="$<TARGET_FILE:pogo>")
 add_dependencies(pogo_report_cli_tests pogo)
 gtest_discover_tests(pogo_report_cli_tests DISCOVERY_TIMEOUT 60)

@@ -17,6 +17,8 @@
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/msg/RadioLinkStatusPubSubTypes.h"
 #include "pogo/service/convert.hpp"
+#include "pogo/test_support/child_process.hpp"
+#include "pogo/test_support/temp_dir.hpp"
 #include "synthetic_flight.hpp"
 
 namespace pogo::report {
@@ -24,36 +26,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "pogo_report_cli_XXXXXX").string();
-    if (::mkdtemp(t.data()) == nullptr) throw std::runtime_error("mkdtemp");
-    path = t;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using pogo::test_support::read_text;
+using pogo::test_support::TempDir;
+using CliRun = pogo::test_support::Finished;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CliRun pogo(const std::string& args, const TempDir& d) {
-  const std::string cmd = std::string(POGO_BIN) + " " + args + " >" + (d.path / "cli.out").string() + " 2>" +
-                          (d.path / "cli.err").string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(d.path / "cli.out"), read_text(d.path / "cli.err")};
+CliRun pogo(const std::vector<std::string>& args, const TempDir& d) {
+  return pogo::test_support::run_to_end(POGO_BIN, args, d, 120.0);
 }
 
 msg::EmulatorTruth to_truth_msg(const Truth& t) {
@@ -127,7 +105,7 @@ TEST(ReportCli, WritesTheFiguresAndTheSummaryOfAKnownFlight) {
   TempDir d;
   const fs::path file = d.path / "flight.mcap";
   write_recording(file, test::synthetic_flight());
-  const CliRun r = pogo("report " + file.string() + " --out " + (d.path / "rep").string(), d);
+  const CliRun r = pogo({"report", file.string(), "--out", (d.path / "rep").string()}, d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("vehicle 1: PogoDrone emulated flight: 2 bounces from 0.30 m in 6.0 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("5 figures"), std::string::npos) << r.out;
@@ -165,7 +143,7 @@ TEST(ReportCli, ACutRecordingReportsItsReadablePart) {
   const std::string bytes = read_text(full);
   const fs::path cut = d.path / "cut.mcap";
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  const CliRun r = pogo("report " + cut.string() + " --out " + (d.path / "rep").string(), d);
+  const CliRun r = pogo({"report", cut.string(), "--out", (d.path / "rep").string()}, d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("damaged recording"), std::string::npos) << r.err;
   const std::string md = read_text(d.path / "rep" / "summary.md");
@@ -180,14 +158,14 @@ TEST(ReportCli, ACutRecordingReportsItsReadablePart) {
 TEST(ReportCli, MisuseAndNonMcapGiveOneLineErrors) {
   TempDir d;
   std::ofstream(d.path / "not.mcap") << "hello, not a recording\n";
-  CliRun r = pogo("report " + (d.path / "not.mcap").string() + " --out " + (d.path / "rep").string(), d);
+  CliRun r = pogo({"report", (d.path / "not.mcap").string(), "--out", (d.path / "rep").string()}, d);
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.rfind("pogo: error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  r = pogo("report " + (d.path / "not.mcap").string(), d);  // no --out
+  r = pogo({"report", (d.path / "not.mcap").string()}, d);  // no --out
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("pogo: error: ", 0), 0u) << r.err;
-  r = pogo("report " + (d.path / "missing.mcap").string() + " --out " + (d.path / "rep").string(), d);
+  r = pogo({"report", (d.path / "missing.mcap").string(), "--out", (d.path / "rep").string()}, d);
   EXPECT_EQ(r.code, 2);
 }
 
