@@ -2,7 +2,8 @@
 # The emulated graph as real processes on loopback: hover within 5 cm RMS, bounces that come back into
 # the sphere, the radio bridge stopping the motors when the controller dies, and the estimator and the
 # controller reacting to frozen mocap; the recording of the flight replays bit for bit through the
-# estimator and the controller, and a SIGKILLed recorder leaves a readable file.
+# estimator and the controller (restarted once before take-off), and a SIGKILLed recorder leaves a
+# readable file.
 # Usage: test_graph.sh BIN_DIR DEPLOY_DIR
 set -euo pipefail
 bin="$1"
@@ -31,6 +32,13 @@ start pogo-emulator --config "$deploy/emulator_params.yaml" --natnet-port "$natn
 sleep 0.5
 start pogo-mocap-bridge --config "$deploy/mocap_bridge.yaml" --set natnet.command_port="$natnet"
 start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp"
+
+# The controller dies and is restarted before take-off, as `pogo launch` restarts a failed service: the
+# replay below must model the two runs (each run's ServiceStatus carries when it started).
+sleep 2
+kill -KILL "$pid_pogo_controller"
+start pogo-controller --config "$deploy/controller.yaml"
+sleep 3  # the new participant's discovery
 
 # 1. Take-off, hover, three bounces, landing.
 "$bin/pogo" mission --domain "$domain" --bounces 3 --hover-s 5 --timeout 90 >"$work/mission.out" 2>"$work/mission.log" \
@@ -71,6 +79,8 @@ for core in estimator controller; do
   fi
   grep -E "outputs compared: [1-9]" "$out" >/dev/null || fail "replay through the $core compared nothing"
 done
+grep -q "the service restarted 1 time during the recording" "$work/replay_controller.out" \
+  || fail "the replay did not model the controller's restart: $(cat "$work/replay_controller.out")"
 [ $identical -ge 1 ] || fail "no replay had its whole input history recorded"
 set +e
 "$bin/pogo" replay "$work/flight.mcap" --through controller --param bhc.sphere_radius_m=0.15 >"$work/replay_changed.out"

@@ -264,6 +264,7 @@ msg::ServiceStatus service_status(JsonObject& j, int k) {
   msg::ServiceStatus s;
   s.service(j.str("service", k % 2 == 0 ? "pogo-estimator" : "pogo-radio-bridge"));
   s.stamp_ns(j.i64("stamp_ns", kStamp0 + 1'000'000'000LL * k));
+  s.started_ns(j.i64("started_ns", kStamp0 - 7'000'000'001LL));
   s.heartbeat(j.u64("heartbeat", 12'345'678'901'234'567'890ULL + k));
   s.trigger_rate_hz(j.f64("trigger_rate_hz", 59.999999999999993));
   s.samples_in(j.u64("samples_in", 1000 + k));

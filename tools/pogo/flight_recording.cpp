@@ -1,5 +1,6 @@
 #include "flight_recording.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -64,6 +65,15 @@ bool decodes(const mcap::Message& m) {
   return pogo::dds::decode_cdr<PubSubType>(m.data).has_value();
 }
 
+bool take_status(const mcap::Message& m, report::Recording& rec) {
+  const auto status = pogo::dds::decode_cdr<msg::ServiceStatusPubSubType>(m.data);
+  if (!status) return false;
+  auto& runs = rec.service_runs[status->service().to_string()];
+  const auto at = std::lower_bound(runs.begin(), runs.end(), status->started_ns());
+  if (at == runs.end() || *at != status->started_ns()) runs.insert(at, status->started_ns());
+  return true;
+}
+
 const auto kFromMsg = [](const auto& m) { return service::from_msg(m); };
 
 bool take_message(const std::string& topic, const mcap::Message& m, report::Recording& rec) {
@@ -74,7 +84,7 @@ bool take_message(const std::string& topic, const mcap::Message& m, report::Reco
   if (topic == d::kGoalTopic.name) return take<msg::GoalPubSubType>(m, rec.goals, kFromMsg);
   if (topic == d::kTruthTopic.name) return take<msg::EmulatorTruthPubSubType>(m, rec.truth, truth_of);
   if (topic == d::kRadioStatusTopic.name) return take<msg::RadioLinkStatusPubSubType>(m, rec.radio, radio_of);
-  if (topic == d::kStatusTopic.name) return decodes<msg::ServiceStatusPubSubType>(m);
+  if (topic == d::kStatusTopic.name) return take_status(m, rec);
   if (topic == d::kEmulatorControlTopic.name) return decodes<msg::EmulatorControlPubSubType>(m);
   return true;  // not a graph topic: counted, not decoded
 }

@@ -58,14 +58,21 @@ config::ParamFile load_core_params(const ReplayArgs& a, const mcap::FileInfo& in
   return file;
 }
 
+/// When each run of the core's service began, from its recorded status (empty when none was recorded).
+std::vector<graph::StampNs> service_runs(const ReplayArgs& a, const report::Recording& run) {
+  const auto it = run.service_runs.find(a.through == "estimator" ? "pogo-estimator" : "pogo-controller");
+  return it == run.service_runs.end() ? std::vector<graph::StampNs>{} : it->second;
+}
+
 replay::Comparison run_replay(const ReplayArgs& a, const config::ParamFile& params, const report::Recording& run) {
+  const auto runs = service_runs(a, run);
   if (a.through == "estimator") {
     config::Section root = params.root();
     const auto p = estimation::load_estimator_params(root.section("estimator"));
     root.finish();
-    return replay::replay_estimator(p, run.poses, run.states);
+    return replay::replay_estimator(p, run.poses, run.states, runs);
   }
-  return replay::replay_controller(flight_control::load_params(params), run.states, run.goals, run.commands);
+  return replay::replay_controller(flight_control::load_params(params), run.states, run.goals, run.commands, runs);
 }
 
 void print(const ReplayArgs& a, const std::string& source, const report::Recording& run, const replay::Comparison& c) {
@@ -83,6 +90,12 @@ void print(const ReplayArgs& a, const std::string& source, const report::Recordi
   }
   // Times in seconds from the first recorded output, which reads better than graph-clock stamps.
   const auto rel = [&](graph::StampNs t) { return t == 0 ? 0.0 : static_cast<double>(t - c.first_output_ns()) * 1e-9; };
+  if (!c.restarts().empty()) {
+    std::printf("  the service restarted %zu time%s during the recording (a fresh core from each start, at", c.restarts().size(),
+                c.restarts().size() == 1 ? "" : "s");
+    for (const auto t : c.restarts()) std::printf(" %.3f s", rel(t));
+    std::printf(")\n");
+  }
   std::printf("  %-28s %12s %10s %10s %10s\n", "field", "max |diff|", "at [s]", "first [s]", "differing");
   for (const auto& [name, d] : c.fields()) {
     std::printf("  %-28s %12.6g %10.3f %10.3f %10llu\n", name.c_str(), d.max_abs, rel(d.at_stamp_ns), rel(d.first_stamp_ns),
@@ -99,6 +112,7 @@ nlohmann::json as_json(const report::Recording& run, const replay::Comparison& c
     fields[name] = {{"max_abs", d.max_abs}, {"at_stamp_ns", d.at_stamp_ns}, {"first_stamp_ns", d.first_stamp_ns}, {"differing", d.differing}};
   }
   return {{"compared", c.compared()},   {"inputs_missing", c.inputs_missing()}, {"outputs_missing", c.outputs_missing()}, {"late_start_skipped", c.late_start_skipped()},
+          {"restarts_ns", c.restarts()},
           {"bit_identical", c.bit_identical()}, {"fields", fields}, {"damage", run.damage}};
 }
 

@@ -67,7 +67,7 @@ ordered_json j(const msg::EmulatorControl& m) {
   return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"action", static_cast<int>(m.action())}};
 }
 ordered_json j(const msg::ServiceStatus& m) {
-  return {{"service", m.service()}, {"stamp_ns", m.stamp_ns()}, {"heartbeat", m.heartbeat()},
+  return {{"service", m.service()}, {"stamp_ns", m.stamp_ns()}, {"started_ns", m.started_ns()}, {"heartbeat", m.heartbeat()},
           {"trigger_rate_hz", m.trigger_rate_hz()}, {"samples_in", m.samples_in()}, {"samples_out", m.samples_out()},
           {"deadline_misses", m.deadline_misses()}, {"rejected", m.rejected()}, {"errors", m.errors()},
           {"last_error", m.last_error()}};

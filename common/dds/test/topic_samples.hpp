@@ -147,6 +147,7 @@ inline msg::ServiceStatus service_status(const std::string& service) {
   msg::ServiceStatus m;
   m.service(service);
   m.stamp_ns(1'700'000'000'823'456'789);
+  m.started_ns(1'699'999'923'000'000'001);
   m.heartbeat(77);
   m.trigger_rate_hz(59.94);
   m.samples_in(123456);

@@ -1,9 +1,9 @@
 #include "pogo/replay/replay.hpp"
 
 #include <algorithm>
-#include <deque>
+#include <limits>
 #include <map>
-#include <set>
+#include <optional>
 #include <utility>
 
 #include "pogo/estimation/estimator.hpp"
@@ -34,25 +34,77 @@ std::vector<const Sample*> in_making_order(const std::vector<Sample>& samples) {
   return out;
 }
 
+/// Which run of the service an output belongs to: the number of run starts at or before its stamp.
+class RunOf {
+ public:
+  explicit RunOf(const std::vector<graph::StampNs>& starts) : starts_(starts) { std::sort(starts_.begin(), starts_.end()); }
+  /// True when `stamp` is in a later run than the previous output's (never for the first output).
+  bool restarts_at(graph::StampNs stamp) {
+    const auto run = static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), stamp) - starts_.begin());
+    const bool restarted = current_ && run != *current_;
+    current_ = run;
+    return restarted;
+  }
+  /// When the current run began (the lowest stamp before the first start).
+  graph::StampNs start() const {
+    return current_ && *current_ > 0 ? starts_[*current_ - 1] : std::numeric_limits<graph::StampNs>::min();
+  }
+
+ private:
+  std::vector<graph::StampNs> starts_;
+  std::optional<std::size_t> current_;
+};
+
+/// The goals one vehicle's controller is offered, in recorded order, as the service received them.
+class GoalFeed {
+ public:
+  void add(const graph::Goal* g) { goals_.push_back(g); }
+  /// A fresh controller (a restarted service) joins at `run_start`: the latched goal topic gives it
+  /// the goal in force then, and the later ones as they come.
+  void join(graph::StampNs run_start) { joined_at_ = run_start; }
+  /// Offers every goal up to the one a command was made under (`goal_stamp_ns`, 0 for none yet).
+  void offer_until(graph::StampNs goal_stamp_ns, flight_control::FlightController& c) {
+    if (goal_stamp_ns == 0) return;
+    if (joined_at_) {
+      // The first goal this run held: the latched one from before the restart, or else the first after it.
+      const graph::StampNs from = goal_stamp_ns < *joined_at_ ? goal_stamp_ns : *joined_at_;
+      next_ = static_cast<std::size_t>(
+          std::find_if(goals_.begin(), goals_.end(), [&](const graph::Goal* g) { return g->stamp_ns >= from; }) - goals_.begin());
+      joined_at_.reset();
+    }
+    while (next_ < goals_.size() && goals_[next_]->stamp_ns <= goal_stamp_ns) c.on_goal(*goals_[next_++]);
+  }
+
+ private:
+  std::vector<const graph::Goal*> goals_;
+  std::size_t next_ = 0;
+  std::optional<graph::StampNs> joined_at_;
+};
+
 }  // namespace
 
 Comparison replay_estimator(const estimation::EstimatorParams& params, const std::vector<graph::Pose>& poses,
-                            const std::vector<graph::State>& states) {
+                            const std::vector<graph::State>& states, const std::vector<graph::StampNs>& run_starts) {
   Comparison cmp;
   const auto pose_of = by_vehicle_and_stamp(poses);
-  estimation::Estimator estimator(params);
+  std::optional<estimation::Estimator> estimator(std::in_place, params);
+  RunOf run(run_starts);
   for (const graph::State* rec : in_making_order(states)) {
     const graph::StampNs now = rec->time.stamp_ns;
+    if (run.restarts_at(now)) {
+      estimator.emplace(params);
+      cmp.restarted(run.start());
+    }
     if (rec->time.trigger_stamp_ns != 0) {
       const auto it = pose_of.find({rec->vehicle_id, rec->time.trigger_stamp_ns});
       if (it == pose_of.end()) {
         cmp.input_missing();
         continue;
       }
-      cmp.compare(*rec, estimator.on_pose(*it->second, now));
+      cmp.compare(*rec, estimator->on_pose(*it->second, now));
       continue;
     }
-    const auto made = estimator.tick(now);
+    const auto made = estimator->tick(now);
     const auto it = std::find_if(made.begin(), made.end(), [&](const graph::State& s) { return s.vehicle_id == rec->vehicle_id; });
     if (it == made.end()) {
       cmp.output_missing();
@@ -64,21 +116,24 @@ Comparison replay_estimator(const estimation::EstimatorParams& params, const std
 }
 
 Comparison replay_controller(const flight_control::Params& params, const std::vector<graph::State>& states,
-                             const std::vector<graph::Goal>& goals, const std::vector<graph::Command>& commands) {
+                             const std::vector<graph::Goal>& goals, const std::vector<graph::Command>& commands,
+                             const std::vector<graph::StampNs>& run_starts) {
   Comparison cmp;
   const auto state_of = by_vehicle_and_stamp(states);
-  std::map<graph::VehicleId, std::deque<const graph::Goal*>> pending;
-  for (const auto& g : goals) pending[g.vehicle_id].push_back(&g);
+  std::map<graph::VehicleId, GoalFeed> feeds;
+  for (const auto& g : goals) feeds[g.vehicle_id].add(&g);
   std::map<graph::VehicleId, flight_control::FlightController> controllers;
+  RunOf run(run_starts);
   for (const graph::Command* rec : in_making_order(commands)) {
+    const graph::StampNs now = rec->time.stamp_ns;
+    if (run.restarts_at(now)) {
+      controllers.clear();
+      for (auto& [id, feed] : feeds) feed.join(run.start());
+      cmp.restarted(run.start());
+    }
     const graph::VehicleId id = rec->vehicle_id;
     auto c = controllers.try_emplace(id, params, id).first;
-    auto& queue = pending[id];
-    while (!queue.empty() && rec->goal_stamp_ns != 0 && queue.front()->stamp_ns <= rec->goal_stamp_ns) {
-      c->second.on_goal(*queue.front());
-      queue.pop_front();
-    }
-    const graph::StampNs now = rec->time.stamp_ns;
+    feeds[id].offer_until(rec->goal_stamp_ns, c->second);
     std::optional<graph::Command> made;
     if (rec->time.trigger_stamp_ns != 0) {
       const auto it = state_of.find({id, rec->time.trigger_stamp_ns});

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "pogo/config/param_file.hpp"
 #include "pogo/estimation/estimator.hpp"
@@ -32,12 +34,21 @@ struct Recorded {
   std::vector<graph::Command> commands;
 };
 
-Recorded make_run(const flight_control::Params& fc_params) {
+constexpr StampNs kT0 = 1'700'000'000'000'000'000;
+constexpr StampNs kPeriodNs = 16'666'667;
+
+/// With `restart_at` the estimator and the controller services are restarted just before that frame:
+/// fresh cores, and each new controller given the latest goal of its vehicle (the latched topic).
+Recorded make_run(const flight_control::Params& fc_params, std::optional<int> restart_at = std::nullopt) {
   Recorded run;
-  estimation::Estimator est(estimator_params());
+  std::optional<estimation::Estimator> est(std::in_place, estimator_params());
   std::map<graph::VehicleId, flight_control::FlightController> ctl;
-  for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) ctl.emplace(v, flight_control::FlightController(fc_params, v));
-  const StampNs t0 = 1'700'000'000'000'000'000;
+  const auto start_controllers = [&] {
+    ctl.clear();
+    for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) ctl.emplace(v, flight_control::FlightController(fc_params, v));
+  };
+  start_controllers();
+  const StampNs t0 = kT0;
   const auto goal = [&](graph::VehicleId v, StampNs t, graph::GoalMode mode) {
     graph::Goal g;
     g.vehicle_id = v;
@@ -54,10 +65,18 @@ Recorded make_run(const flight_control::Params& fc_params) {
   goal(1, t0, graph::GoalMode::kHover);
   goal(2, t0 + 1000, graph::GoalMode::kHover);
   for (int k = 0; k < 240; ++k) {
-    const StampNs t = t0 + static_cast<StampNs>(k) * 16'666'667;
+    const StampNs t = t0 + static_cast<StampNs>(k) * kPeriodNs;
     if (k == 120) goal(1, t - 5'000'000, graph::GoalMode::kBounce);
+    if (restart_at && k == *restart_at) {
+      est.emplace(estimator_params());
+      start_controllers();
+      for (auto& [v, c] : ctl) {
+        const auto latest = std::find_if(run.goals.rbegin(), run.goals.rend(), [&](const graph::Goal& g) { return g.vehicle_id == v; });
+        if (latest != run.goals.rend()) c.on_goal(*latest);
+      }
+    }
     if (k >= 150 && k < 160) {  // mocap gap: the estimator's watchdog predicts, the controller's stands in
-      for (const auto& s : est.tick(t + 200'000)) answer(s, t + 300'000);
+      for (const auto& s : est->tick(t + 200'000)) answer(s, t + 300'000);
       for (auto& [v, c] : ctl) {
         if (auto cmd = c.tick(t + 400'000)) run.commands.push_back(*cmd);
       }
@@ -73,7 +92,7 @@ Recorded make_run(const flight_control::Params& fc_params) {
       p.tracking_valid = true;
       run.poses.push_back(p);
       const StampNs now = t + 50'000 + v * 1000;
-      answer(est.on_pose(p, now), now + 30'000);
+      answer(est->on_pose(p, now), now + 30'000);
     }
   }
   return run;
@@ -130,6 +149,39 @@ TEST(Replay, ARecorderThatSubscribedLateSkipsTheFirstOutputsApartFromGaps) {
   EXPECT_EQ(ctl.compared(), run.commands.size() - 4);
   // In a hover the first states leave nothing the later commands depend on.
   EXPECT_TRUE(ctl.bit_identical());
+}
+
+TEST(Replay, ARestartedServiceIsReplayedAsAFreshCoreFromItsStart) {
+  const auto params = controller_params();
+  for (const int restart_at : {100, 130}) {  // in the hover, and while vehicle 1 bounces
+    const Recorded run = make_run(params, restart_at);
+    // Both runs as their ServiceStatus would give them: the first began before the recording, the
+    // second 1 ms before frame `restart_at`.
+    const std::vector<StampNs> runs{kT0 - 2'000'000'000, kT0 + restart_at * kPeriodNs - 1'000'000};
+
+    const Comparison est = replay_estimator(estimator_params(), run.poses, run.states, runs);
+    EXPECT_TRUE(est.bit_identical()) << restart_at;
+    EXPECT_EQ(est.compared(), run.states.size());
+    ASSERT_EQ(est.restarts().size(), 1u);
+    EXPECT_EQ(est.restarts()[0], runs[1]);
+    const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs);
+    EXPECT_TRUE(ctl.bit_identical()) << restart_at;
+    EXPECT_EQ(ctl.compared(), run.commands.size());
+    EXPECT_EQ(ctl.restarts().size(), 1u);
+
+    // Without the runs the replay carries the old core's state across the restart and differs.
+    EXPECT_FALSE(replay_estimator(estimator_params(), run.poses, run.states).bit_identical()) << restart_at;
+  }
+}
+
+// Only the restart is known (the first run began before any recorded status): the same outputs.
+TEST(Replay, ARestartedControllerStartsFromTheLatchedGoalItJoinedWith) {
+  const auto params = controller_params();
+  const Recorded run = make_run(params, 130);
+  const std::vector<StampNs> runs{kT0 + 130 * kPeriodNs - 1'000'000};
+  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs);
+  EXPECT_TRUE(ctl.bit_identical());
+  for (const auto& [name, d] : ctl.fields()) EXPECT_EQ(d.differing, 0u) << name;
 }
 
 }  // namespace

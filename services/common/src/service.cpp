@@ -18,7 +18,8 @@ std::string deploy_dir() {
   return POGO_DEFAULT_DEPLOY_DIR;
 }
 
-StatusReporter::StatusReporter(dds::Participant& p, std::string service, bool raw) : service_(std::move(service)) {
+StatusReporter::StatusReporter(dds::Participant& p, std::string service, std::int64_t started_ns, bool raw)
+    : service_(std::move(service)), started_ns_(started_ns) {
   const std::string topic(dds::kStatusTopic.name);
   const std::string profile(dds::kStatusTopic.profile);
   if (!raw) {
@@ -42,6 +43,7 @@ void StatusReporter::maybe_publish(std::int64_t now_ns) {
   msg::ServiceStatus s;
   s.service(service_);
   s.stamp_ns(now_ns);
+  s.started_ns(started_ns_);
   s.heartbeat(++heartbeat_);
   const double dt = last_ns_ == 0 ? 0.0 : static_cast<double>(now_ns - last_ns_) * 1e-9;
   s.trigger_rate_hz(dt > 0.0 ? static_cast<double>(samples_in - last_in_) / dt : 0.0);
@@ -61,6 +63,8 @@ void StatusReporter::maybe_publish(std::int64_t now_ns) {
 }
 
 int service_main(int argc, char** argv, const ServiceSpec& spec) {
+  // Before anything this run can output, so every output of a restarted service is stamped after it.
+  const std::int64_t started_ns = dds::graph_now_ns();
   dds::Shutdown::install();
   CLI::App app{spec.description, spec.name};
   std::string config_file = deploy_dir() + "/" + spec.default_config;
@@ -89,7 +93,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     config::ParamFile params = config::ParamFile::load(config_file);
     params.set_all(overrides);
     dds::Participant participant(dds_config);
-    StatusReporter status(participant, spec.name, spec.raw_endpoints);
+    StatusReporter status(participant, spec.name, started_ns, spec.raw_endpoints);
     ServiceContext ctx{spec.name, params, participant, log, status};
     log->info("started (config {}, domain {})", config_file, dds_config.domain_id);
     const int code = spec.run(ctx);

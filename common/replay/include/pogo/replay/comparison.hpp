@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "pogo/graph/samples.hpp"
 
@@ -28,6 +29,8 @@ class Comparison {
   void input_missing() { ++(compared_ == 0 ? late_start_skipped_ : inputs_missing_); }
   /// A recorded output the re-computation did not produce.
   void output_missing() { ++outputs_missing_; }
+  /// The service restarted at `start_ns`: the outputs from here on are a fresh core's.
+  void restarted(graph::StampNs start_ns) { restarts_.push_back(start_ns); }
 
   std::uint64_t compared() const { return compared_; }
   /// The stamp of the first output compared (0 when none).
@@ -35,6 +38,8 @@ class Comparison {
   std::uint64_t inputs_missing() const { return inputs_missing_; }
   std::uint64_t late_start_skipped() const { return late_start_skipped_; }
   std::uint64_t outputs_missing() const { return outputs_missing_; }
+  /// When each restart modelled began, in order.
+  const std::vector<graph::StampNs>& restarts() const { return restarts_; }
   /// In field order of the samples.
   const std::map<std::string, FieldDiff>& fields() const { return fields_; }
   /// Every compared output reproduced bit for bit, no input missing after the first, no output missing.
@@ -52,6 +57,7 @@ class Comparison {
   std::uint64_t inputs_missing_ = 0;
   std::uint64_t late_start_skipped_ = 0;
   std::uint64_t outputs_missing_ = 0;
+  std::vector<graph::StampNs> restarts_;
 };
 
 }  // namespace pogo::replay

@@ -5,6 +5,11 @@
 // (goal_stamp_ns). So the core can be called exactly as the service called it, input by input, and
 // with unchanged code and parameters it must give the recorded outputs bit for bit.
 //
+// A service restarted during the recording is a new core from the moment it started: `run_starts`
+// gives when each run of the service began (ServiceStatus::started_ns, graph clock), and the outputs
+// stamped from one start on are re-made by a fresh core. A restarted controller is offered the goal
+// the latched goal topic gave it on joining, then the later ones. One process per service is assumed.
+//
 // Inputs are the decoded samples in recorded order. Pure: no files, no DDS, no clock.
 
 #include <vector>
@@ -19,12 +24,13 @@ namespace pogo::replay {
 /// pogo-estimator: each recorded state is re-made from the pose it names (on_pose), or by the
 /// watchdog (tick) when it names none.
 Comparison replay_estimator(const estimation::EstimatorParams& params, const std::vector<graph::Pose>& poses,
-                            const std::vector<graph::State>& states);
+                            const std::vector<graph::State>& states, const std::vector<graph::StampNs>& run_starts = {});
 
 /// pogo-controller: one controller per vehicle; before each recorded command every recorded goal of
 /// that vehicle stamped no later than the command's goal is offered, then the command is re-made from
 /// the state it names (on_state), or by the watchdog (tick).
 Comparison replay_controller(const flight_control::Params& params, const std::vector<graph::State>& states,
-                             const std::vector<graph::Goal>& goals, const std::vector<graph::Command>& commands);
+                             const std::vector<graph::Goal>& goals, const std::vector<graph::Command>& commands,
+                             const std::vector<graph::StampNs>& run_starts = {});
 
 }  // namespace pogo::replay

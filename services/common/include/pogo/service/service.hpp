@@ -21,8 +21,9 @@ namespace pogo::service {
 class StatusReporter {
  public:
   /// raw: publish through a raw writer, for a process whose participant reads pogo/status raw (the
-  /// recorder): a participant cannot hold typed and raw endpoints of one type.
-  StatusReporter(dds::Participant& p, std::string service, bool raw = false);
+  /// recorder): a participant cannot hold typed and raw endpoints of one type. started_ns: when this
+  /// run of the service began (graph clock), which every status carries so a replay can tell runs apart.
+  StatusReporter(dds::Participant& p, std::string service, std::int64_t started_ns, bool raw = false);
 
   std::uint64_t samples_in = 0;
   std::uint64_t samples_out = 0;
@@ -38,6 +39,7 @@ class StatusReporter {
   std::unique_ptr<dds::Writer<msg::ServiceStatusPubSubType>> typed_;
   std::unique_ptr<dds::RawWriter> raw_;
   std::string service_;
+  std::int64_t started_ns_;
   std::string last_error_;
   std::uint64_t heartbeat_ = 0;
   std::int64_t last_ns_ = 0;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ struct Recording {
   std::vector<graph::Goal> goals;
   std::vector<Truth> truth;
   std::vector<RadioStatus> radio;
+  /// Per service name (pogo/status), when each of its runs began, ascending: more than one means it was
+  /// restarted during the recording.
+  std::map<std::string, std::vector<StampNs>> service_runs;
 };
 
 }  // namespace pogo::report
