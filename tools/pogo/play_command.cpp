@@ -30,8 +30,15 @@ Runner add_play_command(CLI::App& app) {
                 "samples carry their recorded publish time as source timestamp (default: the time played)");
   sub->add_option("--realtime", c->realtime_priority,
                   "play from a SCHED_FIFO thread of this priority (1-99, needs CAP_SYS_NICE; 0: normal): precise timing on a busy host");
+  auto spin_us = std::make_shared<std::int64_t>(c->spin_ns / 1000);
+  sub->add_option("--spin-us", *spin_us,
+                  "busy-wait this long before each message instead of sleeping (0-50000): exact timing on a host "
+                  "whose idle CPUs wake slowly, at up to this much CPU per message")
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{50'000}));
   sub->add_option("--domain", c->dds.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
-  return [c, start_s, end_s, start, end] {
+  return [c, start_s, end_s, start, end, spin_us] {
+    c->spin_ns = *spin_us * 1000;
     if (start->count() > 0) c->playback.start_s = *start_s;
     if (end->count() > 0) c->playback.end_s = *end_s;
     dds::Shutdown::install();

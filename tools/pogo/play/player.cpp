@@ -32,7 +32,6 @@ std::int64_t monotonic_now_ns() {
 
 /// The last stretch before a message is due is spun on the clock (a vDSO read, no system call) rather
 /// than slept, which hides the sleep's wake-up latency; it costs at most this much CPU per message.
-constexpr std::int64_t kSpinNs = 200'000;
 
 /// Sleeps until `due_ns` (CLOCK_MONOTONIC) with absolute sleeps of at most 100 ms, so a long gap in the
 /// recording still notices a shutdown, spinning the last `spin_ns`. False when shutdown was requested.
@@ -114,6 +113,9 @@ PlayReport play(const PlayerConfig& config, std::ostream& log) {
   }
   if (config.realtime_priority < 0 || config.realtime_priority > 99) {  // 0: not asked for
     throw std::invalid_argument("--realtime: priority must be 1 to 99, got " + std::to_string(config.realtime_priority));
+  }
+  if (config.spin_ns < 0 || config.spin_ns > 50'000'000) {
+    throw std::invalid_argument("--spin-us: must be 0 to 50000 us, got " + std::to_string(config.spin_ns / 1000));
   }
   const TopicSelection selection(config.topics);
   const TopicRemap remap(config.remaps);
@@ -197,7 +199,7 @@ PlayReport play(const PlayerConfig& config, std::ostream& log) {
             last_write_ns = schedule->pass_start_ns(0);
           }
           const std::int64_t due = schedule->due_ns(m.log_time_ns, pass);
-          if (!sleep_until(due, kSpinNs)) return false;
+          if (!sleep_until(due, config.spin_ns)) return false;
           const std::int64_t now = monotonic_now_ns();
           pogo::dds::RawWriter& w = *it->second->writer;
           const bool ok = config.recorded_stamps ? w.write(m.data, static_cast<std::int64_t>(m.publish_time_ns))

@@ -26,6 +26,10 @@ struct PlayerConfig {
   /// SCHED_FIFO priority of the playing thread (1-99; 0: the normal scheduler). On a busy host the
   /// normal scheduler makes wake-ups milliseconds late; the middleware's threads keep their policy.
   int realtime_priority = 0;
+  /// How long before each message the playing thread stops sleeping and busy-waits (0 to 50 ms): a
+  /// thread woken from sleep on a host whose idle CPUs wake slowly (a VM) is late by up to
+  /// milliseconds, one that spins is not; the cost is up to this much CPU per message.
+  std::int64_t spin_ns = 1'000'000;
   pogo::dds::DdsConfig dds;
 };
 

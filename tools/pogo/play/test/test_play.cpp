@@ -339,6 +339,8 @@ std::optional<TimingFigures> measure_playback(const TempDir& d, const std::strin
 // the same), which put the p99 of whole runs in a row past 1 ms while the player was right. So the test
 // asserts what a wrong player could not pass (p50 under 200 us, three samples in four within 1 ms; at its
 // worst here 92 % were) on the best of up to five playbacks, and stops early once one meets the p99 target.
+// The player spins the last millisecond before each message (its default --spin-us): with 200 us the best
+// playbacks here were just past 1 ms, with 1000 us 0.4 to 0.8 ms.
 TEST(PogoPlay, RecordedTimingIsReproduced) {
   TempDir d;
   const std::string file = d.file("timing.mcap");
@@ -447,6 +449,7 @@ TEST(PogoPlay, MisuseIsAOneLineErrorNamingTheProblem) {
   expect_error({file, "--start", "7"}, 2, "--start: 7 s is after the recording's end");
   expect_error({file, "--remap", "pogo/state"}, 2, "--remap 'pogo/state': expected FROM=TO");
   expect_error({file, "--remap", "pogo/state=x", "--remap", "pogo/command=x"}, 2, "both play on 'x'");
+  expect_error({file, "--spin-us", "60000"}, 2, "--spin-us");
   expect_error({d.file("missing.mcap")}, 1, "missing.mcap");
   std::ofstream(d.file("garbage.mcap")) << "not an mcap file at all";
   expect_error({d.file("garbage.mcap")}, 1, "not-mcap");
