@@ -32,7 +32,7 @@ Runner add_info_command(CLI::App& app) {
       return 1;
     }
     InfoInput in{args->file, reader->info(), std::nullopt};
-    if (args->verify) in.verification = reader->for_each_message([](const auto&, const auto&) { return true; });
+    if (args->verify) in.verification = reader->damaged_chunks();
     if (args->json) {
       std::cout << info_json(in).dump() << std::endl;
     } else {

@@ -48,6 +48,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(delivered == info.statistics.message_count);
   }
 
+  // What the scan recovered reads back whole: the only damaged chunks are the ones it stepped over.
+  const auto damaged = reader->damaged_chunks();
+  if (!info.has_summary) require(damaged.size() == info.skipped_chunks.size());
+  for (const auto& k : damaged) require(read_problem_of(k.error).has_value());
+
   MessageFilter filter;
   filter.start_ns = info.statistics.message_start_time + 1;
   filter.end_ns = info.statistics.message_end_time;

@@ -81,7 +81,7 @@ bool Scan::resumes_at(std::uint64_t pos) const {
 
 void Scan::skip_chunk(const RecordView& r, const Error& e) {
   note_damage(e);
-  info_.skipped_chunks.push_back(SkippedChunk{r.offset, r.end() - r.offset, e, {}});
+  info_.skipped_chunks.push_back(DamagedChunk{r.offset, r.end() - r.offset, e, {}});
 }
 
 Status Scan::chunk(const RecordView& r) {

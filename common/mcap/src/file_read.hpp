@@ -28,10 +28,12 @@ void scan_file(std::span<const std::uint8_t> bytes, const std::string& file,
                const std::optional<pogo::proto::Error>& summary_problem, FileInfo& info,
                std::vector<std::uint64_t>& loose_messages);
 
-/// for_each_message over the chunks of info.chunk_indexes and the loose messages.
+/// for_each_message over the chunks of info.chunk_indexes and the loose messages; the chunks found
+/// damaged (and left out) are added to `damaged` when it is given.
 pogo::proto::Status deliver_messages(std::span<const std::uint8_t> bytes, const std::string& file,
                                      const FileInfo& info, const std::vector<std::uint64_t>& loose_messages,
                                      const MessageFilter& filter,
-                                     const std::function<bool(const Channel&, const Message&)>& visit);
+                                     const std::function<bool(const Channel&, const Message&)>& visit,
+                                     std::vector<DamagedChunk>* damaged = nullptr);
 
 }  // namespace pogo::mcap::detail

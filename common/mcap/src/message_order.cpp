@@ -47,7 +47,8 @@ class Delivery {
            const MessageFilter& filter)
       : bytes_(bytes), file_(file), info_(info), filter_(filter) {}
 
-  Status run(const std::vector<std::uint64_t>& loose, const std::function<bool(const Channel&, const Message&)>& visit);
+  Status run(const std::vector<std::uint64_t>& loose, const std::function<bool(const Channel&, const Message&)>& visit,
+             std::vector<DamagedChunk>* damaged);
 
  private:
   const Channel* channel(std::uint16_t id) const {
@@ -61,6 +62,8 @@ class Delivery {
   }
   bool chunk_may_hold_wanted(const ChunkIndex& c) const;
   Status load(const ChunkIndex& c);
+  /// How many messages per channel the MessageIndex records of chunk `c` list.
+  std::map<std::uint16_t, std::uint64_t> indexed_messages(const ChunkIndex& c) const;
   std::size_t take_slot();
 
   std::span<const std::uint8_t> bytes_;
@@ -135,8 +138,19 @@ Status Delivery::load(const ChunkIndex& c) {
   return s;
 }
 
+std::map<std::uint16_t, std::uint64_t> Delivery::indexed_messages(const ChunkIndex& c) const {
+  std::map<std::uint16_t, std::uint64_t> out;
+  for (const auto& [channel, offset] : c.message_index_offsets) {
+    const auto r = record_at_offset(bytes_, offset, file_, "the file");
+    const auto head = r && r->opcode == static_cast<std::uint8_t>(Opcode::kMessageIndex) ? decode_message_index_head(r->body)
+                                                                                          : std::nullopt;
+    if (head && head->channel_id == channel) out[channel] += head->entries;
+  }
+  return out;
+}
+
 Status Delivery::run(const std::vector<std::uint64_t>& loose,
-                     const std::function<bool(const Channel&, const Message&)>& visit) {
+                     const std::function<bool(const Channel&, const Message&)>& visit, std::vector<DamagedChunk>* damaged) {
   for (const std::uint64_t offset : loose) {
     auto r = record_at_offset(bytes_, offset, file_, "the file");
     const auto m = r ? decode_message(r->body) : std::nullopt;
@@ -155,7 +169,11 @@ Status Delivery::run(const std::vector<std::uint64_t>& loose,
   std::size_t next = 0;
   while (true) {
     while (next < chunks.size() && (heap_.empty() || chunks[next]->message_start_time <= heap_.top().log_time)) {
-      if (auto s = load(*chunks[next]); !s && !first_failure) first_failure = s.error();
+      if (auto s = load(*chunks[next]); !s) {
+        if (!first_failure) first_failure = s.error();
+        const ChunkIndex& c = *chunks[next];
+        if (damaged) damaged->push_back(DamagedChunk{c.chunk_start_offset, c.chunk_length, s.error(), indexed_messages(c)});
+      }
       ++next;
     }
     if (heap_.empty()) break;
@@ -174,9 +192,10 @@ Status Delivery::run(const std::vector<std::uint64_t>& loose,
 pogo::proto::Status deliver_messages(std::span<const std::uint8_t> bytes, const std::string& file,
                                      const FileInfo& info, const std::vector<std::uint64_t>& loose_messages,
                                      const MessageFilter& filter,
-                                     const std::function<bool(const Channel&, const Message&)>& visit) {
+                                     const std::function<bool(const Channel&, const Message&)>& visit,
+                                     std::vector<DamagedChunk>* damaged) {
   Delivery d(bytes, file, info, filter);
-  return d.run(loose_messages, visit);
+  return d.run(loose_messages, visit, damaged);
 }
 
 }  // namespace pogo::mcap::detail

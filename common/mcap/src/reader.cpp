@@ -123,4 +123,12 @@ pogo::proto::Status Reader::for_each_message(const std::function<bool(const Chan
   return detail::deliver_messages(impl_->bytes, impl_->file, impl_->info, impl_->loose_messages, filter, visit);
 }
 
+std::vector<DamagedChunk> Reader::damaged_chunks() const {
+  std::vector<DamagedChunk> out = impl_->info.skipped_chunks;
+  (void)detail::deliver_messages(impl_->bytes, impl_->file, impl_->info, impl_->loose_messages, MessageFilter{},
+                                 [](const Channel&, const Message&) { return true; }, &out);
+  std::sort(out.begin(), out.end(), [](const DamagedChunk& a, const DamagedChunk& b) { return a.offset < b.offset; });
+  return out;
+}
+
 }  // namespace pogo::mcap

@@ -62,7 +62,7 @@ std::uint64_t messages_in_chunk(const Sample& s, std::uint32_t n) {
 /// The scan stepped over chunk `n` of `s`, and only over it.
 void expect_skipped_only(const FileInfo& info, const Sample& s, std::size_t n, ReadProblem problem) {
   ASSERT_EQ(info.skipped_chunks.size(), 1u);
-  const SkippedChunk& k = info.skipped_chunks[0];
+  const DamagedChunk& k = info.skipped_chunks[0];
   EXPECT_EQ(k.offset, s.chunks[n].chunk_start_offset);
   EXPECT_EQ(k.length, s.chunks[n].chunk_length);
   EXPECT_EQ(read_problem_of(k.error), problem) << k.error.message;
@@ -94,6 +94,27 @@ TEST(Corruption, AFlippedByteInAnIndexedChunkLosesThatChunkOnly) {
   const auto expected = messages_except_chunk(s, 5, static_cast<std::uint32_t>(s.chunks.size()));
   ASSERT_GT(expected.size(), s.rec.messages.size() - 200);
   EXPECT_EQ(back.messages, expected);
+}
+
+TEST(Corruption, DamagedChunksListsEveryDamagedChunkBehindAnIntactSummary) {
+  Sample s = sample(Compression::kNone);
+  auto bytes = s.bytes;
+  for (const std::size_t n : {7u, 2u}) bytes[chunk_records_offset(bytes, s.chunks[n]) + 50] ^= 0x08;
+  auto reader = Reader::from_bytes(bytes);
+  ASSERT_TRUE(reader.ok());
+  ASSERT_TRUE(reader->info().has_summary);
+  const auto damaged = reader->damaged_chunks();
+  ASSERT_EQ(damaged.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::size_t n = i == 0 ? 2 : 7;  // in file order
+    EXPECT_EQ(damaged[i].offset, s.chunks[n].chunk_start_offset);
+    EXPECT_EQ(damaged[i].length, s.chunks[n].chunk_length);
+    EXPECT_EQ(read_problem_of(damaged[i].error), ReadProblem::kBadCrc);
+    std::uint64_t indexed = 0;
+    for (const auto& [channel, count] : damaged[i].indexed_messages) indexed += count;
+    EXPECT_EQ(indexed, messages_in_chunk(s, static_cast<std::uint32_t>(n)));
+  }
+  EXPECT_TRUE(Reader::from_bytes(s.bytes)->damaged_chunks().empty());
 }
 
 TEST(Corruption, AFlippedByteInAScannedChunkSkipsThatChunk) {

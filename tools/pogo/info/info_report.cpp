@@ -28,7 +28,7 @@ std::string compression_label(const std::string& name) { return name.empty() ? "
 /// "" when the file is intact; otherwise the problem that ends the account.
 std::optional<pogo::proto::Error> problem(const InfoInput& in) {
   if (in.info.damage) return in.info.damage;
-  if (in.verification && !in.verification->ok()) return in.verification->error();
+  if (in.verification && !in.verification->empty()) return in.verification->front().error;
   return std::nullopt;
 }
 
@@ -44,9 +44,15 @@ std::string info_status_line(const InfoInput& in) {
     return "complete (no summary section: " + std::to_string(info.statistics.message_count) + " messages in " +
            std::to_string(info.statistics.chunk_count) + " chunks found by scanning)";
   }
+  const auto& damaged = damaged_chunks(in);
+  const auto damaged_account = [&] {
+    return std::to_string(damaged.size()) + " damaged chunk" + (damaged.size() == 1 ? "" : "s") + " (" +
+           std::to_string(indexed_messages_lost(damaged)) + " messages by their indexes; first: " +
+           damaged.front().error.message + ")";
+  };
   if (info.has_summary) {
-    // The summary is intact but a chunk it indexes is not (found by --verify).
-    return "summary intact, but reading the messages failed: " + p->message;
+    // The summary is intact but chunks it indexes are not (found by --verify); reading leaves them out.
+    return "summary intact, but " + damaged_account() + " left out of reading";
   }
   std::string lead = "summary missing";
   if (info.summary_problem && mcap::read_problem_of(*info.summary_problem) != ReadProblem::kNoSummary) {
@@ -55,19 +61,19 @@ std::string info_status_line(const InfoInput& in) {
   std::string line = lead + ": recovered " + std::to_string(info.statistics.message_count) + " messages in " +
                      std::to_string(info.statistics.chunk_count) + " chunks up to byte " +
                      std::to_string(info.readable_bytes) + " of " + std::to_string(info.file_size);
-  if (!info.skipped_chunks.empty()) {
-    line += ", stepping over " + std::to_string(info.skipped_chunks.size()) + " damaged chunk" +
-            (info.skipped_chunks.size() == 1 ? "" : "s") + " (" + std::to_string(indexed_messages_lost(info)) +
-            " messages by their indexes; first: " + info.skipped_chunks.front().error.message + ")";
-  }
+  if (!damaged.empty()) line += ", stepping over " + damaged_account();
   if (info.scan_stop) return line + "; then: " + info.scan_stop->message;
-  if (info.skipped_chunks.empty()) return line + "; then: " + p->message;
+  if (damaged.empty()) return line + "; then: " + p->message;
   return line;
 }
 
-std::uint64_t indexed_messages_lost(const FileInfo& info) {
+const std::vector<mcap::DamagedChunk>& damaged_chunks(const InfoInput& in) {
+  return in.verification ? *in.verification : in.info.skipped_chunks;
+}
+
+std::uint64_t indexed_messages_lost(const std::vector<mcap::DamagedChunk>& chunks) {
   std::uint64_t n = 0;
-  for (const auto& k : info.skipped_chunks) {
+  for (const auto& k : chunks) {
     for (const auto& [channel, count] : k.indexed_messages) n += count;
   }
   return n;
@@ -108,8 +114,8 @@ std::string format_info_text(const InfoInput& in) {
   std::ostringstream o;
   o << "file:        " << in.path << " (" << format_bytes(info.file_size) << ")\n";
   o << "status:      " << info_status_line(in) << "\n";
-  for (const auto& k : info.skipped_chunks) {
-    o << "    skipped chunk at byte " << k.offset << " (" << format_bytes(k.length) << "): ";
+  for (const auto& k : damaged_chunks(in)) {
+    o << "    damaged chunk at byte " << k.offset << " (" << format_bytes(k.length) << "): ";
     if (k.indexed_messages.empty()) o << "no message index after it";
     for (auto it = k.indexed_messages.begin(); it != k.indexed_messages.end(); ++it) {
       o << (it == k.indexed_messages.begin() ? "" : ", ") << it->second << " on " << topic_of(info, it->first);
@@ -212,18 +218,18 @@ nlohmann::ordered_json info_json(const InfoInput& in) {
   } else {
     j["damage"] = nullptr;
   }
-  nlohmann::ordered_json skipped = nlohmann::ordered_json::array();
-  for (const auto& k : info.skipped_chunks) {
+  nlohmann::ordered_json damaged = nlohmann::ordered_json::array();
+  for (const auto& k : damaged_chunks(in)) {
     nlohmann::ordered_json lost = nlohmann::ordered_json::object();
     for (const auto& [channel, count] : k.indexed_messages) lost[topic_of(info, channel)] = count;
     const auto kind = mcap::read_problem_of(k.error);
-    skipped.push_back({{"offset", k.offset},
+    damaged.push_back({{"offset", k.offset},
                        {"length", k.length},
                        {"problem", kind ? mcap::problem_name(*kind) : "error"},
                        {"message", k.error.message},
                        {"indexed_messages", lost}});
   }
-  j["skipped_chunks"] = skipped;
+  j["damaged_chunks"] = damaged;
   return j;
 }
 

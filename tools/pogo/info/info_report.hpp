@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pogo/mcap/reader.hpp"
 
@@ -15,8 +16,9 @@ namespace pogo::cli {
 struct InfoInput {
   std::string path;
   pogo::mcap::FileInfo info;
-  /// The result of reading every message (pogo info --verify); nullopt when not verified.
-  std::optional<pogo::proto::Status> verification;
+  /// The damaged chunks reading every chunk found (pogo info --verify, Reader::damaged_chunks);
+  /// nullopt when not verified.
+  std::optional<std::vector<pogo::mcap::DamagedChunk>> verification;
 };
 
 /// 0 for an intact file (and, if verified, every chunk checked out), 1 otherwise.
@@ -26,8 +28,11 @@ int info_exit_code(const InfoInput& in);
 /// byte B of S[, stepping over D damaged chunks (...)]; then: <problem>".
 std::string info_status_line(const InfoInput& in);
 
-/// Messages in the chunks the scan stepped over, as their MessageIndex records count them.
-std::uint64_t indexed_messages_lost(const pogo::mcap::FileInfo& info);
+/// The damaged chunks known: those --verify found, else those the scan stepped over.
+const std::vector<pogo::mcap::DamagedChunk>& damaged_chunks(const InfoInput& in);
+
+/// Messages in those chunks, as their MessageIndex records count them.
+std::uint64_t indexed_messages_lost(const std::vector<pogo::mcap::DamagedChunk>& chunks);
 
 std::string format_info_text(const InfoInput& in);
 nlohmann::ordered_json info_json(const InfoInput& in);

@@ -42,7 +42,7 @@ class InfoReport : public ::testing::Test {
     auto r = mcap::Reader::from_bytes(std::move(bytes), "rec.mcap");
     EXPECT_TRUE(r.ok());
     InfoInput in{"rec.mcap", r->info(), std::nullopt};
-    if (verify) in.verification = r->for_each_message([](const auto&, const auto&) { return true; });
+    if (verify) in.verification = r->damaged_chunks();
     return in;
   }
 
@@ -100,9 +100,17 @@ TEST_F(InfoReport, VerifyFindsADamagedChunkBehindAnIntactSummary) {
   EXPECT_EQ(info_exit_code(unverified), 0);  // the summary alone cannot tell
   const InfoInput verified = input(bytes, true);
   EXPECT_EQ(info_exit_code(verified), 1);
-  EXPECT_NE(info_status_line(verified).find("summary intact, but reading the messages failed: bad-crc: rec.mcap: Chunk record at byte"), std::string::npos)
+  ASSERT_EQ(verified.verification->size(), 1u);
+  const std::uint64_t lost = indexed_messages_lost(*verified.verification);
+  EXPECT_GT(lost, 10u);
+  EXPECT_NE(info_status_line(verified).find("summary intact, but 1 damaged chunk (" + std::to_string(lost) +
+                                            " messages by their indexes; first: bad-crc: rec.mcap: Chunk record at byte"),
+            std::string::npos)
       << info_status_line(verified);
+  EXPECT_NE(format_info_text(verified).find("    damaged chunk at byte " + std::to_string(verified.verification->front().offset)),
+            std::string::npos);
   EXPECT_EQ(info_json(verified)["damage"]["problem"], "bad-crc");
+  EXPECT_EQ(info_json(verified)["damaged_chunks"].size(), 1u);
 }
 
 TEST_F(InfoReport, ACutRecordingWithADamagedChunkNamesWhatWasSkippedAndWhatWasLost) {
@@ -114,7 +122,7 @@ TEST_F(InfoReport, ACutRecordingWithADamagedChunkNamesWhatWasSkippedAndWhatWasLo
   const InfoInput in = input(bytes);
   EXPECT_EQ(info_exit_code(in), 1);
   ASSERT_EQ(in.info.skipped_chunks.size(), 1u);
-  const std::uint64_t lost = indexed_messages_lost(in.info);
+  const std::uint64_t lost = indexed_messages_lost(in.info.skipped_chunks);
   EXPECT_GT(lost, 10u);
   const std::string line = info_status_line(in);
   EXPECT_NE(line.find("in 3 chunks up to byte " + std::to_string(cut) + " of " + std::to_string(cut) +
@@ -123,12 +131,12 @@ TEST_F(InfoReport, ACutRecordingWithADamagedChunkNamesWhatWasSkippedAndWhatWasLo
             std::string::npos)
       << line;
   EXPECT_NE(line.find("; then: truncated: "), std::string::npos) << line;
-  EXPECT_NE(format_info_text(in).find("    skipped chunk at byte " + std::to_string(chunks[1].chunk_start_offset)), std::string::npos);
+  EXPECT_NE(format_info_text(in).find("    damaged chunk at byte " + std::to_string(chunks[1].chunk_start_offset)), std::string::npos);
   const auto j = info_json(in);
-  ASSERT_EQ(j["skipped_chunks"].size(), 1u);
-  EXPECT_EQ(j["skipped_chunks"][0]["problem"], "bad-crc");
-  EXPECT_EQ(j["skipped_chunks"][0]["indexed_messages"]["pogo/mocap/pose"].get<std::uint64_t>() +
-                j["skipped_chunks"][0]["indexed_messages"].value("pogo/status", std::uint64_t{0}),
+  ASSERT_EQ(j["damaged_chunks"].size(), 1u);
+  EXPECT_EQ(j["damaged_chunks"][0]["problem"], "bad-crc");
+  EXPECT_EQ(j["damaged_chunks"][0]["indexed_messages"]["pogo/mocap/pose"].get<std::uint64_t>() +
+                j["damaged_chunks"][0]["indexed_messages"].value("pogo/status", std::uint64_t{0}),
             lost);
   EXPECT_EQ(j["damage"]["problem"], "bad-crc");  // the first damage
 }

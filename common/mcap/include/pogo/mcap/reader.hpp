@@ -62,8 +62,8 @@ struct ChunkBytes {
   std::uint64_t uncompressed = 0;
 };
 
-/// A chunk the scan stepped over: its record was whole, its contents were not.
-struct SkippedChunk {
+/// A chunk whose record is whole but whose contents are not: left out of reading.
+struct DamagedChunk {
   std::uint64_t offset = 0;  ///< of the Chunk record, bytes from the start of the file
   std::uint64_t length = 0;  ///< of the whole record, bytes
   pogo::proto::Error error;  ///< what was wrong inside it
@@ -96,7 +96,7 @@ struct FileInfo {
   std::optional<pogo::proto::Error> damage;
   std::optional<ReadProblem> damage_problem;
   /// Chunks the scan stepped over, in file order; their messages are not in statistics or delivered.
-  std::vector<SkippedChunk> skipped_chunks;
+  std::vector<DamagedChunk> skipped_chunks;
   /// What stopped the scan before the end of the file (nullopt when it reached the end).
   std::optional<pogo::proto::Error> scan_stop;
   /// Why the summary was not used (nullopt when has_summary): kNoSummary when the file has none,
@@ -139,6 +139,11 @@ class Reader {
                                        std::uint64_t end_ns = std::numeric_limits<std::uint64_t>::max()) const;
   pogo::proto::Status for_each_message(const std::function<bool(const Channel&, const Message&)>& visit,
                                        const MessageFilter& filter) const;
+
+  /// Reads every chunk (decompression, CRC, the records inside) and lists the damaged ones in file
+  /// order, with the messages their MessageIndex records list: for an indexed file what the summary
+  /// cannot tell, for a scanned one the chunks the scan stepped over.
+  std::vector<DamagedChunk> damaged_chunks() const;
 
  private:
   struct Impl;
