@@ -94,6 +94,12 @@ Eigen::Vector3d Section::vec3_positive(std::string_view key) {
   return v;
 }
 
+Eigen::Vector3d Section::vec3_nonneg(std::string_view key) {
+  const Eigen::Vector3d v = vec3(key);
+  if ((v.array() < 0.0).any()) fail(key, "every element must not be negative");
+  return v;
+}
+
 std::string Section::choice(std::string_view key, const std::vector<std::string>& allowed) {
   const YAML::Node n = require(key);
   if (!n.IsScalar()) fail(key, "must be a word");

@@ -16,12 +16,6 @@ void require(bool ok, const std::string& what) {
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 bool nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
 
-Eigen::Vector3d nonneg3(Section& s, const char* key) {
-  const Eigen::Vector3d v = s.vec3(key);
-  if ((v.array() < 0.0).any()) s.fail(key, "every element must not be negative");
-  return v;
-}
-
 }  // namespace
 
 void Params::validate() const {
@@ -65,8 +59,8 @@ Params load_params(const config::ParamFile& file) {
     }
     {
       Section g = root.section("position_gains");
-      p.gains.kp_pos_1ps2 = nonneg3(g, "kp_pos_1ps2");
-      p.gains.kd_pos_1ps = nonneg3(g, "kd_pos_1ps");
+      p.gains.kp_pos_1ps2 = g.vec3_nonneg("kp_pos_1ps2");
+      p.gains.kd_pos_1ps = g.vec3_nonneg("kd_pos_1ps");
       g.finish();
     }
     {

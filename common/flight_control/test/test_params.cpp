@@ -61,6 +61,11 @@ TEST(FlightControlParams, ErrorsNameTheFileAndTheKey) {
             std::string::npos);
   EXPECT_NE(load_error("limits.max_tilt_rad=2").find("limits.max_tilt_rad must be in (0, pi/2)"), std::string::npos);
   EXPECT_NE(load_error("limits.goal_min_m=[0, 0, 3]").find("goal_min_m must be below"), std::string::npos);
+  EXPECT_NE(load_error("position_gains.kd_pos_1ps=[4, -1, 4]")
+                .find("key 'position_gains.kd_pos_1ps': every element must not be negative"),
+            std::string::npos)
+      << load_error("position_gains.kd_pos_1ps=[4, -1, 4]");
+  EXPECT_EQ(load_error("position_gains.kd_pos_1ps=[0, 0, 0]"), "");  // zero gains are allowed
 }
 
 TEST(FlightControlParams, UnknownAndMissingKeysAreErrors) {

@@ -121,15 +121,10 @@ QuadStudy load_quad_study(const config::ParamFile& file) {
     out.vehicle.noise = read_noise(root.section("noise"));
     {
       Section c = root.section("controller");
-      const auto nonneg3 = [&](const char* key) {
-        const Eigen::Vector3d v = c.vec3(key);
-        if ((v.array() < 0.0).any()) c.fail(key, "every element must not be negative");
-        return v;
-      };
-      out.gains.kp_pos_1ps2 = nonneg3("kp_pos_1ps2");
-      out.gains.kd_pos_1ps = nonneg3("kd_pos_1ps");
-      out.gains.k_rot_nmprad = nonneg3("k_rot_nmprad");
-      out.gains.k_rate_nmsprad = nonneg3("k_rate_nmsprad");
+      out.gains.kp_pos_1ps2 = c.vec3_nonneg("kp_pos_1ps2");
+      out.gains.kd_pos_1ps = c.vec3_nonneg("kd_pos_1ps");
+      out.gains.k_rot_nmprad = c.vec3_nonneg("k_rot_nmprad");
+      out.gains.k_rate_nmsprad = c.vec3_nonneg("k_rate_nmsprad");
       c.finish();
     }
     out.bhc = read_bhc(root.section("bhc"), out.vehicle.pogo);

@@ -35,6 +35,7 @@ class Section {
   int integer_in_range(std::string_view key, int lo, int hi);
   Eigen::Vector3d vec3(std::string_view key);
   Eigen::Vector3d vec3_positive(std::string_view key);
+  Eigen::Vector3d vec3_nonneg(std::string_view key);
   std::string choice(std::string_view key, const std::vector<std::string>& allowed);
   Section section(std::string_view key);
   /// A non-empty list of mappings, each read as its own Section named key[i].
