@@ -13,6 +13,7 @@
 #include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/service/convert.hpp"
 #include "pogo/service/service.hpp"
+#include "pogo/graph/service_names.hpp"
 
 namespace {
 
@@ -77,5 +78,5 @@ int run(pogo::service::ServiceContext& ctx) {
 
 int main(int argc, char** argv) {
   return pogo::service::service_main(
-      argc, argv, {"pogo-controller", "Bounce-Hover Controller: pogo/state + pogo/goal to pogo/command", "controller.yaml", {}, run});
+      argc, argv, {std::string(pogo::graph::kControllerService), "Bounce-Hover Controller: pogo/state + pogo/goal to pogo/command", "controller.yaml", {}, run});
 }

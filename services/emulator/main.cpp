@@ -22,6 +22,7 @@
 #include "pogo/natnet/server.hpp"
 #include "pogo/protocols/sockets.hpp"
 #include "pogo/service/service.hpp"
+#include "pogo/graph/service_names.hpp"
 
 namespace {
 
@@ -179,7 +180,7 @@ int run(pogo::service::ServiceContext& ctx) {
 int main(int argc, char** argv) {
   return pogo::service::service_main(
       argc, argv,
-      {"pogo-emulator", "PogoDrone plant emulator: NatNet out, CRTP in, ground truth on DDS", "emulator_params.yaml",
+      {std::string(pogo::graph::kEmulatorService), "PogoDrone plant emulator: NatNet out, CRTP in, ground truth on DDS", "emulator_params.yaml",
        [](CLI::App& app) {
          app.add_option("--natnet-address", g_natnet_address, "address the emulated Motive binds")->capture_default_str();
          app.add_option("--natnet-port", g_natnet_port, "NatNet command port")->check(CLI::Range(0, 65535))->capture_default_str();

@@ -12,6 +12,7 @@
 #include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/service/convert.hpp"
 #include "pogo/service/service.hpp"
+#include "pogo/graph/service_names.hpp"
 
 namespace {
 
@@ -68,5 +69,5 @@ int run(pogo::service::ServiceContext& ctx) {
 
 int main(int argc, char** argv) {
   return pogo::service::service_main(
-      argc, argv, {"pogo-estimator", "Kalman filter: pogo/mocap/pose to pogo/state", "estimator.yaml", {}, run});
+      argc, argv, {std::string(pogo::graph::kEstimatorService), "Kalman filter: pogo/mocap/pose to pogo/state", "estimator.yaml", {}, run});
 }

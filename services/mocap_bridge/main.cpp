@@ -13,6 +13,7 @@
 #include "pogo/service/convert.hpp"
 #include "pogo/service/service.hpp"
 #include "pogo/vrpn/tracker_client.hpp"
+#include "pogo/graph/service_names.hpp"
 
 namespace {
 
@@ -174,5 +175,5 @@ int run(service::ServiceContext& ctx) {
 
 int main(int argc, char** argv) {
   return pogo::service::service_main(argc, argv,
-                                     {"pogo-mocap-bridge", "OptiTrack NatNet or VRPN to pogo/mocap/pose", "mocap_bridge.yaml", {}, run});
+                                     {std::string(pogo::graph::kMocapBridgeService), "OptiTrack NatNet or VRPN to pogo/mocap/pose", "mocap_bridge.yaml", {}, run});
 }

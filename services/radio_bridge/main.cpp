@@ -18,6 +18,7 @@
 #include "pogo/service/convert.hpp"
 #include "pogo/service/hop_trace.hpp"
 #include "pogo/service/service.hpp"
+#include "pogo/graph/service_names.hpp"
 
 namespace {
 
@@ -143,7 +144,7 @@ int run(pogo::service::ServiceContext& ctx) {
 int main(int argc, char** argv) {
   return pogo::service::service_main(
       argc, argv,
-      {"pogo-radio-bridge", "pogo/command to Crazyflie CRTP over udp:// or radio:// links", "radio_bridge.yaml",
+      {std::string(pogo::graph::kRadioBridgeService), "pogo/command to Crazyflie CRTP over udp:// or radio:// links", "radio_bridge.yaml",
        [](CLI::App& app) {
          app.add_option("--link", g_links, "VEHICLE=URI, e.g. 1=radio://0/80/2M/E7E7E7E7E7 or 1=udp://127.0.0.1:19950")
              ->required();

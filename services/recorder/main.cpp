@@ -21,6 +21,7 @@
 #include "pogo/recorder/recording.hpp"
 #include "pogo/schemas/schemas.hpp"
 #include "pogo/service/service.hpp"
+#include "pogo/graph/service_names.hpp"
 
 namespace {
 
@@ -190,7 +191,7 @@ int run(pogo::service::ServiceContext& ctx) {
 int main(int argc, char** argv) {
   return pogo::service::service_main(
       argc, argv,
-      {"pogo-recorder", "every topic to MCAP files (Foxglove, Lichtblick, pogo info/play/replay/report)", "recorder.yaml",
+      {std::string(pogo::graph::kRecorderService), "every topic to MCAP files (Foxglove, Lichtblick, pogo info/play/replay/report)", "recorder.yaml",
        [](CLI::App& app) {
          app.add_option("--out", options.out_dir, "folder of the recordings")->capture_default_str();
          app.add_option("--name", options.name, "file base name (default: $POGO_RUN_NAME, else the start time)");

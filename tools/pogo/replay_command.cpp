@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "pogo/config/param_file.hpp"
 #include "pogo/estimation/params.hpp"
+#include "pogo/graph/service_names.hpp"
 #include "pogo/flight_control/params.hpp"
 #include "pogo/replay/replay.hpp"
 #include "flight_recording.hpp"
@@ -60,7 +61,7 @@ config::ParamFile load_core_params(const ReplayArgs& a, const mcap::FileInfo& in
 
 /// When each run of the core's service began, from its recorded status (empty when none was recorded).
 std::vector<graph::StampNs> service_runs(const ReplayArgs& a, const report::Recording& run) {
-  const auto it = run.service_runs.find(a.through == "estimator" ? "pogo-estimator" : "pogo-controller");
+  const auto it = run.service_runs.find(std::string(a.through == "estimator" ? pogo::graph::kEstimatorService : pogo::graph::kControllerService));
   return it == run.service_runs.end() ? std::vector<graph::StampNs>{} : it->second;
 }
 

@@ -198,9 +198,8 @@ std::optional<std::uint64_t> Scan::data_section() {
   }
   info_.header = *header;
   std::uint64_t pos = header_record->end();
-  // MessageIndex records that follow a chunk belong to it (a skipped one, when after_skipped)
-  bool after_chunk = false;
-  bool after_skipped = false;
+  // MessageIndex records that follow a chunk belong to it: to its ChunkIndex, or to the chunk skipped.
+  enum class Indexes { kNone, kOfChunk, kOfSkipped } indexes = Indexes::kNone;
   while (true) {
     info_.readable_bytes = pos;
     if (pos == bytes_.size()) {
@@ -248,9 +247,9 @@ std::optional<std::uint64_t> Scan::data_section() {
         const auto head = decode_message_index_head(r->body);
         if (!head) {
           s = read_error(R::kBadRecord, file_, record_at("MessageIndex", pos) + " is malformed");
-        } else if (after_skipped) {
+        } else if (indexes == Indexes::kOfSkipped) {
           info_.skipped_chunks.back().indexed_messages[head->channel_id] += head->entries;
-        } else if (after_chunk) {
+        } else if (indexes == Indexes::kOfChunk) {
           info_.chunk_indexes.back().message_index_offsets[head->channel_id] = pos;
           info_.chunk_indexes.back().message_index_length += r->end() - pos;
         }
@@ -297,9 +296,11 @@ std::optional<std::uint64_t> Scan::data_section() {
       damage(s.error());
       return std::nullopt;
     }
-    const bool was_chunk = r->opcode == static_cast<std::uint8_t>(Opcode::kChunk);
-    after_chunk = (was_chunk && !skipped) || (after_chunk && was_message_index);
-    after_skipped = skipped || (after_skipped && was_message_index);
+    if (r->opcode == static_cast<std::uint8_t>(Opcode::kChunk)) {
+      indexes = skipped ? Indexes::kOfSkipped : Indexes::kOfChunk;
+    } else if (!was_message_index) {
+      indexes = Indexes::kNone;
+    }
     pos = r->end();
   }
 }

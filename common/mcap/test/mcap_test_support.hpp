@@ -27,7 +27,6 @@ struct Written {
   }
 };
 
-/// A fresh folder under the test temp dir, removed by the destructor.
 /// A folder of its own per test, removed afterwards.
 using ScratchDir = pogo::test_support::TempDir;
 

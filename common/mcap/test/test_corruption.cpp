@@ -110,9 +110,7 @@ TEST(Corruption, DamagedChunksListsEveryDamagedChunkBehindAnIntactSummary) {
     EXPECT_EQ(damaged[i].offset, s.chunks[n].chunk_start_offset);
     EXPECT_EQ(damaged[i].length, s.chunks[n].chunk_length);
     EXPECT_EQ(read_problem_of(damaged[i].error), ReadProblem::kBadCrc);
-    std::uint64_t indexed = 0;
-    for (const auto& [channel, count] : damaged[i].indexed_messages) indexed += count;
-    EXPECT_EQ(indexed, messages_in_chunk(s, static_cast<std::uint32_t>(n)));
+    EXPECT_EQ(damaged[i].indexed_count(), messages_in_chunk(s, static_cast<std::uint32_t>(n)));
   }
   EXPECT_TRUE(Reader::from_bytes(s.bytes)->damaged_chunks().empty());
 }
@@ -125,9 +123,7 @@ TEST(Corruption, AFlippedByteInAScannedChunkSkipsThatChunk) {
   ASSERT_TRUE(reader.ok());
   const FileInfo& info = reader->info();
   expect_skipped_only(info, s, 4, ReadProblem::kBadCrc);
-  std::uint64_t indexed = 0;
-  for (const auto& [channel, n] : info.skipped_chunks[0].indexed_messages) indexed += n;
-  EXPECT_EQ(indexed, messages_in_chunk(s, 4));  // what was lost, from the chunk's message indexes
+  EXPECT_EQ(info.skipped_chunks[0].indexed_count(), messages_in_chunk(s, 4));  // what was lost, by its message indexes
   EXPECT_EQ(info.statistics.chunk_count, 8u);
   EXPECT_EQ(info.statistics.message_count, messages_except_chunk(s, 4, 8).size());
   ASSERT_TRUE(info.scan_stop);  // the cut at the end

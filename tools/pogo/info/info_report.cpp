@@ -73,9 +73,7 @@ const std::vector<mcap::DamagedChunk>& damaged_chunks(const InfoInput& in) {
 
 std::uint64_t indexed_messages_lost(const std::vector<mcap::DamagedChunk>& chunks) {
   std::uint64_t n = 0;
-  for (const auto& k : chunks) {
-    for (const auto& [channel, count] : k.indexed_messages) n += count;
-  }
+  for (const auto& k : chunks) n += k.indexed_count();
   return n;
 }
 

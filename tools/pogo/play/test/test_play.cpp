@@ -505,7 +505,7 @@ TEST(PogoPlay, ADamagedChunkBehindAnIntactSummaryIsLeftOutAndTheRestPlays) {
   }
   ASSERT_GE(chunks.size(), 2u);
   bytes[chunks[0].chunk_start_offset + chunks[0].chunk_length - 10] ^= 0x20;  // in the first chunk's records
-  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  pogo::test_support::write_text(file, bytes);
   const Done r = pogo_play(d, {file, "--rate", "20"});
   EXPECT_EQ(r.code, 1) << r.err;  // the summary could not tell; playing showed it
   EXPECT_NE(r.out.find("left out a damaged chunk: "), std::string::npos) << r.out;

@@ -69,6 +69,13 @@ struct DamagedChunk {
   pogo::proto::Error error;  ///< what was wrong inside it
   /// Messages it held per channel id, from the MessageIndex records after it (empty when it had none).
   std::map<std::uint16_t, std::uint64_t> indexed_messages;
+
+  /// Messages it held on all channels, by its MessageIndex records.
+  std::uint64_t indexed_count() const {
+    std::uint64_t n = 0;
+    for (const auto& [channel, count] : indexed_messages) n += count;
+    return n;
+  }
 };
 
 struct FileInfo {

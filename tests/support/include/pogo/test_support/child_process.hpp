@@ -81,8 +81,8 @@ inline Finished finish(const Child& c, double timeout_s) {
 /// Runs `binary` to its end (or the timeout) with its output in `dir` (`name`.out, `name`.err);
 /// `while_running`, if given, is called with the pid once it has started.
 inline Finished run_to_end(const std::string& binary, const std::vector<std::string>& args, const TempDir& dir,
-                    double timeout_s, const std::function<void(pid_t)>& while_running = nullptr,
-                    const std::string& name = "cli") {
+                           double timeout_s, const std::function<void(pid_t)>& while_running = nullptr,
+                           const std::string& name = "cli") {
   const Child c = spawn(binary, args, dir.file(name + ".out"), dir.file(name + ".err"));
   if (while_running) while_running(c.pid);
   return finish(c, timeout_s);
