@@ -72,20 +72,27 @@ Result<std::uint16_t> bound_port(int fd) {
 
 }  // namespace detail
 
-Result<UdpSocket> UdpSocket::bind(const std::string& host, std::uint16_t port) {
+Result<UdpSocket> UdpSocket::open(const std::string& host, std::uint16_t port, bool shared) {
   const auto sa = detail::to_sockaddr(Endpoint{host, port});
   if (!sa) return sa.error();
   Fd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0));
   if (fd.get() < 0) return detail::os_error("socket");
   const int one = 1;
-  ::setsockopt(fd.get(), SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
+  if (shared) ::setsockopt(fd.get(), SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
   if (::bind(fd.get(), reinterpret_cast<const sockaddr*>(&*sa), sizeof(*sa)) != 0) {
-    return detail::os_error("bind " + host + ":" + std::to_string(port));
+    const bool in_use = errno == EADDRINUSE;
+    auto e = detail::os_error("bind " + host + ":" + std::to_string(port));
+    if (in_use) e.message += " (another process holds this port: is a second graph running? see pogo launch --domain)";
+    return e;
   }
   const auto bound = detail::bound_port(fd.get());
   if (!bound) return bound.error();
   return UdpSocket(std::move(fd), *bound);
 }
+
+Result<UdpSocket> UdpSocket::bind(const std::string& host, std::uint16_t port) { return open(host, port, false); }
+
+Result<UdpSocket> UdpSocket::bind_shared(const std::string& host, std::uint16_t port) { return open(host, port, true); }
 
 Status UdpSocket::send_to(std::span<const std::uint8_t> bytes, const Endpoint& to) const {
   const auto sa = detail::to_sockaddr(to);

@@ -40,3 +40,21 @@ TEST(Sockets, BadAddressesAreErrorsNotLookups) {
 
 }  // namespace
 }  // namespace pogo::proto
+
+namespace pogo::proto {
+namespace {
+
+TEST(Sockets, AUdpPortHeldByAnotherSocketIsAnError) {
+  auto first = UdpSocket::bind("127.0.0.1", 0);
+  ASSERT_TRUE(first);
+  auto second = UdpSocket::bind("127.0.0.1", first->local_port());
+  ASSERT_FALSE(second);
+  EXPECT_NE(second.error().message.find("another process holds this port"), std::string::npos) << second.error().message;
+  // Multicast receivers share their group's port on purpose.
+  auto shared_a = UdpSocket::bind_shared("127.0.0.1", 0);
+  ASSERT_TRUE(shared_a);
+  EXPECT_TRUE(UdpSocket::bind_shared("127.0.0.1", shared_a->local_port()));
+}
+
+}  // namespace
+}  // namespace pogo::proto

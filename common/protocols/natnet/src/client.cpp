@@ -36,7 +36,7 @@ proto::Result<Client> Client::open(ClientConfig config) {
   if (!command) return command.error();
   std::optional<proto::UdpSocket> data;
   if (config.transport == Transport::kMulticast) {
-    auto socket = proto::UdpSocket::bind("0.0.0.0", config.data_port);
+    auto socket = proto::UdpSocket::bind_shared("0.0.0.0", config.data_port);
     if (!socket) return socket.error();
     if (auto s = socket->join_multicast(config.multicast_group, config.multicast_interface); !s) return s.error();
     data = std::move(socket).value();

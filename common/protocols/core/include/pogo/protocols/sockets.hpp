@@ -41,8 +41,11 @@ class Fd {
 
 class UdpSocket {
  public:
-  /// Binds to host:port (port 0 = any free port).
+  /// Binds to host:port (port 0 = any free port). A port another socket holds is an error (no
+  /// SO_REUSEADDR): a second emulator or bridge on the same port must fail, not share the datagrams.
   static Result<UdpSocket> bind(const std::string& host, std::uint16_t port);
+  /// Binds with SO_REUSEADDR, for a multicast receiver: several clients on one host share a group's port.
+  static Result<UdpSocket> bind_shared(const std::string& host, std::uint16_t port);
 
   Status send_to(std::span<const std::uint8_t> bytes, const Endpoint& to) const;
   /// Waits up to timeout_ms (0 = poll, -1 = forever) for one datagram.
@@ -54,6 +57,7 @@ class UdpSocket {
   int fd() const { return fd_.get(); }
 
  private:
+  static Result<UdpSocket> open(const std::string& host, std::uint16_t port, bool shared);
   UdpSocket(Fd fd, std::uint16_t port) : fd_(std::move(fd)), port_(port) {}
   Fd fd_;
   std::uint16_t port_ = 0;
