@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "pogo/dds/participant.hpp"
 #include "pogo/launch/launch_file.hpp"
 #include "pogo/launch/supervisor.hpp"
 
@@ -25,6 +26,7 @@ struct LaunchArgs {
   double duration_s = 0.0;
   double grace_s = -1.0;
   std::string color = "auto";
+  int domain = -1;
 };
 
 bool use_color(const std::string& mode, int fd) {
@@ -53,6 +55,9 @@ Runner add_launch_command(CLI::App& app) {
                   "seconds from SIGINT to SIGKILL when stopping (SIGTERM at half; default: the file's "
                   "grace_period_s, else 5)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--domain", args->domain,
+                  "the graph's DDS domain and port offset (default: the file's domain, else $POGO_DOMAIN, else 0)")
+      ->check(CLI::Range(0, 232));
   sub->add_option("--color", args->color, "colour the [name] prefixes: auto (when a terminal), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   sub->footer(
@@ -63,6 +68,8 @@ Runner add_launch_command(CLI::App& app) {
   return [args] {
     launch::LaunchFile file = launch::load_launch_file(args->file);
     for (const auto& s : args->sets) launch::apply_set(file, s);
+    const int domain = args->domain >= 0 ? args->domain : file.domain ? *file.domain : dds::resolve_domain(dds::kDomainFromEnvironment);
+    launch::apply_identity(file, domain);
     const launch::Graph graph = launch::select_graph(file, args->only, args->skip, launch::self_exe_dir());
     launch::RunOptions o;
     o.duration_s = args->duration_s;

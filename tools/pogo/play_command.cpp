@@ -36,7 +36,7 @@ Runner add_play_command(CLI::App& app) {
                   "whose idle CPUs wake slowly, at up to this much CPU per message")
       ->capture_default_str()
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{50'000}));
-  sub->add_option("--domain", c->dds.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  sub->add_option("--domain", c->dds.domain_id, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   return [c, start_s, end_s, start, end, spin_us] {
     c->spin_ns = *spin_us * 1000;
     if (start->count() > 0) c->playback.start_s = *start_s;

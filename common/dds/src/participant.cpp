@@ -17,6 +17,20 @@ std::string default_profiles_file() {
   return POGO_DEFAULT_DDS_PROFILES;
 }
 
+int resolve_domain(int requested) {
+  if (requested >= 0) {
+    if (requested > 232) throw std::invalid_argument("DDS domain " + std::to_string(requested) + " is outside 0..232");
+    return requested;
+  }
+  const char* env = std::getenv("POGO_DOMAIN");
+  if (env == nullptr || *env == '\0') return 0;
+  const std::string text(env);
+  if (text.size() > 3 || text.find_first_not_of("0123456789") != std::string::npos || std::stoi(text) > 232) {
+    throw std::invalid_argument("POGO_DOMAIN must be a DDS domain id, a whole number 0..232, got '" + text + "'");
+  }
+  return std::stoi(text);
+}
+
 Participant::Participant(const DdsConfig& config) {
   const std::string file = config.profiles_file.empty() ? default_profiles_file() : config.profiles_file;
   if (!std::filesystem::exists(file)) throw std::runtime_error("DDS profiles file " + file + " does not exist");
@@ -28,7 +42,7 @@ Participant::Participant(const DdsConfig& config) {
   if (factory->get_participant_qos_from_profile(config.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("DDS profiles file " + file + " has no participant profile '" + config.participant_profile + "'");
   }
-  participant_ = factory->create_participant_with_profile(static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id),
+  participant_ = factory->create_participant_with_profile(static_cast<eprosima::fastdds::dds::DomainId_t>(resolve_domain(config.domain_id)),
                                                           config.participant_profile, config.discovery_listener,
                                                           eprosima::fastdds::dds::StatusMask::none());
   if (participant_ == nullptr) throw std::runtime_error("cannot create the DDS participant from profile " + config.participant_profile);

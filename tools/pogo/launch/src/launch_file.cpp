@@ -79,6 +79,10 @@ class Reader {
     mark(key);
     return section_.nonneg(key);
   }
+  int integer_in_range(std::string_view key, int lo, int hi) {
+    mark(key);
+    return section_.integer_in_range(key, lo, hi);
+  }
   int count(std::string_view key) {
     const double v = nonneg(key);
     if (v != std::floor(v) || v > 1e6) fail(key, "must be a whole number up to 1000000");
@@ -193,6 +197,41 @@ const ProcessSpec* LaunchFile::find(std::string_view name) const {
   return nullptr;
 }
 
+int port_for(int base, int domain) { return base + kPortsPerDomain * domain; }
+
+void apply_identity(LaunchFile& file, int domain) {
+  if (domain < 0 || domain > kMaxDomain) throw std::invalid_argument("DDS domain " + std::to_string(domain) + " is outside 0..232");
+  static const std::regex kSubstitution(R"(\$\(([a-z]+)([^)]*)\))");
+  for (auto& p : file.processes) {
+    for (std::size_t i = 0; i < p.command.size(); ++i) {
+      const std::string key = file.file + ": key 'processes[" + p.name + "].command[" + std::to_string(i) + "]'";
+      std::string& arg = p.command[i];
+      std::string out;
+      auto begin = arg.cbegin();
+      for (std::sregex_iterator it(arg.cbegin(), arg.cend(), kSubstitution), end; it != end; ++it) {
+        const std::smatch& m = *it;
+        out.append(begin, m[0].first);
+        const std::string what = m[1].str();
+        const std::string rest = m[2].str();
+        if (what == "domain" && rest.empty()) {
+          out += std::to_string(domain);
+        } else if (what == "port" && std::regex_match(rest, std::regex(" +[0-9]{1,5}"))) {
+          const int base = std::stoi(rest);
+          const int port = port_for(base, domain);
+          if (base < 1 || port > 65535) throw ParamError(key + ": $(port " + std::to_string(base) + ") is outside 1..65535 in domain " + std::to_string(domain));
+          out += std::to_string(port);
+        } else {
+          throw ParamError(key + ": unknown substitution '" + m[0].str() + "' (known: $(domain), $(port N))");
+        }
+        begin = m[0].second;
+      }
+      out.append(begin, arg.cend());
+      arg = std::move(out);
+    }
+    p.env.emplace_back("POGO_DOMAIN", std::to_string(domain));
+  }
+}
+
 ProcessSpec* LaunchFile::find(std::string_view name) {
   return const_cast<ProcessSpec*>(static_cast<const LaunchFile*>(this)->find(name));
 }
@@ -207,6 +246,7 @@ LaunchFile parse_root(const YAML::Node& node, const std::string& name, const std
   Reader root(node, name, "");
   out.graph = root.string("graph");
   if (root.has("grace_period_s")) out.grace_period_s = root.nonneg("grace_period_s");
+  if (root.has("domain")) out.domain = root.integer_in_range("domain", 0, kMaxDomain);
   std::vector<std::pair<std::string, std::string>> env;
   if (root.has("env")) env = root.string_map("env");
   const YAML::Node list = root.raw("processes");

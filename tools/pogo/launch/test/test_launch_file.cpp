@@ -231,3 +231,48 @@ TEST(LaunchSet, ArgsAreAppendedToTheNamedProcess) {
 
 }  // namespace
 }  // namespace pogo::launch
+
+namespace pogo::launch {
+namespace {
+
+TEST(LaunchIdentity, DomainAndPortsAreSubstitutedAndEveryProcessGetsTheDomain) {
+  LaunchFile f = parse_launch_file(R"yaml(
+graph: g
+domain: 3
+processes:
+  - {name: emu, command: [emu, --natnet-port, "$(port 1510)", "--set", "crtp=$(port 19950)", "d$(domain)-$(port 1)"]}
+  - {name: ctl, command: [ctl], env: {POGO_DOMAIN: "9"}}
+)yaml",
+                                   "t.yaml", "/");
+  ASSERT_EQ(f.domain, 3);
+  apply_identity(f, *f.domain);
+  const auto& emu = *f.find("emu");
+  EXPECT_EQ(emu.command[2], std::to_string(1510 + 3 * kPortsPerDomain));
+  EXPECT_EQ(emu.command[4], "crtp=" + std::to_string(19950 + 3 * kPortsPerDomain));
+  EXPECT_EQ(emu.command[5], "d3-" + std::to_string(1 + 3 * kPortsPerDomain));
+  // The graph's domain is the last word on POGO_DOMAIN, over a process's own env.
+  for (const auto& p : f.processes) EXPECT_EQ(p.env.back(), (std::pair<std::string, std::string>("POGO_DOMAIN", "3")));
+}
+
+TEST(LaunchIdentity, DomainZeroKeepsTheShippedPorts) {
+  LaunchFile f = parse_launch_file("graph: g\nprocesses: [{name: a, command: [x, \"$(port 1510)\"]}]", "t.yaml", "/");
+  EXPECT_FALSE(f.domain);
+  apply_identity(f, 0);
+  EXPECT_EQ(f.processes[0].command[1], "1510");
+}
+
+TEST(LaunchIdentity, UnknownSubstitutionsAndPortsOutOfRangeAreErrorsNamingTheElement) {
+  LaunchFile f = parse_launch_file("graph: g\nprocesses: [{name: a, command: [x, \"$(prot 1510)\"]}]", "t.yaml", "/");
+  try {
+    apply_identity(f, 0);
+    FAIL() << "an unknown substitution was accepted";
+  } catch (const config::ParamError& e) {
+    EXPECT_EQ(std::string(e.what()), "t.yaml: key 'processes[a].command[1]': unknown substitution '$(prot 1510)' (known: $(domain), $(port N))");
+  }
+  LaunchFile g = parse_launch_file("graph: g\nprocesses: [{name: a, command: [x, \"$(port 65000)\"]}]", "t.yaml", "/");
+  EXPECT_THROW(apply_identity(g, 10), config::ParamError);
+  EXPECT_THROW(parse_launch_file("graph: g\ndomain: 233\nprocesses: [{name: a, command: [x]}]", "t.yaml", "/"), config::ParamError);
+}
+
+}  // namespace
+}  // namespace pogo::launch

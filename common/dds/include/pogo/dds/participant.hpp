@@ -15,10 +15,17 @@
 
 namespace pogo::dds {
 
+/// DdsConfig::domain_id for "the graph's domain": $POGO_DOMAIN, else 0.
+inline constexpr int kDomainFromEnvironment = -1;
+
+/// The domain a participant joins: `requested` when it is 0..232, else $POGO_DOMAIN, else 0. Throws
+/// std::invalid_argument naming POGO_DOMAIN when the variable is not a whole number in 0..232.
+int resolve_domain(int requested);
+
 struct DdsConfig {
   std::string profiles_file;                          ///< empty: $POGO_DDS_PROFILES, else the shipped file
   std::string participant_profile = "pogo_participant";
-  int domain_id = 0;
+  int domain_id = kDomainFromEnvironment;  ///< one graph, one domain: set once (launch file, --domain, POGO_DOMAIN)
   /// Told of the remote writers and readers discovered (tools: `pogo topic list`); not owned, must
   /// outlive the participant. Services leave it null: they act on samples from WaitSets only.
   eprosima::fastdds::dds::DomainParticipantListener* discovery_listener = nullptr;

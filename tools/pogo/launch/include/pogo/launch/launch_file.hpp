@@ -10,6 +10,13 @@
 //   grace_period_s: 5            optional, >= 0, default 5. On stop every child's process group gets
 //                                SIGINT, SIGTERM after half of it, SIGKILL when it has passed.
 //                                `pogo launch --grace S` overrides it.
+//   domain: N                    optional, 0..232. The graph's identity: its DDS domain, and the offset of
+//                                its ports. `pogo launch --domain N` overrides it; without either, the
+//                                launcher's $POGO_DOMAIN, else 0. Every process gets POGO_DOMAIN=N, which
+//                                every service and tool honours, and in command elements $(domain)
+//                                becomes N and $(port BASE) becomes BASE + 128 N (kPortsPerDomain), so two
+//                                graphs run side by side on one host with one option. An unknown $(...)
+//                                is an error naming the element.
 //   env: {KEY: VALUE, ...}       optional. Added to the environment of every process (over the
 //                                launcher's own). Values are taken as written (7400 -> "7400").
 //   processes:                   required, a non-empty list; started in file order, subject to
@@ -82,8 +89,13 @@ struct ProcessSpec {
   std::optional<std::string> ready_line;
 };
 
+inline constexpr int kMaxDomain = 232;
+/// Ports of graph N are the shipped ports + N * kPortsPerDomain: room for 128 vehicles' CRTP ports.
+inline constexpr int kPortsPerDomain = 128;
+
 struct LaunchFile {
   std::string graph;
+  std::optional<int> domain;  ///< the file's domain key
   std::string file;           ///< the name used in error messages
   std::filesystem::path dir;  ///< absolute folder that "./" paths resolve against
   double grace_period_s = 5.0;
@@ -98,6 +110,14 @@ struct LaunchFile {
 LaunchFile parse_launch_file(std::string_view yaml, const std::string& name, const std::filesystem::path& dir);
 /// Reads and validates a launch file; "./" paths resolve against its folder.
 LaunchFile load_launch_file(const std::filesystem::path& path);
+
+/// BASE + kPortsPerDomain * domain.
+int port_for(int base, int domain);
+
+/// Gives the graph its identity: substitutes $(domain) and $(port BASE) in every command element and
+/// adds POGO_DOMAIN to every process's environment. Throws ParamError naming the element for an unknown
+/// substitution or a port out of range.
+void apply_identity(LaunchFile& file, int domain);
 
 /// Applies one `--set NAME.args+=VALUE`. Throws std::invalid_argument on a bad form or unknown NAME.
 void apply_set(LaunchFile& file, std::string_view assignment);
