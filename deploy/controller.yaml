@@ -1,5 +1,10 @@
 # pogo-controller: the Bounce-Hover Controller over the geometric position law, per vehicle, ending in
 # the firmware's legacy roll/pitch/yaw-rate/thrust interface. Every key is required; units in the names.
+vehicles:
+  ids: [1]                      # the vehicles this controller flies: goals and states of any other are refused
+goal_store:                     # the goals in force survive the tool that asked and a restart of this controller
+  path: auto                    # auto: $POGO_STATE_DIR, else /tmp/pogo-state-<uid>; one file per DDS domain
+  resume_within_s: 10           # a restarted controller resumes goals that were in force this recently
 vehicle:
   mass_kg: 0.033                # 29 g Crazyflie 2.1 with battery + 4 g pogo stick
   gravity_mps2: 9.81
@@ -27,7 +32,7 @@ land:
   speed_mps: 0.2                # the height setpoint falls at this speed
   landed_height_m: 0.03         # centre of mass this low (spring touches at 0.018 m): motors off
 safety:
-  max_state_age_s: 0.05         # five mocap frames at 100 Hz
+  max_state_age_s: 0.05         # three mocap frames at 60 Hz; at most 1 s
   safe_thrust_n: 0.29           # level, ~0.9 of the weight (0.324 N): sinks at ~1 m/s^2
-  safe_level_s: 1.0             # then motors off; from 0.3 m the vehicle is down well before this
-  estop_hold_s: 2.0             # an e-stop ignores goals stamped sooner after it
+  safe_level_s: 1.0             # then motors off; from 0.3 m the vehicle is down well before this; at most 10 s
+  estop_hold_s: 2.0             # an e-stop ignores goals stamped sooner after it; at most 60 s

@@ -5,6 +5,8 @@
 # Config paths starting with ./ are relative to this file. Format: tools/pogo/launch/include/pogo/launch/launch_file.hpp.
 graph: emulator-two-vehicles
 grace_period_s: 3
+# The graph's identity (DDS domain and port offset) is not fixed here: `pogo launch FILE --domain N` or
+# POGO_DOMAIN=N runs a second graph beside the first ($(port P) = P + 128 N; see launch_file.hpp).
 processes:
   # First, then the cores, then the emulator whose poses start the data flow: every subscription is
   # matched before the first pose, so the recording holds each core's whole input history (pogo replay
@@ -15,12 +17,14 @@ processes:
     command: [pogo-recorder, --config, ./recorder.yaml, --out, ./../runs]
     ready_line: "recording [0-9]+ topics"
   - name: emulator
-    command: [pogo-emulator, --config, ./two_vehicles/emulator_params.yaml, --natnet-port, "1510"]
+    command: [pogo-emulator, --config, ./two_vehicles/emulator_params.yaml, --natnet-port, "$(port 1510)", --natnet-data-port, "$(port 1511)",
+              --set, "vehicles.crtp_base_port=$(port 19950)"]
     required: true
     ready_line: "NatNet server on"
     start_after: {process: recorder, delay_s: 4}
   - name: mocap-bridge
-    command: [pogo-mocap-bridge, --config, ./two_vehicles/mocap_bridge.yaml, --set, natnet.server_address=127.0.0.1]
+    command: [pogo-mocap-bridge, --config, ./two_vehicles/mocap_bridge.yaml, --set, natnet.server_address=127.0.0.1,
+              --set, "natnet.command_port=$(port 1510)", --set, "natnet.data_port=$(port 1511)"]
     required: true
     restart: on-failure
     max_restarts: 3
@@ -32,13 +36,13 @@ processes:
     max_restarts: 3
     start_after: {process: recorder, delay_s: 1}
   - name: controller
-    command: [pogo-controller, --config, ./controller.yaml]
+    command: [pogo-controller, --config, ./controller.yaml, --set, "vehicles.ids=[1, 2]"]
     required: true
     restart: on-failure
     max_restarts: 3
     start_after: {process: recorder, delay_s: 1}
   - name: radio-bridge
-    command: [pogo-radio-bridge, --config, ./radio_bridge.yaml, --link, "1=udp://127.0.0.1:19950", --link, "2=udp://127.0.0.1:19951"]
+    command: [pogo-radio-bridge, --config, ./radio_bridge.yaml, --link, "1=udp://127.0.0.1:$(port 19950)", --link, "2=udp://127.0.0.1:$(port 19951)"]
     required: true
     restart: on-failure
     max_restarts: 3

@@ -4,7 +4,7 @@ find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(POGO_IDL_FILES Common MocapPose VehicleState ControlCommand Goal RadioLinkStatus EmulatorTruth EmulatorControl
-    ServiceStatus)
+    ServiceStatus CommandReply)
 set(gen_dir ${CMAKE_BINARY_DIR}/idl_gen/pogo/msg)
 set(gen_sources)
 set(idl_paths)

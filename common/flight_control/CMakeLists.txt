@@ -8,6 +8,7 @@ add_executable(pogo_flight_control_tests
   test/test_params.cpp
   test/test_flight_controller.cpp
   test/test_safety.cpp
+  test/test_goals_and_regimes.cpp
   test/test_bounce_closed_loop.cpp)
 target_link_libraries(pogo_flight_control_tests PRIVATE pogo_flight_control pogo_sim GTest::gtest_main)
 target_compile_definitions(pogo_flight_control_tests PRIVATE POGO_DEPLOY_DIR="${CMAKE_SOURCE_DIR}/deploy")

@@ -1,19 +1,26 @@
-// pogo-controller: per vehicle, the Bounce-Hover Controller over the geometric position controller.
-// Trigger: pogo/state (one command per state); the goal is read as the latest value; the watchdog
-// timeout makes the core stand in with its safe action when states stop coming.
+// pogo-controller: per configured vehicle, the Bounce-Hover Controller over the geometric position law.
+// Trigger: pogo/state (one command per state). Goal requests (pogo/goal/request) are read at every wake
+// (at least every 10 ms, the watchdog period) and each is answered on pogo/reply: accepted, it becomes the
+// goal in force, published latched on pogo/goal and kept in the goal store, so it outlives the tool that
+// asked and a restart of this service; refused, the reason goes to the requester and the log. The watchdog
+// timeout makes the core stand in with its safe action when states stop coming. Every change of a
+// vehicle's regime (flying, safe level, stopped, e-stop) is logged once with its reason.
 #include <map>
+#include <set>
 
+#include "goal_store.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/flight_control/flight_controller.hpp"
 #include "pogo/flight_control/params.hpp"
+#include "pogo/graph/service_names.hpp"
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/GoalPubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/service/convert.hpp"
+#include "pogo/service/replies.hpp"
 #include "pogo/service/service.hpp"
-#include "pogo/graph/service_names.hpp"
 
 namespace {
 
@@ -22,52 +29,188 @@ namespace fc = pogo::flight_control;
 using pogo::graph::VehicleId;
 
 constexpr double kWatchdogS = 0.01;
+constexpr std::int64_t kStoreRefreshNs = 1'000'000'000;
+
+std::string id_list(const std::vector<std::uint16_t>& ids) {
+  std::string out;
+  for (auto id : ids) out += (out.empty() ? "" : ", ") + std::to_string(id);
+  return "[" + out + "]";
+}
+
+std::string describe(const pogo::msg::Goal& m) {
+  char b[160];
+  std::snprintf(b, sizeof(b), "goal %s (%.2f, %.2f, %.2f)", pogo::graph::goal_mode_name(static_cast<pogo::graph::GoalMode>(m.mode())),
+                m.x_m(), m.y_m(), m.z_m());
+  return b;
+}
+
+class Controllers {
+ public:
+  Controllers(pogo::service::ServiceContext& ctx, const fc::Params& params)
+      : ctx_(ctx),
+        params_(params),
+        store_path_(pogo::controller::goal_store_path(params.goal_store.path, ctx.domain_id)),
+        commands_(ctx.participant, std::string(dds::kCommandTopic.name), std::string(dds::kCommandTopic.profile)),
+        in_force_(ctx.participant, std::string(dds::kGoalTopic.name), std::string(dds::kGoalTopic.profile)),
+        replies_(ctx.participant, ctx.name, ctx.log) {
+    for (const auto id : params.vehicle_ids) {
+      controllers_.emplace(id, fc::FlightController(params, id));
+      transitions_[id] = 0;
+    }
+    ctx.log->info("flying vehicles {}; goal store {}", id_list(params.vehicle_ids), store_path_.string());
+  }
+
+  /// Resumes the goals that were in force before a restart, when the store is recent enough.
+  void restore(std::int64_t now_ns) {
+    const auto stored = pogo::controller::load_goals(store_path_);
+    if (!stored) {
+      ctx_.log->info("no goals to resume ({})", stored.error().message);
+      return;
+    }
+    const double age_s = static_cast<double>(now_ns - stored->written_ns) * 1e-9;
+    if (age_s > params_.goal_store.resume_within_s || age_s < -params_.goal_store.resume_within_s) {
+      ctx_.log->info("goals in {} not resumed: written {:.1f} s ago (goal_store.resume_within_s {} s)", store_path_.string(), age_s,
+                     params_.goal_store.resume_within_s);
+      return;
+    }
+    for (const auto& [id, g] : stored->goals) {
+      auto it = controllers_.find(id);
+      if (it == controllers_.end()) {
+        ctx_.log->warn("vehicle {}: stored goal not resumed: the vehicle is not configured (vehicles.ids {})", id,
+                       id_list(params_.vehicle_ids));
+        continue;
+      }
+      const auto d = it->second.on_goal(g);
+      if (!d) {
+        ctx_.log->warn("vehicle {}: stored goal not resumed: {}", id, d.reason);
+        continue;
+      }
+      publish_in_force(g);
+      ctx_.log->info("vehicle {}: resumed {} from {} (stored {:.1f} s ago)", id, describe(pogo::service::to_msg(g)), g.requester, age_s);
+    }
+    persist(now_ns);
+  }
+
+  void on_request(const pogo::msg::Goal& m, std::int64_t now_ns) {
+    const pogo::service::Request r{m.request_id(), m.vehicle_id(), m.requester().to_string(), describe(m)};
+    const auto answer = replies_.answer(r, now_ns, [&]() -> pogo::service::Answer {
+      auto it = controllers_.find(m.vehicle_id());
+      if (it == controllers_.end()) {
+        return {false, "vehicle " + std::to_string(m.vehicle_id()) + " is not configured (vehicles.ids " +
+                           id_list(params_.vehicle_ids) + ")"};
+      }
+      auto g = pogo::service::from_msg(m);
+      if (!g) return {false, "the goal has a non-finite number or an unknown mode or origin"};
+      g->origin = pogo::graph::GoalOrigin::kRequested;
+      const auto d = it->second.on_goal(*g);
+      if (!d) return {false, d.reason};
+      publish_in_force(*g);
+      persist(now_ns);
+      log_transitions(now_ns);
+      return {true, "in force"};
+    });
+    if (!answer.accepted) ++ctx_.status.rejected;
+  }
+
+  void on_state(const pogo::msg::VehicleState& m, std::int64_t now_ns) {
+    auto it = controllers_.find(m.vehicle_id());
+    if (it == controllers_.end()) {
+      ++ctx_.status.rejected;
+      if (unconfigured_log_.allow(now_ns)) {
+        ctx_.log->warn("vehicle {}: state refused: not configured (vehicles.ids {}; {} more refused since the last report)",
+                       m.vehicle_id(), id_list(params_.vehicle_ids), unconfigured_log_.suppressed());
+      }
+      return;
+    }
+    const auto s = pogo::service::from_msg(m);
+    if (!s) {
+      ++ctx_.status.rejected;
+      if (bad_state_log_.allow(now_ns)) {
+        ctx_.log->warn("vehicle {}: state refused: non-finite or unknown validity ({} more since the last report)", m.vehicle_id(),
+                       bad_state_log_.suppressed());
+      }
+      return;
+    }
+    publish(it->second.on_state(*s, now_ns), now_ns);
+  }
+
+  void tick(std::int64_t now_ns) {
+    for (auto& [id, c] : controllers_) publish(c.tick(now_ns), now_ns);
+    log_transitions(now_ns);
+    if (now_ns - last_persist_ns_ >= kStoreRefreshNs) persist(now_ns);
+    ctx_.status.write_failures = commands_.failures() + in_force_.failures() + replies_.failures();
+  }
+
+ private:
+  void publish(const std::optional<pogo::graph::Command>& c, std::int64_t now_ns) {
+    if (!c) return;
+    if (commands_.write(pogo::service::to_msg(*c))) {
+      ++ctx_.status.samples_out;
+    } else if (write_log_.allow(now_ns)) {
+      ctx_.log->error("vehicle {}: a command could not be written ({} more since the last report)", c->vehicle_id,
+                      write_log_.suppressed());
+    }
+  }
+
+  void publish_in_force(const pogo::graph::Goal& g) {
+    if (!in_force_.write(pogo::service::to_msg(g))) ctx_.log->error("vehicle {}: the goal in force could not be published", g.vehicle_id);
+  }
+
+  void persist(std::int64_t now_ns) {
+    pogo::controller::StoredGoals s;
+    s.written_ns = now_ns;
+    for (const auto& [id, c] : controllers_) {
+      if (c.goal()) s.goals[id] = *c.goal();
+    }
+    last_persist_ns_ = now_ns;
+    if (auto saved = pogo::controller::save_goals(store_path_, s); !saved) {
+      ctx_.status.error("goal store: " + saved.error().message);
+      if (store_log_.allow(now_ns)) ctx_.log->error("goal store: {} (a restart would not resume the goals)", saved.error().message);
+    }
+  }
+
+  void log_transitions(std::int64_t) {
+    for (auto& [id, c] : controllers_) {
+      auto& seen = transitions_[id];
+      if (c.stats().transitions == seen) continue;
+      seen = c.stats().transitions;
+      const bool safety = c.regime() != fc::Regime::kFlying && c.regime() != fc::Regime::kIdle;
+      (safety ? ctx_.log->warn("vehicle {}: {}: {}", id, fc::regime_name(c.regime()), c.regime_reason())
+              : ctx_.log->info("vehicle {}: {}: {}", id, fc::regime_name(c.regime()), c.regime_reason()));
+    }
+  }
+
+  pogo::service::ServiceContext& ctx_;
+  const fc::Params& params_;
+  std::filesystem::path store_path_;
+  dds::Writer<pogo::msg::ControlCommandPubSubType> commands_;
+  dds::Writer<pogo::msg::GoalPubSubType> in_force_;
+  pogo::service::Replier replies_;
+  std::map<VehicleId, fc::FlightController> controllers_;
+  std::map<VehicleId, std::uint64_t> transitions_;
+  std::int64_t last_persist_ns_ = 0;
+  pogo::service::RateLimiter unconfigured_log_, bad_state_log_, write_log_, store_log_;
+};
 
 int run(pogo::service::ServiceContext& ctx) {
   const fc::Params params = fc::load_params(ctx.params);
   dds::Reader<pogo::msg::VehicleStatePubSubType> states(ctx.participant, std::string(dds::kStateTopic.name),
                                                         std::string(dds::kStateTopic.profile));
-  dds::Reader<pogo::msg::GoalPubSubType> goals(ctx.participant, std::string(dds::kGoalTopic.name),
-                                               std::string(dds::kGoalTopic.profile));
-  dds::Writer<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, std::string(dds::kCommandTopic.name),
-                                                            std::string(dds::kCommandTopic.profile));
-  std::map<VehicleId, fc::FlightController> controllers;
-  const auto controller = [&](VehicleId id) -> fc::FlightController& {
-    auto it = controllers.find(id);
-    if (it == controllers.end()) {
-      it = controllers.emplace(id, fc::FlightController(params, id)).first;
-      ctx.log->info("vehicle {}: controller started", id);
-    }
-    return it->second;
-  };
-  const auto publish = [&](const std::optional<pogo::graph::Command>& c) {
-    if (c && commands.write(pogo::service::to_msg(*c))) ++ctx.status.samples_out;
-  };
+  dds::Reader<pogo::msg::GoalPubSubType> requests(ctx.participant, std::string(dds::kGoalRequestTopic.name),
+                                                  std::string(dds::kGoalRequestTopic.profile));
+  Controllers controllers(ctx, params);
+  controllers.restore(dds::graph_now_ns());
 
   dds::Trigger trigger;
   trigger.attach(states.data_condition());
   while (trigger.wait(kWatchdogS) != dds::Trigger::Wake::kShutdown) {
     const auto now = dds::graph_now_ns();
-    for (const auto& m : goals.take_all()) {
-      const auto g = pogo::service::from_msg(m);
-      if (!g || !controller(g->vehicle_id).on_goal(*g)) {
-        ++ctx.status.rejected;
-        ctx.log->warn("goal for vehicle {} refused", m.vehicle_id());
-        continue;
-      }
-      ctx.log->info("vehicle {}: goal ({:.2f}, {:.2f}, {:.2f}) mode {}", g->vehicle_id, g->position_m.x(), g->position_m.y(),
-                    g->position_m.z(), static_cast<int>(g->mode));
-    }
+    for (const auto& m : requests.take_all()) controllers.on_request(m, now);
     for (const auto& m : states.take_all()) {
       ++ctx.status.samples_in;
-      const auto s = pogo::service::from_msg(m);
-      if (!s) {
-        ++ctx.status.rejected;
-        continue;
-      }
-      publish(controller(s->vehicle_id).on_state(*s, now));
+      controllers.on_state(m, now);
     }
-    for (auto& [id, c] : controllers) publish(c.tick(now));
+    controllers.tick(now);
     ctx.status.deadline_misses = states.deadline_misses();
     ctx.status.maybe_publish(now);
   }
@@ -78,5 +221,7 @@ int run(pogo::service::ServiceContext& ctx) {
 
 int main(int argc, char** argv) {
   return pogo::service::service_main(
-      argc, argv, {std::string(pogo::graph::kControllerService), "Bounce-Hover Controller: pogo/state + pogo/goal to pogo/command", "controller.yaml", {}, run});
+      argc, argv,
+      {std::string(pogo::graph::kControllerService), "Bounce-Hover Controller: pogo/state + pogo/goal/request to pogo/command",
+       "controller.yaml", {}, run});
 }

@@ -21,6 +21,7 @@
 #include "pogo/msg/EmulatorTruthPubSubTypes.h"
 #include "pogo/natnet/server.hpp"
 #include "pogo/protocols/sockets.hpp"
+#include "pogo/service/replies.hpp"
 #include "pogo/service/service.hpp"
 #include "pogo/graph/service_names.hpp"
 
@@ -68,8 +69,18 @@ pogo::msg::EmulatorTruth to_msg(const emu::VehicleTruth& t) {
   return m;
 }
 
-void apply(const pogo::msg::EmulatorControl& c, std::vector<Vehicle>& vehicles, emu::MocapEmulator& mocap,
-           pogo::service::ServiceContext& ctx) {
+const char* action_name(pogo::msg::EmulatorAction a) {
+  switch (a) {
+    case pogo::msg::EMULATOR_RESET: return "reset";
+    case pogo::msg::EMULATOR_PUSH: return "push";
+    case pogo::msg::EMULATOR_FREEZE_MOCAP: return "freeze-mocap";
+    case pogo::msg::EMULATOR_DROP_MOCAP: return "drop-mocap";
+    case pogo::msg::EMULATOR_RESUME_MOCAP: return "resume-mocap";
+  }
+  return "unknown action";
+}
+
+pogo::service::Answer apply(const pogo::msg::EmulatorControl& c, std::vector<Vehicle>& vehicles, emu::MocapEmulator& mocap) {
   for (auto& v : vehicles) {
     if (v.sim.id() != c.vehicle_id()) continue;
     switch (c.action()) {
@@ -77,22 +88,20 @@ void apply(const pogo::msg::EmulatorControl& c, std::vector<Vehicle>& vehicles, 
       case pogo::msg::EMULATOR_PUSH: {
         const Eigen::Vector3d dv(c.delta_v_mps()[0], c.delta_v_mps()[1], c.delta_v_mps()[2]);
         const Eigen::Vector3d dw(c.delta_w_radps()[0], c.delta_w_radps()[1], c.delta_w_radps()[2]);
-        if (!dv.allFinite() || !dw.allFinite()) {
-          ++ctx.status.rejected;
-          return;
-        }
+        if (!dv.allFinite() || !dw.allFinite()) return {false, "push: the velocity changes must be finite"};
         v.sim.push(dv, dw);
         break;
       }
       case pogo::msg::EMULATOR_FREEZE_MOCAP: mocap.set_fault(v.sim.id(), emu::MocapFault::kFreeze); break;
       case pogo::msg::EMULATOR_DROP_MOCAP: mocap.set_fault(v.sim.id(), emu::MocapFault::kUntracked); break;
       case pogo::msg::EMULATOR_RESUME_MOCAP: mocap.set_fault(v.sim.id(), emu::MocapFault::kNone); break;
-      default: ++ctx.status.rejected; return;
+      default: return {false, "unknown action " + std::to_string(static_cast<int>(c.action()))};
     }
-    ctx.log->info("vehicle {}: control action {}", v.sim.id(), static_cast<int>(c.action()));
-    return;
+    return {true, {}};
   }
-  ++ctx.status.rejected;
+  std::string ids;
+  for (const auto& v : vehicles) ids += (ids.empty() ? "" : ", ") + std::to_string(v.sim.id());
+  return {false, "vehicle " + std::to_string(c.vehicle_id()) + " is not emulated (vehicles: " + ids + ")"};
 }
 
 int run(pogo::service::ServiceContext& ctx) {
@@ -126,6 +135,7 @@ int run(pogo::service::ServiceContext& ctx) {
                                                         std::string(dds::kTruthTopic.profile));
   dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, std::string(dds::kEmulatorControlTopic.name),
                                                             std::string(dds::kEmulatorControlTopic.profile));
+  pogo::service::Replier replies(ctx.participant, ctx.name, ctx.log);
   std::vector<pollfd> fds;
   for (const auto& v : vehicles) fds.push_back(pollfd{v.crtp.fd(), POLLIN, 0});
 
@@ -163,7 +173,11 @@ int run(pogo::service::ServiceContext& ctx) {
       if (auto polled = server->poll(now_s, 0); !polled) ctx.status.error("NatNet: " + polled.error().message);
       last_natnet_poll_ns = now;
     }
-    for (const auto& c : control.take_all()) apply(c, vehicles, mocap, ctx);
+    for (const auto& c : control.take_all()) {
+      const pogo::service::Request r{c.request_id(), c.vehicle_id(), c.requester().to_string(), action_name(c.action())};
+      if (!replies.answer(r, now, [&] { return apply(c, vehicles, mocap); }).accepted) ++ctx.status.rejected;
+    }
+    ctx.status.write_failures = truth.failures() + replies.failures();
     ctx.status.maybe_publish(now);
     // Sleep to the next millisecond of the simulation, waking early for a CRTP packet.
     const auto next = vehicles.empty() ? now + 1'000'000 : vehicles.front().sim.now_ns() + emu::VehicleSim::kStepNs;

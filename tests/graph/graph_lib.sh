@@ -2,6 +2,8 @@
 # started and their cleanup, and a failure that prints every log. Needs $bin (the build's bin/) and, by
 # the time start is called, $common (arguments every service gets, such as --domain).
 work="$(mktemp -d)"
+# The controller's goal store in the work directory: a test's goals never resume in another test's graph.
+export POGO_STATE_DIR="$work/state"
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done

@@ -15,7 +15,7 @@ crtp=$((natnet + 1))  # vehicle 1 on crtp, vehicle 2 on crtp + 1
 common=(--domain "$domain")
 
 start pogo-estimator --config "$deploy/estimator.yaml"
-start pogo-controller --config "$deploy/controller.yaml"
+start pogo-controller --config "$deploy/controller.yaml" --set "vehicles.ids=[1, 2]"
 sleep 2
 start pogo-emulator --config "$deploy/two_vehicles/emulator_params.yaml" --natnet-port "$natnet" \
   --natnet-data-port $((natnet + 3)) --set vehicles.crtp_base_port="$crtp"
@@ -35,6 +35,5 @@ for v in 1 2; do
   python3 -c "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0.05, d; assert d['bounce_time_s'] < 20.0, d; print('vehicle $v: hover RMS %.1f mm, 3 bounces in %.1f s, saving %.1f %%' % (1000*d['hover_rms_error_m'], d['bounce_time_s'], 100*d['saving_sum']))" \
     || fail "vehicle $v: mission figures out of bounds: $summary"
 done
-grep -q "vehicle 1: controller started" "$work/pogo-controller.log" || fail "the controller never started vehicle 1"
-grep -q "vehicle 2: controller started" "$work/pogo-controller.log" || fail "the controller never started vehicle 2"
+grep -q "flying vehicles \[1, 2\]" "$work/pogo-controller.log" || fail "the controller does not fly vehicles 1 and 2"
 echo "two vehicles flew their missions at the same time"

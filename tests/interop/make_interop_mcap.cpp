@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include <pogo/msg/CommandReplyPubSubTypes.h>
 #include <pogo/msg/ControlCommandPubSubTypes.h>
 #include <pogo/msg/EmulatorControlPubSubTypes.h>
 #include <pogo/msg/EmulatorTruthPubSubTypes.h>
@@ -210,7 +211,21 @@ msg::Goal goal(JsonObject& j, int k) {
   g.z_m(j.f64("z_m", 0.3));
   g.yaw_rad(j.f64("yaw_rad", 1.5707963267948966));
   g.mode(static_cast<msg::GoalMode>(j.u32("mode", msg::GOAL_BOUNCE + static_cast<std::uint32_t>(k % 3))));
+  g.request_id(j.u64("request_id", 18'446'744'073'709'551'615ULL - static_cast<std::uint64_t>(k)));
+  g.requester(j.str("requester", "pogo goal (pid " + std::to_string(4000 + k) + " on lab-pc)"));
+  g.origin(static_cast<msg::GoalOrigin>(j.u32("origin", static_cast<std::uint32_t>(k % 2))));
   return g;
+}
+
+msg::CommandReply command_reply(JsonObject& j, int k) {
+  msg::CommandReply r;
+  r.request_id(j.u64("request_id", 9'000'000'000'000'000'000ULL + static_cast<std::uint64_t>(k)));
+  r.stamp_ns(j.i64("stamp_ns", kStamp0 + 5 * k));
+  r.service(j.str("service", k % 2 == 0 ? "pogo-controller" : "pogo-emulator"));
+  r.vehicle_id(j.u16("vehicle_id", static_cast<std::uint16_t>(65535 - k)));
+  r.outcome(static_cast<msg::ReplyOutcome>(j.u32("outcome", static_cast<std::uint32_t>(k % 2))));
+  r.reason(j.str("reason", k % 2 == 0 ? "" : "goal z 100 m is above limits.goal_max_m 2.5 m"));
+  return r;
 }
 
 msg::RadioLinkStatus radio_link_status(JsonObject& j, int k) {
@@ -257,6 +272,8 @@ msg::EmulatorControl emulator_control(JsonObject& j, int k) {
   c.action(static_cast<msg::EmulatorAction>(j.u32("action", msg::EMULATOR_RESUME_MOCAP - static_cast<std::uint32_t>(k % 4))));
   c.delta_v_mps(j.f64_array<3>("delta_v_mps", {-0.5, 0.25 * k, 1e-3}));
   c.delta_w_radps(j.f64_array<3>("delta_w_radps", {10.0, -20.0 - k, 0.1}));
+  c.request_id(j.u64("request_id", 77ULL * static_cast<std::uint64_t>(k + 1)));
+  c.requester(j.str("requester", "pogo emulator (pid 77)"));
   return c;
 }
 
@@ -272,6 +289,7 @@ msg::ServiceStatus service_status(JsonObject& j, int k) {
   s.deadline_misses(j.u64("deadline_misses", 3));
   s.rejected(j.u64("rejected", 2));
   s.errors(j.u64("errors", 1));
+  s.write_failures(j.u64("write_failures", 4 + static_cast<std::uint64_t>(k)));
   s.last_error(j.str("last_error", k == 0 ? "" : "pose rejected: non-finite position (vehicle 3), ünïcödé"));
   return s;
 }
@@ -299,10 +317,12 @@ std::vector<TopicSource> all_sources() {
       source<msg::VehicleStatePubSubType>(pogo::dds::kStateTopic, vehicle_state),
       source<msg::ControlCommandPubSubType>(pogo::dds::kCommandTopic, control_command),
       source<msg::GoalPubSubType>(pogo::dds::kGoalTopic, goal),
+      source<msg::GoalPubSubType>(pogo::dds::kGoalRequestTopic, goal),
       source<msg::RadioLinkStatusPubSubType>(pogo::dds::kRadioStatusTopic, radio_link_status),
       source<msg::EmulatorTruthPubSubType>(pogo::dds::kTruthTopic, emulator_truth),
       source<msg::EmulatorControlPubSubType>(pogo::dds::kEmulatorControlTopic, emulator_control),
       source<msg::ServiceStatusPubSubType>(pogo::dds::kStatusTopic, service_status),
+      source<msg::CommandReplyPubSubType>(pogo::dds::kReplyTopic, command_reply),
   };
   // Every topic of the table, with the type the table names.
   if (s.size() != pogo::dds::kAllTopics.size()) throw std::logic_error("make_interop_mcap: a topic of kAllTopics is missing");

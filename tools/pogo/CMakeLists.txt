@@ -3,6 +3,11 @@ add_subdirectory(launch)
 add_subdirectory(info)
 add_subdirectory(play)
 add_subdirectory(report)
+# The asking side of acknowledged requests (goals, emulator controls), for the tools and the benchmarks.
+add_library(pogo_request_client STATIC request_client.cpp)
+target_include_directories(pogo_request_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pogo_request_client PUBLIC pogo_service)
+
 add_library(pogo_cli STATIC
   launch_command.cpp
   goal_command.cpp
@@ -22,7 +27,7 @@ add_library(pogo_cli STATIC
   report_command.cpp
   replay_command.cpp)
 target_include_directories(pogo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pogo_cli PUBLIC pogo_info_report pogo_player pogo_replay pogo_mcap pogo_report pogo_sim pogo_launch pogo_service CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pogo_cli PUBLIC pogo_request_client pogo_info_report pogo_player pogo_replay pogo_mcap pogo_report pogo_sim pogo_launch pogo_service CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(pogo main.cpp)
 target_link_libraries(pogo PRIVATE pogo_cli)

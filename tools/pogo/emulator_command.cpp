@@ -1,13 +1,12 @@
-#include <chrono>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "commands.hpp"
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/msg/EmulatorControlPubSubTypes.h"
+#include "request_client.hpp"
 
 namespace pogo::cli {
 namespace {
@@ -17,7 +16,7 @@ struct EmulatorArgs {
   int vehicle = 1;
   std::vector<double> dv{0.0, 0.0, 0.0};
   std::vector<double> dw{0.0, 0.0, 0.0};
-  int domain = 0;
+  int domain = dds::kDomainFromEnvironment;
   double wait_s = 3.0;
 };
 
@@ -25,16 +24,19 @@ struct EmulatorArgs {
 
 Runner add_emulator_command(CLI::App& app) {
   auto a = std::make_shared<EmulatorArgs>();
-  CLI::App* sub = app.add_subcommand("emulator", "Control the plant emulator: reset, push, freeze/drop/resume the mocap");
+  CLI::App* sub = app.add_subcommand("emulator",
+                                     "Control the plant emulator: reset, push, freeze/drop/resume the mocap; exit 0 when the "
+                                     "emulator acted on it, 1 when it refused (with the reason), 3 when no emulator answered");
   sub->add_option("action", a->action, "reset, push, freeze-mocap, drop-mocap or resume-mocap")
       ->required()
       ->check(CLI::IsMember({"reset", "push", "freeze-mocap", "drop-mocap", "resume-mocap"}));
   sub->add_option("--vehicle", a->vehicle, "vehicle id")->check(CLI::Range(0, 65535))->capture_default_str();
   sub->add_option("--dv", a->dv, "push: velocity change [m/s], world x y z")->expected(3);
   sub->add_option("--dw", a->dw, "push: angular-rate change [rad/s], body x y z")->expected(3);
-  sub->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
-  sub->add_option("--wait", a->wait_s, "seconds to wait for the emulator to be discovered")->check(CLI::NonNegativeNumber)->capture_default_str();
+  sub->add_option("--domain", a->domain, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
+  sub->add_option("--wait", a->wait_s, "seconds to wait for the emulator's answer (the request is repeated meanwhile)")->check(CLI::NonNegativeNumber)->capture_default_str();
   return [a] {
+    dds::Shutdown::install();
     msg::EmulatorControl c;
     c.vehicle_id(static_cast<std::uint16_t>(a->vehicle));
     c.stamp_ns(dds::graph_now_ns());
@@ -47,21 +49,18 @@ Runner add_emulator_command(CLI::App& app) {
       c.delta_v_mps()[static_cast<std::size_t>(i)] = a->dv[static_cast<std::size_t>(i)];
       c.delta_w_radps()[static_cast<std::size_t>(i)] = a->dw[static_cast<std::size_t>(i)];
     }
+    c.request_id(new_request_id());
+    c.requester(requester_name("pogo emulator"));
     dds::DdsConfig cfg;
     cfg.domain_id = a->domain;
     dds::Participant participant(cfg);
     dds::Writer<msg::EmulatorControlPubSubType> writer(participant, std::string(dds::kEmulatorControlTopic.name),
                                                        std::string(dds::kEmulatorControlTopic.profile));
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(a->wait_s);
-    while (writer.matched() == 0 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (writer.matched() == 0) {
-      std::cerr << "pogo: error: no emulator is running\n";
-      return 1;
-    }
-    writer.write(c);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    std::cout << "emulator: " << a->action << " vehicle " << a->vehicle << "\n";
-    return 0;
+    RequestClient client(participant);
+    const RequestOutcome r = client.request(writer, c, c.request_id(), a->wait_s);
+    const std::string what = "emulator: " + a->action + " vehicle " + std::to_string(a->vehicle);
+    (r.kind == RequestOutcome::Kind::kAccepted ? std::cout : std::cerr) << r.describe(what) << "\n";
+    return r.exit_code();
   };
 }
 

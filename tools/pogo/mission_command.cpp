@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <optional>
 
 #include "commands.hpp"
@@ -16,13 +17,24 @@
 #include "pogo/dds/trigger.hpp"
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/EmulatorTruthPubSubTypes.h"
-#include "pogo/msg/GoalPubSubTypes.h"
+#include "pogo/msg/EmulatorControlPubSubTypes.h"
+#include "pogo/msg/ServiceStatusPubSubTypes.h"
 #include "pogo/msg/RadioLinkStatusPubSubTypes.h"
+#include "pogo/graph/service_names.hpp"
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/service/convert.hpp"
+#include "request_client.hpp"
 
 namespace pogo::cli {
 namespace {
+
+constexpr double kGoalAnswerS = 5.0;
+// Heartbeats come once a second: a service silent for longer than this is dead or stalled.
+constexpr double kHeartbeatLimitS = 2.5;
+// Truth comes at the mocap rate: a second without it means the emulator (or the whole host) stalled.
+constexpr double kTruthLimitS = 1.0;
+// Upright enough to take off: the body axis within 30 degrees of up.
+constexpr double kMinUprightCos = 0.866;
 
 struct MissionArgs {
   int vehicle = 1;
@@ -30,7 +42,7 @@ struct MissionArgs {
   double height_m = 0.3;
   double hover_s = 8.0;
   int bounces = 5;
-  int domain = 0;
+  int domain = dds::kDomainFromEnvironment;
   double timeout_s = 120.0;
 };
 
@@ -41,6 +53,7 @@ struct Sample {
   double energy_sum;
   double energy_norm;
   double rotor_sum;
+  double body_up;  ///< cosine of the body axis' angle from up
 };
 
 Eigen::Vector3d goal_position(const MissionArgs& a) { return {a.at_m[0], a.at_m[1], a.height_m}; }
@@ -52,17 +65,49 @@ class Flight {
         truth_(p, std::string(dds::kTruthTopic.name), std::string(dds::kTruthTopic.profile)),
         commands_(p, std::string(dds::kCommandTopic.name), std::string(dds::kCommandTopic.profile)),
         radio_(p, std::string(dds::kRadioStatusTopic.name), std::string(dds::kRadioStatusTopic.profile)),
-        goals_(p, std::string(dds::kGoalTopic.name), std::string(dds::kGoalTopic.profile)) {
+        status_(p, std::string(dds::kStatusTopic.name), std::string(dds::kStatusTopic.profile)),
+        goals_(p, "pogo mission"),
+        participant_(p) {
     trigger_.attach(truth_.data_condition());
   }
 
+  /// Before take-off: the vehicle must be upright; on the emulator a vehicle on its side (a landed pogo
+  /// stick tips over once its motors stop) is reset, and the reset must be acknowledged.
+  void make_ready() {
+    const Sample s = next();
+    if (s.body_up >= kMinUprightCos) return;
+    std::cerr << "mission: the vehicle is on its side (body axis " << std::acos(std::clamp(s.body_up, -1.0, 1.0)) * 180.0 / M_PI
+              << " deg from up): resetting the emulator\n";
+    msg::EmulatorControl c;
+    c.vehicle_id(static_cast<std::uint16_t>(a_.vehicle));
+    c.stamp_ns(dds::graph_now_ns());
+    c.action(msg::EMULATOR_RESET);
+    c.request_id(new_request_id());
+    c.requester(requester_name("pogo mission"));
+    dds::Writer<msg::EmulatorControlPubSubType> w(participant_, std::string(dds::kEmulatorControlTopic.name),
+                                                  std::string(dds::kEmulatorControlTopic.profile));
+    RequestClient client(participant_);
+    const RequestOutcome r = client.request(w, c, c.request_id(), kGoalAnswerS);
+    if (r.kind != RequestOutcome::Kind::kAccepted) {
+      throw std::runtime_error("the vehicle cannot fly (on its side) and " + r.describe("the emulator reset"));
+    }
+    const double until = elapsed() + 5.0;
+    while (next().body_up < kMinUprightCos) {
+      if (elapsed() > until) throw std::runtime_error("the vehicle is still on its side 5 s after the emulator reset");
+    }
+  }
+
+  /// Asks for the goal and waits for the controller to take it; throws with the reason when it does not.
   void goal(graph::GoalMode mode) {
     graph::Goal g;
     g.vehicle_id = static_cast<graph::VehicleId>(a_.vehicle);
     g.stamp_ns = dds::graph_now_ns();
     g.position_m = goal_position(a_);
     g.mode = mode;
-    goals_.write(service::to_msg(g));
+    const RequestOutcome r = goals_.ask(g, kGoalAnswerS);
+    if (r.kind != RequestOutcome::Kind::kAccepted) {
+      throw std::runtime_error(r.describe(std::string(graph::goal_mode_name(mode)) + " goal for vehicle " + std::to_string(a_.vehicle)));
+    }
   }
 
   /// Waits for the next truth sample of our vehicle; throws on shutdown or the overall timeout.
@@ -72,14 +117,19 @@ class Flight {
       if (elapsed() > a_.timeout_s) throw std::runtime_error("the mission took longer than " + std::to_string(a_.timeout_s) + " s");
       trigger_.wait(0.2);
       drain_side_topics();
+      check_graph_alive();
       for (const auto& m : truth_.take_all()) {
         if (m.vehicle_id() != a_.vehicle) continue;
         const auto& f = m.rotor_force_n();
+        const auto& q = m.attitude();
+        // The body z axis' world z component: 1 - 2 (qx^2 + qy^2).
+        const double body_up = 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y());
         last_ = Sample{static_cast<double>(m.stamp_ns()) * 1e-9,
                        {m.position_m().x(), m.position_m().y(), m.position_m().z()},
                        {m.velocity_mps().x(), m.velocity_mps().y(), m.velocity_mps().z()},
-                       m.energy_sum_ns(), m.energy_norm_ns(), f[0] + f[1] + f[2] + f[3]};
+                       m.energy_sum_ns(), m.energy_norm_ns(), f[0] + f[1] + f[2] + f[3], body_up};
         have_ = true;
+        last_truth_s_ = elapsed();
       }
       if (have_) {
         have_ = false;
@@ -93,6 +143,26 @@ class Flight {
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
  private:
+  /// Fails the mission at once, naming the service, when a heartbeat or the truth stops.
+  void check_graph_alive() {
+    const double now = elapsed();
+    for (const auto& m : status_.take_all()) {
+      const std::string service = m.service().to_string();
+      // The recorder is not required: a full disk ends the recording, not the flight.
+      if (service != graph::kRecorderService) heartbeats_[service] = now;
+    }
+    for (const auto& [service, at] : heartbeats_) {
+      if (now - at > kHeartbeatLimitS) {
+        throw std::runtime_error(service + " has sent no status for " + std::to_string(now - at).substr(0, 4) +
+                                 " s: it died or stalled (see the graph's log)");
+      }
+    }
+    if (last_truth_s_ && now - *last_truth_s_ > kTruthLimitS) {
+      throw std::runtime_error("no ground truth for " + std::to_string(now - *last_truth_s_).substr(0, 4) +
+                               " s: the emulator died or stalled");
+    }
+  }
+
   void drain_side_topics() {
     for (const auto& c : commands_.take_all()) {
       if (c.vehicle_id() != a_.vehicle) continue;
@@ -108,7 +178,11 @@ class Flight {
   dds::Reader<msg::EmulatorTruthPubSubType> truth_;
   dds::Reader<msg::ControlCommandPubSubType> commands_;
   dds::Reader<msg::RadioLinkStatusPubSubType> radio_;
-  dds::Writer<msg::GoalPubSubType> goals_;
+  dds::Reader<msg::ServiceStatusPubSubType> status_;
+  GoalRequester goals_;
+  dds::Participant& participant_;
+  std::map<std::string, double> heartbeats_;  ///< when each service's last status came (elapsed s)
+  std::optional<double> last_truth_s_;
   dds::Trigger trigger_;
   Sample last_{};
   bool have_ = false;
@@ -128,6 +202,7 @@ int fly(const MissionArgs& a) {
   const Eigen::Vector3d goal = goal_position(a);
   std::cerr << "mission: waiting for the emulator\n";
   f.next();
+  f.make_ready();
 
   std::cerr << "mission: take-off to " << a.height_m << " m and hover\n";
   f.goal(graph::GoalMode::kHover);
@@ -197,7 +272,7 @@ Runner add_mission_command(CLI::App& app) {
   sub->add_option("--hover-s", a->hover_s, "seconds of steady hover measured")->check(CLI::Range(1.0, 120.0))->capture_default_str();
   sub->add_option("--bounces", a->bounces, "bounces to fly")->check(CLI::Range(1, 100))->capture_default_str();
   sub->add_option("--timeout", a->timeout_s, "give up after S seconds")->check(CLI::PositiveNumber)->capture_default_str();
-  sub->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
+  sub->add_option("--domain", a->domain, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   return [a] { return fly(*a); };
 }
 

@@ -14,6 +14,7 @@
 #include "pogo/dds/raw_reader.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
+#include "pogo/msg/CommandReplyPubSubTypes.h"
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/EmulatorControlPubSubTypes.h"
 #include "pogo/msg/EmulatorTruthPubSubTypes.h"
@@ -49,7 +50,12 @@ ordered_json j(const msg::ControlCommand& m) {
 }
 ordered_json j(const msg::Goal& m) {
   return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"position_m", {m.x_m(), m.y_m(), m.z_m()}},
-          {"yaw_rad", m.yaw_rad()}, {"mode", static_cast<int>(m.mode())}};
+          {"yaw_rad", m.yaw_rad()}, {"mode", static_cast<int>(m.mode())}, {"request_id", m.request_id()},
+          {"requester", m.requester()}, {"origin", static_cast<int>(m.origin())}};
+}
+ordered_json j(const msg::CommandReply& m) {
+  return {{"request_id", m.request_id()}, {"stamp_ns", m.stamp_ns()}, {"service", m.service()}, {"vehicle_id", m.vehicle_id()},
+          {"outcome", static_cast<int>(m.outcome())}, {"reason", m.reason()}};
 }
 ordered_json j(const msg::RadioLinkStatus& m) {
   return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"uri", m.uri()}, {"sent", m.sent()},
@@ -64,13 +70,15 @@ ordered_json j(const msg::EmulatorTruth& m) {
           {"energy_norm_ns", m.energy_norm_ns()}, {"touchdowns", m.touchdowns()}};
 }
 ordered_json j(const msg::EmulatorControl& m) {
-  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"action", static_cast<int>(m.action())}};
+  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"action", static_cast<int>(m.action())},
+          {"delta_v_mps", m.delta_v_mps()}, {"delta_w_radps", m.delta_w_radps()}, {"request_id", m.request_id()},
+          {"requester", m.requester()}};
 }
 ordered_json j(const msg::ServiceStatus& m) {
   return {{"service", m.service()}, {"stamp_ns", m.stamp_ns()}, {"started_ns", m.started_ns()}, {"heartbeat", m.heartbeat()},
           {"trigger_rate_hz", m.trigger_rate_hz()}, {"samples_in", m.samples_in()}, {"samples_out", m.samples_out()},
           {"deadline_misses", m.deadline_misses()}, {"rejected", m.rejected()}, {"errors", m.errors()},
-          {"last_error", m.last_error()}};
+          {"write_failures", m.write_failures()}, {"last_error", m.last_error()}};
 }
 
 template <class PubSub>
@@ -175,7 +183,7 @@ struct TopicArgs {
   std::string topic;
   int count = 0;
   double duration_s = 0.0;
-  int domain = 0;
+  int domain = dds::kDomainFromEnvironment;
   bool table = false;
 };
 
@@ -189,7 +197,7 @@ Runner add_topic_command(CLI::App& app) {
   sub->add_option("-n,--count", a->count, "echo: stop after N samples");
   sub->add_option("--duration", a->duration_s, "stop after S seconds (list: listen for S seconds, default 2)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--table", a->table, "list: the project's topic table, without joining the domain");
-  sub->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
+  sub->add_option("--domain", a->domain, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   return [a] {
     if (a->verb == "list") {
       if (a->table) {
@@ -216,7 +224,9 @@ Runner add_topic_command(CLI::App& app) {
     if (type == "pogo::msg::RadioLinkStatus") return echo<msg::RadioLinkStatusPubSubType>(p, t, a->count, a->duration_s);
     if (type == "pogo::msg::EmulatorTruth") return echo<msg::EmulatorTruthPubSubType>(p, t, a->count, a->duration_s);
     if (type == "pogo::msg::EmulatorControl") return echo<msg::EmulatorControlPubSubType>(p, t, a->count, a->duration_s);
-    return echo<msg::ServiceStatusPubSubType>(p, t, a->count, a->duration_s);
+    if (type == "pogo::msg::ServiceStatus") return echo<msg::ServiceStatusPubSubType>(p, t, a->count, a->duration_s);
+    if (type == "pogo::msg::CommandReply") return echo<msg::CommandReplyPubSubType>(p, t, a->count, a->duration_s);
+    throw std::logic_error("pogo topic echo: no decoder for " + type);
   };
 }
 

@@ -1,5 +1,6 @@
 #include "pogo/config/param_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -78,6 +79,22 @@ int Section::integer_in_range(std::string_view key, int lo, int hi) {
   const double v = in_range(key, lo, hi);
   if (v != std::floor(v)) fail(key, "must be a whole number, got " + format_number(v));
   return static_cast<int>(v);
+}
+
+std::vector<int> Section::distinct_integers_in_range(std::string_view key, int lo, int hi) {
+  const YAML::Node n = require(key);
+  const std::string expected = "must be a non-empty list of distinct whole numbers in [" + std::to_string(lo) + ", " +
+                               std::to_string(hi) + "]";
+  if (!n.IsSequence() || n.size() == 0) fail(key, expected);
+  std::vector<int> out;
+  for (const auto& item : n) {
+    const double v = scalar(key, item);
+    if (v != std::floor(v) || v < lo || v > hi) fail(key, expected + ", got " + format_number(v));
+    const int i = static_cast<int>(v);
+    if (std::find(out.begin(), out.end(), i) != out.end()) fail(key, expected + ", got " + std::to_string(i) + " twice");
+    out.push_back(i);
+  }
+  return out;
 }
 
 Eigen::Vector3d Section::vec3(std::string_view key) {

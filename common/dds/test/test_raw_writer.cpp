@@ -76,6 +76,7 @@ TEST_F(RawWriterTest, EveryTopicTypeArrivesAtATypedReaderFieldByField) {
   expect_typed_reader_receives<msg::EmulatorControlPubSubType>(kEmulatorControlTopic, "EmulatorControl",
                                                               emulator_control(9));
   expect_typed_reader_receives<msg::ServiceStatusPubSubType>(kStatusTopic, "ServiceStatus", service_status("pogo-estimator"));
+  expect_typed_reader_receives<msg::CommandReplyPubSubType>(kReplyTopic, "CommandReply", command_reply(12));
 }
 
 TEST_F(RawWriterTest, TwoVehiclesAreTwoInstancesAtATypedReader) {

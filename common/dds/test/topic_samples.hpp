@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pogo/msg/CommandReplyPubSubTypes.h"
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/EmulatorControlPubSubTypes.h"
 #include "pogo/msg/EmulatorTruthPubSubTypes.h"
@@ -95,6 +96,9 @@ inline msg::Goal goal(unsigned short id, double z_m = 0.3) {
   m.z_m(z_m);
   m.yaw_rad(0.5);
   m.mode(msg::GOAL_BOUNCE);
+  m.request_id(0xfedcba9876543210ULL);
+  m.requester("pogo goal (pid 4242 on lab-pc)");
+  m.origin(msg::GOAL_RESTORED);
   return m;
 }
 
@@ -140,6 +144,8 @@ inline msg::EmulatorControl emulator_control(unsigned short id) {
   m.action(msg::EMULATOR_PUSH);
   m.delta_v_mps({0.1, 0.2, -0.3});
   m.delta_w_radps({1.0, -2.0, 3.0});
+  m.request_id(0x0123456789abcdefULL);
+  m.requester("pogo emulator (pid 7)");
   return m;
 }
 
@@ -155,7 +161,19 @@ inline msg::ServiceStatus service_status(const std::string& service) {
   m.deadline_misses(2);
   m.rejected(1);
   m.errors(0);
+  m.write_failures(9);
   m.last_error("none yet");
+  return m;
+}
+
+inline msg::CommandReply command_reply(unsigned long long request_id) {
+  msg::CommandReply m;
+  m.request_id(request_id);
+  m.stamp_ns(1'700'000'000'923'456'789);
+  m.service("pogo-controller");
+  m.vehicle_id(11);
+  m.outcome(msg::REPLY_REFUSED);
+  m.reason("vehicle 11 is not configured (vehicles.ids: [1])");
   return m;
 }
 

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "pogo/flight_control/attitude_setpoint.hpp"
 
@@ -20,6 +22,17 @@ constexpr double kUnitQuaternionTolerance = 1e-3;
 
 using graph::diff_ns;
 using graph::to_ns;
+
+template <class... Args>
+std::string fmt(const char* format, Args... args) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer), format, args...);
+  return buffer;
+}
+
+std::string flying_reason(const graph::Goal& g) {
+  return fmt("%s goal at (%.2f, %.2f, %.2f)", graph::goal_mode_name(g.mode), g.position_m.x(), g.position_m.y(), g.position_m.z());
+}
 
 bool known_mode(GoalMode m) {
   switch (m) {
@@ -64,25 +77,50 @@ FlightController::FlightController(const Params& params, graph::VehicleId vehicl
       safe_level_ns_(to_ns(p_.safety.safe_level_s)),
       estop_hold_ns_(to_ns(p_.safety.estop_hold_s)) {}
 
-bool FlightController::goal_acceptable(const graph::Goal& g) const {
-  if (!known_mode(g.mode)) return false;
-  if (g.mode == GoalMode::kEmergencyStop) return true;  // never refused over fields it does not use
-  if (!g.position_m.allFinite() || !std::isfinite(g.yaw_rad)) return false;
-  const int axes = g.mode == GoalMode::kLand ? 2 : 3;  // a landing ignores the goal height
-  for (int i = 0; i < axes; ++i) {
-    if (g.position_m[i] < p_.limits.goal_min_m[i] || g.position_m[i] > p_.limits.goal_max_m[i]) return false;
+const char* regime_name(Regime r) {
+  switch (r) {
+    case Regime::kIdle: return "idle";
+    case Regime::kFlying: return "flying";
+    case Regime::kSafeLevel: return "safe-level";
+    case Regime::kStopped: return "stopped";
+    case Regime::kEmergencyStop: return "emergency-stop";
   }
-  return true;
+  return "unknown";
 }
 
-bool FlightController::on_goal(const graph::Goal& g) {
+void FlightController::enter(Regime r, std::string reason) {
+  if (r == regime_) return;
+  regime_ = r;
+  regime_reason_ = std::move(reason);
+  ++stats_.transitions;
+}
+
+std::string FlightController::goal_refusal(const graph::Goal& g) const {
+  if (!known_mode(g.mode)) return "unknown goal mode " + std::to_string(static_cast<int>(g.mode));
+  if (g.mode == GoalMode::kEmergencyStop) return {};  // never refused over fields it does not use
+  if (!g.position_m.allFinite() || !std::isfinite(g.yaw_rad)) return "the goal position and yaw must be finite";
+  const int axes = g.mode == GoalMode::kLand ? 2 : 3;  // a landing ignores the goal height
+  static constexpr const char* kAxis[] = {"x", "y", "z"};
+  for (int i = 0; i < axes; ++i) {
+    const double v = g.position_m[i];
+    if (v < p_.limits.goal_min_m[i]) {
+      return fmt("goal %s %g m is below limits.goal_min_m %g m", kAxis[i], v, p_.limits.goal_min_m[i]);
+    }
+    if (v > p_.limits.goal_max_m[i]) {
+      return fmt("goal %s %g m is above limits.goal_max_m %g m", kAxis[i], v, p_.limits.goal_max_m[i]);
+    }
+  }
+  return {};
+}
+
+GoalDecision FlightController::on_goal(const graph::Goal& g) {
   if (g.vehicle_id != vehicle_) {
     ++stats_.foreign_samples;
-    return false;
+    return {false, "vehicle " + std::to_string(g.vehicle_id) + " is not this controller's vehicle " + std::to_string(vehicle_)};
   }
-  if (!goal_acceptable(g)) {
+  if (std::string why = goal_refusal(g); !why.empty()) {
     ++stats_.rejected_goals;
-    return false;
+    return {false, std::move(why)};
   }
   if (g.mode == GoalMode::kEmergencyStop) {
     if (hold_ != Hold::kEmergencyStop) {
@@ -92,12 +130,14 @@ bool FlightController::on_goal(const graph::Goal& g) {
       fallback_since_ns_.reset();
       ramp_.reset();
       logic_.reset();
+      enter(Regime::kEmergencyStop, "emergency stop goal");
     }
   } else {
     if (hold_ == Hold::kEmergencyStop) {
       if (diff_ns(g.stamp_ns, hold_since_ns_) < estop_hold_ns_) {
         ++stats_.held_goals;
-        return false;
+        return {false, fmt("held by the emergency stop: a goal must be stamped at least safety.estop_hold_s %g s after it",
+                           p_.safety.estop_hold_s)};
       }
       hold_ = Hold::kNone;
     }
@@ -107,26 +147,27 @@ bool FlightController::on_goal(const graph::Goal& g) {
     if (g.mode != GoalMode::kLand) ramp_.reset();
   }
   goal_ = g;
+  resume_check_ = g.origin == graph::GoalOrigin::kRestored;
   ++stats_.goals;
-  return true;
+  return {true, {}};
 }
 
-bool FlightController::state_usable(const graph::State& s, StampNs now_ns) {
+const char* FlightController::state_problem(const graph::State& s, StampNs now_ns) {
   if (!finite(s)) {
     ++stats_.nonfinite_states;
-    return false;
+    return "a non-finite state";
   }
   const bool known = s.validity == graph::StateValidity::kValid || s.validity == graph::StateValidity::kPredicting;
   if (!known || std::abs(s.attitude.norm() - 1.0) > kUnitQuaternionTolerance) {
     ++stats_.invalid_states;
-    return false;
+    return "the state is invalid (tracking lost or the estimator gave up)";
   }
   const std::int64_t age = diff_ns(now_ns, s.time.stamp_ns);
   if (age > max_state_age_ns_ || age < -max_state_age_ns_) {
     ++stats_.stale_states;
-    return false;
+    return "the state is older than safety.max_state_age_s (or stamped in the future: clocks apart?)";
   }
-  return true;
+  return nullptr;
 }
 
 std::optional<Command> FlightController::on_state(const graph::State& s, StampNs now_ns) {
@@ -135,7 +176,8 @@ std::optional<Command> FlightController::on_state(const graph::State& s, StampNs
     return std::nullopt;
   }
   // Only usable states set the order, so one garbage stamp far in the future cannot block the rest.
-  const bool usable = state_usable(s, now_ns);
+  const char* problem = state_problem(s, now_ns);
+  const bool usable = problem == nullptr;
   if (usable && last_state_stamp_ns_ && s.time.stamp_ns <= *last_state_stamp_ns_) {
     ++stats_.out_of_order_states;
     return std::nullopt;
@@ -144,7 +186,17 @@ std::optional<Command> FlightController::on_state(const graph::State& s, StampNs
   last_answer_ns_ = now_ns;
   ++stats_.states;
   if (hold_ != Hold::kNone) return held(now_ns, s.time);
-  if (!usable || !goal_) return fallback(now_ns, s.time);
+  if (!goal_) return fallback(now_ns, s.time, "no goal yet");
+  if (!usable) return fallback(now_ns, s.time, problem);
+  if (resume_check_) {
+    resume_check_ = false;
+    if (s.position_m.z() <= p_.land.landed_height_m) {
+      return stop_and_latch(now_ns, s.time,
+                            fmt("restored goal not resumed: the vehicle is on the ground (z %.3f m); send a new goal to fly",
+                                s.position_m.z()));
+    }
+    airborne_ = true;  // still flying after the restart: a loss from here on gets the safe level
+  }
   return fly(s, now_ns);
 }
 
@@ -153,7 +205,7 @@ std::optional<Command> FlightController::tick(StampNs now_ns) {
   ++stats_.watchdog_commands;
   const graph::Provenance none{};
   if (hold_ != Hold::kNone) return held(now_ns, none);
-  return fallback(now_ns, none);
+  return fallback(now_ns, none, "no state within safety.max_state_age_s");
 }
 
 Command FlightController::make(CommandKind kind, StampNs now_ns, const graph::Provenance& from) const {
@@ -173,7 +225,8 @@ Command FlightController::held(StampNs now_ns, const graph::Provenance& from) co
   return make(hold_ == Hold::kEmergencyStop ? CommandKind::kEmergencyStop : CommandKind::kStop, now_ns, from);
 }
 
-Command FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance& from) {
+Command FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance& from, std::string reason) {
+  enter(Regime::kStopped, std::move(reason));
   hold_ = Hold::kStopped;
   hold_since_ns_ = now_ns;
   airborne_ = false;
@@ -183,13 +236,20 @@ Command FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance
   return make(CommandKind::kStop, now_ns, from);
 }
 
-Command FlightController::fallback(StampNs now_ns, const graph::Provenance& from) {
-  if (!airborne_) return make(CommandKind::kStop, now_ns, from);
+Command FlightController::fallback(StampNs now_ns, const graph::Provenance& from, const char* why) {
+  if (!airborne_) {
+    if (regime_ != Regime::kIdle) enter(Regime::kIdle, std::string("motors off on the ground: ") + why);
+    return make(CommandKind::kStop, now_ns, from);
+  }
   if (!fallback_since_ns_) {
     fallback_since_ns_ = now_ns;
     logic_.reset();  // whatever bounce phase was running, flight resumes from HOVER
+    enter(Regime::kSafeLevel, why);
   }
-  if (diff_ns(now_ns, *fallback_since_ns_) >= safe_level_ns_) return stop_and_latch(now_ns, from);
+  if (diff_ns(now_ns, *fallback_since_ns_) >= safe_level_ns_) {
+    return stop_and_latch(now_ns, from, fmt("safe level ran out after safety.safe_level_s %g s (%s)", p_.safety.safe_level_s,
+                                            regime_reason_.c_str()));
+  }
   Command c = make(CommandKind::kSafeLevel, now_ns, from);
   c.thrust_n = p_.safety.safe_thrust_n;
   return c;
@@ -200,7 +260,7 @@ Command FlightController::fly(const graph::State& s, StampNs now_ns) {
   const graph::Goal& g = *goal_;
   Eigen::Vector3d target = g.position_m;
   if (g.mode == GoalMode::kLand) {
-    if (s.position_m.z() <= p_.land.landed_height_m) return stop_and_latch(now_ns, s.time);
+    if (s.position_m.z() <= p_.land.landed_height_m) return stop_and_latch(now_ns, s.time, "landed");
     if (!ramp_) ramp_ = LandRamp{s.time.stamp_ns, s.position_m.z()};
     // The ramp runs on below the ground so that a mass error cannot leave the vehicle hovering short.
     target.z() = ramp_->start_z_m - p_.land.speed_mps * 1e-9 * static_cast<double>(diff_ns(s.time.stamp_ns, ramp_->start_ns));
@@ -238,6 +298,7 @@ Command FlightController::fly(const graph::State& s, StampNs now_ns) {
   const double max_rate = p_.heading.max_yaw_rate_radps;
 
   airborne_ = true;
+  if (regime_ != Regime::kFlying) enter(Regime::kFlying, flying_reason(g));
   Command c = make(CommandKind::kFly, now_ns, s.time);
   c.thrust_n = limited;
   c.roll_rad = rp.roll_rad;

@@ -19,6 +19,9 @@ bool nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
 }  // namespace
 
 void Params::validate() const {
+  require(!vehicle_ids.empty(), "vehicles.ids must name at least one vehicle");
+  require(!goal_store.path.empty(), "goal_store.path must not be empty");
+  require(nonneg(goal_store.resume_within_s), "goal_store.resume_within_s must be non-negative and finite");
   require(positive(mass_kg), "vehicle.mass_kg must be positive and finite");
   require(positive(gravity_mps2), "vehicle.gravity_mps2 must be positive and finite");
   require(gains.kp_pos_1ps2.allFinite() && (gains.kp_pos_1ps2.array() >= 0.0).all() && gains.kd_pos_1ps.allFinite() &&
@@ -39,12 +42,12 @@ void Params::validate() const {
           "bhc.descend_thrust_n must be inside the thrust limits");
   require(positive(land.speed_mps), "land.speed_mps must be positive and finite");
   require(positive(land.landed_height_m), "land.landed_height_m must be positive and finite");
-  require(positive(safety.max_state_age_s), "safety.max_state_age_s must be positive and finite");
+  require(positive(safety.max_state_age_s) && safety.max_state_age_s <= 1.0, "safety.max_state_age_s must be in (0, 1] s");
   require(std::isfinite(safety.safe_thrust_n) && safety.safe_thrust_n >= limits.min_thrust_n &&
               safety.safe_thrust_n <= limits.max_thrust_n,
           "safety.safe_thrust_n must be inside the thrust limits");
-  require(nonneg(safety.safe_level_s), "safety.safe_level_s must be non-negative and finite");
-  require(nonneg(safety.estop_hold_s), "safety.estop_hold_s must be non-negative and finite");
+  require(nonneg(safety.safe_level_s) && safety.safe_level_s <= 10.0, "safety.safe_level_s must be in [0, 10] s");
+  require(nonneg(safety.estop_hold_s) && safety.estop_hold_s <= 60.0, "safety.estop_hold_s must be in [0, 60] s");
 }
 
 Params load_params(const config::ParamFile& file) {
@@ -98,11 +101,23 @@ Params load_params(const config::ParamFile& file) {
     }
     {
       Section s = root.section("safety");
-      p.safety.max_state_age_s = s.positive("max_state_age_s");
+      p.safety.max_state_age_s = s.in_range("max_state_age_s", 1e-3, 1.0);
       p.safety.safe_thrust_n = s.nonneg("safe_thrust_n");
-      p.safety.safe_level_s = s.nonneg("safe_level_s");
-      p.safety.estop_hold_s = s.nonneg("estop_hold_s");
+      p.safety.safe_level_s = s.in_range("safe_level_s", 0.0, 10.0);
+      p.safety.estop_hold_s = s.in_range("estop_hold_s", 0.0, 60.0);
       s.finish();
+    }
+    {
+      Section v = root.section("vehicles");
+      p.vehicle_ids.clear();
+      for (int id : v.distinct_integers_in_range("ids", 0, 65535)) p.vehicle_ids.push_back(static_cast<std::uint16_t>(id));
+      v.finish();
+    }
+    {
+      Section g = root.section("goal_store");
+      p.goal_store.path = g.word("path");
+      p.goal_store.resume_within_s = g.in_range("resume_within_s", 0.0, 3600.0);
+      g.finish();
     }
     root.finish();
     p.validate();

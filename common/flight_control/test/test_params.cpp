@@ -19,6 +19,8 @@ limits: {max_tilt_rad: 0.35, min_thrust_n: 0.0, max_thrust_n: 0.48, goal_min_m: 
          goal_max_m: [3, 3, 2.5]}
 land: {speed_mps: 0.2, landed_height_m: 0.03}
 safety: {max_state_age_s: 0.05, safe_thrust_n: 0.29, safe_level_s: 1.0, estop_hold_s: 2.0}
+vehicles: {ids: [1, 2]}
+goal_store: {path: auto, resume_within_s: 10}
 )";
 }
 
@@ -66,6 +68,14 @@ TEST(FlightControlParams, ErrorsNameTheFileAndTheKey) {
             std::string::npos)
       << load_error("position_gains.kd_pos_1ps=[4, -1, 4]");
   EXPECT_EQ(load_error("position_gains.kd_pos_1ps=[0, 0, 0]"), "");  // zero gains are allowed
+  EXPECT_EQ(load_error("safety.max_state_age_s=1e6"),
+            "controller.yaml: key 'safety.max_state_age_s': must be in [0.001, 1], got 1e+06");
+  EXPECT_NE(load_error("safety.safe_level_s=100").find("key 'safety.safe_level_s'"), std::string::npos);
+  EXPECT_NE(load_error("safety.estop_hold_s=1000").find("key 'safety.estop_hold_s'"), std::string::npos);
+  EXPECT_NE(load_error("vehicles.ids=[]").find("key 'vehicles.ids': must be a non-empty list"), std::string::npos);
+  EXPECT_NE(load_error("vehicles.ids=[1, 1]").find("got 1 twice"), std::string::npos);
+  EXPECT_NE(load_error("vehicles.ids=[70000]").find("key 'vehicles.ids'"), std::string::npos);
+  EXPECT_NE(load_error("goal_store.resume_within_s=-1").find("key 'goal_store.resume_within_s'"), std::string::npos);
 }
 
 TEST(FlightControlParams, UnknownAndMissingKeysAreErrors) {

@@ -55,30 +55,49 @@ class RunOf {
   std::optional<std::size_t> current_;
 };
 
-/// The goals one vehicle's controller is offered, in recorded order, as the service received them.
+/// The goals one vehicle's controller took, in recorded order: the goals in force it published (pogo/goal),
+/// each one it accepted, so offering them again in order rebuilds its state.
 class GoalFeed {
  public:
   void add(const graph::Goal* g) { goals_.push_back(g); }
-  /// A fresh controller (a restarted service) joins at `run_start`: the latched goal topic gives it
-  /// the goal in force then, and the later ones as they come.
-  void join(graph::StampNs run_start) { joined_at_ = run_start; }
+  /// A fresh controller (a restarted service) joins at `run_start`: it first took the goal it restored from
+  /// its goal store (recorded as a goal in force of origin kRestored after the restart), or, when it restored
+  /// none, the goals accepted from then on.
+  void join(graph::StampNs run_start) {
+    joined_at_ = run_start;
+    // The earlier run stepped over the restored goals without taking them: look from the last one used.
+    for (std::size_t i = restored_at_ ? *restored_at_ + 1 : 0; i < goals_.size(); ++i) {
+      if (goals_[i]->origin == graph::GoalOrigin::kRestored) {
+        next_ = i;
+        restored_at_ = i;
+        joined_at_.reset();
+        break;
+      }
+    }
+  }
   /// Offers every goal up to the one a command was made under (`goal_stamp_ns`, 0 for none yet).
   void offer_until(graph::StampNs goal_stamp_ns, flight_control::FlightController& c) {
     if (goal_stamp_ns == 0) return;
     if (joined_at_) {
-      // The first goal this run held: the latched one from before the restart, or else the first after it.
       const graph::StampNs from = goal_stamp_ns < *joined_at_ ? goal_stamp_ns : *joined_at_;
       next_ = static_cast<std::size_t>(
-          std::find_if(goals_.begin(), goals_.end(), [&](const graph::Goal* g) { return g->stamp_ns >= from; }) - goals_.begin());
+          std::find_if(goals_.begin() + static_cast<std::ptrdiff_t>(next_), goals_.end(),
+                       [&](const graph::Goal* g) { return g->stamp_ns >= from; }) -
+          goals_.begin());
       joined_at_.reset();
     }
-    while (next_ < goals_.size() && goals_[next_]->stamp_ns <= goal_stamp_ns) c.on_goal(*goals_[next_++]);
+    for (; next_ < goals_.size() && goals_[next_]->stamp_ns <= goal_stamp_ns; ++next_) {
+      // A restored goal belongs to the run that restored it, which joined at it; the run before never saw it.
+      if (goals_[next_]->origin == graph::GoalOrigin::kRestored && restored_at_ != next_) continue;
+      (void)c.on_goal(*goals_[next_]);
+    }
   }
 
  private:
   std::vector<const graph::Goal*> goals_;
   std::size_t next_ = 0;
   std::optional<graph::StampNs> joined_at_;
+  std::optional<std::size_t> restored_at_;
 };
 
 }  // namespace

@@ -38,7 +38,8 @@ constexpr StampNs kT0 = 1'700'000'000'000'000'000;
 constexpr StampNs kPeriodNs = 16'666'667;
 
 /// With `restart_at` the estimator and the controller services are restarted just before that frame:
-/// fresh cores, and each new controller given the latest goal of its vehicle (the latched topic).
+/// fresh cores, and each new controller resuming the latest goal of its vehicle from its goal store (and
+/// publishing it as a goal in force of origin kRestored, as the service does).
 Recorded make_run(const flight_control::Params& fc_params, std::optional<int> restart_at = std::nullopt) {
   Recorded run;
   std::optional<estimation::Estimator> est(std::in_place, estimator_params());
@@ -72,7 +73,11 @@ Recorded make_run(const flight_control::Params& fc_params, std::optional<int> re
       start_controllers();
       for (auto& [v, c] : ctl) {
         const auto latest = std::find_if(run.goals.rbegin(), run.goals.rend(), [&](const graph::Goal& g) { return g.vehicle_id == v; });
-        if (latest != run.goals.rend()) c.on_goal(*latest);
+        if (latest == run.goals.rend()) continue;
+        graph::Goal restored = *latest;
+        restored.origin = graph::GoalOrigin::kRestored;
+        EXPECT_TRUE(c.on_goal(restored));
+        run.goals.push_back(restored);
       }
     }
     if (k >= 150 && k < 160) {  // mocap gap: the estimator's watchdog predicts, the controller's stands in
@@ -175,7 +180,7 @@ TEST(Replay, ARestartedServiceIsReplayedAsAFreshCoreFromItsStart) {
 }
 
 // Only the restart is known (the first run began before any recorded status): the same outputs.
-TEST(Replay, ARestartedControllerStartsFromTheLatchedGoalItJoinedWith) {
+TEST(Replay, ARestartedControllerStartsFromTheGoalItRestored) {
   const auto params = controller_params();
   const Recorded run = make_run(params, 130);
   const std::vector<StampNs> runs{kT0 + 130 * kPeriodNs - 1'000'000};

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <pogo/msg/CommandReplyPubSubTypes.h>
 #include <pogo/msg/ControlCommandPubSubTypes.h>
 #include <pogo/msg/EmulatorControlPubSubTypes.h>
 #include <pogo/msg/EmulatorTruthPubSubTypes.h>
@@ -65,6 +66,7 @@ TEST(Schemas, KeyedMatchesTheGeneratedTypes) {
   types.push_back(std::make_unique<pogo::msg::EmulatorTruthPubSubType>());
   types.push_back(std::make_unique<pogo::msg::EmulatorControlPubSubType>());
   types.push_back(std::make_unique<pogo::msg::ServiceStatusPubSubType>());
+  types.push_back(std::make_unique<pogo::msg::CommandReplyPubSubType>());
   ASSERT_EQ(types.size(), pogo::schemas::all().size()) << "a topic type is missing from this test";
   for (const auto& type : types) {
     const TypeSchema* schema = pogo::schemas::find(type->getName());

@@ -147,14 +147,21 @@ msg::Goal to_msg(const graph::Goal& g) {
   m.z_m(g.position_m.z());
   m.yaw_rad(g.yaw_rad);
   m.mode(static_cast<msg::GoalMode>(g.mode));
+  m.request_id(g.request_id);
+  m.requester(g.requester.substr(0, 64));
+  m.origin(static_cast<msg::GoalOrigin>(g.origin));
   return m;
 }
 
 std::optional<graph::Goal> from_msg(const msg::Goal& m) {
   const auto mode = static_cast<int>(m.mode());
-  if (mode < 0 || mode > 3 || !finite({m.x_m(), m.y_m(), m.z_m(), m.yaw_rad()})) return std::nullopt;
+  const auto origin = static_cast<int>(m.origin());
+  if (mode < 0 || mode > 3 || origin < 0 || origin > 1 || !finite({m.x_m(), m.y_m(), m.z_m(), m.yaw_rad()})) {
+    return std::nullopt;
+  }
   return graph::Goal{m.vehicle_id(), m.stamp_ns(), Eigen::Vector3d(m.x_m(), m.y_m(), m.z_m()), m.yaw_rad(),
-                     static_cast<graph::GoalMode>(mode)};
+                     static_cast<graph::GoalMode>(mode), m.request_id(), m.requester().to_string(),
+                     static_cast<graph::GoalOrigin>(origin)};
 }
 
 }  // namespace pogo::service

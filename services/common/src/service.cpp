@@ -52,6 +52,7 @@ void StatusReporter::maybe_publish(std::int64_t now_ns) {
   s.deadline_misses(deadline_misses);
   s.rejected(rejected);
   s.errors(errors);
+  s.write_failures(write_failures);
   s.last_error(last_error_);
   if (typed_) {
     typed_->write(s);
@@ -73,7 +74,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
   std::string level = "info";
   app.add_option("--config", config_file, "parameter file")->capture_default_str();
   app.add_option("--set", overrides, "override a parameter: KEY=VALUE (repeatable)");
-  app.add_option("--domain", dds_config.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", dds_config.domain_id, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   app.add_option("--dds-profiles", dds_config.profiles_file, "Fast DDS XML profiles (default: deploy/dds/profiles.xml)");
   app.add_option("--log-level", level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
@@ -92,9 +93,10 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
   try {
     config::ParamFile params = config::ParamFile::load(config_file);
     params.set_all(overrides);
+    dds_config.domain_id = dds::resolve_domain(dds_config.domain_id);
     dds::Participant participant(dds_config);
     StatusReporter status(participant, spec.name, started_ns, spec.raw_endpoints);
-    ServiceContext ctx{spec.name, params, participant, log, status};
+    ServiceContext ctx{spec.name, params, participant, log, status, dds_config.domain_id};
     log->info("started (config {}, domain {})", config_file, dds_config.domain_id);
     const int code = spec.run(ctx);
     log->info("stopped");

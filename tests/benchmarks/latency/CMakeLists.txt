@@ -6,6 +6,6 @@ target_include_directories(pogo_latency_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(pogo_latency_figures PUBLIC pogo_service pogo_report nlohmann_json::nlohmann_json)
 
 add_executable(pogo_bench_latency bench_latency.cpp)
-target_link_libraries(pogo_bench_latency PRIVATE pogo_latency_figures)
+target_link_libraries(pogo_bench_latency PRIVATE pogo_latency_figures pogo_request_client)
 
 add_subdirectory(test)

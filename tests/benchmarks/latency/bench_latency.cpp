@@ -26,7 +26,7 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/msg/EmulatorTruthPubSubTypes.h"
-#include "pogo/msg/GoalPubSubTypes.h"
+#include "request_client.hpp"
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/service/convert.hpp"
@@ -93,9 +93,10 @@ int hover(const HoverArgs& a) {
   g.stamp_ns = dds::graph_now_ns();
   g.position_m = goal;
   g.mode = pogo::graph::GoalMode::kHover;
-  // Latched: the controller gets the goal whenever it matches, as long as this writer lives.
-  dds::Writer<pogo::msg::GoalPubSubType> goals(participant, std::string(dds::kGoalTopic.name), std::string(dds::kGoalTopic.profile));
-  goals.write(pogo::service::to_msg(g));
+  pogo::cli::GoalRequester goals(participant, "pogo_bench_latency");
+  if (const auto r = goals.ask(g, 30.0); r.kind != pogo::cli::RequestOutcome::Kind::kAccepted) {
+    throw std::runtime_error(r.describe("hover goal"));
+  }
   std::cerr << "hover: take-off to " << a.z_m << " m\n";
   pogo::report::SettleDetector settle;
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.settle_timeout_s);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "pogo/dds/topics.hpp"
 #include "topic_census.hpp"
 
 namespace pogo::cli {
@@ -17,7 +18,7 @@ const TopicCensus::Row& row(const std::vector<TopicCensus::Row>& rows, const std
 
 TEST(TopicCensus, EveryProjectTopicIsListedFirstEvenUnused) {
   const auto rows = TopicCensus().rows();
-  ASSERT_EQ(rows.size(), 8u);
+  ASSERT_EQ(rows.size(), pogo::dds::kAllTopics.size());
   EXPECT_EQ(rows[0].topic, "pogo/mocap/pose");
   for (const auto& r : rows) {
     EXPECT_TRUE(r.project);
@@ -44,7 +45,7 @@ TEST(TopicCensus, ForeignTopicsFollowAndAMismatchedTypeShows) {
   c.update(TopicCensus::Side::kReader, "pogo/goal", "pogo::msg::Goal", kA, true);
   c.update(TopicCensus::Side::kWriter, "pogo/goal", "other::Goal", kB, true);
   const auto rows = c.rows();
-  ASSERT_EQ(rows.size(), 9u);
+  ASSERT_EQ(rows.size(), pogo::dds::kAllTopics.size() + 1);
   EXPECT_EQ(rows.back().topic, "rt/chatter");
   EXPECT_FALSE(rows.back().project);
   EXPECT_EQ(row(rows, "pogo/goal").type, "other::Goal | pogo::msg::Goal");

@@ -345,16 +345,6 @@ FlightReport analyze(const Recording& rec) {
   return rep;
 }
 
-const char* goal_mode_name(graph::GoalMode m) {
-  switch (m) {
-    case graph::GoalMode::kHover: return "hover";
-    case graph::GoalMode::kBounce: return "bounce";
-    case graph::GoalMode::kLand: return "land";
-    case graph::GoalMode::kEmergencyStop: return "emergency stop";
-  }
-  return "?";
-}
-
 const char* command_kind_name(graph::CommandKind k) {
   switch (k) {
     case graph::CommandKind::kFly: return "fly";

@@ -100,7 +100,7 @@ void vehicle_section(std::ostringstream& o, const VehicleReport& v, const Flight
     std::size_t hi = 0;
     std::size_t bi = 0;
     for (const Segment& s : v.segments) {
-      o << "| " << goal_mode_name(s.mode) << " | " << num(rep.t_s(s.start_ns), 2) << " | " << num(rep.t_s(s.end_ns), 2)
+      o << "| " << graph::goal_mode_name(s.mode) << " | " << num(rep.t_s(s.start_ns), 2) << " | " << num(rep.t_s(s.end_ns), 2)
         << " | " << vec(s.goal_m) << " | ";
       if (s.mode == graph::GoalMode::kHover && hi < v.hovers.size()) o << hover_result(v.hovers[hi++], rep);
       if (s.mode == graph::GoalMode::kBounce && bi < v.bounces.size()) o << bounce_result(v.bounces[bi++], rep);

@@ -33,6 +33,8 @@ class Section {
   double positive(std::string_view key);
   double in_range(std::string_view key, double lo, double hi);
   int integer_in_range(std::string_view key, int lo, int hi);
+  /// A non-empty list of distinct whole numbers, each in [lo, hi].
+  std::vector<int> distinct_integers_in_range(std::string_view key, int lo, int hi);
   Eigen::Vector3d vec3(std::string_view key);
   Eigen::Vector3d vec3_positive(std::string_view key);
   Eigen::Vector3d vec3_nonneg(std::string_view key);

@@ -20,10 +20,20 @@
 //              began, at the goal's x and y; at or below landed_height_m: kStop (latched).
 //   hover / bounce  kFly from the BHC (bounce only in kBounce).
 //
+// A restored goal (GoalOrigin::kRestored: the goal in force before the controller service restarted) is
+// taken like any other, but the first usable state decides whether it resumes: a vehicle still in the air
+// flies on; one at or below landed_height_m is stopped and latched, so a vehicle that fell while the
+// controller was down waits for a new goal instead of taking off on its own.
+//
+// Every goal gets a decision with its reason (the service sends it to the requester and the log), and the
+// controller's regime (idle, flying, safe level, stopped, e-stop) with the reason it was entered is
+// readable after every call, so the service can log each safety transition once.
+//
 // States of other vehicles, and states not newer than the last one, get no command (nullopt), and count.
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "pogo/control/bounce_hover_logic.hpp"
 #include "pogo/control/geometric_controller.hpp"
@@ -46,14 +56,34 @@ struct Stats {
   std::uint64_t thrust_limited = 0;
   std::uint64_t watchdog_commands = 0;  ///< from tick()
   std::uint64_t drops = 0;              ///< bounces the BHC started
+  std::uint64_t transitions = 0;        ///< regime changes (see regime())
 };
+
+/// The answer to a goal: accepted as the goal in force, or refused with the reason (which limit was
+/// crossed, what holds the vehicle). Converts to bool: accepted.
+struct GoalDecision {
+  bool accepted = false;
+  std::string reason;  ///< for a refusal: why; for an acceptance: empty
+  explicit operator bool() const { return accepted; }
+};
+
+/// What the controller is doing with its vehicle; a change is a safety transition the service logs.
+enum class Regime : std::uint8_t {
+  kIdle,           ///< motors off, not latched: no goal yet, or on the ground without a usable state
+  kFlying,         ///< kFly from the goal in force
+  kSafeLevel,      ///< bad input while airborne: level, low thrust
+  kStopped,        ///< motors off, latched (landed, safe level ran out, restored goal on the ground)
+  kEmergencyStop,  ///< latched e-stop
+};
+
+const char* regime_name(Regime r);
 
 class FlightController {
  public:
   FlightController(const Params& params, graph::VehicleId vehicle);
 
-  /// Takes the goal as the latest one; false when it is rejected or held (see the counters).
-  bool on_goal(const graph::Goal& goal);
+  /// Takes the goal as the latest one, or refuses it with the reason (and counts it).
+  GoalDecision on_goal(const graph::Goal& goal);
 
   /// The command for this state, stamped now_ns.
   std::optional<graph::Command> on_state(const graph::State& state, graph::StampNs now_ns);
@@ -63,6 +93,10 @@ class FlightController {
   std::optional<graph::Command> tick(graph::StampNs now_ns);
 
   const Stats& stats() const { return stats_; }
+  /// The regime after the last call, and why it was entered (for the logs).
+  Regime regime() const { return regime_; }
+  const std::string& regime_reason() const { return regime_reason_; }
+  const std::optional<graph::Goal>& goal() const { return goal_; }
   control::Phase phase() const { return logic_.phase(); }
   const Params& params() const { return p_; }
 
@@ -73,12 +107,14 @@ class FlightController {
     double start_z_m;
   };
 
-  bool goal_acceptable(const graph::Goal& goal) const;
-  bool state_usable(const graph::State& state, graph::StampNs now_ns);
+  std::string goal_refusal(const graph::Goal& goal) const;
+  void enter(Regime r, std::string reason);
+  /// Why the state cannot be flown on (counted), or nullptr when it can.
+  const char* state_problem(const graph::State& state, graph::StampNs now_ns);
   graph::Command make(graph::CommandKind kind, graph::StampNs now_ns, const graph::Provenance& from) const;
   graph::Command held(graph::StampNs now_ns, const graph::Provenance& from) const;
-  graph::Command stop_and_latch(graph::StampNs now_ns, const graph::Provenance& from);
-  graph::Command fallback(graph::StampNs now_ns, const graph::Provenance& from);
+  graph::Command stop_and_latch(graph::StampNs now_ns, const graph::Provenance& from, std::string reason);
+  graph::Command fallback(graph::StampNs now_ns, const graph::Provenance& from, const char* why);
   graph::Command fly(const graph::State& state, graph::StampNs now_ns);
 
   Params p_;
@@ -97,6 +133,9 @@ class FlightController {
   std::optional<graph::StampNs> last_state_stamp_ns_;
   std::optional<graph::StampNs> last_answer_ns_;
   std::optional<LandRamp> ramp_;
+  bool resume_check_ = false;  ///< a restored goal waits for the first usable state to see if it may resume
+  Regime regime_ = Regime::kIdle;
+  std::string regime_reason_ = "no goal yet";
   Stats stats_;
 };
 

@@ -4,6 +4,9 @@
 // problem into a config::ParamError naming the file and the key.
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include "pogo/config/param_file.hpp"
 #include "pogo/control/bounce_hover_logic.hpp"
@@ -36,13 +39,22 @@ struct LandParams {
 };
 
 struct SafetyParams {
-  double max_state_age_s = 0.05;         ///< older (or this far in the future) than now: not flown on
+  double max_state_age_s = 0.05;         ///< older (or this far in the future) than now: not flown on; at most 1 s
   double safe_thrust_n = 0.29;           ///< level, slightly below the weight: a slow sink
-  double safe_level_s = 1.0;             ///< then motors off
-  double estop_hold_s = 2.0;             ///< goals stamped sooner after an e-stop cannot release it
+  double safe_level_s = 1.0;             ///< then motors off; at most 10 s
+  double estop_hold_s = 2.0;             ///< goals stamped sooner after an e-stop cannot release it; at most 60 s
+};
+
+/// Where the service keeps the goals in force so that a restarted controller resumes them. Read by the
+/// service main (the core never touches files); kept here so that one loader checks every key of the file.
+struct GoalStoreParams {
+  std::string path = "auto";       ///< auto: $POGO_STATE_DIR, else /tmp/pogo-state-<uid>, one file per DDS domain
+  double resume_within_s = 10.0;   ///< stored goals older than this (the controller was down longer) are not resumed
 };
 
 struct Params {
+  std::vector<std::uint16_t> vehicle_ids{1};  ///< the vehicles this controller flies; others' goals are refused
+  GoalStoreParams goal_store;
   double mass_kg = 0.033;
   double gravity_mps2 = 9.81;
   PositionGains gains;

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <string>
 
 #include "pogo/control/bounce_hover_logic.hpp"
 
@@ -79,12 +80,31 @@ enum class GoalMode : std::uint8_t {
   kEmergencyStop = 3,
 };
 
+/// The name the tools use for a mode (pogo goal --mode NAME).
+inline const char* goal_mode_name(GoalMode m) {
+  switch (m) {
+    case GoalMode::kHover: return "hover";
+    case GoalMode::kBounce: return "bounce";
+    case GoalMode::kLand: return "land";
+    case GoalMode::kEmergencyStop: return "estop";
+  }
+  return "unknown";
+}
+
+enum class GoalOrigin : std::uint8_t {
+  kRequested = 0,  ///< a client asked for it
+  kRestored = 1,   ///< the goal in force before the controller service restarted
+};
+
 struct Goal {
   VehicleId vehicle_id = 0;
-  StampNs stamp_ns = 0;
+  StampNs stamp_ns = 0;                                  ///< when the requester made it; names the goal
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< r_d
   double yaw_rad = 0.0;                                  ///< psi_d
   GoalMode mode = GoalMode::kHover;
+  std::uint64_t request_id = 0;                          ///< the request that set it
+  std::string requester;                                 ///< who asked (for logs and replies)
+  GoalOrigin origin = GoalOrigin::kRequested;
 };
 
 }  // namespace pogo::graph

@@ -7,8 +7,9 @@
 //
 // A service restarted during the recording is a new core from the moment it started: `run_starts`
 // gives when each run of the service began (ServiceStatus::started_ns, graph clock), and the outputs
-// stamped from one start on are re-made by a fresh core. A restarted controller is offered the goal
-// the latched goal topic gave it on joining, then the later ones. One process per service is assumed.
+// stamped from one start on are re-made by a fresh core. A restarted controller is offered the goal it
+// restored from its goal store (a goal in force of origin kRestored), then the later ones. One process per
+// service is assumed.
 //
 // Inputs are the decoded samples in recorded order. Pure: no files, no DDS, no clock.
 
@@ -26,8 +27,9 @@ namespace pogo::replay {
 Comparison replay_estimator(const estimation::EstimatorParams& params, const std::vector<graph::Pose>& poses,
                             const std::vector<graph::State>& states, const std::vector<graph::StampNs>& run_starts = {});
 
-/// pogo-controller: one controller per vehicle; before each recorded command every recorded goal of
-/// that vehicle stamped no later than the command's goal is offered, then the command is re-made from
+/// pogo-controller: one controller per vehicle; `goals` are the goals in force the controller published
+/// (pogo/goal, each one it accepted). Before each recorded command every such goal of that vehicle stamped
+/// no later than the command's goal is offered, then the command is re-made from
 /// the state it names (on_state), or by the watchdog (tick).
 Comparison replay_controller(const flight_control::Params& params, const std::vector<graph::State>& states,
                              const std::vector<graph::Goal>& goals, const std::vector<graph::Command>& commands,

@@ -30,6 +30,7 @@ class StatusReporter {
   std::uint64_t rejected = 0;
   std::uint64_t errors = 0;
   std::uint64_t deadline_misses = 0;
+  std::uint64_t write_failures = 0;  ///< samples the middleware refused (the service adds up its writers')
 
   void error(const std::string& what);
   /// Publishes when a second has passed since the last status (now_ns: the graph clock).
@@ -52,6 +53,7 @@ struct ServiceContext {
   dds::Participant& participant;
   std::shared_ptr<spdlog::logger> log;
   StatusReporter& status;
+  int domain_id = 0;  ///< the graph's DDS domain (--domain, else $POGO_DOMAIN, else 0)
 };
 
 struct ServiceSpec {

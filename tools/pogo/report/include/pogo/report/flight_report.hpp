@@ -131,7 +131,6 @@ struct FlightReport {
 
 FlightReport analyze(const Recording& rec);
 
-const char* goal_mode_name(graph::GoalMode m);
 const char* command_kind_name(graph::CommandKind k);
 
 }  // namespace pogo::report

@@ -1,0 +1,73 @@
+#pragma once
+// The answers a service has given, by request id, so that a request repeated by its client (it repeats
+// until it hears an answer) is answered again the same way and acted on once. Bounded: the oldest answers
+// are forgotten first; a client repeats for seconds, not for thousands of requests.
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <unordered_map>
+
+namespace pogo::service {
+
+struct Answer {
+  bool accepted = false;
+  std::string reason;
+};
+
+class RequestLedger {
+ public:
+  explicit RequestLedger(std::size_t capacity = 1024) : capacity_(capacity == 0 ? 1 : capacity) {}
+
+  /// The answer already given to this request, if any.
+  std::optional<Answer> find(std::uint64_t request_id) const {
+    const auto it = answers_.find(request_id);
+    if (it == answers_.end()) return std::nullopt;
+    return it->second;
+  }
+
+  void record(std::uint64_t request_id, Answer answer) {
+    if (answers_.emplace(request_id, std::move(answer)).second) order_.push_back(request_id);
+    while (order_.size() > capacity_) {
+      answers_.erase(order_.front());
+      order_.pop_front();
+    }
+  }
+
+  std::size_t size() const { return answers_.size(); }
+
+ private:
+  std::size_t capacity_;
+  std::unordered_map<std::uint64_t, Answer> answers_;
+  std::deque<std::uint64_t> order_;
+};
+
+/// Lets one message of a kind through per period and counts the rest, so a flood of bad samples is
+/// logged (with how many were held back) without flooding the log. Time is passed in.
+class RateLimiter {
+ public:
+  explicit RateLimiter(std::int64_t period_ns = 1'000'000'000) : period_ns_(period_ns) {}
+
+  /// True when a message may be logged now; suppressed() then tells how many were held back before it.
+  bool allow(std::int64_t now_ns) {
+    if (last_ns_ && now_ns - *last_ns_ < period_ns_) {
+      ++pending_;
+      return false;
+    }
+    last_ns_ = now_ns;
+    suppressed_ = pending_;
+    pending_ = 0;
+    return true;
+  }
+  std::uint64_t suppressed() const { return suppressed_; }
+
+ private:
+  std::int64_t period_ns_;
+  std::optional<std::int64_t> last_ns_;
+  std::uint64_t pending_ = 0;
+  std::uint64_t suppressed_ = 0;
+};
+
+}  // namespace pogo::service

@@ -1,0 +1,41 @@
+#include "pogo/service/replies.hpp"
+
+#include "pogo/dds/topics.hpp"
+
+namespace pogo::service {
+
+Replier::Replier(dds::Participant& p, std::string service, std::shared_ptr<spdlog::logger> log)
+    : writer_(p, std::string(dds::kReplyTopic.name), std::string(dds::kReplyTopic.profile)),
+      service_(std::move(service)),
+      log_(std::move(log)) {}
+
+Answer Replier::answer(const Request& r, std::int64_t now_ns, const std::function<Answer()>& act) {
+  // Id 0 is a client that does not number its requests: each is new.
+  if (auto known = r.request_id == 0 ? std::nullopt : ledger_.find(r.request_id)) {
+    send(r, *known, now_ns);
+    return *known;
+  }
+  Answer a = act();
+  if (a.accepted) {
+    log_->info("vehicle {}: {} accepted (request {:016x} from {})", r.vehicle_id, r.what, r.request_id, r.requester);
+  } else {
+    log_->warn("vehicle {}: {} refused: {} (request {:016x} from {})", r.vehicle_id, r.what, a.reason, r.request_id,
+               r.requester);
+  }
+  if (r.request_id != 0) ledger_.record(r.request_id, a);
+  send(r, a, now_ns);
+  return a;
+}
+
+void Replier::send(const Request& r, const Answer& a, std::int64_t now_ns) {
+  msg::CommandReply m;
+  m.request_id(r.request_id);
+  m.stamp_ns(now_ns);
+  m.service(service_.substr(0, 64));
+  m.vehicle_id(r.vehicle_id);
+  m.outcome(a.accepted ? msg::REPLY_ACCEPTED : msg::REPLY_REFUSED);
+  m.reason(a.reason.substr(0, 256));
+  if (!writer_.write(m)) log_->error("vehicle {}: the reply to request {:016x} could not be written", r.vehicle_id, r.request_id);
+}
+
+}  // namespace pogo::service

@@ -1,0 +1,74 @@
+#include "request_client.hpp"
+
+#include <unistd.h>
+
+#include <random>
+#include <sstream>
+
+#include "pogo/service/convert.hpp"
+
+namespace pogo::cli {
+
+int RequestOutcome::exit_code() const {
+  switch (kind) {
+    case Kind::kAccepted: return 0;
+    case Kind::kRefused: return 1;
+    case Kind::kNoAnswer: return 3;
+    case Kind::kInterrupted: return 130;
+  }
+  return 1;
+}
+
+std::string RequestOutcome::describe(const std::string& what) const {
+  switch (kind) {
+    case Kind::kAccepted: return what + ": accepted by " + service;
+    case Kind::kRefused: return what + ": refused by " + service + ": " + reason;
+    case Kind::kNoAnswer: return what + ": not done: " + reason + " (is the service running, on this domain?)";
+    case Kind::kInterrupted: return what + ": interrupted before an answer came";
+  }
+  return what;
+}
+
+std::uint64_t new_request_id() {
+  static std::mt19937_64 rng{(static_cast<std::uint64_t>(std::random_device{}()) << 32) ^ std::random_device{}() ^
+                             static_cast<std::uint64_t>(::getpid())};
+  std::uint64_t id = 0;
+  while (id == 0) id = rng();
+  return id;
+}
+
+std::string requester_name(const std::string& tool) {
+  char host[64] = {};
+  if (::gethostname(host, sizeof(host) - 1) != 0) host[0] = '\0';
+  return (tool + " (pid " + std::to_string(::getpid()) + " on " + host + ")").substr(0, 64);
+}
+
+GoalRequester::GoalRequester(dds::Participant& participant, std::string tool)
+    : requester_(requester_name(tool)),
+      writer_(participant, std::string(dds::kGoalRequestTopic.name), std::string(dds::kGoalRequestTopic.profile)),
+      client_(participant) {}
+
+RequestOutcome GoalRequester::ask(graph::Goal goal, double timeout_s) {
+  goal.request_id = new_request_id();
+  goal.requester = requester_;
+  goal.origin = graph::GoalOrigin::kRequested;
+  return client_.request(writer_, service::to_msg(goal), goal.request_id, timeout_s);
+}
+
+std::optional<RequestOutcome> RequestClient::take_answer(std::uint64_t request_id) {
+  std::optional<RequestOutcome> found;
+  for (const auto& r : replies_.take_all()) {
+    if (r.request_id() != request_id || found) continue;
+    found = RequestOutcome{r.outcome() == msg::REPLY_ACCEPTED ? RequestOutcome::Kind::kAccepted : RequestOutcome::Kind::kRefused,
+                           r.service().to_string(), r.reason().to_string()};
+  }
+  return found;
+}
+
+std::string RequestClient::seconds(double s) {
+  std::ostringstream o;
+  o << s;
+  return o.str();
+}
+
+}  // namespace pogo::cli

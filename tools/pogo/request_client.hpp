@@ -1,0 +1,90 @@
+#pragma once
+// The asking side of an acknowledged request (goals, emulator controls): a request is done only when the
+// service that acts on it answers on pogo/reply with the request's id. The request is written again with
+// the same id every repeat period until an answer comes (a reliable writer's sample can still miss a
+// reader that was matched a moment later, and the acting service answers a repeat without acting twice),
+// or until the timeout: then nobody acted on it, and the tool says so.
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "pogo/dds/endpoints.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/graph/samples.hpp"
+#include "pogo/msg/CommandReplyPubSubTypes.h"
+#include "pogo/msg/GoalPubSubTypes.h"
+
+namespace pogo::cli {
+
+struct RequestOutcome {
+  enum class Kind { kAccepted, kRefused, kNoAnswer, kInterrupted };
+  Kind kind = Kind::kNoAnswer;
+  std::string service;  ///< who answered
+  std::string reason;   ///< the refusal's reason, or what went wrong
+  /// The tools' exit codes: 0 accepted, 1 refused, 3 no answer, 130 interrupted.
+  int exit_code() const;
+  /// One line for the terminal, e.g. "refused by pogo-controller: goal z 100 m is above ...".
+  std::string describe(const std::string& what) const;
+};
+
+/// A fresh 64-bit request id (random; 0 is never used: it means "no id").
+std::uint64_t new_request_id();
+
+/// "pogo goal (pid 1234 on lab-pc)": who asked, for the service's log.
+std::string requester_name(const std::string& tool);
+
+class RequestClient {
+ public:
+  explicit RequestClient(dds::Participant& p)
+      : replies_(p, std::string(dds::kReplyTopic.name), std::string(dds::kReplyTopic.profile)) {
+    trigger_.attach(replies_.data_condition());
+  }
+
+  /// Writes `request` (whose id is `request_id`) until its answer comes or timeout_s passes.
+  template <class Writer, class Sample>
+  RequestOutcome request(Writer& writer, const Sample& request, std::uint64_t request_id, double timeout_s,
+                         double repeat_s = 0.25) {
+    using clock = std::chrono::steady_clock;
+    const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(repeat_s));
+    const auto end = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(timeout_s));
+    auto next_write = clock::now();
+    while (true) {
+      if (dds::Shutdown::requested()) return {RequestOutcome::Kind::kInterrupted, "", "interrupted"};
+      const auto now = clock::now();
+      if (now >= end) break;
+      if (now >= next_write) {
+        // Only once a reader of the request and a writer of the answers are matched can an answer come.
+        if (writer.matched() > 0) (void)writer.write(request);
+        next_write = now + period;
+      }
+      trigger_.wait(std::min(repeat_s, std::chrono::duration<double>(end - now).count()) / 2);
+      if (auto answer = take_answer(request_id)) return *answer;
+    }
+    return {RequestOutcome::Kind::kNoAnswer, "", "no answer within " + seconds(timeout_s) + " s"};
+  }
+
+ private:
+  std::optional<RequestOutcome> take_answer(std::uint64_t request_id);
+  static std::string seconds(double s);
+
+  dds::Reader<msg::CommandReplyPubSubType> replies_;
+  dds::Trigger trigger_;
+};
+
+/// Asks the controller for goals (pogo goal, pogo mission): each gets a fresh request id and the tool's
+/// name, and ask() returns the controller's answer.
+class GoalRequester {
+ public:
+  GoalRequester(dds::Participant& participant, std::string tool);
+  RequestOutcome ask(graph::Goal goal, double timeout_s);
+
+ private:
+  std::string requester_;
+  dds::Writer<msg::GoalPubSubType> writer_;
+  RequestClient client_;
+};
+}  // namespace pogo::cli
