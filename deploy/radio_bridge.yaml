@@ -13,3 +13,5 @@ limits:                         # commands beyond are refused (the controller st
   max_yaw_rate_radps: 3.5
 command_timeout_s: 0.1          # no fresh command for this long: stop setpoints every tick
 pose_rate_hz: 100.0             # external poses forwarded at most this often (mocap 60-100 Hz)
+owner_release_s: 0.5            # one controller per vehicle: another writer's commands are refused until the
+                                # owner has sent nothing this long (a restarted controller then takes over)

@@ -5,6 +5,8 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <algorithm>
+#include <cstdio>
 
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
@@ -13,10 +15,12 @@
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/msg/RadioLinkStatusPubSubTypes.h"
+#include "pogo/radio_bridge/command_owner.hpp"
 #include "pogo/radio_bridge/params.hpp"
 #include "pogo/radio_bridge/radio_bridge.hpp"
 #include "pogo/service/convert.hpp"
 #include "pogo/service/hop_trace.hpp"
+#include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/service.hpp"
 #include "pogo/graph/service_names.hpp"
 
@@ -32,10 +36,24 @@ constexpr std::int64_t kStatusPeriodNs = 1'000'000'000;
 struct Vehicle {
   std::unique_ptr<pogo::link::Link> link;
   rb::RadioBridge core;
+  rb::CommandOwner owner;
   std::int64_t last_status_ns = 0;
   std::vector<std::uint32_t> latency_us;  // since the last status
   std::int64_t last_command_ns = 0;       // when the newest command for this vehicle arrived
+  bool stopping = false;                  // sending stop setpoints for want of a fresh command
+  std::uint64_t refused_seen = 0;
+  pogo::service::RateLimiter intruder_log, refused_log;
 };
+
+std::string writer_name(const rb::WriterId& w) {
+  std::string out;
+  char b[4];
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    std::snprintf(b, sizeof(b), "%02x", w[i]);
+    out += (i == 12 ? "." : "") + std::string(b);
+  }
+  return out;
+}
 
 std::vector<std::string> g_links;  // VEHICLE=URI from the command line
 std::string g_hop_trace;          // --hop-trace FILE: every command's stamps, for the latency benchmark
@@ -53,8 +71,14 @@ int run(pogo::service::ServiceContext& ctx) {
     if (id < 0 || id > 65535) throw std::invalid_argument("--link '" + spec + "' must look like VEHICLE=URI");
     auto link = pogo::link::open_link(spec.substr(eq + 1));
     if (!link) throw std::runtime_error("vehicle " + std::to_string(id) + ": " + link.error().message);
+    if (vehicles.count(static_cast<VehicleId>(id)) != 0) {
+      throw std::invalid_argument("--link '" + spec + "': vehicle " + std::to_string(id) + " already has a link");
+    }
     ctx.log->info("vehicle {}: link {}", id, (*link)->uri());
-    vehicles.emplace(static_cast<VehicleId>(id), Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)), 0, {}, 0});
+    vehicles.emplace(static_cast<VehicleId>(id),
+                     Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)),
+                             rb::CommandOwner(static_cast<std::int64_t>(params.owner_release_s * 1e9)), 0, {}, 0, false, 0,
+                             pogo::service::RateLimiter(), pogo::service::RateLimiter()});
   }
   dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, std::string(dds::kCommandTopic.name),
                                                             std::string(dds::kCommandTopic.profile));
@@ -62,6 +86,7 @@ int run(pogo::service::ServiceContext& ctx) {
                                                     std::string(dds::kPoseTopic.profile));
   dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, std::string(dds::kRadioStatusTopic.name),
                                                            std::string(dds::kRadioStatusTopic.profile));
+  pogo::service::require_instances(vehicles.size(), status.max_instances(), "--link");
   std::optional<pogo::service::HopTraceWriter> trace;
   if (!g_hop_trace.empty()) trace.emplace(g_hop_trace);
   const auto send = [&](Vehicle& v, const std::vector<pogo::crtp::Packet>& packets) {
@@ -74,10 +99,34 @@ int run(pogo::service::ServiceContext& ctx) {
     }
   };
 
+  // Whose commands a vehicle takes: one controller only (command_owner.hpp).
+  const auto owned = [&](VehicleId id, Vehicle& v, const rb::WriterId& writer, std::int64_t now) {
+    const auto verdict = v.owner.offer(writer, now);
+    switch (verdict) {
+      case rb::CommandOwner::Verdict::kFirst:
+        ctx.log->info("vehicle {}: commands from controller writer {}", id, writer_name(writer));
+        return true;
+      case rb::CommandOwner::Verdict::kTookOver:
+        ctx.log->warn("vehicle {}: its controller fell silent for {} s; controller writer {} took over", id, params.owner_release_s,
+                      writer_name(writer));
+        return true;
+      case rb::CommandOwner::Verdict::kOwner: return true;
+      case rb::CommandOwner::Verdict::kRefused: break;
+    }
+    ++ctx.status.rejected;
+    if (v.intruder_log.allow(now)) {
+      ctx.log->error("vehicle {}: commands from a second controller (writer {}) refused: the vehicle is flown by writer {} "
+                     "(a second graph on this domain?); {} refused in all",
+                     id, writer_name(writer), writer_name(*v.owner.owner()), v.owner.refused());
+    }
+    return false;
+  };
+
   dds::Trigger trigger;
   trigger.attach(commands.data_condition());
-  while (trigger.wait(kWatchdogS) != dds::Trigger::Wake::kShutdown) {
-    for (const auto& m : commands.take_all()) {
+  double wait_s = kWatchdogS;
+  while (trigger.wait(wait_s) != dds::Trigger::Wake::kShutdown) {
+    for (const auto& [m, writer] : commands.take_all_with_writers()) {
       const auto now = dds::graph_now_ns();
       ++ctx.status.samples_in;
       const auto c = pogo::service::from_msg(m);
@@ -86,6 +135,7 @@ int run(pogo::service::ServiceContext& ctx) {
         ++ctx.status.rejected;
         continue;
       }
+      if (!owned(it->first, it->second, writer, now)) continue;
       const auto packets = it->second.core.on_command(*c, now);
       send(it->second, packets);
       const auto sent = dds::graph_now_ns();
@@ -102,8 +152,28 @@ int run(pogo::service::ServiceContext& ctx) {
       if (auto packet = it->second.core.on_pose(*p, dds::graph_now_ns())) send(it->second, {*packet});
     }
     const auto now = dds::graph_now_ns();
+    wait_s = kWatchdogS;
     for (auto& [id, v] : vehicles) {
-      send(v, v.core.tick(now));
+      const auto stops = v.core.tick(now);
+      send(v, stops);
+      if (!stops.empty() && !v.stopping) {
+        ctx.log->warn("vehicle {}: no fresh command for command_timeout_s {} s: sending stop setpoints", id, params.command_timeout_s);
+      } else if (stops.empty() && v.stopping) {
+        ctx.log->info("vehicle {}: fresh commands again", id);
+      }
+      v.stopping = !stops.empty();
+      if (v.core.refused() != v.refused_seen) {
+        ctx.status.rejected += v.core.refused() - v.refused_seen;
+        v.refused_seen = v.core.refused();
+        if (v.refused_log.allow(now)) {
+          const auto& k = v.core.counters();
+          ctx.log->warn("vehicle {}: commands refused so far: {} non-finite, {} out of range, {} stale, {} not encodable", id,
+                        k.rejected_nonfinite, k.rejected_range, k.rejected_stale, k.encode_errors);
+        }
+      }
+      // Wake when the newest command goes stale, so the first stop leaves at command_timeout_s, not up to
+      // a watchdog period later.
+      if (const auto stale = v.core.stale_at_ns(now)) wait_s = std::min(wait_s, std::max(0.0, static_cast<double>(*stale - now) * 1e-9));
       if (auto s = v.link->idle(static_cast<double>(now) * 1e-9); !s) ctx.status.error(s.error().message);
       for (auto packet = v.link->receive(0); packet && packet->has_value(); packet = v.link->receive(0)) {
         if ((*packet)->port == 0) {
@@ -128,12 +198,13 @@ int run(pogo::service::ServiceContext& ctx) {
         m.stop_setpoints(st.counters.stale_stops);
         m.latency_us(v.latency_us);
         v.latency_us.clear();
-        status.write(m);
+        if (!status.write(m)) ctx.status.error("vehicle " + std::to_string(id) + ": the link status could not be written");
         v.last_status_ns = now;
         if (trace) trace->flush();
       }
     }
     ctx.status.deadline_misses = commands.deadline_misses();
+    ctx.status.write_failures = status.failures();
     ctx.status.maybe_publish(now);
   }
   return 0;

@@ -30,6 +30,7 @@ void Params::validate() const {
   require(positive(command_timeout_s) && command_timeout_s <= 2.0,
           "command_timeout_s must be in (0, 2] (the firmware itself stops the motors after 2 s)");
   require(positive(pose_rate_hz) && pose_rate_hz <= 1000.0, "pose_rate_hz must be in (0, 1000]");
+  require(positive(owner_release_s) && owner_release_s <= 10.0, "owner_release_s must be in (0, 10]");
 }
 
 Params load_params(const config::ParamFile& file) {
@@ -58,6 +59,7 @@ Params load_params(const config::ParamFile& file) {
     }
     p.command_timeout_s = root.positive("command_timeout_s");
     p.pose_rate_hz = root.positive("pose_rate_hz");
+    p.owner_release_s = root.in_range("owner_release_s", 0.01, 10.0);
     root.finish();
     p.validate();
     return p;

@@ -55,6 +55,11 @@ bool RadioBridge::fresh(graph::StampNs now_ns) const {
   return last_command_ns_ && diff_ns(now_ns, *last_command_ns_) < timeout_ns_;
 }
 
+std::optional<graph::StampNs> RadioBridge::stale_at_ns(graph::StampNs now_ns) const {
+  if (!fresh(now_ns)) return std::nullopt;
+  return *last_command_ns_ + timeout_ns_;
+}
+
 std::optional<crtp::Packet> RadioBridge::flight_setpoint(const graph::Command& c, LegacyThrust& thrust) {
   const bool fly = c.kind == CommandKind::kFly;
   const double values[] = {c.thrust_n, c.roll_rad, c.pitch_rad, c.yaw_rate_radps};

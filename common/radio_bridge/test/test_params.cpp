@@ -13,6 +13,7 @@ thrust_floor: {thrust_n: 0.0326, pwm: 10000}
 limits: {max_thrust_n: 0.48, max_angle_rad: 0.6, max_yaw_rate_radps: 3.5}
 command_timeout_s: 0.1
 pose_rate_hz: 100.0
+owner_release_s: 0.5
 )";
 
 std::string load_error(const std::string& assignment) {

@@ -3,6 +3,7 @@
 // (stream, latched, event: see deploy/dds/profiles.xml), never from code; a profile's deadline is
 // counted by the reader itself (deadline_monitor.hpp).
 
+#include <array>
 #include <chrono>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -41,6 +42,8 @@ class Writer {
     return ok;
   }
   std::uint64_t failures() const { return failures_; }
+  /// The most instances (vehicles) this writer holds, from its profile's resource limits.
+  std::int32_t max_instances() const { return writer_->get_qos().resource_limits().max_instances; }
   /// Readers currently matched (for start-up checks and tests).
   std::size_t matched() const {
     eprosima::fastdds::dds::PublicationMatchedStatus st;
@@ -77,16 +80,22 @@ class Reader {
   /// Takes every sample waiting, in arrival order (valid data only).
   std::vector<Sample> take_all() {
     std::vector<Sample> out;
-    Sample s;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      DeadlineMonitor::Instance instance;
-      const auto& handle = info.instance_handle.value;
-      for (std::size_t i = 0; i < instance.size(); ++i) instance[i] = handle[i];
-      deadline_.on_sample(instance, steady_now_ns());
-      out.push_back(s);
-    }
+    take_each([&](Sample&& s, const eprosima::fastdds::dds::SampleInfo&) { out.push_back(std::move(s)); });
+    return out;
+  }
+
+  /// A sample with the writer that sent it (its GUID: tells two writers of one topic apart).
+  struct FromWriter {
+    Sample sample;
+    std::array<std::uint8_t, 16> writer;
+  };
+  std::vector<FromWriter> take_all_with_writers() {
+    std::vector<FromWriter> out;
+    take_each([&](Sample&& s, const eprosima::fastdds::dds::SampleInfo& info) {
+      FromWriter f{std::move(s), {}};
+      for (std::size_t i = 0; i < f.writer.size(); ++i) f.writer[i] = info.publication_handle.value[i];
+      out.push_back(std::move(f));
+    });
     return out;
   }
 
@@ -111,6 +120,21 @@ class Reader {
   }
 
  private:
+  template <class F>
+  void take_each(F&& f) {
+    Sample s;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      DeadlineMonitor::Instance instance;
+      const auto& handle = info.instance_handle.value;
+      for (std::size_t i = 0; i < instance.size(); ++i) instance[i] = handle[i];
+      deadline_.on_sample(instance, steady_now_ns());
+      f(std::move(s), info);
+      s = Sample();
+    }
+  }
+
   Participant& participant_;
   eprosima::fastdds::dds::TypeSupport type_;
   static std::int64_t steady_now_ns() {

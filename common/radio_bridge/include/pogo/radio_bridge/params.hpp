@@ -19,6 +19,9 @@ struct Params {
   /// No fresh command for this long: stop setpoints. Also the age beyond which a fly command is refused.
   double command_timeout_s = 0.1;
   double pose_rate_hz = 100.0;  ///< external poses forwarded at most this often on average
+  /// A vehicle's commands come from one controller (command_owner.hpp); another writer takes over only
+  /// after the owner has been silent this long.
+  double owner_release_s = 0.5;
   void validate() const;
 };
 

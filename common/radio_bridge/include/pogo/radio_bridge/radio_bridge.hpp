@@ -70,6 +70,14 @@ class RadioBridge {
   /// For publishing; the link window runs from the previous call.
   Status status(graph::StampNs now_ns, const link::LinkStats& link);
 
+  /// When the newest accepted command goes stale (tick() then sends stops); nullopt while none is fresh.
+  /// The service wakes at this instant, so the first stop leaves on time, not on the next watchdog tick.
+  std::optional<graph::StampNs> stale_at_ns(graph::StampNs now_ns) const;
+  /// Commands refused so far (non-finite, out of range, stale, not encodable).
+  std::uint64_t refused() const {
+    return counters_.rejected_nonfinite + counters_.rejected_range + counters_.rejected_stale + counters_.encode_errors;
+  }
+
   const Counters& counters() const { return counters_; }
   const Params& params() const { return p_; }
 
