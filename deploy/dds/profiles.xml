@@ -20,6 +20,11 @@
                 53-65 us without). The entities are created without it, so they offer and request none.
        latched  goals and modes: reliable, transient local, keep last 1 per vehicle, so a late joiner gets them
        event    occasional reliable messages (emulator control, status): reliable, volatile, keep last 16
+     Resource limits: every endpoint holds up to 256 instances (vehicles; status by service), with as many samples
+       per instance as its history keeps. Fast DDS's default is 10 instances: with 11 vehicles every sample of the
+       11th failed to write, silently (the services now count and log failed writes). 256 is twice the vehicles one
+       graph's ports leave room for (tools/pogo/launch kPortsPerDomain); each service checks its configured
+       vehicles against it at start. allocated_samples keeps the preallocation small; the rest grows on demand.
      The recorder reads each class with its record_* reader profile: the same reliability and durability
      (so it matches the same writers) but a deep history, so a burst between two wakes is not overwritten. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -71,7 +76,7 @@
       <durability><kind>VOLATILE</kind></durability>
       <deadline><period><sec>0</sec><nanosec>33333333</nanosec></period></deadline>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_writer>
   <data_reader profile_name="stream">
     <qos>
@@ -79,7 +84,7 @@
       <durability><kind>VOLATILE</kind></durability>
       <deadline><period><sec>0</sec><nanosec>33333333</nanosec></period></deadline>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
 
   <data_writer profile_name="latched">
@@ -87,14 +92,14 @@
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_writer>
   <data_reader profile_name="latched">
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
 
   <data_writer profile_name="event">
@@ -102,35 +107,35 @@
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>4096</max_samples><max_instances>256</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_writer>
   <data_reader profile_name="event">
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>4096</max_samples><max_instances>256</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
   <data_reader profile_name="record_stream">
     <qos>
       <reliability><kind>BEST_EFFORT</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos><resourceLimitsQos><max_samples>65536</max_samples><max_instances>256</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
   <data_reader profile_name="record_latched">
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>4096</max_samples><max_instances>256</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
   <data_reader profile_name="record_event">
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
     </qos>
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos><resourceLimitsQos><max_samples>65536</max_samples><max_instances>256</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
 </profiles>
 </dds>

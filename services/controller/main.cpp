@@ -19,6 +19,7 @@
 #include "pogo/msg/GoalPubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/service/convert.hpp"
+#include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/replies.hpp"
 #include "pogo/service/service.hpp"
 
@@ -53,6 +54,7 @@ class Controllers {
         commands_(ctx.participant, std::string(dds::kCommandTopic.name), std::string(dds::kCommandTopic.profile)),
         in_force_(ctx.participant, std::string(dds::kGoalTopic.name), std::string(dds::kGoalTopic.profile)),
         replies_(ctx.participant, ctx.name, ctx.log) {
+    pogo::service::require_instances(params.vehicle_ids.size(), commands_.max_instances(), "vehicles.ids");
     for (const auto id : params.vehicle_ids) {
       controllers_.emplace(id, fc::FlightController(params, id));
       transitions_[id] = 0;

@@ -136,6 +136,7 @@ int run(pogo::service::ServiceContext& ctx) {
   dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, std::string(dds::kEmulatorControlTopic.name),
                                                             std::string(dds::kEmulatorControlTopic.profile));
   pogo::service::Replier replies(ctx.participant, ctx.name, ctx.log);
+  pogo::service::require_instances(vehicles.size(), truth.max_instances(), "vehicles.count");
   std::vector<pollfd> fds;
   for (const auto& v : vehicles) fds.push_back(pollfd{v.crtp.fd(), POLLIN, 0});
 

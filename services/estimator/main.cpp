@@ -2,6 +2,7 @@
 // Trigger: pogo/mocap/pose; the watchdog timeout lets the core predict, then invalidate, vehicles
 // whose poses stopped coming.
 #include <algorithm>
+#include <map>
 
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
@@ -11,6 +12,7 @@
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/service/convert.hpp"
+#include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/service.hpp"
 #include "pogo/graph/service_names.hpp"
 
@@ -33,8 +35,42 @@ int run(pogo::service::ServiceContext& ctx) {
                                                     std::string(dds::kPoseTopic.profile));
   dds::Writer<pogo::msg::VehicleStatePubSubType> states(ctx.participant, std::string(dds::kStateTopic.name),
                                                         std::string(dds::kStateTopic.profile));
+  pogo::service::require_instances(static_cast<std::size_t>(params.max_vehicles), states.max_instances(), "estimator.max_vehicles");
+  std::map<pogo::graph::VehicleId, pogo::graph::StateValidity> validity;
+  pogo::service::RateLimiter write_log, refused_log;
+  std::uint64_t decode_refused = 0, core_refused_seen = 0;
   const auto publish = [&](const pogo::graph::State& s) {
-    if (states.write(pogo::service::to_msg(s))) ++ctx.status.samples_out;
+    // Each change of a vehicle's validity is a safety transition: logged once, with what it means.
+    const auto [it, fresh] = validity.try_emplace(s.vehicle_id, s.validity);
+    if (fresh || it->second != s.validity) {
+      it->second = s.validity;
+      if (s.validity == pogo::graph::StateValidity::kValid) {
+        ctx.log->info("vehicle {}: state valid", s.vehicle_id);
+      } else if (s.validity == pogo::graph::StateValidity::kPredicting) {
+        ctx.log->warn("vehicle {}: tracking lost or the mocap stream froze: predicting for at most {} s", s.vehicle_id,
+                      params.predict_for_s);
+      } else {
+        ctx.log->warn("vehicle {}: state invalid (no usable pose): the controller must not fly on it", s.vehicle_id);
+      }
+    }
+    if (states.write(pogo::service::to_msg(s))) {
+      ++ctx.status.samples_out;
+    } else if (write_log.allow(s.time.stamp_ns)) {
+      ctx.log->error("vehicle {}: a state could not be written ({} more since the last report)", s.vehicle_id, write_log.suppressed());
+    }
+  };
+  // Poses the core refused (beyond max_vehicles, non-finite, not a unit rotation, out of order) and those
+  // that did not decode: counted in the status, logged at most once a second.
+  const auto account = [&](std::int64_t now) {
+    const auto c = estimator.counters();
+    const std::uint64_t core = c.refused + c.non_finite + c.non_unit + c.out_of_order;
+    ctx.status.rejected = decode_refused + core;
+    ctx.status.write_failures = states.failures();
+    if (core != core_refused_seen && refused_log.allow(now)) {
+      ctx.log->warn("poses refused so far: {} beyond estimator.max_vehicles {}, {} non-finite, {} not a unit rotation, {} out of order",
+                    c.refused, params.max_vehicles, c.non_finite, c.non_unit, c.out_of_order);
+      core_refused_seen = core;
+    }
   };
   dds::Trigger trigger;
   trigger.attach(poses.data_condition());
@@ -49,7 +85,7 @@ int run(pogo::service::ServiceContext& ctx) {
       ++ctx.status.samples_in;
       const auto p = pogo::service::from_msg(m);
       if (!p) {
-        ++ctx.status.rejected;
+        ++decode_refused;
         continue;
       }
       publish(estimator.on_pose(*p, dds::graph_now_ns()));
@@ -59,6 +95,7 @@ int run(pogo::service::ServiceContext& ctx) {
       for (const auto& s : estimator.tick(now)) publish(s);
       last_silent_ns = now;
     }
+    account(now);
     ctx.status.deadline_misses = poses.deadline_misses();
     ctx.status.maybe_publish(now);
   }

@@ -92,6 +92,41 @@ TEST(Dds, ALateJoinerGetsTheLatchedGoalOfEveryVehicle) {
   EXPECT_NEAR(got[0].z_m() + got[1].z_m(), 0.9, 1e-12);
 }
 
+// Fast DDS's default resource limits hold 10 instances per endpoint: an 11th vehicle's samples failed to
+// write. The profiles set the limits; 40 vehicles must all get through, latched and streamed.
+TEST(Dds, FortyVehiclesAreFortyInstancesOnEveryProfile) {
+  Participant a(DdsConfig{});
+  Participant b(DdsConfig{});
+  const std::string topic = unique("many_goals");
+  Writer<GoalPubSubType> writer(a, topic, "latched");
+  EXPECT_GE(writer.max_instances(), 256);
+  for (unsigned short id = 1; id <= 40; ++id) {
+    Goal g;
+    g.vehicle_id(id);
+    g.z_m(0.01 * id);
+    EXPECT_TRUE(writer.write(g)) << "vehicle " << id;
+  }
+  EXPECT_EQ(writer.failures(), 0u);
+  Reader<GoalPubSubType> reader(b, topic, "latched");
+  std::set<unsigned short> got;
+  ASSERT_TRUE(eventually([&] {
+    for (auto& g : reader.take_all()) got.insert(g.vehicle_id());
+    return got.size() == 40;
+  })) << got.size() << " of 40 vehicles";
+
+  const std::string stream = unique("many_poses");
+  Writer<MocapPosePubSubType> poses(a, stream, "stream");
+  Reader<MocapPosePubSubType> pose_reader(b, stream, "stream");
+  ASSERT_TRUE(eventually([&] { return poses.matched() == 1 && pose_reader.matched() == 1; }));
+  std::set<unsigned short> seen;
+  ASSERT_TRUE(eventually([&] {
+    for (unsigned short id = 1; id <= 40; ++id) EXPECT_TRUE(poses.write(pose(id, 0.1)));
+    for (auto& p : pose_reader.take_all()) seen.insert(p.vehicle_id());
+    return seen.size() == 40;
+  })) << seen.size() << " of 40 vehicles";
+  EXPECT_EQ(poses.failures(), 0u);
+}
+
 TEST(Dds, RawReaderDeliversTheSerializedCdrOfTheWriter) {
   Participant a(DdsConfig{});
   Participant b(DdsConfig{});

@@ -18,6 +18,14 @@ std::string deploy_dir() {
   return POGO_DEFAULT_DEPLOY_DIR;
 }
 
+void require_instances(std::size_t vehicles, std::int32_t max_instances, const std::string& what) {
+  if (max_instances > 0 && vehicles > static_cast<std::size_t>(max_instances)) {
+    throw std::invalid_argument(what + ": " + std::to_string(vehicles) + " vehicles, but the DDS profiles hold at most " +
+                                std::to_string(max_instances) + " instances per endpoint (resourceLimitsQos in " +
+                                dds::default_profiles_file() + ")");
+  }
+}
+
 StatusReporter::StatusReporter(dds::Participant& p, std::string service, std::int64_t started_ns, bool raw)
     : service_(std::move(service)), started_ns_(started_ns) {
   const std::string topic(dds::kStatusTopic.name);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/request_ledger.hpp"
 
 namespace pogo::service {

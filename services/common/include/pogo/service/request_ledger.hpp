@@ -44,30 +44,4 @@ class RequestLedger {
   std::deque<std::uint64_t> order_;
 };
 
-/// Lets one message of a kind through per period and counts the rest, so a flood of bad samples is
-/// logged (with how many were held back) without flooding the log. Time is passed in.
-class RateLimiter {
- public:
-  explicit RateLimiter(std::int64_t period_ns = 1'000'000'000) : period_ns_(period_ns) {}
-
-  /// True when a message may be logged now; suppressed() then tells how many were held back before it.
-  bool allow(std::int64_t now_ns) {
-    if (last_ns_ && now_ns - *last_ns_ < period_ns_) {
-      ++pending_;
-      return false;
-    }
-    last_ns_ = now_ns;
-    suppressed_ = pending_;
-    pending_ = 0;
-    return true;
-  }
-  std::uint64_t suppressed() const { return suppressed_; }
-
- private:
-  std::int64_t period_ns_;
-  std::optional<std::int64_t> last_ns_;
-  std::uint64_t pending_ = 0;
-  std::uint64_t suppressed_ = 0;
-};
-
 }  // namespace pogo::service

@@ -69,6 +69,10 @@ struct ServiceSpec {
 /// Configuration errors give a one-line message and exit 2; runtime failures exit 1.
 int service_main(int argc, char** argv, const ServiceSpec& spec);
 
+/// Throws std::invalid_argument when `vehicles` configured vehicles would not fit the instances a DDS
+/// endpoint of this service holds (its profile's resource limits): no configured vehicle may be cut off.
+void require_instances(std::size_t vehicles, std::int32_t max_instances, const std::string& what);
+
 /// The folder of the shipped deploy/ files ($POGO_DEPLOY_DIR, else the source tree's deploy/).
 std::string deploy_dir();
 
