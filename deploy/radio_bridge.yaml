@@ -11,7 +11,13 @@ limits:                         # commands beyond are refused (the controller st
   max_thrust_n: 0.48            # 4 x 0.12 N; above ~0.441 N the PWM is capped at 60000 (counted)
   max_angle_rad: 0.6
   max_yaw_rate_radps: 3.5
-command_timeout_s: 0.1          # no fresh command for this long: stop setpoints every tick
+command_timeout_s: 0.1          # no fresh command for this long: the stale descent below, or stop setpoints
+stale_descent:                  # a vehicle that was flying when its commands went stale (controller dead or stalled)
+  thrust_n: 0.29                # level at this thrust (~0.9 of the weight, as the controller's safe level): it sinks
+  landed_height_m: 0.03         # a fresh mocap pose this low (spring touching at 0.018 m): motors off
+  rebound_below_m: 0.1          # below this, rising 5 mm above the descent's lowest pose: it touched and bounced, motors off
+  pose_timeout_s: 0.1           # older poses do not count
+  max_s: 2.0                    # motors off after this long whatever the poses say (the firmware's own limit)
 pose_rate_hz: 100.0             # external poses forwarded at most this often (mocap 60-100 Hz)
 owner_release_s: 0.5            # one controller per vehicle: another writer's commands are refused until the
                                 # owner has sent nothing this long (a restarted controller then takes over)

@@ -12,7 +12,8 @@ add_executable(pogo_radio_bridge_tests
   test/test_params.cpp
   test/test_radio_bridge.cpp
   test/test_pose_and_status.cpp
-  test/test_command_owner.cpp)
+  test/test_command_owner.cpp
+  test/test_stale_descent.cpp)
 target_link_libraries(pogo_radio_bridge_tests PRIVATE pogo_radio_bridge GTest::gtest_main)
 target_compile_definitions(pogo_radio_bridge_tests PRIVATE POGO_DEPLOY_DIR="${CMAKE_SOURCE_DIR}/deploy")
 gtest_discover_tests(pogo_radio_bridge_tests DISCOVERY_TIMEOUT 60)

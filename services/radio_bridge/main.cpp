@@ -40,9 +40,9 @@ struct Vehicle {
   std::int64_t last_status_ns = 0;
   std::vector<std::uint32_t> latency_us;  // since the last status
   std::int64_t last_command_ns = 0;       // when the newest command for this vehicle arrived
-  bool stopping = false;                  // sending stop setpoints for want of a fresh command
   std::uint64_t refused_seen = 0;
   pogo::service::RateLimiter intruder_log, refused_log;
+  std::uint64_t landed_seen = 0;          // stale descents that reached the ground, as last logged
 };
 
 std::string writer_name(const rb::WriterId& w) {
@@ -77,7 +77,7 @@ int run(pogo::service::ServiceContext& ctx) {
     ctx.log->info("vehicle {}: link {}", id, (*link)->uri());
     vehicles.emplace(static_cast<VehicleId>(id),
                      Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)),
-                             rb::CommandOwner(static_cast<std::int64_t>(params.owner_release_s * 1e9)), 0, {}, 0, false, 0,
+                             rb::CommandOwner(static_cast<std::int64_t>(params.owner_release_s * 1e9)), 0, {}, 0, 0,
                              pogo::service::RateLimiter(), pogo::service::RateLimiter()});
   }
   dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, std::string(dds::kCommandTopic.name),
@@ -154,14 +154,25 @@ int run(pogo::service::ServiceContext& ctx) {
     const auto now = dds::graph_now_ns();
     wait_s = kWatchdogS;
     for (auto& [id, v] : vehicles) {
-      const auto stops = v.core.tick(now);
-      send(v, stops);
-      if (!stops.empty() && !v.stopping) {
-        ctx.log->warn("vehicle {}: no fresh command for command_timeout_s {} s: sending stop setpoints", id, params.command_timeout_s);
-      } else if (stops.empty() && v.stopping) {
-        ctx.log->info("vehicle {}: fresh commands again", id);
+      const auto before = v.core.stale();
+      send(v, v.core.tick(now));
+      const auto after = v.core.stale();
+      if (after != before) {
+        const auto& k = v.core.counters();
+        if (after == rb::RadioBridge::Stale::kDescending) {
+          ctx.log->warn("vehicle {}: no fresh command for command_timeout_s {} s while flying: descending level at {} N until "
+                        "the mocap shows it at the ground (at most {} s)",
+                        id, params.command_timeout_s, params.descent.thrust_n, params.descent.max_s);
+        } else if (after == rb::RadioBridge::Stale::kStopping) {
+          ctx.log->warn("vehicle {}: stop setpoints ({})", id,
+                        before == rb::RadioBridge::Stale::kDescending
+                            ? (k.descents_landed > v.landed_seen ? "the stale descent reached the ground" : "the stale descent ran out of time")
+                            : "no fresh command");
+        } else {
+          ctx.log->info("vehicle {}: fresh commands again", id);
+        }
+        v.landed_seen = k.descents_landed;
       }
-      v.stopping = !stops.empty();
       if (v.core.refused() != v.refused_seen) {
         ctx.status.rejected += v.core.refused() - v.refused_seen;
         v.refused_seen = v.core.refused();

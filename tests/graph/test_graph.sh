@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The emulated graph as real processes on loopback: hover within 5 cm RMS, bounces that come back into
-# the sphere, the radio bridge stopping the motors when the controller dies, and the estimator and the
+# the sphere, the radio bridge landing the vehicle when the controller dies, and the estimator and the
 # controller reacting to frozen mocap; the recording of the flight replays bit for bit through the
 # estimator and the controller (restarted once before take-off), and a SIGKILLed recorder leaves a
 # readable file.
@@ -41,7 +41,7 @@ start pogo-controller --config "$deploy/controller.yaml"
 sleep 3  # the new participant's discovery
 
 # 1. Take-off, hover, three bounces, landing.
-"$bin/pogo" mission --domain "$domain" --bounces 3 --hover-s 5 --timeout 90 >"$work/mission.out" 2>"$work/mission.log" \
+"$bin/pogo" mission --domain "$domain" --bounces 3 --hover-s 5 --timeout 90 --stall 10 >"$work/mission.out" 2>"$work/mission.log" \
   || fail "the mission did not complete"
 summary="$(tail -1 "$work/mission.out")"
 py "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0.05, d; assert d['bounce_time_s'] < 20.0, d; print('hover RMS %.1f mm, 3 bounces in %.1f s, saving %.1f %%' % (1000*d['hover_rms_error_m'], d['bounce_time_s'], 100*d['saving_sum']))" \
@@ -115,7 +115,8 @@ hover() {
     || fail "the vehicle did not hover again"
 }
 
-# 3. The controller dies in a hover: the radio bridge must stop the motors within 100 ms.
+# 3. The controller dies in a hover: the radio bridge takes over within its 100 ms command timeout, sinks the
+#    vehicle level and stops the motors when the mocap shows it at the ground (stale_descent in radio_bridge.yaml).
 hover
 "$bin/pogo" topic echo pogo/emulator/truth --domain "$domain" --duration 8 >"$work/truth_kill.json" &
 echo_pid=$!
@@ -132,10 +133,12 @@ after=[x for x in d if x['stamp_ns'] > $killed_ns]
 off=[x for x in after if sum(x['rotor_force_n']) == 0.0]
 assert off, 'motors never stopped'
 delay=(off[0]['stamp_ns']-$killed_ns)*1e-9
-# 100 ms of staleness, then one mocap period (16.7 ms) of truth sampling, plus scheduling slack.
-assert delay < 0.160, delay
-print('motors stopped %.0f ms after the controller was killed' % (1000*delay))
-" || fail "motors did not stop in time after the controller died"
+# Down from 0.3 m at about 1 m/s^2: motors off at the ground, well inside the 2 s bound, never climbing.
+assert off[0]['position_m'][2] < 0.05, ('motors cut in the air', off[0]['position_m'][2])
+assert 0.2 < delay < 2.2, delay
+assert max(x['position_m'][2] for x in after) < 0.33, 'climbed after the kill'
+print('controller killed: the radio bridge landed the vehicle, motors off %.0f ms after the kill at %.3f m' % (1000*delay, off[0]['position_m'][2]))
+" || fail "the radio bridge did not land the vehicle after the controller died"
 
 # 4. Frozen mocap in a hover: the estimator marks the state invalid, the controller takes its safe action.
 start pogo-controller --config "$deploy/controller.yaml"

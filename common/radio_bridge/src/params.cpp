@@ -16,6 +16,7 @@ void require(bool ok, const char* what) {
 }
 
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace
 
@@ -31,6 +32,13 @@ void Params::validate() const {
           "command_timeout_s must be in (0, 2] (the firmware itself stops the motors after 2 s)");
   require(positive(pose_rate_hz) && pose_rate_hz <= 1000.0, "pose_rate_hz must be in (0, 1000]");
   require(positive(owner_release_s) && owner_release_s <= 10.0, "owner_release_s must be in (0, 10]");
+  require(nonneg(descent.thrust_n) && descent.thrust_n < max_thrust_n, "stale_descent.thrust_n must be in [0, limits.max_thrust_n)");
+  require(positive(descent.landed_height_m), "stale_descent.landed_height_m must be positive");
+  require(positive(descent.rebound_below_m) && descent.rebound_below_m >= descent.landed_height_m,
+          "stale_descent.rebound_below_m must be at least stale_descent.landed_height_m");
+  require(positive(descent.pose_timeout_s), "stale_descent.pose_timeout_s must be positive");
+  require(nonneg(descent.max_s) && descent.max_s <= 2.0,
+          "stale_descent.max_s must be in [0, 2] (the firmware itself stops the motors after 2 s without setpoints)");
 }
 
 Params load_params(const config::ParamFile& file) {
@@ -60,6 +68,15 @@ Params load_params(const config::ParamFile& file) {
     p.command_timeout_s = root.positive("command_timeout_s");
     p.pose_rate_hz = root.positive("pose_rate_hz");
     p.owner_release_s = root.in_range("owner_release_s", 0.01, 10.0);
+    {
+      Section d = root.section("stale_descent");
+      p.descent.thrust_n = d.nonneg("thrust_n");
+      p.descent.landed_height_m = d.positive("landed_height_m");
+      p.descent.rebound_below_m = d.positive("rebound_below_m");
+      p.descent.pose_timeout_s = d.positive("pose_timeout_s");
+      p.descent.max_s = d.in_range("max_s", 0.0, 2.0);
+      d.finish();
+    }
     root.finish();
     p.validate();
     return p;

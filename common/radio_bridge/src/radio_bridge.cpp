@@ -1,5 +1,6 @@
 #include "pogo/radio_bridge/radio_bridge.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pogo/crtp/codec.hpp"
@@ -12,6 +13,8 @@ using graph::diff_ns;
 using graph::CommandKind;
 
 constexpr double kDegPerRad = 180.0 / M_PI;
+// A rise this large off the lowest pose of a stale descent is a rebound, not mocap noise (sub-millimetre).
+constexpr double kReboundRiseM = 0.005;
 
 // A pose may arrive this much of a period early and still be sent: mocap at exactly the limit rate,
 // with jitter, is then not thinned out, while the average rate still never exceeds the limit.
@@ -129,6 +132,8 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::Command& c, graph
     out.push_back(std::move(*stop));
   }
   unlocked_ = unlocked_after;
+  descent_since_ns_.reset();
+  descent_low_m_.reset();
   last_command_ns_ = now_ns;
   last_kind_ = c.kind;
   ++counters_.commands;
@@ -138,7 +143,35 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::Command& c, graph
 }
 
 std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
-  if (fresh(now_ns)) return {};
+  if (fresh(now_ns)) {
+    stale_ = Stale::kFresh;
+    return {};
+  }
+  const bool was_flying = last_kind_ == CommandKind::kFly || last_kind_ == CommandKind::kSafeLevel;
+  if (was_flying && unlocked_) {
+    if (!descent_since_ns_) descent_since_ns_ = now_ns;
+    const bool pose_fresh = pose_z_m_ && diff_ns(now_ns, pose_ns_) <= graph::to_ns(p_.descent.pose_timeout_s);
+    if (pose_fresh) descent_low_m_ = descent_low_m_ ? std::min(*descent_low_m_, *pose_z_m_) : *pose_z_m_;
+    const bool rebounded = pose_fresh && *pose_z_m_ < p_.descent.rebound_below_m && *pose_z_m_ > *descent_low_m_ + kReboundRiseM;
+    const bool seen_down = pose_fresh && (*pose_z_m_ <= p_.descent.landed_height_m || rebounded);
+    const bool bounded = diff_ns(now_ns, *descent_since_ns_) >= graph::to_ns(p_.descent.max_s);
+    if (!seen_down && !bounded) {
+      graph::Command level;
+      level.kind = CommandKind::kSafeLevel;
+      level.thrust_n = p_.descent.thrust_n;
+      LegacyThrust thrust;
+      if (auto setpoint = flight_setpoint(level, thrust)) {
+        stale_ = Stale::kDescending;
+        ++counters_.descent_setpoints;
+        return {std::move(*setpoint)};
+      }
+    }
+    ++(seen_down ? counters_.descents_landed : counters_.descents_bounded);
+    last_kind_ = CommandKind::kStop;  // the descent is over: stop setpoints from now on
+  }
+  descent_since_ns_.reset();
+  descent_low_m_.reset();
+  stale_ = Stale::kStopping;
   auto stop = encoded(crtp::StopSetpoint{});
   if (!stop) {
     ++counters_.encode_errors;
@@ -158,6 +191,8 @@ std::optional<crtp::Packet> RadioBridge::on_pose(const graph::Pose& pose, graph:
     ++counters_.poses_rejected;
     return std::nullopt;
   }
+  pose_z_m_ = pose.position_m.z();  // for the stale descent: every tracked pose, whatever the rate limit
+  pose_ns_ = now_ns;
   const auto slack_ns = static_cast<std::int64_t>(kPoseSlackPeriods * static_cast<double>(pose_period_ns_));
   if (next_pose_due_ns_ && diff_ns(*next_pose_due_ns_, now_ns) > slack_ns) {
     ++counters_.poses_rate_limited;

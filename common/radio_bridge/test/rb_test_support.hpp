@@ -34,6 +34,17 @@ inline graph::Command command(graph::CommandKind kind, std::int64_t stamp_ns, do
   return c;
 }
 
+/// A tracked pose of the test vehicle.
+inline graph::Pose pose_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns) {
+  graph::Pose p;
+  p.vehicle_id = kVehicle;
+  p.time.stamp_ns = stamp_ns;
+  p.position_m = position_m;
+  p.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  p.tracking_valid = true;
+  return p;
+}
+
 inline Bytes wire(const crtp::Packet& p) {
   auto bytes = crtp::serialize(p);
   EXPECT_TRUE(bytes.ok());

@@ -11,15 +11,7 @@ namespace {
 using test::kMs;
 using test::kT0;
 
-graph::Pose pose_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns) {
-  graph::Pose p;
-  p.vehicle_id = test::kVehicle;
-  p.time.stamp_ns = stamp_ns;
-  p.position_m = position_m;
-  p.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
-  p.tracking_valid = true;
-  return p;
-}
+using test::pose_at;
 
 Params with_pose_rate(double hz) {
   Params p = test::shipped();

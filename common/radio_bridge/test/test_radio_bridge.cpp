@@ -57,6 +57,7 @@ TEST_F(Bridge, UnlockPrecedesTheFirstSetpointAfterStartAndAfterEveryStop) {
   EXPECT_EQ(send(command(CommandKind::kEmergencyStop, kT0 + 40 * kMs), kT0 + 40 * kMs),
             std::vector<Bytes>{test::kEmergencyStop});
   EXPECT_EQ(fly(kT0 + 50 * kMs).size(), 2u);
+  (void)bridge.on_pose(test::pose_at({0.0, 0.0, 0.02}, kT0 + 140 * kMs), kT0 + 140 * kMs);  // on the ground: no descent
   EXPECT_EQ(wires(bridge.tick(kT0 + 150 * kMs)), std::vector<Bytes>{test::kStop});
   EXPECT_EQ(fly(kT0 + 160 * kMs).size(), 2u) << "the watchdog's stop relocks too";
   EXPECT_EQ(bridge.counters().unlocks, 4u);
@@ -122,6 +123,7 @@ TEST_F(Bridge, ThrustClampsAndFloorsAreCounted) {
 TEST_F(Bridge, NoFreshCommandFor100MsGivesStopSetpointsEveryTick) {
   EXPECT_EQ(wires(bridge.tick(kT0 - 10 * kMs)), std::vector<Bytes>{test::kStop}) << "none yet";
   (void)fly(kT0);
+  (void)bridge.on_pose(test::pose_at({0.0, 0.0, 0.02}, kT0 + 95 * kMs), kT0 + 95 * kMs);  // on the ground: no descent
   EXPECT_TRUE(bridge.tick(kT0 + 50 * kMs).empty());
   EXPECT_TRUE(bridge.tick(kT0 + 99 * kMs).empty());
   for (std::int64_t t = 100; t <= 300; t += 10) {

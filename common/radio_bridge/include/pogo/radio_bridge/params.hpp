@@ -8,6 +8,19 @@
 
 namespace pogo::radio_bridge {
 
+/// What the bridge does for a vehicle that was flying when its commands went stale (a dead or stalled
+/// controller): level at a thrust a little below the weight, so it sinks, until the mocap pose shows it at
+/// the ground, then motors off; bounded in time for a vehicle it cannot see.
+struct StaleDescent {
+  double thrust_n = 0.29;          ///< collective thrust of the level descent
+  double landed_height_m = 0.03;   ///< a fresh pose at or below: touchdown, motors off
+  /// Below this height a pose higher than the lowest of the descent (by kReboundRiseM) is a rebound off the
+  /// spring: touchdown happened between two mocap frames; motors off.
+  double rebound_below_m = 0.1;
+  double pose_timeout_s = 0.1;     ///< an older pose does not count
+  double max_s = 2.0;              ///< motors off after this long in any case
+};
+
 struct Params {
   ThrustCurveParams curve;
   ThrustFloor floor;
@@ -22,6 +35,7 @@ struct Params {
   /// A vehicle's commands come from one controller (command_owner.hpp); another writer takes over only
   /// after the owner has been silent this long.
   double owner_release_s = 0.5;
+  StaleDescent descent;
   void validate() const;
 };
 

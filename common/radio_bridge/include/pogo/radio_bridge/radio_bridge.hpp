@@ -13,7 +13,12 @@
 // commander stops; so the first RPYT after start-up and after any stop is preceded by a zero-thrust one.
 // A stop or an e-stop is never refused over its unused fields or its age; a fly or safe-level command is
 // refused (nothing sent, counted) when it is non-finite, outside the limits, or older than the timeout.
-// With no accepted command for command_timeout_s, tick() sends a stop setpoint every call.
+// With no accepted command for command_timeout_s, tick() acts for the missing controller: a vehicle that was
+// flying (last command kFly or kSafeLevel) gets the stale descent, level at stale_descent.thrust_n, until a
+// fresh pose shows it at stale_descent.landed_height_m, or rising off the spring below rebound_below_m (a
+// touchdown between two mocap frames), or max_s has passed; then, and for a vehicle that was
+// not flying, a stop setpoint every call. So a dead controller's vehicle sinks and stops on the ground instead
+// of falling from its hover height.
 
 #include <cstdint>
 #include <optional>
@@ -42,6 +47,9 @@ struct Counters {
   std::uint64_t thrust_floors = 0;       ///< at or below the floor thrust: sent as the floor PWM
   std::uint64_t unlocks = 0;             ///< zero-thrust setpoints sent to open the thrust lock
   std::uint64_t stale_stops = 0;         ///< stop setpoints tick() sent for want of a fresh command
+  std::uint64_t descent_setpoints = 0;   ///< level setpoints of the stale descent
+  std::uint64_t descents_landed = 0;     ///< stale descents ended by a pose at the ground
+  std::uint64_t descents_bounded = 0;    ///< stale descents ended by stale_descent.max_s
   std::uint64_t poses_forwarded = 0;
   std::uint64_t poses_rate_limited = 0;
   std::uint64_t poses_rejected = 0;      ///< untracked, non-finite, or refused by the encoder
@@ -70,6 +78,10 @@ class RadioBridge {
   /// For publishing; the link window runs from the previous call.
   Status status(graph::StampNs now_ns, const link::LinkStats& link);
 
+  /// Stale: what tick() does now for want of a fresh command.
+  enum class Stale { kFresh, kDescending, kStopping };
+  Stale stale() const { return stale_; }
+
   /// When the newest accepted command goes stale (tick() then sends stops); nullopt while none is fresh.
   /// The service wakes at this instant, so the first stop leaves on time, not on the next watchdog tick.
   std::optional<graph::StampNs> stale_at_ns(graph::StampNs now_ns) const;
@@ -94,6 +106,11 @@ class RadioBridge {
   std::optional<graph::StampNs> last_command_ns_;
   graph::CommandKind last_kind_ = graph::CommandKind::kStop;
   std::optional<graph::StampNs> next_pose_due_ns_;
+  std::optional<graph::StampNs> descent_since_ns_;
+  std::optional<double> pose_z_m_;  ///< the newest tracked pose's height
+  std::optional<double> descent_low_m_;  ///< the lowest pose height seen during the stale descent
+  graph::StampNs pose_ns_ = 0;
+  Stale stale_ = Stale::kFresh;
   LinkSummariser link_;
   Counters counters_;
 };
