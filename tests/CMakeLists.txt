@@ -9,6 +9,7 @@ gtest_discover_tests(pogo_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(benchmarks)
 add_subdirectory(interop)
+add_subdirectory(faults)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:pogo>)
 

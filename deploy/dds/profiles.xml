@@ -70,6 +70,45 @@
     </rtps>
   </participant>
 
+  <!-- The tools' participant (pogo goal, topic, mission, play, ...): pogo_participant with a lease of 600 s. A
+       participant that leaves cleanly announces it (DATA(p[UD])); Fast DDS 2.9.1 aborts a process that receives that
+       announcement while its lease check of the same participant has fired and waits for the discovery lock
+       (PDP.cpp:1140 check_remote_participant_liveliness asserts on the participant the announcement just cleared; seen
+       when 14 tools exited together: the emulator died in 1 of 3 runs). Every process checks a remote participant's
+       lease first when that participant's own lease has passed since it was discovered, so a tool that lives less
+       than its lease is never checked and can leave at any moment. Measured with tests/faults/churn (rounds of 14
+       tools leaving together, lease checks widened by 5 ms): tools on a 200 ms lease aborted the survivor in about
+       60 % of rounds, tools on this profile in none. The cost: a tool killed with SIGKILL stays known for up to
+       10 minutes (its endpoints are gone with it only at lease expiry). Services keep the default 20 s lease, so a
+       dead service is noticed. Otherwise identical to pogo_participant (Fast DDS 2.9 profiles cannot inherit). -->
+  <participant profile_name="pogo_tool">
+    <rtps>
+      <useBuiltinTransports>false</useBuiltinTransports>
+      <userTransports>
+        <transport_id>pogo_shm</transport_id>
+        <transport_id>pogo_udp_loopback</transport_id>
+      </userTransports>
+      <defaultUnicastLocatorList>
+        <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+      </defaultUnicastLocatorList>
+      <builtin>
+        <!-- A new participant announces itself 40 times at 50 ms (default 5 at 100 ms): with the default, a
+             participant started into a running graph was matched ~1.8 s after it started (the recorder missed its
+             first ~110 poses); with this ~0.2-0.6 s (/work/notes/discovery_probe.sh). -->
+        <discovery_config>
+          <leaseDuration><sec>600</sec></leaseDuration>
+          <initialAnnouncements><count>40</count><period><sec>0</sec><nanosec>50000000</nanosec></period></initialAnnouncements>
+        </discovery_config>
+        <metatrafficUnicastLocatorList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </metatrafficUnicastLocatorList>
+        <initialPeersList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </initialPeersList>
+      </builtin>
+    </rtps>
+  </participant>
+
   <data_writer profile_name="stream">
     <qos>
       <reliability><kind>BEST_EFFORT</kind></reliability>

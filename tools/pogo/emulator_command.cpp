@@ -51,8 +51,7 @@ Runner add_emulator_command(CLI::App& app) {
     }
     c.request_id(new_request_id());
     c.requester(requester_name("pogo emulator"));
-    dds::DdsConfig cfg;
-    cfg.domain_id = a->domain;
+    dds::DdsConfig cfg = dds::tool_config(a->domain);
     dds::Participant participant(cfg);
     dds::Writer<msg::EmulatorControlPubSubType> writer(participant, std::string(dds::kEmulatorControlTopic.name),
                                                        std::string(dds::kEmulatorControlTopic.profile));

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -13,6 +14,7 @@
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/raw_reader.hpp"
 #include "pogo/dds/topics.hpp"
+#include "pogo/schemas/schemas.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/msg/CommandReplyPubSubTypes.h"
 #include "pogo/msg/ControlCommandPubSubTypes.h"
@@ -98,25 +100,47 @@ int echo(dds::Participant& p, const dds::TopicInfo& t, int count, double duratio
   return 0;
 }
 
+// The vehicle id of a sample whose type's first member is `@key unsigned short vehicle_id` (every
+// per-vehicle topic): the two bytes after the CDR encapsulation header, in its byte order.
+std::optional<std::uint16_t> vehicle_of(const std::vector<std::uint8_t>& cdr) {
+  if (cdr.size() < 6) return std::nullopt;
+  const bool little = cdr[1] == 0x01;
+  return static_cast<std::uint16_t>(little ? cdr[4] | (cdr[5] << 8) : (cdr[4] << 8) | cdr[5]);
+}
+
 int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
-  dds::RawReader reader(p, std::string(t.name), std::string(t.type), true, std::string(t.profile));
+  // The recorder's deep-history profile of the class: keep-last 1 would keep one sample of all vehicles
+  // between two wakes, and a topic carrying two vehicles at 60 Hz showed 60 Hz.
+  dds::RawReader reader(p, std::string(t.name), std::string(t.type), true, "record_" + std::string(t.profile));
+  const auto* schema = schemas::find(t.type);
+  const bool per_vehicle = schema != nullptr && schema->idl_text.find("@key unsigned short vehicle_id") != std::string_view::npos;
   dds::Trigger trigger;
   trigger.attach(reader.data_condition());
   const auto start = std::chrono::steady_clock::now();
   auto window = start;
   std::size_t n = 0, bytes = 0, total = 0;
+  std::map<std::uint16_t, std::size_t> by_vehicle;
   while (duration_s <= 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(duration_s)) {
     if (trigger.wait(0.1) == dds::Trigger::Wake::kShutdown) break;
     for (const auto& s : reader.take_all()) {
       ++n;
       ++total;
       bytes += s.cdr.size();
+      if (per_vehicle) {
+        if (const auto id = vehicle_of(s.cdr)) ++by_vehicle[*id];
+      }
     }
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - window).count();
     if (dt >= 1.0) {
-      std::cout << t.name << ": " << std::fixed << std::setprecision(1) << static_cast<double>(n) / dt << " Hz, "
-                << (n ? bytes / n : 0) << " B per sample\n" << std::flush;
+      std::cout << t.name << ": " << std::fixed << std::setprecision(1) << static_cast<double>(n) / dt << " Hz";
+      if (by_vehicle.size() > 1) {
+        std::cout << " (" << by_vehicle.size() << " vehicles:";
+        for (const auto& [id, k] : by_vehicle) std::cout << " " << id << " at " << static_cast<double>(k) / dt << " Hz";
+        std::cout << ")";
+      }
+      std::cout << ", " << (n ? bytes / n : 0) << " B per sample\n" << std::flush;
       n = bytes = 0;
+      by_vehicle.clear();
       window = std::chrono::steady_clock::now();
     }
   }
@@ -159,8 +183,7 @@ class CensusListener final : public eprosima::fastdds::dds::DomainParticipantLis
 
 int list_live(int domain, double listen_s) {
   CensusListener listener;
-  dds::DdsConfig cfg;
-  cfg.domain_id = domain;
+  dds::DdsConfig cfg = dds::tool_config(domain);
   cfg.discovery_listener = &listener;
   {
     dds::Participant p(cfg);
@@ -212,8 +235,7 @@ Runner add_topic_command(CLI::App& app) {
     if (a->topic.empty()) throw std::invalid_argument("topic " + a->verb + " needs a topic name");
     const dds::TopicInfo& t = find(a->topic);
     dds::Shutdown::install();
-    dds::DdsConfig cfg;
-    cfg.domain_id = a->domain;
+    dds::DdsConfig cfg = dds::tool_config(a->domain);
     dds::Participant p(cfg);
     if (a->verb == "hz") return hz(p, t, a->duration_s);
     const std::string type(t.type);

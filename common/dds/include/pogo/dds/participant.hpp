@@ -22,14 +22,27 @@ inline constexpr int kDomainFromEnvironment = -1;
 /// std::invalid_argument naming POGO_DOMAIN when the variable is not a whole number in 0..232.
 int resolve_domain(int requested);
 
+/// The participant profile of the services, and the one of the tools (a lease longer than a tool lives:
+/// see deploy/dds/profiles.xml pogo_tool, and tests/faults/churn).
+inline constexpr const char* kServiceProfile = "pogo_participant";
+inline constexpr const char* kToolProfile = "pogo_tool";
+
 struct DdsConfig {
   std::string profiles_file;                          ///< empty: $POGO_DDS_PROFILES, else the shipped file
-  std::string participant_profile = "pogo_participant";
+  std::string participant_profile = kServiceProfile;
   int domain_id = kDomainFromEnvironment;  ///< one graph, one domain: set once (launch file, --domain, POGO_DOMAIN)
   /// Told of the remote writers and readers discovered (tools: `pogo topic list`); not owned, must
   /// outlive the participant. Services leave it null: they act on samples from WaitSets only.
   eprosima::fastdds::dds::DomainParticipantListener* discovery_listener = nullptr;
 };
+
+/// A tool's participant (profile kToolProfile) on `domain`.
+inline DdsConfig tool_config(int domain = kDomainFromEnvironment) {
+  DdsConfig c;
+  c.domain_id = domain;
+  c.participant_profile = kToolProfile;
+  return c;
+}
 
 /// The shipped profiles file: $POGO_DDS_PROFILES if set, else deploy/dds/profiles.xml of the source tree.
 std::string default_profiles_file();
