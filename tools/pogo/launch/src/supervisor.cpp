@@ -15,6 +15,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -219,6 +222,21 @@ struct Stream {
 
 enum class State { kWaiting, kScheduled, kRunning, kDone };
 
+// A process that keeps ending right after it starts is restarted with a growing delay: a crash loop with
+// restart_delay_s 0 restarted 840 times in 5 s. The first kQuickExitsBeforeBackoff quick restarts keep the
+// configured delay; after that it doubles from at least kMinBackoffS up to kMaxBackoffS.
+constexpr double kQuickRunS = 1.0;
+constexpr double kStoppedLimitS = 3.0;
+constexpr int kQuickExitsBeforeBackoff = 3;
+constexpr double kMinBackoffS = 0.1;
+constexpr double kMaxBackoffS = 10.0;
+
+double restart_delay(double configured_s, int quick_exits) {
+  if (quick_exits <= kQuickExitsBeforeBackoff) return configured_s;
+  const double base = std::max(configured_s, kMinBackoffS);
+  return std::min(kMaxBackoffS, std::max(configured_s, base * std::pow(2.0, quick_exits - kQuickExitsBeforeBackoff - 1)));
+}
+
 struct Proc {
   const ProcessSpec* spec = nullptr;
   std::optional<std::regex> ready_re;
@@ -230,6 +248,8 @@ struct Proc {
   pid_t pid = -1;  ///< also its process group
   Stream out, err;
   int restarts = 0;
+  int quick_exits = 0;  ///< consecutive runs that ended within kQuickRunS of starting
+  std::optional<Clock::time_point> stopped_since;  ///< seen stopped (SIGSTOP, a tracer) since then
   bool ready = false;  ///< ready at least once: what start_after waits for
   bool ready_this_run = false;
 };
@@ -289,6 +309,7 @@ class Supervisor {
       schedule(now);
       if (stopping_) escalate(now);
       prune_lingering(now);
+      kill_stopped(now);
       if (finished()) break;
       poll_once(timeout_ms(now, t0));
       for (int sig : signals_.take()) {
@@ -302,6 +323,33 @@ class Supervisor {
 
  private:
   void log(const std::string& msg) { write_all(opts_.err_fd, launch_prefix_ + msg + "\n"); }
+
+  // A child that is stopped (SIGSTOP, ^Z) holds its vehicle's data flow while looking alive to waitpid.
+  // After kStoppedLimitS it is killed, so that its restart policy (or a required process's failure) applies.
+  void kill_stopped(Clock::time_point now) {
+    if (stopping_) return;
+    for (auto& p : procs_) {
+      if (p.state != State::kRunning || p.pid <= 0) continue;
+      if (!is_stopped(p.pid)) {
+        p.stopped_since.reset();
+        continue;
+      }
+      if (!p.stopped_since) p.stopped_since = now;
+      if (now - *p.stopped_since < to_duration(kStoppedLimitS)) continue;
+      log(p.spec->name + " has been stopped (SIGSTOP?) for " + seconds(kStoppedLimitS) + ": killing it");
+      ::kill(-p.pid, SIGKILL);
+      p.stopped_since.reset();
+    }
+  }
+
+  static bool is_stopped(pid_t pid) {
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const auto close = text.rfind(')');  // the name in parentheses may itself hold spaces and parentheses
+    if (close == std::string::npos || close + 2 >= text.size()) return false;
+    const char state = text[close + 2];
+    return state == 'T' || state == 't';
+  }
 
   int index_of(const std::string& name) const {
     for (std::size_t i = 0; i < procs_.size(); ++i) {
@@ -551,13 +599,17 @@ class Supervisor {
     }
     const bool failed = !(WIFEXITED(status) && WEXITSTATUS(status) == 0);
     const bool wants = s.restart == Restart::kAlways || (s.restart == Restart::kOnFailure && failed);
+    p.quick_exits = now - p.started_at < to_duration(kQuickRunS) ? p.quick_exits + 1 : 0;
     if (wants && (!s.max_restarts || p.restarts < *s.max_restarts)) {
       ++p.restarts;
       p.state = State::kScheduled;
-      p.start_at = now + to_duration(s.restart_delay_s);
+      const double delay_s = restart_delay(s.restart_delay_s, p.quick_exits);
+      p.start_at = now + to_duration(delay_s);
       std::string msg = s.name + " exited (" + how + "); restart " + std::to_string(p.restarts);
       if (s.max_restarts) msg += " of " + std::to_string(*s.max_restarts);
-      log(msg + " in " + seconds(s.restart_delay_s));
+      msg += " in " + seconds(delay_s);
+      if (delay_s > s.restart_delay_s) msg += " (backing off: it ended within 1 s of starting " + std::to_string(p.quick_exits) + " times in a row)";
+      log(msg);
       return;
     }
     p.state = State::kDone;

@@ -128,6 +128,34 @@ processes:
   EXPECT_EQ(count_of(c.out, "tick"), 3);
 }
 
+TEST(Supervisor, ACrashLoopBacksOff) {
+  const Graph g = graph_of(R"(
+graph: g
+processes:
+  - {name: crash, command: [/bin/sh, -c, 'echo up; exit 1'], restart: always, restart_delay_s: 0}
+)");
+  RunOptions o;
+  o.duration_s = 3.0;
+  const Captured c = run_captured(g, o);
+  // Without the back-off a 0 s delay restarted hundreds of times in this window.
+  EXPECT_LE(count_of(c.out, "up"), 12) << c.err;
+  EXPECT_GE(count_of(c.out, "up"), 5) << c.err;
+  EXPECT_NE(c.err.find("(backing off: it ended within 1 s of starting 4 times in a row)"), std::string::npos) << c.err;
+}
+
+TEST(Supervisor, AStoppedProcessIsKilledAndItsPolicyApplies) {
+  const Graph g = graph_of(R"(
+graph: g
+processes:
+  - {name: hang, command: [/bin/sh, -c, 'echo pid=$$; kill -STOP $$; echo never'], required: true}
+)");
+  const Captured c = run_captured(g);
+  EXPECT_EQ(c.result.exit_code, 1) << c.err;
+  EXPECT_NE(c.err.find("hang has been stopped (SIGSTOP?) for 3 s: killing it"), std::string::npos) << c.err;
+  EXPECT_EQ(c.result.error, "required process 'hang' failed (killed by SIGKILL)");
+  EXPECT_LT(c.seconds, 6.0);
+}
+
 TEST(Supervisor, ARequiredProcessThatFailsStopsTheGraphAndNamesIt) {
   const Graph g = graph_of(R"(
 graph: g
