@@ -1,6 +1,7 @@
 // Parameter files: the shipped ones load; every kind of bad value is an error naming key and file.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -83,6 +84,14 @@ TEST(Params, InconsistentLengthsAreNamed) {
 TEST(Params, MissingFileAndBrokenYamlAreErrors) {
   EXPECT_THROW(ParamFile::load("/nonexistent/params.yaml"), ParamError);
   EXPECT_THROW(ParamFile::from_string("vehicle: [1, 2", "broken.yaml"), ParamError);
+  // A folder (--config DIR) is named as such, not a stream error without a file name.
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  try {
+    (void)ParamFile::load(dir);
+    FAIL() << "a folder loaded as a parameter file";
+  } catch (const ParamError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a folder, not a parameter file");
+  }
 }
 
 TEST(Params, OverridesChangeExistingKeysOnly) {

@@ -33,15 +33,22 @@ struct Publisher {
   }
 };
 
+// Addresses are checked when the file is read, so a typo fails at start, not after the subscriber wait.
+std::string ipv4(config::Section& s, std::string_view key) {
+  std::string a = s.word(key);
+  if (!proto::parse_ipv4(a)) s.fail(key, "must be an IPv4 address such as 127.0.0.1, got '" + a + "'");
+  return a;
+}
+
 natnet::ClientConfig natnet_config(config::Section s) {
   natnet::ClientConfig c;
-  c.server_address = s.word("server_address");
+  c.server_address = ipv4(s, "server_address");
   c.command_port = static_cast<std::uint16_t>(s.integer_in_range("command_port", 1, 65535));
-  c.local_address = s.word("local_address");
+  c.local_address = ipv4(s, "local_address");
   c.transport = s.choice("transport", {"unicast", "multicast"}) == "multicast" ? natnet::Transport::kMulticast
                                                                              : natnet::Transport::kUnicast;
-  c.multicast_group = s.word("multicast_group");
-  c.multicast_interface = s.word("multicast_interface");
+  c.multicast_group = ipv4(s, "multicast_group");
+  c.multicast_interface = ipv4(s, "multicast_interface");
   c.data_port = static_cast<std::uint16_t>(s.integer_in_range("data_port", 1, 65535));
   c.axis = s.choice("up_axis", {"y", "z"}) == "y" ? natnet::AxisConversion::kYUpToZUp : natnet::AxisConversion::kNone;
   s.finish();
@@ -89,7 +96,7 @@ int run_natnet(service::ServiceContext& ctx, natnet::ClientConfig cfg, mocap_bri
 }
 
 proto::Endpoint vrpn_server(config::Section s) {
-  proto::Endpoint e{s.word("server_address"), static_cast<std::uint16_t>(s.integer_in_range("port", 1, 65535))};
+  proto::Endpoint e{ipv4(s, "server_address"), static_cast<std::uint16_t>(s.integer_in_range("port", 1, 65535))};
   s.finish();
   return e;
 }

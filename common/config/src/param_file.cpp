@@ -182,6 +182,11 @@ void Section::finish() const {
 }
 
 ParamFile ParamFile::load(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ParamError(path.string() + ": is a folder, not a parameter file");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw ParamError(path.string() + ": not a regular file");
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(path.string());
@@ -189,6 +194,8 @@ ParamFile ParamFile::load(const std::filesystem::path& path) {
     throw ParamError(path.string() + ": cannot open the parameter file");
   } catch (const YAML::Exception& e) {
     throw ParamError(path.string() + ": not valid YAML: " + e.what());
+  } catch (const std::exception& e) {  // the stream itself failed (yaml-cpp lets std::ios errors through)
+    throw ParamError(path.string() + ": cannot read the parameter file: " + e.what());
   }
   return ParamFile(root, path.string());
 }
