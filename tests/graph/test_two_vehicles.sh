@@ -24,9 +24,9 @@ start pogo-mocap-bridge --config "$deploy/two_vehicles/mocap_bridge.yaml" --set 
   --set wait_for_subscribers.count=2  # the estimator and the radio bridge: no recorder here
 start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp" --link "2=udp://127.0.0.1:$((crtp + 1))"
 
-"$bin/pogo" mission --domain "$domain" --vehicle 1 --bounces 3 --hover-s 5 --timeout 90 >"$work/mission1.out" 2>"$work/mission1.log" &
+"$bin/pogo" mission --stall 10 --domain "$domain" --vehicle 1 --bounces 3 --hover-s 5 --timeout 90 >"$work/mission1.out" 2>"$work/mission1.log" &
 m1=$!
-"$bin/pogo" mission --domain "$domain" --vehicle 2 --at 0.6,0 --bounces 3 --hover-s 5 --timeout 90 >"$work/mission2.out" 2>"$work/mission2.log" &
+"$bin/pogo" mission --stall 10 --domain "$domain" --vehicle 2 --at 0.6,0 --bounces 3 --hover-s 5 --timeout 90 >"$work/mission2.out" 2>"$work/mission2.log" &
 m2=$!
 wait $m1 || fail "vehicle 1's mission did not complete"
 wait $m2 || fail "vehicle 2's mission did not complete"

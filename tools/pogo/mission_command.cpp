@@ -29,10 +29,8 @@ namespace pogo::cli {
 namespace {
 
 constexpr double kGoalAnswerS = 5.0;
-// Heartbeats come once a second: a service silent for longer than this is dead or stalled.
-constexpr double kHeartbeatLimitS = 2.5;
-// Truth comes at the mocap rate: a second without it means the emulator (or the whole host) stalled.
-constexpr double kTruthLimitS = 1.0;
+// Heartbeats come once a second: a service silent this much longer than the truth limit is dead or stalled.
+constexpr double kHeartbeatMarginS = 1.5;
 // Upright enough to take off: the body axis within 30 degrees of up.
 constexpr double kMinUprightCos = 0.866;
 
@@ -44,6 +42,7 @@ struct MissionArgs {
   int bounces = 5;
   int domain = dds::kDomainFromEnvironment;
   double timeout_s = 120.0;
+  double stall_s = 1.0;  ///< truth this long absent: the graph died or stalled (heartbeats: this + kHeartbeatMarginS)
 };
 
 struct Sample {
@@ -152,12 +151,12 @@ class Flight {
       if (service != graph::kRecorderService) heartbeats_[service] = now;
     }
     for (const auto& [service, at] : heartbeats_) {
-      if (now - at > kHeartbeatLimitS) {
+      if (now - at > a_.stall_s + kHeartbeatMarginS) {
         throw std::runtime_error(service + " has sent no status for " + std::to_string(now - at).substr(0, 4) +
                                  " s: it died or stalled (see the graph's log)");
       }
     }
-    if (last_truth_s_ && now - *last_truth_s_ > kTruthLimitS) {
+    if (last_truth_s_ && now - *last_truth_s_ > a_.stall_s) {
       throw std::runtime_error("no ground truth for " + std::to_string(now - *last_truth_s_).substr(0, 4) +
                                " s: the emulator died or stalled");
     }
@@ -195,8 +194,7 @@ report::EnergyReading meter(const Sample& s) { return {s.t_s, s.energy_sum, s.en
 
 int fly(const MissionArgs& a) {
   dds::Shutdown::install();
-  dds::DdsConfig cfg;
-  cfg.domain_id = a.domain;
+  dds::DdsConfig cfg = dds::tool_config(a.domain);
   dds::Participant participant(cfg);
   Flight f(participant, a);
   const Eigen::Vector3d goal = goal_position(a);
@@ -272,6 +270,10 @@ Runner add_mission_command(CLI::App& app) {
   sub->add_option("--hover-s", a->hover_s, "seconds of steady hover measured")->check(CLI::Range(1.0, 120.0))->capture_default_str();
   sub->add_option("--bounces", a->bounces, "bounces to fly")->check(CLI::Range(1, 100))->capture_default_str();
   sub->add_option("--timeout", a->timeout_s, "give up after S seconds")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--stall", a->stall_s,
+                  "fail when the ground truth stops for S seconds (a service's heartbeat: S + 1.5 s); raise it under a tracer")
+      ->check(CLI::Range(0.2, 60.0))
+      ->capture_default_str();
   sub->add_option("--domain", a->domain, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   return [a] { return fly(*a); };
 }

@@ -123,6 +123,8 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
     return {false, std::move(why)};
   }
   if (g.mode == GoalMode::kEmergencyStop) {
+    // Every e-stop restarts the hold: a goal must come estop_hold_s after the last one, not the first.
+    if (hold_ == Hold::kEmergencyStop) hold_since_ns_ = std::max(hold_since_ns_, g.stamp_ns);
     if (hold_ != Hold::kEmergencyStop) {
       hold_ = Hold::kEmergencyStop;
       hold_since_ns_ = g.stamp_ns;
@@ -261,6 +263,8 @@ Command FlightController::fly(const graph::State& s, StampNs now_ns) {
   Eigen::Vector3d target = g.position_m;
   if (g.mode == GoalMode::kLand) {
     if (s.position_m.z() <= p_.land.landed_height_m) return stop_and_latch(now_ns, s.time, "landed");
+    // Not flown since the last stop (on the ground, on a stand, after an e-stop): nothing to land.
+    if (!airborne_) return stop_and_latch(now_ns, s.time, "land: the vehicle is not flying");
     if (!ramp_) ramp_ = LandRamp{s.time.stamp_ns, s.position_m.z()};
     // The ramp runs on below the ground so that a mass error cannot leave the vehicle hovering short.
     target.z() = ramp_->start_z_m - p_.land.speed_mps * 1e-9 * static_cast<double>(diff_ns(s.time.stamp_ns, ramp_->start_ns));

@@ -48,7 +48,10 @@ TEST(GoalDecision, AGoalHeldByTheEmergencyStopSaysSo) {
   EXPECT_FALSE(held);
   EXPECT_EQ(held.reason, "held by the emergency stop: a goal must be stamped at least safety.estop_hold_s 2 s after it");
   EXPECT_EQ(fc.goal()->mode, GoalMode::kEmergencyStop);
-  EXPECT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + 3 * kS)));
+  // A repeated e-stop restarts the hold.
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, kT0 + 2 * kS)));
+  EXPECT_FALSE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + 3 * kS)));
+  EXPECT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + 4 * kS)));
 }
 
 graph::Goal restored(const Eigen::Vector3d& at, GoalMode mode, std::int64_t stamp_ns) {
@@ -110,6 +113,23 @@ TEST(Regime, EachTransitionIsCountedOnceWithItsReason) {
   ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, lost + 2 * kS)));
   EXPECT_EQ(fc.regime(), Regime::kEmergencyStop);
   EXPECT_EQ(fc.stats().transitions, 4u);
+}
+
+}  // namespace
+}  // namespace pogo::flight_control
+
+namespace pogo::flight_control {
+namespace {
+
+TEST(Land, AVehicleThatIsNotFlyingIsStoppedAtOnce) {
+  FlightController fc(test::shipped(), test::kVehicle);
+  // On the emulator's stand, 0.1 m up, never flown: a landing has nothing to do but stop the motors.
+  ASSERT_TRUE(fc.on_goal(test::goal_at({0.0, 0.0, 0.3}, graph::GoalMode::kLand, test::kT0)));
+  const auto c = fc.on_state(test::state_at({0.0, 0.0, 0.1}, test::kT0 + test::kMs), test::kT0 + test::kMs);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, graph::CommandKind::kStop);
+  EXPECT_EQ(fc.regime(), Regime::kStopped);
+  EXPECT_EQ(fc.regime_reason(), "land: the vehicle is not flying");
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 //
 // Precedence, highest first:
 //   e-stop     kEmergencyStop, latched. Only a hover/bounce/land goal stamped at least estop_hold_s after
-//              the e-stop goal releases it, so a goal publisher that was still repeating the old goal
+//              the latest e-stop goal releases it, so a goal publisher that was still repeating the old goal
 //              cannot undo it; the firmware latches too, so the vehicle must be restarted anyway.
 //   stopped    kStop, latched after landing or after a safe-level period ran out. Only a hover or
 //              bounce goal stamped after the latch releases it: a vehicle that fell does not take off
@@ -17,7 +17,8 @@
 //              do not spin up on the ground at start-up. A good sample inside the safe-level period
 //              resumes flight, with the BHC restarted in HOVER.
 //   land       the height setpoint falls at land.speed_mps from where the vehicle was when the landing
-//              began, at the goal's x and y; at or below landed_height_m: kStop (latched).
+//              began, at the goal's x and y; at or below landed_height_m: kStop (latched). A vehicle not
+//              flown since the last stop (on the ground or a stand, after an e-stop) is stopped at once.
 //   hover / bounce  kFly from the BHC (bounce only in kBounce).
 //
 // A restored goal (GoalOrigin::kRestored: the goal in force before the controller service restarted) is
