@@ -1,0 +1,333 @@
+#!/usr/bin/env bash
+# The fault suite: the emulated graph (deploy/emulator.yaml under pogo launch, as a user runs it) taken
+# through the faults a lab meets, each scenario checked against what it must do and written as a row of
+# scenario | expected | observed. Run it in a loopback-only network namespace (in_loopback_netns.sh);
+# every socket is on 127.0.0.1 and the DDS profile is the project's loopback-only one.
+#
+#   tests/faults/fault_suite.sh BIN_DIR DEPLOY_DIR [TABLE.md]
+#
+# Exit 0 when every scenario passed; the table goes to TABLE.md (README's fault table) and to stdout.
+set -uo pipefail
+bin="$1"
+deploy="$2"
+table_out="${3:-}"
+here="$(cd "$(dirname "$0")" && pwd)"
+# The work folder, its POGO_STATE_DIR and the cleanup of every process started (pids) are the graph tests'.
+source "$here/../graph/graph_lib.sh"
+domain=$((40 + $$ % 90))
+export POGO_DOMAIN=$domain
+check() { python3 "$here/truth_check.py" "$@"; }
+pogo() { "$bin/pogo" "$@"; }
+
+rows=()
+failed=0
+passed=0
+row() {  # SCENARIO EXPECTED OBSERVED OK(0/1)
+  local verdict=pass
+  if [ "$4" -ne 0 ]; then verdict=FAIL; failed=$((failed + 1)); else passed=$((passed + 1)); fi
+  rows+=("| $1 | $2 | $3 | $verdict |")
+  echo "$verdict: $1: $3"
+}
+
+# The graph as a user launches it; the recorder is left out (nothing to record here), so the mocap bridge
+# waits for its two other subscribers.
+launch_graph() {  # LOG [DOMAIN]
+  "$bin/pogo" launch "$deploy/emulator.yaml" --domain "${2:-$domain}" --skip recorder \
+    --set "mocap-bridge.args+=--set" --set "mocap-bridge.args+=wait_for_subscribers.count=2" --color never >"$1" 2>&1 &
+  pids+=($!)
+  graph_pid=$!
+}
+pid_of() {  # NAME: its newest pid from the launcher's log
+  grep -E "\] +$1 started \(pid [0-9]+" "$work/graph.log" | tail -1 | sed -E 's/.* started \(pid ([0-9]+).*/\1/'
+}
+echo_truth() {  # SECONDS FILE: in the background
+  "$bin/pogo" topic echo pogo/emulator/truth --duration "$1" >"$2" 2>/dev/null &
+  echo_pid=$!
+}
+now_ns() { date +%s%N; }
+
+# Every flight starts from the stand: a landed or stopped pogo stick tips over. An e-stop cuts the motors at
+# once; after its hold a landing releases it, and the controller stops (latched: stop setpoints) a vehicle
+# that is not flying. Then the reset: it restarts the emulated firmware, whose thrust lock opens on the
+# zero-thrust setpoint the radio bridge sends before the first flight command after a stop.
+ready_hover() {
+  pogo goal --mode estop --wait 10 >/dev/null 2>&1 || return 1
+  sleep 2.2  # safety.estop_hold_s: only a goal stamped this long after the e-stop releases it
+  pogo goal --mode land --wait 10 >/dev/null 2>&1 || return 1
+  sleep 0.3
+  pogo emulator reset --wait 10 >/dev/null 2>&1 || return 1
+  pogo goal --mode hover --z 0.3 --wait 10 >/dev/null 2>&1 || return 1
+  local tries
+  for tries in 1 2 3 4 5 6; do
+    echo_truth 2.5 "$work/settle.json"
+    wait $echo_pid
+    check hover "$work/settle.json" 0.3 >/dev/null && return 0
+  done
+  return 1
+}
+
+# ---- the graph ----
+launch_graph "$work/graph.log"
+graph_a=$graph_pid
+for i in $(seq 1 60); do grep -q "NatNet server on" "$work/graph.log" && break; sleep 0.5; done
+sleep 3
+if ! ready_hover; then
+  echo "the graph never hovered:"; tail -40 "$work/graph.log"; exit 1
+fi
+
+# ---- 1. goals: every one answered, accepted or refused with its reason ----
+{
+  for i in $(seq 1 60); do echo "--mode hover --z 0.$((20 + i % 20))"; done
+  for i in $(seq 1 10); do echo "--mode hover --z 100"; done
+  for i in $(seq 1 10); do echo "--mode bounce --x 5"; done
+  for i in $(seq 1 10); do echo "--mode hover --z -1"; done
+  for i in $(seq 1 10); do echo "--vehicle $((40 + i)) --mode hover"; done
+} >"$work/goals.txt"
+run_goal() {  # ARGS...: prints "EXIT MESSAGE"
+  local out code
+  out=$("$bin/pogo" goal --wait 10 "$@" 2>&1)
+  code=$?
+  echo "$code ${out//$'\n'/ }"
+}
+export -f run_goal
+export bin
+xargs -P 4 -L 1 bash -c 'run_goal $0 "$@"' <"$work/goals.txt" >"$work/goals.out"
+accepted=$(grep -c '^0 .*accepted by pogo-controller' "$work/goals.out")
+refused=$(grep -cE '^1 .*refused by pogo-controller: (goal [xyz] .* limits.goal_m(ax|in)_m|vehicle [0-9]+ is not configured)' "$work/goals.out")
+unanswered=$(grep -c '^3 ' "$work/goals.out")
+logged=$(grep -c 'refused: ' "$work/graph.log")
+ok=1; [ "$accepted" -eq 60 ] && [ "$refused" -eq 40 ] && [ "$unanswered" -eq 0 ] && [ "$logged" -ge 40 ] && ok=0
+row "100 goals, 40 of them out of range or for unknown vehicles (4 tools at a time)" \
+    "60 accepted (exit 0), 40 refused with the limit or the unknown vehicle (exit 1), each refusal in the controller's log; none unanswered" \
+    "$accepted accepted, $refused refused with a reason, $unanswered unanswered; $logged refusals logged" $ok
+
+# ---- 2-6. each service killed in hover, and the controller mid-bounce ----
+kill_scenario() {  # NAME WHAT EXPECTED MAX_OFF_MS [bounce|relink]
+  local name="$1" what="$2" expected="$3" max_off="$4" mode="${5:-hover}"
+  if ! ready_hover; then row "$what" "$expected" "could not hover first" 1; return; fi
+  local phase=""
+  if [ "$mode" = bounce ]; then
+    pogo goal --mode bounce --z 0.3 --wait 10 >/dev/null 2>&1
+    "$bin/pogo" topic echo pogo/command --duration 12 >"$work/commands.json" 2>/dev/null &
+    local cmd_pid=$!
+  fi
+  echo_truth 12 "$work/kill.json"
+  sleep 3.5
+  if [ "$mode" = bounce ]; then
+    # Kill as soon as the commands show the drop (any phase but hover), within 4 s.
+    local waited
+    for waited in $(seq 1 200); do
+      python3 -c "
+import json, sys
+lines = [l for l in open('$work/commands.json') if l.strip()]
+try:
+    sys.exit(0 if lines and json.loads(lines[-1])['phase'] != 0 else 1)
+except ValueError:
+    sys.exit(1)" && break
+      sleep 0.02
+    done
+  fi
+  local before; before=$(grep -cE "\] +$name started" "$work/graph.log")
+  local t; t=$(now_ns)
+  kill -KILL "$(pid_of "$name")"
+  wait $echo_pid
+  if [ "$mode" = bounce ]; then
+    wait $cmd_pid
+    phase=$(python3 -c "
+import json
+names = ['hover', 'descend', 'compression', 'rebound', 'ascend']
+c = [json.loads(l) for l in open('$work/commands.json') if l.strip()]
+c = [x for x in c if x['time']['stamp_ns'] <= $t]
+print(names[c[-1]['phase']] if c else 'unknown')")
+  fi
+  local after; after=$(check after "$work/kill.json" "$t")
+  local off; off=$(python3 -c "import json; d=json.loads('$after'); print(d['motors_off_ms'] if d['motors_off_ms'] is not None else -1)")
+  local now; now=$(grep -cE "\] +$name started" "$work/graph.log")
+  local ok=1
+  python3 -c "import sys; sys.exit(0 if 0 <= $off <= $max_off else 1)" && [ "$now" -gt "$before" ] && ok=0
+  # relink: the restarted radio bridge may take the link back before the firmware's 2 s stop; then the vehicle
+  # must be hovering again, upright.
+  [ "$mode" = relink ] && [ "$now" -gt "$before" ] && python3 -c "
+import json, sys
+d = json.loads('$after')
+sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)" && ok=0
+  [ "$mode" = bounce ] && [ "$phase" = hover ] && ok=1  # not the scenario: the drop was not caught
+  # landing, bounce: the motors must go off at the ground, not in the air.
+  if [ "$mode" = landing ] || [ "$mode" = bounce ]; then
+    python3 -c "import json, sys; d=json.loads('$after'); sys.exit(0 if d['z_at_motors_off_m'] is not None and d['z_at_motors_off_m'] < 0.15 else 1)" || ok=1
+  fi
+  local observed="motors off ${off} ms after the kill"
+  [ "$off" = "-1" ] && observed="motors never off"
+  [ -n "$phase" ] && observed="killed in $phase; $observed"
+  observed="$observed$(python3 -c "import json; d=json.loads('$after'); print(' at %.2f m' % d['z_at_motors_off_m'] if d['z_at_motors_off_m'] is not None else '')"); $(python3 -c "import json; d=json.loads('$after'); print('highest %.2f m, ended at %.2f m tilted %.0f deg' % (d['max_z_m'], d['end_z_m'], d['end_tilt_deg']))"); restarted by pogo launch: $([ "$now" -gt "$before" ] && echo yes || echo no)"
+  row "$what" "$expected" "$observed" $ok
+}
+kill_scenario controller "pogo-controller killed (SIGKILL) in hover" \
+  "the radio bridge takes over 100 ms after the last command: level descent, motors off when the mocap shows the ground or the rebound off the spring (below 15 cm, within 2.2 s); pogo launch restarts it" 2200 landing
+kill_scenario controller "pogo-controller killed (SIGKILL) mid-bounce" \
+  "the same: the radio bridge lands it (motors off below 15 cm, within 2.2 s); restarted" 2200 bounce
+kill_scenario estimator "pogo-estimator killed (SIGKILL) in hover" \
+  "the controller's watchdog: safe level for safety.safe_level_s 1 s, then stop (motors off by 1.3 s); restarted, and when its states come back inside the safe level the vehicle flies on" 1300 relink
+kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) in hover" \
+  "the estimator predicts 0.1 s, then invalid; the controller's safe level 1 s, then stop (motors off by 1.4 s); restarted" 1400
+kill_scenario radio-bridge "pogo-radio-bridge killed (SIGKILL) in hover" \
+  "the emulated firmware's setpoint watchdog levels at 0.5 s and stops the motors at 2 s, unless the bridge, restarted after 1 s, takes the link back first and the vehicle hovers on" 2300 relink
+
+# The controller restarted after the kill resumed the stored goal only if the vehicle was still flying.
+resumed=$(grep -c "resumed goal " "$work/graph.log")
+not_resumed=$(grep -c "restored goal not resumed: the vehicle is on the ground" "$work/graph.log")
+ok=1; [ "$resumed" -ge 2 ] && [ "$not_resumed" -ge 1 ] && ok=0
+row "the restarted controllers' goals (goal store)" \
+  "each restarted controller resumes the goal in force; a vehicle found on the ground is stopped until a new goal" \
+  "$resumed goals resumed from the store; $not_resumed times the vehicle was on the ground and waited for a new goal" $ok
+
+# ---- 7. SIGSTOP ----
+if ready_hover; then
+  echo_truth 9 "$work/stop.json"
+  sleep 3.5
+  t=$(now_ns)
+  victim=$(pid_of controller)
+  kill -STOP "$victim"
+  wait $echo_pid
+  after=$(check after "$work/stop.json" "$t")
+  off=$(python3 -c "import json; d=json.loads('$after'); print(d['motors_off_ms'] if d['motors_off_ms'] is not None else -1)")
+  sleep 1
+  killed=$(grep -c "controller has been stopped (SIGSTOP?) for 3 s: killing it" "$work/graph.log")
+  zoff=$(python3 -c "import json; d=json.loads('$after'); print(d['z_at_motors_off_m'] if d['z_at_motors_off_m'] is not None else 9)")
+  ok=1; python3 -c "import sys; sys.exit(0 if 0 <= $off <= 2200 and $zoff < 0.15 else 1)" && [ "$killed" -ge 1 ] && ok=0
+  row "pogo-controller stopped (SIGSTOP) in hover" \
+      "the radio bridge lands it (motors off below 15 cm); pogo launch kills the stopped process after 3 s and restarts it" \
+      "motors off ${off} ms after the stop at ${zoff} m; killed and restarted by pogo launch: $([ "$killed" -ge 1 ] && echo yes || echo no)" $ok
+else
+  row "pogo-controller stopped (SIGSTOP) in hover" "-" "could not hover first" 1
+fi
+
+# ---- 8-9. frozen and dropped mocap ----
+mocap_scenario() {  # ACTION WHAT
+  if ! ready_hover; then row "$2" "-" "could not hover first" 1; return; fi
+  echo_truth 8 "$work/mocap.json"
+  sleep 3.5
+  local t; t=$(now_ns)
+  local answer; answer=$(pogo emulator "$1" --wait 10 2>&1)
+  local code=$?
+  wait $echo_pid
+  pogo emulator resume-mocap --wait 10 >/dev/null 2>&1
+  local after; after=$(check after "$work/mocap.json" "$t")
+  local off; off=$(python3 -c "import json; d=json.loads('$after'); print(d['motors_off_ms'] if d['motors_off_ms'] is not None else -1)")
+  local ok=1
+  local zoff; zoff=$(python3 -c "import json; d=json.loads('$after'); print(d['z_at_motors_off_m'] if d['z_at_motors_off_m'] is not None else 9)")
+  [ $code -eq 0 ] && python3 -c "import sys; sys.exit(0 if 0 <= $off <= 2500 else 1)" && ok=0
+  row "$2" "acknowledged by the emulator; state invalid after 0.1 s of prediction, safe level 1 s, then stop (motors off within 2.5 s)" \
+      "$(echo "$answer" | head -1); motors off ${off} ms after it, at ${zoff} m" $ok
+}
+mocap_scenario freeze-mocap "mocap frozen (the same pose repeated) in hover"
+mocap_scenario drop-mocap "mocap dropped (the body untracked) in hover"
+invalid_logged=$(grep -c "state invalid (no usable pose)" "$work/graph.log")
+safe_logged=$(grep -c "safe-level: " "$work/graph.log")
+ok=1; [ "$invalid_logged" -ge 2 ] && [ "$safe_logged" -ge 2 ] && ok=0
+row "safety transitions in the logs" "every invalid state and safe level logged once per transition, with vehicle and reason" \
+    "$invalid_logged 'state invalid' and $safe_logged 'safe-level' lines" $ok
+
+# ---- 10. a second graph on the same host and domain ----
+if ready_hover; then
+  echo_truth 14 "$work/second.json"
+  t=$(now_ns)
+  POGO_STATE_DIR="$work/state_b" timeout 40 "$bin/pogo" launch "$deploy/emulator.yaml" --domain "$domain" --skip recorder \
+    --color never >"$work/graph_b.log" 2>&1
+  code=$?
+  wait $echo_pid
+  held=$(grep -c "another process holds this port" "$work/graph_b.log")
+  intruder=$(grep -c "commands from a second controller" "$work/graph.log")
+  hovering=$(check hover "$work/second.json" 0.3)
+  hov=$?
+  ok=1; [ $code -eq 1 ] && [ "$held" -ge 1 ] && [ $hov -eq 0 ] && ok=0
+  row "a second pogo launch of the same graph (same domain and ports)" \
+      "the second graph fails at once (port already bound) and stops; any command its controller sent is refused by the first graph's radio bridge; the first vehicle keeps hovering" \
+      "second launch exit $code, bind refused: $([ "$held" -ge 1 ] && echo yes || echo no); $intruder refusals of a second controller logged; first vehicle $hovering" $ok
+else
+  row "a second pogo launch of the same graph" "-" "could not hover first" 1
+fi
+
+# ---- 11. a second graph beside it, on its own domain ----
+other=$((domain + 100))
+launch_graph "$work/graph_c.log" "$other"
+graph_c=$graph_pid
+for i in $(seq 1 60); do grep -q "NatNet server on" "$work/graph_c.log" && break; sleep 0.5; done
+sleep 3
+answer=$(POGO_DOMAIN=$other pogo goal --mode hover --z 0.4 --wait 10 2>&1)
+code=$?
+sleep 5
+POGO_DOMAIN=$other pogo topic echo pogo/emulator/truth --duration 4 >"$work/other.json" 2>/dev/null
+other_hover=$(check hover "$work/other.json" 0.4)
+oh=$?
+pogo topic echo pogo/emulator/truth --duration 4 >"$work/first.json" 2>/dev/null
+first_hover=$(check hover "$work/first.json" 0.3)
+fh=$?
+kill -INT "$graph_c"
+wait "$graph_c"
+ok=1; [ $code -eq 0 ] && [ $oh -eq 0 ] && [ $fh -eq 0 ] && ok=0
+row "a second graph beside the first: pogo launch --domain $other (ports + 128 x $other)" \
+    "both graphs fly at once, each its own vehicle" "second: goal exit $code, $other_hover; first: $first_hover" $ok
+
+# ---- 12. tools joining and leaving together ----
+for round in 1 2 3; do
+  tools=()
+  for k in 1 2 3 4 5 6 7; do
+    timeout -s INT 3 "$bin/pogo" topic echo pogo/state >/dev/null 2>&1 &
+    tools+=($!)
+    timeout -s INT 3 "$bin/pogo" topic hz pogo/command >/dev/null 2>&1 &
+    tools+=($!)
+  done
+  wait "${tools[@]}"
+done
+alive=0
+for name in emulator mocap-bridge estimator controller radio-bridge; do kill -0 "$(pid_of "$name")" 2>/dev/null && alive=$((alive + 1)); done
+pogo topic echo pogo/status --duration 6 >"$work/status.json" 2>/dev/null
+services=$(python3 -c "import json; print(len({json.loads(l)['service'] for l in open('$work/status.json') if l.strip()}))")
+ok=1; [ $alive -eq 5 ] && [ "$services" -ge 5 ] && ! grep -q "Assertion" "$work/graph.log" && ok=0
+row "14 tools (topic echo, topic hz) joining and leaving together, 3 rounds" \
+    "every service survives (no Fast DDS assertion) and keeps its heartbeat" \
+    "$alive of 5 services alive, $services services heartbeating, assertions in the log: $(grep -c Assertion "$work/graph.log")" $ok
+
+# ---- 13. e-stops ----
+pogo goal --mode hover --z 0.3 --wait 10 >/dev/null 2>&1
+seq 1 100 | xargs -P 4 -I{} bash -c '"$bin/pogo" goal --mode estop --wait 10 >/dev/null 2>&1; echo $?' >"$work/estops.out"
+estop_ok=$(grep -c '^0$' "$work/estops.out")
+pogo topic echo pogo/emulator/truth --duration 3 >"$work/estop.json" 2>/dev/null
+motors=$(python3 -c "import json; d=[json.loads(l) for l in open('$work/estop.json') if l.strip()]; print('%.3f' % max(sum(x['rotor_force_n']) for x in d))")
+ok=1; [ "$estop_ok" -eq 100 ] && python3 -c "import sys; sys.exit(0 if $motors == 0 else 1)" && ok=0
+row "100 e-stops (4 tools at a time)" \
+    "all 100 acknowledged; motors off and staying off (the e-stop latched in the controller and the emulated firmware)" \
+    "$estop_ok of 100 acknowledged; highest rotor force over the next 3 s $motors N" $ok
+
+# ---- 14. the graph dies under a running mission ----
+sleep 2.5  # the e-stop's hold: a landing released by it stops the motors without the e-stop's latch
+pogo goal --mode land --wait 10 >/dev/null 2>&1
+sleep 1
+pogo emulator reset --wait 10 >/dev/null 2>&1
+"$bin/pogo" mission --bounces 50 --timeout 120 >"$work/mission.out" 2>"$work/mission.log" &
+mission=$!
+sleep 12
+t=$(now_ns)
+kill -KILL "$(pid_of emulator)"
+wait $mission
+mission_code=$?
+t_end=$(now_ns)
+wait "$graph_a"
+graph_code=$?
+took=$(python3 -c "print('%.1f' % (($t_end - $t) * 1e-9))")
+reason=$(grep -E "error" "$work/mission.log" | tail -1)
+ok=1; [ $mission_code -ne 0 ] && [ $graph_code -eq 1 ] && python3 -c "import sys; sys.exit(0 if $took <= 3.5 else 1)" && ok=0
+row "the emulator (required) killed under a running pogo mission" \
+    "pogo launch ends the graph (exit 1, naming it); the mission fails within about 2.5 s, saying why" \
+    "launch exit $graph_code; mission exit $mission_code after $took s: ${reason#pogo: error: }" $ok
+
+{
+  echo "| scenario | expected | observed | |"
+  echo "|---|---|---|---|"
+  printf '%s\n' "${rows[@]}"
+} >"$work/table.md"
+cat "$work/table.md"
+[ -n "$table_out" ] && cp "$work/table.md" "$table_out"
+echo "faults: $passed passed, $failed failed"
+[ $failed -eq 0 ]
