@@ -6,7 +6,6 @@
 // timeout makes the core stand in with its safe action when states stop coming. Every change of a
 // vehicle's regime (flying, safe level, stopped, e-stop) is logged once with its reason.
 #include <map>
-#include <set>
 
 #include "goal_store.hpp"
 #include "pogo/dds/graph_clock.hpp"
@@ -108,7 +107,7 @@ class Controllers {
       if (!d) return {false, d.reason};
       publish_in_force(*g);
       persist(now_ns);
-      log_transitions(now_ns);
+      log_transitions();
       return {true, "in force"};
     });
     if (!answer.accepted) ++ctx_.status.rejected;
@@ -138,7 +137,7 @@ class Controllers {
 
   void tick(std::int64_t now_ns) {
     for (auto& [id, c] : controllers_) publish(c.tick(now_ns), now_ns);
-    log_transitions(now_ns);
+    log_transitions();
     if (now_ns - last_persist_ns_ >= kStoreRefreshNs) persist(now_ns);
     ctx_.status.write_failures = commands_.failures() + in_force_.failures() + replies_.failures();
   }
@@ -171,7 +170,7 @@ class Controllers {
     }
   }
 
-  void log_transitions(std::int64_t) {
+  void log_transitions() {
     for (auto& [id, c] : controllers_) {
       auto& seen = transitions_[id];
       if (c.stats().transitions == seen) continue;
