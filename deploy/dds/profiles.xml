@@ -56,7 +56,7 @@
       <builtin>
         <!-- A new participant announces itself 40 times at 50 ms (default 5 at 100 ms): with the default, a
              participant started into a running graph was matched ~1.8 s after it started (the recorder missed its
-             first ~110 poses); with this ~0.2-0.6 s (/work/notes/discovery_probe.sh). -->
+             first ~110 poses); with this ~0.2-0.6 s. -->
         <discovery_config>
           <initialAnnouncements><count>40</count><period><sec>0</sec><nanosec>50000000</nanosec></period></initialAnnouncements>
         </discovery_config>
@@ -94,7 +94,7 @@
       <builtin>
         <!-- A new participant announces itself 40 times at 50 ms (default 5 at 100 ms): with the default, a
              participant started into a running graph was matched ~1.8 s after it started (the recorder missed its
-             first ~110 poses); with this ~0.2-0.6 s (/work/notes/discovery_probe.sh). -->
+             first ~110 poses); with this ~0.2-0.6 s. -->
         <discovery_config>
           <leaseDuration><sec>600</sec></leaseDuration>
           <initialAnnouncements><count>40</count><period><sec>0</sec><nanosec>50000000</nanosec></period></initialAnnouncements>
