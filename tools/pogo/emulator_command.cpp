@@ -3,7 +3,6 @@
 
 #include "commands.hpp"
 #include "pogo/dds/endpoints.hpp"
-#include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/msg/EmulatorControlPubSubTypes.h"
 #include "request_client.hpp"
@@ -39,7 +38,6 @@ Runner add_emulator_command(CLI::App& app) {
     dds::Shutdown::install();
     msg::EmulatorControl c;
     c.vehicle_id(static_cast<std::uint16_t>(a->vehicle));
-    c.stamp_ns(dds::graph_now_ns());
     c.action(a->action == "reset"          ? msg::EMULATOR_RESET
              : a->action == "push"         ? msg::EMULATOR_PUSH
              : a->action == "freeze-mocap" ? msg::EMULATOR_FREEZE_MOCAP
@@ -49,14 +47,9 @@ Runner add_emulator_command(CLI::App& app) {
       c.delta_v_mps()[static_cast<std::size_t>(i)] = a->dv[static_cast<std::size_t>(i)];
       c.delta_w_radps()[static_cast<std::size_t>(i)] = a->dw[static_cast<std::size_t>(i)];
     }
-    c.request_id(new_request_id());
-    c.requester(requester_name("pogo emulator"));
-    dds::DdsConfig cfg = dds::tool_config(a->domain);
-    dds::Participant participant(cfg);
-    dds::Writer<msg::EmulatorControlPubSubType> writer(participant, std::string(dds::kEmulatorControlTopic.name),
-                                                       std::string(dds::kEmulatorControlTopic.profile));
-    RequestClient client(participant);
-    const RequestOutcome r = client.request(writer, c, c.request_id(), a->wait_s);
+    dds::Participant participant(dds::tool_config(a->domain));
+    EmulatorRequester emulator(participant, "pogo emulator");
+    const RequestOutcome r = emulator.ask(c, a->wait_s);
     const std::string what = "emulator: " + a->action + " vehicle " + std::to_string(a->vehicle);
     (r.kind == RequestOutcome::Kind::kAccepted ? std::cout : std::cerr) << r.describe(what) << "\n";
     return r.exit_code();

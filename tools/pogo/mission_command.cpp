@@ -79,14 +79,9 @@ class Flight {
               << " deg from up): resetting the emulator\n";
     msg::EmulatorControl c;
     c.vehicle_id(static_cast<std::uint16_t>(a_.vehicle));
-    c.stamp_ns(dds::graph_now_ns());
     c.action(msg::EMULATOR_RESET);
-    c.request_id(new_request_id());
-    c.requester(requester_name("pogo mission"));
-    dds::Writer<msg::EmulatorControlPubSubType> w(participant_, std::string(dds::kEmulatorControlTopic.name),
-                                                  std::string(dds::kEmulatorControlTopic.profile));
-    RequestClient client(participant_);
-    const RequestOutcome r = client.request(w, c, c.request_id(), kGoalAnswerS);
+    EmulatorRequester emulator(participant_, "pogo mission");
+    const RequestOutcome r = emulator.ask(c, kGoalAnswerS);
     if (r.kind != RequestOutcome::Kind::kAccepted) {
       throw std::runtime_error("the vehicle cannot fly (on its side) and " + r.describe("the emulator reset"));
     }

@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "pogo/dds/graph_clock.hpp"
 #include "pogo/service/convert.hpp"
 
 namespace pogo::cli {
@@ -53,6 +54,18 @@ RequestOutcome GoalRequester::ask(graph::Goal goal, double timeout_s) {
   goal.requester = requester_;
   goal.origin = graph::GoalOrigin::kRequested;
   return client_.request(writer_, service::to_msg(goal), goal.request_id, timeout_s);
+}
+
+EmulatorRequester::EmulatorRequester(dds::Participant& participant, std::string tool)
+    : requester_(requester_name(tool)),
+      writer_(participant, std::string(dds::kEmulatorControlTopic.name), std::string(dds::kEmulatorControlTopic.profile)),
+      client_(participant) {}
+
+RequestOutcome EmulatorRequester::ask(msg::EmulatorControl control, double timeout_s) {
+  control.stamp_ns(dds::graph_now_ns());
+  control.request_id(new_request_id());
+  control.requester(requester_);
+  return client_.request(writer_, control, control.request_id(), timeout_s);
 }
 
 std::optional<RequestOutcome> RequestClient::take_answer(std::uint64_t request_id) {

@@ -9,13 +9,13 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/graph/samples.hpp"
 #include "pogo/msg/CommandReplyPubSubTypes.h"
+#include "pogo/msg/EmulatorControlPubSubTypes.h"
 #include "pogo/msg/GoalPubSubTypes.h"
 
 namespace pogo::cli {
@@ -87,4 +87,17 @@ class GoalRequester {
   dds::Writer<msg::GoalPubSubType> writer_;
   RequestClient client_;
 };
+/// Asks the emulator for controls (pogo emulator, pogo mission): each gets a fresh request id, the tool's name
+/// and a stamp, and ask() returns the emulator's answer.
+class EmulatorRequester {
+ public:
+  EmulatorRequester(dds::Participant& participant, std::string tool);
+  RequestOutcome ask(msg::EmulatorControl control, double timeout_s);
+
+ private:
+  std::string requester_;
+  dds::Writer<msg::EmulatorControlPubSubType> writer_;
+  RequestClient client_;
+};
+
 }  // namespace pogo::cli
