@@ -151,11 +151,18 @@ print(names[c[-1]['phase']] if c else 'unknown')")
 import json, sys
 d = json.loads('$after')
 sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)" && ok=0
-  [ "$mode" = bounce ] && [ "$phase" = hover ] && ok=1  # not the scenario: the drop was not caught
   # landing, bounce: the motors must go off at the ground, not in the air.
   if [ "$mode" = landing ] || [ "$mode" = bounce ]; then
     python3 -c "import json, sys; d=json.loads('$after'); sys.exit(0 if d['z_at_motors_off_m'] is not None and d['z_at_motors_off_m'] < 0.15 else 1)" || ok=1
   fi
+  # bounce: killed high in the ascent, the vehicle may still be airborne under the radio bridge's descent when the
+  # restarted controller resumes its goal from the goal store; then it must fly on, upright at the goal, without
+  # the motors ever stopping in the air.
+  [ "$mode" = bounce ] && [ "$off" = "-1" ] && [ "$now" -gt "$before" ] && python3 -c "
+import json, sys
+d = json.loads('$after')
+sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)" && ok=0
+  [ "$mode" = bounce ] && [ "$phase" = hover ] && ok=1  # not the scenario: the drop was not caught
   local observed="motors off ${off} ms after the kill"
   [ "$off" = "-1" ] && observed="motors never off"
   [ -n "$phase" ] && observed="killed in $phase; $observed"
@@ -165,7 +172,7 @@ sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)"
 kill_scenario controller "pogo-controller killed (SIGKILL) in hover" \
   "the radio bridge takes over 100 ms after the last command: level descent, motors off when the mocap shows the ground or the rebound off the spring (below 15 cm, within 2.2 s); pogo launch restarts it" 2200 landing
 kill_scenario controller "pogo-controller killed (SIGKILL) mid-bounce" \
-  "the same: the radio bridge lands it (motors off below 15 cm, within 2.2 s); restarted" 2200 bounce
+  "the same: the radio bridge lands it (motors off below 15 cm, within 2.2 s), unless the restarted controller resumes the goal while the vehicle is still airborne and it flies on upright at the goal; restarted" 2200 bounce
 kill_scenario estimator "pogo-estimator killed (SIGKILL) in hover" \
   "the controller's watchdog: safe level for safety.safe_level_s 1 s, then stop (motors off by 1.3 s); restarted, and when its states come back inside the safe level the vehicle flies on" 1300 relink
 kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) in hover" \
