@@ -1,15 +1,23 @@
-# All topics of the process graph: OMG IDL 4 compiled by fastddsgen at build time into pogo_msgs.
+# All topics of the process graph: OMG IDL 4, the one source of every topic type. fastddsgen compiles them into
+# pogo_msgs; idl/codegen/generate.py derives the rest (the cores' plain samples, the converters, JSON, the typed
+# topic table of topics.txt). Adding a topic: its .idl file here, one line in topics.txt.
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(POGO_IDL_FILES Common MocapPose VehicleState ControlCommand Goal RadioLinkStatus EmulatorTruth EmulatorControl
-    ServiceStatus CommandReply)
-set(gen_dir ${CMAKE_BINARY_DIR}/idl_gen/pogo/msg)
+file(GLOB idl_paths CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.idl)
+set(POGO_IDL_FILES)
+foreach(path ${idl_paths})
+  get_filename_component(name ${path} NAME_WE)
+  list(APPEND POGO_IDL_FILES ${name})
+endforeach()
+set(POGO_IDL_FILES ${POGO_IDL_FILES} PARENT_SCOPE)
+set(gen_root ${CMAKE_BINARY_DIR}/idl_gen)
+set(gen_dir ${gen_root}/pogo/msg)
 set(gen_sources)
-set(idl_paths)
 foreach(name ${POGO_IDL_FILES})
-  list(APPEND idl_paths ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
   list(APPEND gen_sources ${gen_dir}/${name}.cxx ${gen_dir}/${name}PubSubTypes.cxx)
 endforeach()
 add_custom_command(
@@ -23,8 +31,39 @@ add_custom_command(
 add_library(pogo_msgs ${gen_sources})
 # Generated code: not ours to warn about.
 target_compile_options(pogo_msgs PRIVATE -w)
-target_include_directories(pogo_msgs SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/idl_gen)
+target_include_directories(pogo_msgs SYSTEM PUBLIC ${gen_root})
 target_link_libraries(pogo_msgs PUBLIC fastcdr fastrtps)
+
+# What generate.py derives. The plain samples go to their own folder: the cores' include path holds no DDS header.
+set(POGO_PLAIN_INCLUDE_DIR ${CMAKE_BINARY_DIR}/idl_plain PARENT_SCOPE)
+set(codegen_dir ${CMAKE_CURRENT_SOURCE_DIR}/codegen)
+set(codegen_outputs ${CMAKE_BINARY_DIR}/idl_plain/pogo/graph/samples.hpp ${gen_root}/pogo/msg/convert.hpp
+    ${gen_root}/pogo/msg/convert.cpp ${gen_root}/pogo/msg/json.hpp ${gen_root}/pogo/msg/json.cpp
+    ${gen_root}/pogo/dds/topics.hpp ${gen_root}/pogo/msg/examples.hpp ${gen_root}/pogo/msg/examples.cpp)
+add_custom_command(
+  OUTPUT ${codegen_outputs}
+  COMMAND ${Python3_EXECUTABLE} ${codegen_dir}/generate.py --idl ${CMAKE_CURRENT_SOURCE_DIR}
+          --topics ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt --plain-out ${CMAKE_BINARY_DIR}/idl_plain --out ${gen_root}
+  DEPENDS ${idl_paths} ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt ${codegen_dir}/generate.py ${codegen_dir}/idl_model.py ${codegen_dir}/emit_examples.py
+  COMMENT "generate.py: the plain samples, converters, JSON and topic table from idl/"
+  VERBATIM)
+add_custom_target(pogo_idl_generated DEPENDS ${codegen_outputs})
+add_dependencies(pogo_msgs pogo_idl_generated)
+
+# Between the plain samples and the wire types, and the wire types as JSON: for mains and tools.
+add_library(pogo_msgs_convert ${gen_root}/pogo/msg/convert.cpp ${gen_root}/pogo/msg/json.cpp)
+target_link_libraries(pogo_msgs_convert PUBLIC pogo_msgs pogo_graph_types nlohmann_json::nlohmann_json)
+
+# For tests of the wire (interop, raw endpoints): a sample of every type, and its reference JSON.
+add_library(pogo_msgs_examples ${gen_root}/pogo/msg/examples.cpp)
+target_link_libraries(pogo_msgs_examples PUBLIC pogo_msgs)
+
+add_executable(pogo_msgs_convert_tests test/test_convert.cpp test/test_json.cpp)
+target_link_libraries(pogo_msgs_convert_tests PRIVATE pogo_msgs_convert GTest::gtest_main)
+gtest_discover_tests(pogo_msgs_convert_tests DISCOVERY_TIMEOUT 60)
+
+# The generators on fixtures (what they accept, what they refuse, the code they emit compiles and behaves).
+add_test(NAME pogo_idl_codegen_tests COMMAND ${Python3_EXECUTABLE} ${codegen_dir}/test/test_codegen.py)
 
 # The same files as self-contained IDL texts for recordings (MCAP "omgidl" schemas); links no DDS.
 add_subdirectory(schemas)

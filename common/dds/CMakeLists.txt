@@ -7,12 +7,12 @@ target_compile_definitions(pogo_dds PRIVATE POGO_DEFAULT_DDS_PROFILES="${CMAKE_S
 
 # Key hashes against the generated types and the deadline arithmetic: no participants, plain unit tests.
 add_executable(pogo_dds_key_tests test/test_raw_key.cpp test/test_deadline_monitor.cpp)
-target_link_libraries(pogo_dds_key_tests PRIVATE pogo_dds GTest::gtest_main)
+target_link_libraries(pogo_dds_key_tests PRIVATE pogo_dds pogo_msgs_examples GTest::gtest_main)
 target_compile_definitions(pogo_dds_key_tests PRIVATE POGO_IDL_DIR="${CMAKE_SOURCE_DIR}/idl")
 gtest_discover_tests(pogo_dds_key_tests DISCOVERY_TIMEOUT 60)
 
 # test_raw_writer.cpp before test_dds.cpp: the latter's last test requests the process-wide shutdown.
 add_executable(pogo_dds_tests test/test_raw_writer.cpp test/test_dds.cpp)
-target_link_libraries(pogo_dds_tests PRIVATE pogo_dds GTest::gtest_main)
+target_link_libraries(pogo_dds_tests PRIVATE pogo_dds pogo_msgs_examples GTest::gtest_main)
 target_compile_definitions(pogo_dds_tests PRIVATE POGO_IDL_DIR="${CMAKE_SOURCE_DIR}/idl")
 pogo_add_network_test(pogo_dds_tests)

@@ -3,7 +3,7 @@
      builtin transports off, shared memory plus UDPv4 bound to 127.0.0.1 only, 127.0.0.1 as the initial peer
      and as the metatraffic and default unicast locator, so nothing is multicast and nothing leaves loopback.
      For a graph spread over hosts, copy this file, whitelist the lab interface and list the peers (or a
-     Discovery Server), and point POGO_DDS_PROFILES (or the services' dds.profiles key) at the copy.
+     Discovery Server), and point POGO_DDS_PROFILES (or each service's --dds-profiles option) at the copy.
 
      What carries the samples: UDPv4 on 127.0.0.1. The default unicast locator makes each participant
      announce that locator only, so the SHM transport is registered but carries nothing. Left so on

@@ -1,4 +1,5 @@
 #include "goal_store.hpp"
+#include "pogo/graph/goal_modes.hpp"
 
 #include <unistd.h>
 
@@ -33,9 +34,7 @@ std::string quoted(const std::string& s) {
 }
 
 proto::Result<graph::GoalMode> mode_of(const std::string& name) {
-  for (const auto m : {graph::GoalMode::kHover, graph::GoalMode::kBounce, graph::GoalMode::kLand, graph::GoalMode::kEmergencyStop}) {
-    if (name == graph::goal_mode_name(m)) return m;
-  }
+  if (const auto m = graph::goal_mode_of(name)) return *m;
   return make_error(Errc::kBadValue, "unknown mode '" + name + "'");
 }
 

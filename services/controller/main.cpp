@@ -17,10 +17,11 @@
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/GoalPubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 #include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/replies.hpp"
 #include "pogo/service/service.hpp"
+#include "pogo/graph/goal_modes.hpp"
 
 namespace {
 
@@ -39,8 +40,8 @@ std::string id_list(const std::vector<std::uint16_t>& ids) {
 
 std::string describe(const pogo::msg::Goal& m) {
   char b[160];
-  std::snprintf(b, sizeof(b), "goal %s (%.2f, %.2f, %.2f)", pogo::graph::goal_mode_name(static_cast<pogo::graph::GoalMode>(m.mode())),
-                m.x_m(), m.y_m(), m.z_m());
+  std::snprintf(b, sizeof(b), "goal %s (%.2f, %.2f, %.2f)", pogo::graph::goal_mode_name(static_cast<pogo::graph::GoalMode>(m.mode())).data(),
+                m.position_m().x(), m.position_m().y(), m.position_m().z());
   return b;
 }
 
@@ -50,8 +51,8 @@ class Controllers {
       : ctx_(ctx),
         params_(params),
         store_path_(pogo::controller::goal_store_path(params.goal_store.path, ctx.domain_id)),
-        commands_(ctx.participant, std::string(dds::kCommandTopic.name), std::string(dds::kCommandTopic.profile)),
-        in_force_(ctx.participant, std::string(dds::kGoalTopic.name), std::string(dds::kGoalTopic.profile)),
+        commands_(ctx.participant, dds::kCommandTopic),
+        in_force_(ctx.participant, dds::kGoalTopic),
         replies_(ctx.participant, ctx.name, ctx.log) {
     pogo::service::require_instances(params.vehicle_ids.size(), commands_.max_instances(), "vehicles.ids");
     for (const auto id : params.vehicle_ids) {
@@ -87,7 +88,7 @@ class Controllers {
         continue;
       }
       publish_in_force(g);
-      ctx_.log->info("vehicle {}: resumed {} from {} (stored {:.1f} s ago)", id, describe(pogo::service::to_msg(g)), g.requester, age_s);
+      ctx_.log->info("vehicle {}: resumed {} from {} (stored {:.1f} s ago)", id, describe(pogo::msg::to_msg(g)), g.requester, age_s);
     }
     persist(now_ns);
   }
@@ -100,7 +101,7 @@ class Controllers {
         return {false, "vehicle " + std::to_string(m.vehicle_id()) + " is not configured (vehicles.ids " +
                            id_list(params_.vehicle_ids) + ")"};
       }
-      auto g = pogo::service::from_msg(m);
+      auto g = pogo::msg::from_msg(m);
       if (!g) return {false, "the goal has a non-finite number or an unknown mode or origin"};
       g->origin = pogo::graph::GoalOrigin::kRequested;
       const auto d = it->second.on_goal(*g);
@@ -123,7 +124,7 @@ class Controllers {
       }
       return;
     }
-    const auto s = pogo::service::from_msg(m);
+    const auto s = pogo::msg::from_msg(m);
     if (!s) {
       ++ctx_.status.rejected;
       if (bad_state_log_.allow(now_ns)) {
@@ -143,9 +144,9 @@ class Controllers {
   }
 
  private:
-  void publish(const std::optional<pogo::graph::Command>& c, std::int64_t now_ns) {
+  void publish(const std::optional<pogo::graph::ControlCommand>& c, std::int64_t now_ns) {
     if (!c) return;
-    if (commands_.write(pogo::service::to_msg(*c))) {
+    if (commands_.write(pogo::msg::to_msg(*c))) {
       ++ctx_.status.samples_out;
     } else if (write_log_.allow(now_ns)) {
       ctx_.log->error("vehicle {}: a command could not be written ({} more since the last report)", c->vehicle_id,
@@ -154,7 +155,7 @@ class Controllers {
   }
 
   void publish_in_force(const pogo::graph::Goal& g) {
-    if (!in_force_.write(pogo::service::to_msg(g))) ctx_.log->error("vehicle {}: the goal in force could not be published", g.vehicle_id);
+    if (!in_force_.write(pogo::msg::to_msg(g))) ctx_.log->error("vehicle {}: the goal in force could not be published", g.vehicle_id);
   }
 
   void persist(std::int64_t now_ns) {
@@ -195,10 +196,8 @@ class Controllers {
 
 int run(pogo::service::ServiceContext& ctx) {
   const fc::Params params = fc::load_params(ctx.params);
-  dds::Reader<pogo::msg::VehicleStatePubSubType> states(ctx.participant, std::string(dds::kStateTopic.name),
-                                                        std::string(dds::kStateTopic.profile));
-  dds::Reader<pogo::msg::GoalPubSubType> requests(ctx.participant, std::string(dds::kGoalRequestTopic.name),
-                                                  std::string(dds::kGoalRequestTopic.profile));
+  dds::Reader<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
+  dds::Reader<pogo::msg::GoalPubSubType> requests(ctx.participant, dds::kGoalRequestTopic);
   Controllers controllers(ctx, params);
   controllers.restore(dds::graph_now_ns());
 

@@ -19,6 +19,7 @@
 #include "pogo/emulator/vehicle_sim.hpp"
 #include "pogo/msg/EmulatorControlPubSubTypes.h"
 #include "pogo/msg/EmulatorTruthPubSubTypes.h"
+#include "pogo/msg/convert.hpp"
 #include "pogo/natnet/server.hpp"
 #include "pogo/protocols/sockets.hpp"
 #include "pogo/service/replies.hpp"
@@ -40,34 +41,6 @@ struct Vehicle {
   emu::VehicleSim sim;
   pogo::proto::UdpSocket crtp;
 };
-
-pogo::msg::EmulatorTruth to_msg(const emu::VehicleTruth& t) {
-  pogo::msg::EmulatorTruth m;
-  m.vehicle_id(t.vehicle_id);
-  m.stamp_ns(t.stamp_ns);
-  const auto& s = t.state;
-  m.position_m().x(s.position_m.x());
-  m.position_m().y(s.position_m.y());
-  m.position_m().z(s.position_m.z());
-  m.velocity_mps().x(s.velocity_mps.x());
-  m.velocity_mps().y(s.velocity_mps.y());
-  m.velocity_mps().z(s.velocity_mps.z());
-  m.attitude().x(s.attitude.x());
-  m.attitude().y(s.attitude.y());
-  m.attitude().z(s.attitude.z());
-  m.attitude().w(s.attitude.w());
-  m.angular_velocity_radps().x(s.angular_velocity_radps.x());
-  m.angular_velocity_radps().y(s.angular_velocity_radps.y());
-  m.angular_velocity_radps().z(s.angular_velocity_radps.z());
-  m.contact(t.contact);
-  m.spring_length_m(t.spring_length_m);
-  m.spring_force_n(t.spring_force_n);
-  for (int i = 0; i < 4; ++i) m.rotor_force_n()[static_cast<std::size_t>(i)] = t.rotor_force_n[i];
-  m.energy_sum_ns(t.energy_sum_ns);
-  m.energy_norm_ns(t.energy_norm_ns);
-  m.touchdowns(static_cast<std::uint32_t>(t.touchdowns));
-  return m;
-}
 
 const char* action_name(pogo::msg::EmulatorAction a) {
   switch (a) {
@@ -131,10 +104,8 @@ int run(pogo::service::ServiceContext& ctx) {
   server->set_model_def(emu::model_def(params));
   ctx.log->info("NatNet server on {}:{}", g_natnet_address, server->command_port());
 
-  dds::Writer<pogo::msg::EmulatorTruthPubSubType> truth(ctx.participant, std::string(dds::kTruthTopic.name),
-                                                        std::string(dds::kTruthTopic.profile));
-  dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, std::string(dds::kEmulatorControlTopic.name),
-                                                            std::string(dds::kEmulatorControlTopic.profile));
+  dds::Writer<pogo::msg::EmulatorTruthPubSubType> truth(ctx.participant, dds::kTruthTopic);
+  dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, dds::kEmulatorControlTopic);
   pogo::service::Replier replies(ctx.participant, ctx.name, ctx.log);
   pogo::service::require_instances(vehicles.size(), truth.max_instances(), "vehicles.count");
   std::vector<pollfd> fds;
@@ -168,7 +139,7 @@ int run(pogo::service::ServiceContext& ctx) {
     for (const auto& frame : mocap.frames_due(now)) {
       if (auto s = server->publish(frame, now_s); !s) ctx.status.error("NatNet: " + s.error().message);
       ++ctx.status.samples_out;
-      for (const auto& t : truths) truth.write(to_msg(t));
+      for (const auto& t : truths) truth.write(pogo::msg::to_msg(emu::truth_sample(t)));
     }
     if (now - last_natnet_poll_ns >= kNatNetPollPeriodNs) {
       if (auto polled = server->poll(now_s, 0); !polled) ctx.status.error("NatNet: " + polled.error().message);

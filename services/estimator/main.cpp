@@ -11,7 +11,7 @@
 #include "pogo/estimation/params.hpp"
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 #include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/service.hpp"
 #include "pogo/graph/service_names.hpp"
@@ -31,15 +31,13 @@ int run(pogo::service::ServiceContext& ctx) {
   const auto params = pogo::estimation::load_estimator_params(root.section("estimator"));
   root.finish();
   pogo::estimation::Estimator estimator(params);
-  dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, std::string(dds::kPoseTopic.name),
-                                                    std::string(dds::kPoseTopic.profile));
-  dds::Writer<pogo::msg::VehicleStatePubSubType> states(ctx.participant, std::string(dds::kStateTopic.name),
-                                                        std::string(dds::kStateTopic.profile));
+  dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, dds::kPoseTopic);
+  dds::Writer<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
   pogo::service::require_instances(static_cast<std::size_t>(params.max_vehicles), states.max_instances(), "estimator.max_vehicles");
   std::map<pogo::graph::VehicleId, pogo::graph::StateValidity> validity;
   pogo::service::RateLimiter write_log, refused_log;
   std::uint64_t decode_refused = 0, core_refused_seen = 0;
-  const auto publish = [&](const pogo::graph::State& s) {
+  const auto publish = [&](const pogo::graph::VehicleState& s) {
     // Each change of a vehicle's validity is a safety transition: logged once, with what it means.
     const auto [it, fresh] = validity.try_emplace(s.vehicle_id, s.validity);
     if (fresh || it->second != s.validity) {
@@ -53,7 +51,7 @@ int run(pogo::service::ServiceContext& ctx) {
         ctx.log->warn("vehicle {}: state invalid (no usable pose): the controller must not fly on it", s.vehicle_id);
       }
     }
-    if (states.write(pogo::service::to_msg(s))) {
+    if (states.write(pogo::msg::to_msg(s))) {
       ++ctx.status.samples_out;
     } else if (write_log.allow(s.time.stamp_ns)) {
       ctx.log->error("vehicle {}: a state could not be written ({} more since the last report)", s.vehicle_id, write_log.suppressed());
@@ -83,7 +81,7 @@ int run(pogo::service::ServiceContext& ctx) {
   while (trigger.wait(until_next_look_s()) != dds::Trigger::Wake::kShutdown) {
     for (const auto& m : poses.take_all()) {
       ++ctx.status.samples_in;
-      const auto p = pogo::service::from_msg(m);
+      const auto p = pogo::msg::from_msg(m);
       if (!p) {
         ++decode_refused;
         continue;

@@ -10,7 +10,7 @@
 #include "pogo/mocap_bridge/pose_mapper.hpp"
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/natnet/client.hpp"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 #include "pogo/service/service.hpp"
 #include "pogo/vrpn/tracker_client.hpp"
 #include "pogo/graph/service_names.hpp"
@@ -26,9 +26,9 @@ double steady_s() {
 struct Publisher {
   pogo::dds::Writer<msg::MocapPosePubSubType> writer;
   service::StatusReporter& status;
-  void publish(const std::vector<graph::Pose>& poses) {
+  void publish(const std::vector<graph::MocapPose>& poses) {
     for (const auto& p : poses) {
-      if (writer.write(service::to_msg(p))) ++status.samples_out;
+      if (writer.write(msg::to_msg(p))) ++status.samples_out;
     }
   }
 };
@@ -166,8 +166,7 @@ int run(service::ServiceContext& ctx) {
   const auto want = static_cast<std::size_t>(wait.integer_in_range("count", 0, 64));
   const double wait_s = wait.in_range("timeout_s", 0.0, 60.0);
   wait.finish();
-  Publisher out{pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, std::string(pogo::dds::kPoseTopic.name),
-                                                      std::string(pogo::dds::kPoseTopic.profile)),
+  Publisher out{pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, pogo::dds::kPoseTopic),
                 ctx.status};
   // Both sections are validated whichever source is chosen, so that switching is an edit of one key.
   const natnet::ClientConfig natnet = natnet_config(root.section("natnet"));

@@ -18,7 +18,7 @@
 #include "pogo/radio_bridge/command_owner.hpp"
 #include "pogo/radio_bridge/params.hpp"
 #include "pogo/radio_bridge/radio_bridge.hpp"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 #include "pogo/service/hop_trace.hpp"
 #include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/service.hpp"
@@ -80,12 +80,9 @@ int run(pogo::service::ServiceContext& ctx) {
                              rb::CommandOwner(static_cast<std::int64_t>(params.owner_release_s * 1e9)), 0, {}, 0, 0,
                              pogo::service::RateLimiter(), pogo::service::RateLimiter()});
   }
-  dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, std::string(dds::kCommandTopic.name),
-                                                            std::string(dds::kCommandTopic.profile));
-  dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, std::string(dds::kPoseTopic.name),
-                                                    std::string(dds::kPoseTopic.profile));
-  dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, std::string(dds::kRadioStatusTopic.name),
-                                                           std::string(dds::kRadioStatusTopic.profile));
+  dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, dds::kCommandTopic);
+  dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, dds::kPoseTopic);
+  dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, dds::kRadioStatusTopic);
   pogo::service::require_instances(vehicles.size(), status.max_instances(), "--link");
   std::optional<pogo::service::HopTraceWriter> trace;
   if (!g_hop_trace.empty()) trace.emplace(g_hop_trace);
@@ -129,7 +126,7 @@ int run(pogo::service::ServiceContext& ctx) {
     for (const auto& [m, writer] : commands.take_all_with_writers()) {
       const auto now = dds::graph_now_ns();
       ++ctx.status.samples_in;
-      const auto c = pogo::service::from_msg(m);
+      const auto c = pogo::msg::from_msg(m);
       const auto it = c ? vehicles.find(c->vehicle_id) : vehicles.end();
       if (it == vehicles.end()) {
         ++ctx.status.rejected;
@@ -146,7 +143,7 @@ int run(pogo::service::ServiceContext& ctx) {
       }
     }
     for (const auto& m : poses.take_all()) {
-      const auto p = pogo::service::from_msg(m);
+      const auto p = pogo::msg::from_msg(m);
       const auto it = p ? vehicles.find(p->vehicle_id) : vehicles.end();
       if (it == vehicles.end()) continue;
       if (auto packet = it->second.core.on_pose(*p, dds::graph_now_ns())) send(it->second, {*packet});

@@ -1,10 +1,10 @@
-# ctest mcap_interop (issue 5 section 3): files of pogo::mcap::Writer holding every topic type, read by the
+# ctest mcap_interop: files of pogo::mcap::Writer holding every topic type, read by the
 # reference reader of Foxglove and Lichtblick (npm: @mcap/core, @foxglove/omgidl-serialization), which the test
 # installs itself (npm ci, pinned by package-lock.json) into the build tree. Needs node and npm.
 add_executable(make_interop_mcap make_interop_mcap.cpp)
 # Header-only parts of the DDS layer (the topic table, the CDR codec): no participant, no DDS library code.
 target_include_directories(make_interop_mcap PRIVATE ${CMAKE_SOURCE_DIR}/common/dds/include)
-target_link_libraries(make_interop_mcap PRIVATE pogo_mcap pogo_schemas pogo_msgs)
+target_link_libraries(make_interop_mcap PRIVATE pogo_mcap pogo_schemas pogo_msgs_examples)
 
 add_test(NAME mcap_interop
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh $<TARGET_FILE:make_interop_mcap> ${CMAKE_CURRENT_BINARY_DIR})

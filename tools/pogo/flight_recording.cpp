@@ -16,38 +16,10 @@
 #include "pogo/msg/RadioLinkStatusPubSubTypes.h"
 #include "pogo/msg/ServiceStatusPubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 
 namespace pogo::cli {
 namespace {
-
-Eigen::Vector3d vec(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
-
-std::optional<report::Truth> truth_of(const msg::EmulatorTruth& m) {
-  report::Truth t;
-  t.vehicle_id = m.vehicle_id();
-  t.stamp_ns = m.stamp_ns();
-  t.position_m = vec(m.position_m());
-  t.velocity_mps = vec(m.velocity_mps());
-  t.contact = m.contact();
-  t.spring_length_m = m.spring_length_m();
-  t.spring_force_n = m.spring_force_n();
-  bool finite = t.position_m.allFinite() && t.velocity_mps.allFinite() && std::isfinite(t.spring_length_m) &&
-                std::isfinite(t.spring_force_n) && std::isfinite(m.energy_sum_ns()) && std::isfinite(m.energy_norm_ns());
-  for (std::size_t i = 0; i < 4; ++i) {
-    t.rotor_force_n[i] = m.rotor_force_n()[i];
-    finite = finite && std::isfinite(t.rotor_force_n[i]);
-  }
-  t.energy_sum_ns = m.energy_sum_ns();
-  t.energy_norm_ns = m.energy_norm_ns();
-  if (!finite) return std::nullopt;
-  return t;
-}
-
-std::optional<report::RadioStatus> radio_of(const msg::RadioLinkStatus& m) {
-  if (!std::isfinite(m.command_age_s())) return std::nullopt;
-  return report::RadioStatus{m.vehicle_id(), m.stamp_ns(), m.command_age_s(), {m.latency_us().begin(), m.latency_us().end()}};
-}
 
 /// Decodes one message of a graph type; false when it is not valid CDR of the type or is refused.
 template <class PubSubType, class Sample, class Convert>
@@ -74,7 +46,7 @@ bool take_status(const mcap::Message& m, report::Recording& rec) {
   return true;
 }
 
-const auto kFromMsg = [](const auto& m) { return service::from_msg(m); };
+const auto kFromMsg = [](const auto& m) { return msg::from_msg(m); };
 
 bool take_message(const std::string& topic, const mcap::Message& m, report::Recording& rec) {
   namespace d = pogo::dds;
@@ -82,8 +54,8 @@ bool take_message(const std::string& topic, const mcap::Message& m, report::Reco
   if (topic == d::kStateTopic.name) return take<msg::VehicleStatePubSubType>(m, rec.states, kFromMsg);
   if (topic == d::kCommandTopic.name) return take<msg::ControlCommandPubSubType>(m, rec.commands, kFromMsg);
   if (topic == d::kGoalTopic.name) return take<msg::GoalPubSubType>(m, rec.goals, kFromMsg);
-  if (topic == d::kTruthTopic.name) return take<msg::EmulatorTruthPubSubType>(m, rec.truth, truth_of);
-  if (topic == d::kRadioStatusTopic.name) return take<msg::RadioLinkStatusPubSubType>(m, rec.radio, radio_of);
+  if (topic == d::kTruthTopic.name) return take<msg::EmulatorTruthPubSubType>(m, rec.truth, kFromMsg);
+  if (topic == d::kRadioStatusTopic.name) return take<msg::RadioLinkStatusPubSubType>(m, rec.radio, kFromMsg);
   if (topic == d::kStatusTopic.name) return take_status(m, rec);
   if (topic == d::kEmulatorControlTopic.name) return decodes<msg::EmulatorControlPubSubType>(m);
   return true;  // not a graph topic: counted, not decoded

@@ -1,6 +1,6 @@
 #pragma once
 // A recording (MCAP) decoded into the series `pogo report` analyses: every topic tallied, the graph's
-// samples converted as the services convert them (pogo/service/convert.hpp), truth and radio status
+// samples converted as the services convert them (pogo/msg/convert.hpp), truth and radio status
 // for the report's own fields.
 
 #include <string>

@@ -9,6 +9,7 @@
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "request_client.hpp"
+#include "pogo/graph/goal_modes.hpp"
 
 namespace pogo::cli {
 namespace {
@@ -22,9 +23,7 @@ struct GoalArgs {
 };
 
 graph::GoalMode mode_of(const std::string& name) {
-  for (const auto m : {graph::GoalMode::kHover, graph::GoalMode::kBounce, graph::GoalMode::kLand, graph::GoalMode::kEmergencyStop}) {
-    if (name == graph::goal_mode_name(m)) return m;
-  }
+  if (const auto m = graph::goal_mode_of(name)) return *m;
   throw std::invalid_argument("unknown mode '" + name + "'");
 }
 

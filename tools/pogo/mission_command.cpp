@@ -22,8 +22,9 @@
 #include "pogo/msg/RadioLinkStatusPubSubTypes.h"
 #include "pogo/graph/service_names.hpp"
 #include "pogo/report/flight_summary.hpp"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 #include "request_client.hpp"
+#include "pogo/graph/goal_modes.hpp"
 
 namespace pogo::cli {
 namespace {
@@ -61,10 +62,10 @@ class Flight {
  public:
   Flight(dds::Participant& p, const MissionArgs& a)
       : a_(a),
-        truth_(p, std::string(dds::kTruthTopic.name), std::string(dds::kTruthTopic.profile)),
-        commands_(p, std::string(dds::kCommandTopic.name), std::string(dds::kCommandTopic.profile)),
-        radio_(p, std::string(dds::kRadioStatusTopic.name), std::string(dds::kRadioStatusTopic.profile)),
-        status_(p, std::string(dds::kStatusTopic.name), std::string(dds::kStatusTopic.profile)),
+        truth_(p, dds::kTruthTopic),
+        commands_(p, dds::kCommandTopic),
+        radio_(p, dds::kRadioStatusTopic),
+        status_(p, dds::kStatusTopic),
         goals_(p, "pogo mission"),
         participant_(p) {
     trigger_.attach(truth_.data_condition());

@@ -106,7 +106,7 @@ void vehicle_figures(FigureWriter& w, const FlightReport& rep, const Recording& 
     }
     t.close();
     Csv c(w.path(commands_csv), "t_s,kind,phase,thrust_n");
-    for (const graph::Command& x : rec.commands) {
+    for (const graph::ControlCommand& x : rec.commands) {
       if (x.vehicle_id != v.vehicle_id) continue;
       have_commands = true;
       c.row() << rep.t_s(x.time.stamp_ns) << ',' << static_cast<int>(x.kind) << ',' << static_cast<int>(x.phase) << ','
@@ -114,7 +114,7 @@ void vehicle_figures(FigureWriter& w, const FlightReport& rep, const Recording& 
     }
     c.close();
     Csv r(w.path(truth_csv), "t_s,contact,spring_length_m,spring_force_n,f1_n,f2_n,f3_n,f4_n,rotor_sum_n");
-    for (const report::Truth& x : rec.truth) {
+    for (const graph::EmulatorTruth& x : rec.truth) {
       if (x.vehicle_id != v.vehicle_id) continue;
       have_truth = true;
       const auto& f = x.rotor_force_n;

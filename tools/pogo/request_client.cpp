@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "pogo/dds/graph_clock.hpp"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 
 namespace pogo::cli {
 
@@ -46,19 +46,19 @@ std::string requester_name(const std::string& tool) {
 
 GoalRequester::GoalRequester(dds::Participant& participant, std::string tool)
     : requester_(requester_name(tool)),
-      writer_(participant, std::string(dds::kGoalRequestTopic.name), std::string(dds::kGoalRequestTopic.profile)),
+      writer_(participant, dds::kGoalRequestTopic),
       client_(participant) {}
 
 RequestOutcome GoalRequester::ask(graph::Goal goal, double timeout_s) {
   goal.request_id = new_request_id();
   goal.requester = requester_;
   goal.origin = graph::GoalOrigin::kRequested;
-  return client_.request(writer_, service::to_msg(goal), goal.request_id, timeout_s);
+  return client_.request(writer_, msg::to_msg(goal), goal.request_id, timeout_s);
 }
 
 EmulatorRequester::EmulatorRequester(dds::Participant& participant, std::string tool)
     : requester_(requester_name(tool)),
-      writer_(participant, std::string(dds::kEmulatorControlTopic.name), std::string(dds::kEmulatorControlTopic.profile)),
+      writer_(participant, dds::kEmulatorControlTopic),
       client_(participant) {}
 
 RequestOutcome EmulatorRequester::ask(msg::EmulatorControl control, double timeout_s) {

@@ -40,7 +40,7 @@ std::string requester_name(const std::string& tool);
 class RequestClient {
  public:
   explicit RequestClient(dds::Participant& p)
-      : replies_(p, std::string(dds::kReplyTopic.name), std::string(dds::kReplyTopic.profile)) {
+      : replies_(p, dds::kReplyTopic) {
     trigger_.attach(replies_.data_condition());
   }
 

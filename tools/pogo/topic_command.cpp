@@ -6,7 +6,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "commands.hpp"
@@ -16,76 +15,14 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/schemas/schemas.hpp"
 #include "pogo/dds/trigger.hpp"
-#include "pogo/msg/CommandReplyPubSubTypes.h"
-#include "pogo/msg/ControlCommandPubSubTypes.h"
-#include "pogo/msg/EmulatorControlPubSubTypes.h"
-#include "pogo/msg/EmulatorTruthPubSubTypes.h"
-#include "pogo/msg/GoalPubSubTypes.h"
-#include "pogo/msg/MocapPosePubSubTypes.h"
-#include "pogo/msg/RadioLinkStatusPubSubTypes.h"
-#include "pogo/msg/ServiceStatusPubSubTypes.h"
-#include "pogo/msg/VehicleStatePubSubTypes.h"
+#include "pogo/msg/json.hpp"
 
 namespace pogo::cli {
 namespace {
 
-using nlohmann::ordered_json;
-
-ordered_json j(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
-ordered_json j(const msg::Quaternion& q) { return {q.x(), q.y(), q.z(), q.w()}; }
-ordered_json j(const msg::Provenance& p) {
-  return {{"stamp_ns", p.stamp_ns()}, {"mocap_stamp_ns", p.mocap_stamp_ns()}, {"mocap_frame", p.mocap_frame()}, {"trigger_stamp_ns", p.trigger_stamp_ns()}};
-}
-ordered_json j(const msg::MocapPose& m) {
-  return {{"vehicle_id", m.vehicle_id()}, {"time", j(m.time())}, {"position_m", j(m.position_m())},
-          {"attitude", j(m.attitude())}, {"mean_error_m", m.mean_error_m()}, {"tracking_valid", m.tracking_valid()}};
-}
-ordered_json j(const msg::VehicleState& m) {
-  return {{"vehicle_id", m.vehicle_id()}, {"time", j(m.time())}, {"position_m", j(m.position_m())},
-          {"velocity_mps", j(m.velocity_mps())}, {"attitude", j(m.attitude())},
-          {"angular_velocity_radps", j(m.angular_velocity_radps())}, {"validity", static_cast<int>(m.validity())}};
-}
-ordered_json j(const msg::ControlCommand& m) {
-  return {{"vehicle_id", m.vehicle_id()}, {"time", j(m.time())}, {"kind", static_cast<int>(m.kind())},
-          {"thrust_n", m.thrust_n()}, {"roll_rad", m.roll_rad()}, {"pitch_rad", m.pitch_rad()}, {"yaw_rad", m.yaw_rad()},
-          {"yaw_rate_radps", m.yaw_rate_radps()}, {"phase", static_cast<int>(m.phase())}, {"goal_stamp_ns", m.goal_stamp_ns()}};
-}
-ordered_json j(const msg::Goal& m) {
-  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"position_m", {m.x_m(), m.y_m(), m.z_m()}},
-          {"yaw_rad", m.yaw_rad()}, {"mode", static_cast<int>(m.mode())}, {"request_id", m.request_id()},
-          {"requester", m.requester()}, {"origin", static_cast<int>(m.origin())}};
-}
-ordered_json j(const msg::CommandReply& m) {
-  return {{"request_id", m.request_id()}, {"stamp_ns", m.stamp_ns()}, {"service", m.service()}, {"vehicle_id", m.vehicle_id()},
-          {"outcome", static_cast<int>(m.outcome())}, {"reason", m.reason()}};
-}
-ordered_json j(const msg::RadioLinkStatus& m) {
-  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"uri", m.uri()}, {"sent", m.sent()},
-          {"acked", m.acked()}, {"retries", m.retries()}, {"lost", m.lost()}, {"received", m.received()},
-          {"link_lost", m.link_lost()}, {"command_age_s", m.command_age_s()}, {"stop_setpoints", m.stop_setpoints()}};
-}
-ordered_json j(const msg::EmulatorTruth& m) {
-  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"position_m", j(m.position_m())},
-          {"velocity_mps", j(m.velocity_mps())}, {"attitude", j(m.attitude())}, {"contact", m.contact()},
-          {"spring_length_m", m.spring_length_m()}, {"spring_force_n", m.spring_force_n()},
-          {"rotor_force_n", m.rotor_force_n()}, {"energy_sum_ns", m.energy_sum_ns()},
-          {"energy_norm_ns", m.energy_norm_ns()}, {"touchdowns", m.touchdowns()}};
-}
-ordered_json j(const msg::EmulatorControl& m) {
-  return {{"vehicle_id", m.vehicle_id()}, {"stamp_ns", m.stamp_ns()}, {"action", static_cast<int>(m.action())},
-          {"delta_v_mps", m.delta_v_mps()}, {"delta_w_radps", m.delta_w_radps()}, {"request_id", m.request_id()},
-          {"requester", m.requester()}};
-}
-ordered_json j(const msg::ServiceStatus& m) {
-  return {{"service", m.service()}, {"stamp_ns", m.stamp_ns()}, {"started_ns", m.started_ns()}, {"heartbeat", m.heartbeat()},
-          {"trigger_rate_hz", m.trigger_rate_hz()}, {"samples_in", m.samples_in()}, {"samples_out", m.samples_out()},
-          {"deadline_misses", m.deadline_misses()}, {"rejected", m.rejected()}, {"errors", m.errors()},
-          {"write_failures", m.write_failures()}, {"last_error", m.last_error()}};
-}
-
 template <class PubSub>
-int echo(dds::Participant& p, const dds::TopicInfo& t, int count, double duration_s) {
-  dds::Reader<PubSub> reader(p, std::string(t.name), std::string(t.profile));
+int echo(dds::Participant& p, const dds::Topic<PubSub>& t, int count, double duration_s) {
+  dds::Reader reader(p, t);
   dds::Trigger trigger;
   trigger.attach(reader.data_condition());
   int seen = 0;
@@ -93,7 +30,7 @@ int echo(dds::Participant& p, const dds::TopicInfo& t, int count, double duratio
   while ((count <= 0 || seen < count) && (duration_s <= 0 || std::chrono::steady_clock::now() < end)) {
     if (trigger.wait(0.1) == dds::Trigger::Wake::kShutdown) break;
     for (const auto& s : reader.take_all()) {
-      std::cout << j(s).dump() << "\n" << std::flush;
+      std::cout << msg::to_json(s).dump() << "\n" << std::flush;
       if (count > 0 && ++seen >= count) break;
     }
   }
@@ -194,13 +131,6 @@ int list_live(int domain, double listen_s) {
   return 0;
 }
 
-const dds::TopicInfo& find(const std::string& name) {
-  for (const auto& t : dds::kAllTopics) {
-    if (t.name == name) return t;
-  }
-  throw std::invalid_argument("unknown topic '" + name + "' (see pogo topic list)");
-}
-
 struct TopicArgs {
   std::string verb;
   std::string topic;
@@ -233,22 +163,12 @@ Runner add_topic_command(CLI::App& app) {
       return list_live(a->domain, a->duration_s > 0.0 ? a->duration_s : 2.0);
     }
     if (a->topic.empty()) throw std::invalid_argument("topic " + a->verb + " needs a topic name");
-    const dds::TopicInfo& t = find(a->topic);
+    const dds::TopicInfo& t = dds::find_topic(a->topic);
     dds::Shutdown::install();
     dds::DdsConfig cfg = dds::tool_config(a->domain);
     dds::Participant p(cfg);
     if (a->verb == "hz") return hz(p, t, a->duration_s);
-    const std::string type(t.type);
-    if (type == "pogo::msg::MocapPose") return echo<msg::MocapPosePubSubType>(p, t, a->count, a->duration_s);
-    if (type == "pogo::msg::VehicleState") return echo<msg::VehicleStatePubSubType>(p, t, a->count, a->duration_s);
-    if (type == "pogo::msg::ControlCommand") return echo<msg::ControlCommandPubSubType>(p, t, a->count, a->duration_s);
-    if (type == "pogo::msg::Goal") return echo<msg::GoalPubSubType>(p, t, a->count, a->duration_s);
-    if (type == "pogo::msg::RadioLinkStatus") return echo<msg::RadioLinkStatusPubSubType>(p, t, a->count, a->duration_s);
-    if (type == "pogo::msg::EmulatorTruth") return echo<msg::EmulatorTruthPubSubType>(p, t, a->count, a->duration_s);
-    if (type == "pogo::msg::EmulatorControl") return echo<msg::EmulatorControlPubSubType>(p, t, a->count, a->duration_s);
-    if (type == "pogo::msg::ServiceStatus") return echo<msg::ServiceStatusPubSubType>(p, t, a->count, a->duration_s);
-    if (type == "pogo::msg::CommandReply") return echo<msg::CommandReplyPubSubType>(p, t, a->count, a->duration_s);
-    throw std::logic_error("pogo topic echo: no decoder for " + type);
+    return dds::visit_topic(t.name, [&](const auto& typed) { return echo(p, typed, a->count, a->duration_s); });
   };
 }
 

@@ -77,7 +77,7 @@ TEST(Dds, ALateJoinerGetsTheLatchedGoalOfEveryVehicle) {
   for (unsigned short id : {static_cast<unsigned short>(1), static_cast<unsigned short>(2)}) {
     Goal g;
     g.vehicle_id(id);
-    g.z_m(0.3 * id);
+    g.position_m().z(0.3 * id);
     g.mode(pogo::msg::GOAL_BOUNCE);
     writer.write(g);
   }
@@ -89,7 +89,7 @@ TEST(Dds, ALateJoinerGetsTheLatchedGoalOfEveryVehicle) {
     return got.size() == 2;
   }));
   EXPECT_EQ(got[0].mode(), pogo::msg::GOAL_BOUNCE);
-  EXPECT_NEAR(got[0].z_m() + got[1].z_m(), 0.9, 1e-12);
+  EXPECT_NEAR(got[0].position_m().z() + got[1].position_m().z(), 0.9, 1e-12);
 }
 
 // Fast DDS's default resource limits hold 10 instances per endpoint: an 11th vehicle's samples failed to
@@ -103,7 +103,7 @@ TEST(Dds, FortyVehiclesAreFortyInstancesOnEveryProfile) {
   for (unsigned short id = 1; id <= 40; ++id) {
     Goal g;
     g.vehicle_id(id);
-    g.z_m(0.01 * id);
+    g.position_m().z(0.01 * id);
     EXPECT_TRUE(writer.write(g)) << "vehicle " << id;
   }
   EXPECT_EQ(writer.failures(), 0u);

@@ -4,6 +4,8 @@
 
 #include "pogo/dds/raw_key.hpp"
 #include "pogo/dds/raw_reader.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/msg/examples.hpp"
 #include "topic_samples.hpp"
 
 namespace pogo::dds {
@@ -69,6 +71,19 @@ TEST(RawKey, EveryTopicTypeHashesLikeItsGeneratedType) {
     SCOPED_TRACE(name);
     expect_same_key<msg::ServiceStatusPubSubType>(service_status(name), status);
   }
+}
+
+TEST(RawKey, EveryTopicOfTheTableHashesLikeItsGeneratedType) {
+  // The table's keyed topics with their generated examples, whose keys (vehicle ids, service names) vary by round.
+  for_each_topic([](const auto& t) {
+    using PubSub = typename std::decay_t<decltype(t)>::pubsub_type;
+    const std::string type(t.type);
+    SCOPED_TRACE(type);
+    if (!PubSub().m_isGetKeyDefined) return;  // an unkeyed type (pogo/reply) has one instance and no key hash
+    for (int k = 0; k < 4; ++k) {
+      expect_same_key<PubSub>(msg::example<typename PubSub::type>(k), layout_of(type.substr(type.rfind(':') + 1), type));
+    }
+  });
 }
 
 TEST(RawKey, DifferentInstancesHashDifferently) {

@@ -13,6 +13,7 @@
 #include "pogo/dds/raw_reader.hpp"
 #include "pogo/dds/raw_writer.hpp"
 #include "pogo/dds/topics.hpp"
+#include "pogo/msg/examples.hpp"
 #include "topic_samples.hpp"
 
 namespace pogo::dds {
@@ -67,16 +68,15 @@ class RawWriterTest : public ::testing::Test {
 };
 
 TEST_F(RawWriterTest, EveryTopicTypeArrivesAtATypedReaderFieldByField) {
-  expect_typed_reader_receives<msg::MocapPosePubSubType>(kPoseTopic, "MocapPose", mocap_pose(3));
-  expect_typed_reader_receives<msg::VehicleStatePubSubType>(kStateTopic, "VehicleState", vehicle_state(4));
-  expect_typed_reader_receives<msg::ControlCommandPubSubType>(kCommandTopic, "ControlCommand", control_command(5));
-  expect_typed_reader_receives<msg::GoalPubSubType>(kGoalTopic, "Goal", goal(6));
-  expect_typed_reader_receives<msg::RadioLinkStatusPubSubType>(kRadioStatusTopic, "RadioLinkStatus", radio_link_status(7));
-  expect_typed_reader_receives<msg::EmulatorTruthPubSubType>(kTruthTopic, "EmulatorTruth", emulator_truth(8));
-  expect_typed_reader_receives<msg::EmulatorControlPubSubType>(kEmulatorControlTopic, "EmulatorControl",
-                                                              emulator_control(9));
-  expect_typed_reader_receives<msg::ServiceStatusPubSubType>(kStatusTopic, "ServiceStatus", service_status("pogo-estimator"));
-  expect_typed_reader_receives<msg::CommandReplyPubSubType>(kReplyTopic, "CommandReply", command_reply(12));
+  // Every topic of the table, with its generated example (every field set to a value that shows a mistake).
+  std::size_t topics = 0;
+  for_each_topic([&](const auto& t) {
+    using PubSub = typename std::decay_t<decltype(t)>::pubsub_type;
+    const std::string type(t.type);
+    expect_typed_reader_receives<PubSub>(t, type.substr(type.rfind(':') + 1), msg::example<typename PubSub::type>(1));
+    ++topics;
+  });
+  EXPECT_EQ(topics, kAllTopics.size());
 }
 
 TEST_F(RawWriterTest, TwoVehiclesAreTwoInstancesAtATypedReader) {
@@ -98,9 +98,9 @@ TEST_F(RawWriterTest, TwoVehiclesAreTwoInstancesAtATypedReader) {
   ASSERT_EQ(got.size(), 2u);
   std::sort(got.begin(), got.end(), [](const auto& x, const auto& y) { return x.vehicle_id() < y.vehicle_id(); });
   EXPECT_EQ(got[0].vehicle_id(), 1);
-  EXPECT_EQ(got[0].z_m(), 0.5) << "the newest sample of vehicle 1 replaced the older one";
+  EXPECT_EQ(got[0].position_m().z(), 0.5) << "the newest sample of vehicle 1 replaced the older one";
   EXPECT_EQ(got[1].vehicle_id(), 2);
-  EXPECT_EQ(got[1].z_m(), 0.2);
+  EXPECT_EQ(got[1].position_m().z(), 0.2);
 }
 
 // The instance a typed reader files a sample under is the same for a raw and a typed writer of it.

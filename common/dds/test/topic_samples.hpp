@@ -91,9 +91,7 @@ inline msg::Goal goal(unsigned short id, double z_m = 0.3) {
   msg::Goal m;
   m.vehicle_id(id);
   m.stamp_ns(1'700'000'000'423'456'789);
-  m.x_m(-1.0);
-  m.y_m(2.0);
-  m.z_m(z_m);
+  m.position_m(vec(-1.0, 2.0, z_m));
   m.yaw_rad(0.5);
   m.mode(msg::GOAL_BOUNCE);
   m.request_id(0xfedcba9876543210ULL);

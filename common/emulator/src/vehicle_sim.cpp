@@ -114,4 +114,22 @@ VehicleTruth VehicleSim::truth() const {
   return t;
 }
 
+graph::EmulatorTruth truth_sample(const VehicleTruth& t) {
+  graph::EmulatorTruth m;
+  m.vehicle_id = t.vehicle_id;
+  m.stamp_ns = t.stamp_ns;
+  m.position_m = t.state.position_m;
+  m.velocity_mps = t.state.velocity_mps;
+  m.attitude = t.state.attitude;
+  m.angular_velocity_radps = t.state.angular_velocity_radps;
+  m.contact = t.contact;
+  m.spring_length_m = t.spring_length_m;
+  m.spring_force_n = t.spring_force_n;
+  for (int i = 0; i < 4; ++i) m.rotor_force_n[static_cast<std::size_t>(i)] = t.rotor_force_n[i];
+  m.energy_sum_ns = t.energy_sum_ns;
+  m.energy_norm_ns = t.energy_norm_ns;
+  m.touchdowns = static_cast<std::uint32_t>(t.touchdowns);
+  return m;
+}
+
 }  // namespace pogo::emulator

@@ -4,12 +4,12 @@ namespace pogo::estimation {
 
 Estimator::Estimator(const EstimatorParams& params) : params_(params) { params_.validate(); }
 
-graph::State Estimator::on_pose(const graph::Pose& pose, graph::StampNs now_ns) {
+graph::VehicleState Estimator::on_pose(const graph::MocapPose& pose, graph::StampNs now_ns) {
   auto it = vehicles_.find(pose.vehicle_id);
   if (it == vehicles_.end()) {
     if (vehicles_.size() >= static_cast<std::size_t>(params_.max_vehicles)) {
       ++refused_;
-      graph::State s;
+      graph::VehicleState s;
       s.vehicle_id = pose.vehicle_id;
       s.time = graph::Provenance{now_ns, pose.time.mocap_stamp_ns, pose.time.mocap_frame, pose.time.stamp_ns};
       return s;
@@ -19,8 +19,8 @@ graph::State Estimator::on_pose(const graph::Pose& pose, graph::StampNs now_ns) 
   return it->second.on_pose(pose, now_ns);
 }
 
-std::vector<graph::State> Estimator::tick(graph::StampNs now_ns) const {
-  std::vector<graph::State> out;
+std::vector<graph::VehicleState> Estimator::tick(graph::StampNs now_ns) const {
+  std::vector<graph::VehicleState> out;
   for (const auto& [id, filter] : vehicles_) {
     if (auto s = filter.stale_state(now_ns)) out.push_back(*s);
   }

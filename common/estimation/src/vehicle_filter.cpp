@@ -5,10 +5,10 @@
 namespace pogo::estimation {
 namespace {
 
-using graph::Pose;
+using graph::MocapPose;
 using graph::Provenance;
 using graph::StampNs;
-using graph::State;
+using graph::VehicleState;
 using graph::StateValidity;
 
 // Stamps are any int64 (bad input included), so differences go through uint64 and never overflow.
@@ -35,7 +35,7 @@ VehicleFilter::VehicleFilter(graph::VehicleId id, const EstimatorParams& params)
       translation_(params.position_sigma_m, params.jerk_density_m2ps5, params.impact_velocity_sigma_mps),
       attitude_(params.attitude_sigma_rad, params.angular_accel_density_rad2ps3, params.impact_rate_sigma_radps) {}
 
-State VehicleFilter::on_pose(const Pose& pose, StampNs now_ns) {
+VehicleState VehicleFilter::on_pose(const MocapPose& pose, StampNs now_ns) {
   if (admit_stamp(pose.time.stamp_ns)) {
     // Real mocap poses carry noise in every bit; a pose identical to the last one is a frozen stream
     // (a stalled server or bridge) and is treated as lost tracking, not as a vehicle holding still.
@@ -55,12 +55,12 @@ State VehicleFilter::on_pose(const Pose& pose, StampNs now_ns) {
       }
     }
   }
-  State s = state_at(seen_ns_, now_ns, pose.time);
+  VehicleState s = state_at(seen_ns_, now_ns, pose.time);
   s.time.trigger_stamp_ns = pose.time.stamp_ns;
   return s;
 }
 
-std::optional<State> VehicleFilter::stale_state(StampNs now_ns) const {
+std::optional<VehicleState> VehicleFilter::stale_state(StampNs now_ns) const {
   if (!seen_ || elapsed_ns(seen_ns_, now_ns) <= pose_timeout_ns_) return std::nullopt;
   return state_at(now_ns, now_ns, fused_from_);
 }
@@ -86,7 +86,7 @@ bool VehicleFilter::admit_stamp(StampNs stamp_ns) {
   return true;
 }
 
-std::optional<VehicleFilter::Measurement> VehicleFilter::admit(const Pose& pose) {
+std::optional<VehicleFilter::Measurement> VehicleFilter::admit(const MocapPose& pose) {
   if (!pose.position_m.allFinite() || !pose.attitude.coeffs().allFinite() || !std::isfinite(pose.mean_error_m)) {
     ++counters_.non_finite;
     return std::nullopt;
@@ -108,7 +108,7 @@ void VehicleFilter::start(const Measurement& z, const Provenance& from) {
   gated_in_a_row_ = 0;
 }
 
-void VehicleFilter::fuse(const Measurement& z, const Pose& pose) {
+void VehicleFilter::fuse(const Measurement& z, const MocapPose& pose) {
   const double dt_s = seconds(elapsed_ns(fused_ns_, pose.time.stamp_ns));
   const double gate = params_.gate_nis;
   const bool near_ground = z.position_m.z() < params_.impact_max_height_m;
@@ -133,8 +133,8 @@ void VehicleFilter::fuse(const Measurement& z, const Pose& pose) {
   ++counters_.reinitialised;
 }
 
-State VehicleFilter::state_at(StampNs t_ns, StampNs now_ns, const Provenance& from) const {
-  State s;
+VehicleState VehicleFilter::state_at(StampNs t_ns, StampNs now_ns, const Provenance& from) const {
+  VehicleState s;
   s.vehicle_id = id_;
   s.time = Provenance{now_ns, from.mocap_stamp_ns, from.mocap_frame};
   if (!started_) return s;  // kInvalid at the origin

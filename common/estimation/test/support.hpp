@@ -40,8 +40,8 @@ class Mocap {
       : position_sigma_m_(position_sigma_m), attitude_sigma_rad_(attitude_sigma_rad), rng_(seed) {}
   explicit Mocap(const EstimatorParams& p, std::uint64_t seed = 1) : Mocap(p.position_sigma_m, p.attitude_sigma_rad, seed) {}
 
-  graph::Pose pose(const Truth& truth, int frame, graph::VehicleId id = 1) {
-    graph::Pose p;
+  graph::MocapPose pose(const Truth& truth, int frame, graph::VehicleId id = 1) {
+    graph::MocapPose p;
     p.vehicle_id = id;
     p.time = graph::Provenance{frame_ns(frame), frame_ns(frame), static_cast<std::uint32_t>(frame)};
     p.position_m = truth.position_m + position_sigma_m_ * normal3();
@@ -67,7 +67,7 @@ inline double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaternion
 }
 
 /// Every bit of a state, for determinism checks (the padding of State is never written through it).
-inline bool same_bits(const graph::State& a, const graph::State& b) {
+inline bool same_bits(const graph::VehicleState& a, const graph::VehicleState& b) {
   const auto eq = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
   return a.vehicle_id == b.vehicle_id && eq(a.time.stamp_ns, b.time.stamp_ns) &&
          eq(a.time.mocap_stamp_ns, b.time.mocap_stamp_ns) && a.time.mocap_frame == b.time.mocap_frame &&

@@ -16,7 +16,7 @@ test::Truth hover() {
 
 class Gating : public ::testing::Test {
  protected:
-  graph::State feed(const graph::Pose& p) { return est.on_pose(p, p.time.stamp_ns); }
+  graph::VehicleState feed(const graph::MocapPose& p) { return est.on_pose(p, p.time.stamp_ns); }
   void settle(int frames) {
     for (; frame < frames; ++frame) feed(mocap.pose(hover(), frame));
   }
@@ -28,7 +28,7 @@ class Gating : public ::testing::Test {
 
 TEST_F(Gating, SingleHalfMetreOutlierIsRejected) {
   settle(60);
-  graph::Pose outlier = mocap.pose(hover(), frame++);
+  graph::MocapPose outlier = mocap.pose(hover(), frame++);
   outlier.position_m.x() += 0.5;  // a reflection taken for a marker
   const auto s = feed(outlier);
   EXPECT_EQ(s.validity, graph::StateValidity::kPredicting);
@@ -46,7 +46,7 @@ TEST_F(Gating, SingleHalfMetreOutlierIsRejected) {
 
 TEST_F(Gating, ACentimetreGlitchIsGatedInFlightButPassesForABounceNearTheGround) {
   settle(60);
-  graph::Pose glitch = mocap.pose(hover(), frame++);
+  graph::MocapPose glitch = mocap.pose(hover(), frame++);
   glitch.position_m.z() += 0.03;  // a marker swap
   feed(glitch);
   EXPECT_EQ(est.counters().gated, 1u);
@@ -70,7 +70,7 @@ TEST_F(Gating, ACentimetreGlitchIsGatedInFlightButPassesForABounceNearTheGround)
 
 TEST_F(Gating, FlippedAttitudeIsRejected) {
   settle(60);
-  graph::Pose flipped = mocap.pose(hover(), frame++);
+  graph::MocapPose flipped = mocap.pose(hover(), frame++);
   // The classic mocap ambiguity of a symmetric marker set: the body seen yawed by half a turn.
   flipped.attitude = flipped.attitude * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
   const auto s = feed(flipped);
@@ -102,7 +102,7 @@ TEST_F(Gating, ReinitialisesAfterConsecutiveRejections) {
 TEST_F(Gating, AGoodPoseBetweenRejectionsRestartsTheCount) {
   settle(60);
   for (int i = 0; i < 10; ++i) {
-    graph::Pose outlier = mocap.pose(hover(), frame++);
+    graph::MocapPose outlier = mocap.pose(hover(), frame++);
     outlier.position_m.y() -= 0.5;
     feed(outlier);
     feed(mocap.pose(hover(), frame++));

@@ -20,15 +20,15 @@ test::Truth cruising(double t_s) {
   return tr;
 }
 
-bool finite(const graph::State& s) {
+bool finite(const graph::VehicleState& s) {
   return s.position_m.allFinite() && s.velocity_mps.allFinite() && s.attitude.coeffs().allFinite() &&
          s.angular_velocity_radps.allFinite();
 }
 
 class Inputs : public ::testing::Test {
  protected:
-  graph::Pose good(int k) { return mocap.pose(cruising(test::frame_s(k)), k); }
-  graph::State feed(const graph::Pose& p) {
+  graph::MocapPose good(int k) { return mocap.pose(cruising(test::frame_s(k)), k); }
+  graph::VehicleState feed(const graph::MocapPose& p) {
     ++fed;
     return est.on_pose(p, p.time.stamp_ns);
   }
@@ -45,7 +45,7 @@ TEST_F(Inputs, NonFiniteNumbersAreCounted) {
   fly(0, 60);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  graph::Pose p = good(61);
+  graph::MocapPose p = good(61);
   p.position_m.y() = nan;
   EXPECT_EQ(feed(p).validity, StateValidity::kPredicting);
   p = good(62);
@@ -64,7 +64,7 @@ TEST_F(Inputs, NonFiniteNumbersAreCounted) {
 
 TEST_F(Inputs, NonUnitQuaternionsAreCounted) {
   fly(0, 60);
-  graph::Pose p = good(61);
+  graph::MocapPose p = good(61);
   p.attitude.coeffs() *= 1.01;
   feed(p);
   p = good(62);
@@ -104,13 +104,13 @@ TEST_F(Inputs, RepeatedAndOutOfOrderStampsAreIgnored) {
 
 TEST_F(Inputs, IrregularStampsAndDroppedFramesAreFine) {
   model::GaussianSource jitter(9);
-  graph::State s;
+  graph::VehicleState s;
   Eigen::Vector3d velocity_bias = Eigen::Vector3d::Zero(), rate_bias = Eigen::Vector3d::Zero();
   int n = 0;
   for (int k = 0; k < 300; ++k) {
     if (k % 7 == 3) continue;  // dropped frames
     const double t_s = test::frame_s(k) + 0.003 * (jitter.uniform01() - 0.5);
-    graph::Pose p = mocap.pose(cruising(t_s), k);
+    graph::MocapPose p = mocap.pose(cruising(t_s), k);
     p.time.stamp_ns = test::kEpochNs + std::llround(t_s * 1e9);
     s = feed(p);
     if (k >= 240) {
@@ -129,9 +129,9 @@ TEST_F(Inputs, IrregularStampsAndDroppedFramesAreFine) {
 TEST_F(Inputs, AClockSteppedBackRestartsAfterAFewPoses) {
   fly(0, 60);
   const graph::StampNs back_ns = 3600LL * 1'000'000'000;  // the host clock stepped back one hour
-  graph::State s;
+  graph::VehicleState s;
   for (int k = 61; k <= 90; ++k) {
-    graph::Pose p = good(k);
+    graph::MocapPose p = good(k);
     p.time.stamp_ns -= back_ns;
     s = feed(p);
   }
@@ -147,12 +147,12 @@ TEST_F(Inputs, ExtremeStampsNeitherCrashNorLockTheVehicleOut) {
   fly(0, 30);
   for (graph::StampNs t : {std::numeric_limits<graph::StampNs>::max(), graph::StampNs{0},
                            std::numeric_limits<graph::StampNs>::min(), graph::StampNs{-1}}) {
-    graph::Pose p = good(31);
+    graph::MocapPose p = good(31);
     p.time.stamp_ns = t;
     EXPECT_TRUE(finite(feed(p)));
     for (const auto& st : est.tick(t)) EXPECT_TRUE(finite(st));
   }
-  graph::State s;
+  graph::VehicleState s;
   for (int k = 32; k < 60; ++k) s = feed(good(k));
   EXPECT_EQ(s.validity, StateValidity::kValid);
   EXPECT_LT((s.position_m - cruising(test::frame_s(59)).position_m).norm(), 0.002);
@@ -163,7 +163,7 @@ TEST_F(Inputs, VehiclesBeyondTheLimitAreRefused) {
   params.max_vehicles = 2;
   Estimator small(params);
   for (const graph::VehicleId id : std::vector<graph::VehicleId>{7, 3, 9, 3}) {
-    graph::Pose p = good(0);
+    graph::MocapPose p = good(0);
     p.vehicle_id = id;
     const auto s = small.on_pose(p, p.time.stamp_ns + 5);
     EXPECT_EQ(s.vehicle_id, id);

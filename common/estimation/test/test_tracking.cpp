@@ -39,13 +39,13 @@ test::Truth circling(double t) {
   return tr;
 }
 
-std::vector<graph::State> run(const EstimatorParams& params, Trajectory truth, int frames, bool flip_signs = false) {
+std::vector<graph::VehicleState> run(const EstimatorParams& params, Trajectory truth, int frames, bool flip_signs = false) {
   Estimator est(params);
   test::Mocap mocap(params, 2);
   model::GaussianSource coin(4);
-  std::vector<graph::State> out;
+  std::vector<graph::VehicleState> out;
   for (int k = 0; k < frames; ++k) {
-    graph::Pose p = mocap.pose(truth(test::frame_s(k)), k);
+    graph::MocapPose p = mocap.pose(truth(test::frame_s(k)), k);
     if (flip_signs && coin.uniform01() < 0.5) p.attitude.coeffs() = -p.attitude.coeffs();
     out.push_back(est.on_pose(p, p.time.stamp_ns + 1'000'000));
   }
@@ -58,7 +58,7 @@ struct Bias {
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d rate_radps = Eigen::Vector3d::Zero();
 };
-Bias bias(const std::vector<graph::State>& states, Trajectory truth, int window) {
+Bias bias(const std::vector<graph::VehicleState>& states, Trajectory truth, int window) {
   Bias b;
   for (int k = static_cast<int>(states.size()) - window; k < static_cast<int>(states.size()); ++k) {
     const test::Truth tr = truth(test::frame_s(k));
@@ -98,10 +98,10 @@ TEST(Tracking, ReducesNoiseAgainstRawDifferentiation) {
   test::Mocap mocap(params, 8);
   double filter_v = 0.0, raw_v = 0.0, filter_w = 0.0, raw_w = 0.0;
   int n = 0;
-  graph::Pose prev;
+  graph::MocapPose prev;
   for (int k = 0; k < 600; ++k) {
     const test::Truth tr = circling(test::frame_s(k));
-    const graph::Pose p = mocap.pose(tr, k);
+    const graph::MocapPose p = mocap.pose(tr, k);
     const auto s = est.on_pose(p, p.time.stamp_ns);
     if (k >= 60) {  // after a second of convergence
       const Eigen::Vector3d raw = (p.position_m - prev.position_m) * 60.0;
@@ -126,16 +126,16 @@ TEST(Tracking, ReducesNoiseAgainstRawDifferentiation) {
 }
 
 /// A recorded run's worth of events: poses with outliers, a bad value, a dropout and watchdog ticks.
-std::vector<graph::State> replay(const EstimatorParams& params, bool with_ticks) {
+std::vector<graph::VehicleState> replay(const EstimatorParams& params, bool with_ticks) {
   Estimator est(params);
   test::Mocap mocap(params, 6);
-  std::vector<graph::State> out;
+  std::vector<graph::VehicleState> out;
   for (int k = 0; k < 400; ++k) {
     if (k >= 200 && k < 215) {
       if (with_ticks) est.tick(test::frame_ns(k));
       continue;  // the vehicle out of view
     }
-    graph::Pose p = mocap.pose(circling(test::frame_s(k)), k);
+    graph::MocapPose p = mocap.pose(circling(test::frame_s(k)), k);
     if (k % 50 == 17) p.position_m.z() += 0.5;
     if (k == 99) p.attitude.w() = std::nan("");
     out.push_back(est.on_pose(p, p.time.stamp_ns + 700'000));
@@ -158,7 +158,7 @@ TEST(Tracking, TicksDoNotChangeTheEstimate) {
   const EstimatorParams params = test::shipped();
   auto ticked = replay(params, true);
   const auto plain = replay(params, false);
-  std::erase_if(ticked, [](const graph::State& s) { return s.time.stamp_ns != s.time.mocap_stamp_ns + 700'000; });
+  std::erase_if(ticked, [](const graph::VehicleState& s) { return s.time.stamp_ns != s.time.mocap_stamp_ns + 700'000; });
   ASSERT_EQ(ticked.size(), plain.size());
   for (std::size_t i = 0; i < plain.size(); ++i) ASSERT_TRUE(test::same_bits(ticked[i], plain[i])) << "state " << i;
 }

@@ -78,7 +78,7 @@ TEST_F(TrackingLoss, TickPredictsThenInvalidatesAtTheConfiguredTimes) {
 TEST_F(TrackingLoss, InvalidTrackingFlagPredictsThenInvalidates) {
   fly_until(59);
   for (int k = 60; k <= 70; ++k) {
-    graph::Pose p = mocap.pose(cruising(test::frame_s(k)), k, 1);
+    graph::MocapPose p = mocap.pose(cruising(test::frame_s(k)), k, 1);
     p.tracking_valid = false;
     p.position_m = Eigen::Vector3d::Constant(std::nan(""));  // stale or garbage: must not be looked at
     const graph::StampNs now = test::frame_ns(k) + 2 * kMs;
@@ -112,7 +112,7 @@ TEST_F(TrackingLoss, ShortDropoutBridgesWithoutRestart) {
 
 TEST(TrackingLossEdge, AVehicleNeverTrackedIsInvalid) {
   Estimator est(test::shipped());
-  graph::Pose p;
+  graph::MocapPose p;
   p.vehicle_id = 4;
   p.time.stamp_ns = test::frame_ns(0);
   p.tracking_valid = false;
@@ -134,7 +134,7 @@ TEST(FrozenStream, IdenticalPosesAreLostTrackingNotAVehicleAtRest) {
   test::Mocap mocap(test::shipped(), 3);
   test::Truth still;
   still.position_m = {0.0, 0.0, 0.3};
-  graph::Pose last;
+  graph::MocapPose last;
   for (int k = 0; k < 60; ++k) {
     last = mocap.pose(still, k);
     ASSERT_EQ(est.on_pose(last, test::frame_ns(k)).validity, graph::StateValidity::kValid);
@@ -143,7 +143,7 @@ TEST(FrozenStream, IdenticalPosesAreLostTrackingNotAVehicleAtRest) {
   graph::StateValidity v = graph::StateValidity::kValid;
   int k = 60;
   for (; k < 120 && v != graph::StateValidity::kInvalid; ++k) {
-    graph::Pose frozen = last;
+    graph::MocapPose frozen = last;
     frozen.time = graph::Provenance{test::frame_ns(k), test::frame_ns(k), static_cast<std::uint32_t>(k)};
     v = est.on_pose(frozen, test::frame_ns(k)).validity;
   }

@@ -8,11 +8,12 @@
 #include <string>
 
 #include "pogo/flight_control/attitude_setpoint.hpp"
+#include "pogo/graph/goal_modes.hpp"
 
 namespace pogo::flight_control {
 namespace {
 
-using graph::Command;
+using graph::ControlCommand;
 using graph::CommandKind;
 using graph::GoalMode;
 using graph::StampNs;
@@ -31,7 +32,7 @@ std::string fmt(const char* format, Args... args) {
 }
 
 std::string flying_reason(const graph::Goal& g) {
-  return fmt("%s goal at (%.2f, %.2f, %.2f)", graph::goal_mode_name(g.mode), g.position_m.x(), g.position_m.y(), g.position_m.z());
+  return fmt("%s goal at (%.2f, %.2f, %.2f)", graph::goal_mode_name(g.mode).data(), g.position_m.x(), g.position_m.y(), g.position_m.z());
 }
 
 bool known_mode(GoalMode m) {
@@ -45,7 +46,7 @@ bool known_mode(GoalMode m) {
   return false;
 }
 
-bool finite(const graph::State& s) {
+bool finite(const graph::VehicleState& s) {
   return s.position_m.allFinite() && s.velocity_mps.allFinite() && s.attitude.coeffs().allFinite() &&
          s.angular_velocity_radps.allFinite();
 }
@@ -154,7 +155,7 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
   return {true, {}};
 }
 
-const char* FlightController::state_problem(const graph::State& s, StampNs now_ns) {
+const char* FlightController::state_problem(const graph::VehicleState& s, StampNs now_ns) {
   if (!finite(s)) {
     ++stats_.nonfinite_states;
     return "a non-finite state";
@@ -172,7 +173,7 @@ const char* FlightController::state_problem(const graph::State& s, StampNs now_n
   return nullptr;
 }
 
-std::optional<Command> FlightController::on_state(const graph::State& s, StampNs now_ns) {
+std::optional<ControlCommand> FlightController::on_state(const graph::VehicleState& s, StampNs now_ns) {
   if (s.vehicle_id != vehicle_) {
     ++stats_.foreign_samples;
     return std::nullopt;
@@ -202,7 +203,7 @@ std::optional<Command> FlightController::on_state(const graph::State& s, StampNs
   return fly(s, now_ns);
 }
 
-std::optional<Command> FlightController::tick(StampNs now_ns) {
+std::optional<ControlCommand> FlightController::tick(StampNs now_ns) {
   if (last_answer_ns_ && diff_ns(now_ns, *last_answer_ns_) <= max_state_age_ns_) return std::nullopt;
   ++stats_.watchdog_commands;
   const graph::Provenance none{};
@@ -210,8 +211,8 @@ std::optional<Command> FlightController::tick(StampNs now_ns) {
   return fallback(now_ns, none, "no state within safety.max_state_age_s");
 }
 
-Command FlightController::make(CommandKind kind, StampNs now_ns, const graph::Provenance& from) const {
-  Command c;
+ControlCommand FlightController::make(CommandKind kind, StampNs now_ns, const graph::Provenance& from) const {
+  ControlCommand c;
   c.vehicle_id = vehicle_;
   c.time.stamp_ns = now_ns;
   c.time.mocap_stamp_ns = from.mocap_stamp_ns;
@@ -223,11 +224,11 @@ Command FlightController::make(CommandKind kind, StampNs now_ns, const graph::Pr
   return c;
 }
 
-Command FlightController::held(StampNs now_ns, const graph::Provenance& from) const {
+ControlCommand FlightController::held(StampNs now_ns, const graph::Provenance& from) const {
   return make(hold_ == Hold::kEmergencyStop ? CommandKind::kEmergencyStop : CommandKind::kStop, now_ns, from);
 }
 
-Command FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance& from, std::string reason) {
+ControlCommand FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance& from, std::string reason) {
   enter(Regime::kStopped, std::move(reason));
   hold_ = Hold::kStopped;
   hold_since_ns_ = now_ns;
@@ -238,7 +239,7 @@ Command FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance
   return make(CommandKind::kStop, now_ns, from);
 }
 
-Command FlightController::fallback(StampNs now_ns, const graph::Provenance& from, const char* why) {
+ControlCommand FlightController::fallback(StampNs now_ns, const graph::Provenance& from, const char* why) {
   if (!airborne_) {
     if (regime_ != Regime::kIdle) enter(Regime::kIdle, std::string("motors off on the ground: ") + why);
     return make(CommandKind::kStop, now_ns, from);
@@ -252,12 +253,12 @@ Command FlightController::fallback(StampNs now_ns, const graph::Provenance& from
     return stop_and_latch(now_ns, from, fmt("safe level ran out after safety.safe_level_s %g s (%s)", p_.safety.safe_level_s,
                                             regime_reason_.c_str()));
   }
-  Command c = make(CommandKind::kSafeLevel, now_ns, from);
+  ControlCommand c = make(CommandKind::kSafeLevel, now_ns, from);
   c.thrust_n = p_.safety.safe_thrust_n;
   return c;
 }
 
-Command FlightController::fly(const graph::State& s, StampNs now_ns) {
+ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_ns) {
   fallback_since_ns_.reset();
   const graph::Goal& g = *goal_;
   Eigen::Vector3d target = g.position_m;
@@ -303,7 +304,7 @@ Command FlightController::fly(const graph::State& s, StampNs now_ns) {
 
   airborne_ = true;
   if (regime_ != Regime::kFlying) enter(Regime::kFlying, flying_reason(g));
-  Command c = make(CommandKind::kFly, now_ns, s.time);
+  ControlCommand c = make(CommandKind::kFly, now_ns, s.time);
   c.thrust_n = limited;
   c.roll_rad = rp.roll_rad;
   c.pitch_rad = rp.pitch_rad;

@@ -17,8 +17,8 @@ inline constexpr std::int64_t kT0 = 1'700'000'000LL * kS;
 
 inline Params shipped() { return load_params(config::ParamFile::load(POGO_DEPLOY_DIR "/controller.yaml")); }
 
-inline graph::State state_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns, double yaw_rad = 0.0) {
-  graph::State s;
+inline graph::VehicleState state_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns, double yaw_rad = 0.0) {
+  graph::VehicleState s;
   s.vehicle_id = kVehicle;
   s.time.stamp_ns = stamp_ns;
   s.time.mocap_stamp_ns = stamp_ns - 3 * kMs;

@@ -31,7 +31,7 @@ class FirmwareStandIn {
         allocation_(model::quad_allocation(study.vehicle)),
         heading_sp_rad_(heading_rad) {}
 
-  Eigen::Vector4d rotors(const model::RigidState& s, const graph::Command& c, double dt_s) {
+  Eigen::Vector4d rotors(const model::RigidState& s, const graph::ControlCommand& c, double dt_s) {
     if (c.kind == CommandKind::kStop || c.kind == CommandKind::kEmergencyStop) return Eigen::Vector4d::Zero();
     heading_sp_rad_ += c.yaw_rate_radps * dt_s;
     const Eigen::Matrix3d rd = (Eigen::AngleAxisd(heading_sp_rad_, Eigen::Vector3d::UnitZ()) *
@@ -51,8 +51,8 @@ class FirmwareStandIn {
 };
 
 struct Step {
-  graph::State state;
-  graph::Command command;
+  graph::VehicleState state;
+  graph::ControlCommand command;
   Eigen::Vector3d position_m;
 };
 
@@ -73,7 +73,7 @@ std::vector<Step> fly(GoalMode mode, double seconds, std::uint64_t seed) {
   for (long k = 1; k <= n; ++k) {
     const std::int64_t now = kT0 + k * kMs;
     const model::RigidState rs = plant.state();
-    graph::State s;
+    graph::VehicleState s;
     s.vehicle_id = kVehicle;
     s.time = {now, now, static_cast<std::uint32_t>(k)};
     s.position_m = rs.position_m;
@@ -134,7 +134,7 @@ TEST(BounceClosedLoop, ARecordedRunReplaysBitIdentically) {
   for (const Step& recorded : run) {
     const auto c = replay.on_state(recorded.state, recorded.state.time.stamp_ns);
     ASSERT_TRUE(c.has_value());
-    const graph::Command& a = recorded.command;
+    const graph::ControlCommand& a = recorded.command;
     ASSERT_EQ(c->kind, a.kind);
     ASSERT_EQ(c->phase, a.phase);
     ASSERT_EQ(c->thrust_n, a.thrust_n);

@@ -19,18 +19,18 @@ using test::state_at;
 
 const Eigen::Vector3d kHoverAt(0.0, 0.0, 0.3);
 
-graph::Command fly_once(FlightController& fc, const graph::State& s) {
+graph::ControlCommand fly_once(FlightController& fc, const graph::VehicleState& s) {
   const auto c = fc.on_state(s, s.time.stamp_ns + 2 * kMs);
   EXPECT_TRUE(c.has_value());
-  return c.value_or(graph::Command{});
+  return c.value_or(graph::ControlCommand{});
 }
 
 TEST(FlightController, HoverAtTheGoalGivesTheWeightAndLevelAttitude) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
   ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0)));
-  const graph::State s = state_at(kHoverAt, kT0 + 10 * kMs);
-  const graph::Command c = fly_once(fc, s);
+  const graph::VehicleState s = state_at(kHoverAt, kT0 + 10 * kMs);
+  const graph::ControlCommand c = fly_once(fc, s);
   EXPECT_EQ(c.kind, CommandKind::kFly);
   EXPECT_EQ(c.vehicle_id, kVehicle);
   EXPECT_DOUBLE_EQ(c.thrust_n, p.mass_kg * p.gravity_mps2);
@@ -47,7 +47,7 @@ TEST(FlightController, GoalOffsetsTiltTheThrustTowardsTheGoal) {
   FlightController fc(test::shipped(), kVehicle);
   // Goal ahead (+x): pitch forward, which is a positive ZYX pitch.
   ASSERT_TRUE(fc.on_goal(goal_at({0.05, 0.0, 0.3}, GoalMode::kHover, kT0)));
-  graph::Command c = fly_once(fc, state_at(kHoverAt, kT0 + 10 * kMs));
+  graph::ControlCommand c = fly_once(fc, state_at(kHoverAt, kT0 + 10 * kMs));
   EXPECT_GT(c.pitch_rad, 0.01);
   EXPECT_NEAR(c.roll_rad, 0.0, 1e-12);
   // Goal to the left (+y): a negative ZYX roll tilts b3 towards +y.
@@ -82,9 +82,9 @@ TEST(FlightController, RollAndPitchAreTheZyxAnglesOfRdWhenTheHeadingMatches) {
 
   FlightController fc(p, kVehicle);
   ASSERT_TRUE(fc.on_goal(goal_at(goal, GoalMode::kHover, kT0, yaw)));
-  graph::State s = state_at(kHoverAt, kT0 + 10 * kMs, rd_yaw);
+  graph::VehicleState s = state_at(kHoverAt, kT0 + 10 * kMs, rd_yaw);
   s.velocity_mps = rs.velocity_mps;
-  const graph::Command c = fly_once(fc, s);
+  const graph::ControlCommand c = fly_once(fc, s);
   EXPECT_NEAR(c.roll_rad, std::atan2(rd(2, 1), rd(2, 2)), 1e-12);
   EXPECT_NEAR(c.pitch_rad, std::asin(-rd(2, 0)), 1e-12);
   EXPECT_NEAR(c.thrust_n, w.thrust_n, 1e-15);
@@ -95,7 +95,7 @@ TEST(FlightController, TiltAndThrustAreLimited) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
   ASSERT_TRUE(fc.on_goal(goal_at({2.0, 1.0, 2.5}, GoalMode::kHover, kT0)));
-  const graph::Command c = fly_once(fc, state_at({0.0, 0.0, 0.1}, kT0 + 10 * kMs));
+  const graph::ControlCommand c = fly_once(fc, state_at({0.0, 0.0, 0.1}, kT0 + 10 * kMs));
   EXPECT_NEAR(std::acos(std::cos(c.roll_rad) * std::cos(c.pitch_rad)), p.limits.max_tilt_rad, 1e-12);
   EXPECT_GT(c.pitch_rad, 0.0);
   EXPECT_LT(c.roll_rad, 0.0);
@@ -108,7 +108,7 @@ TEST(FlightController, YawRateIsAProportionalLawOnTheWrappedHeadingError) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
   ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0, 0.5)));
-  graph::Command c = fly_once(fc, state_at(kHoverAt, kT0 + 10 * kMs, 0.25));
+  graph::ControlCommand c = fly_once(fc, state_at(kHoverAt, kT0 + 10 * kMs, 0.25));
   EXPECT_NEAR(c.yaw_rate_radps, p.heading.yaw_gain_1ps * 0.25, 1e-12);
   ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0, 3.0)));
   c = fly_once(fc, state_at(kHoverAt, kT0 + 20 * kMs, -3.0));
@@ -121,8 +121,8 @@ TEST(FlightController, BounceAtRestInsideTheSphereDropsWithTheDescendThrust) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
   ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kBounce, kT0)));
-  graph::State s = state_at({0.03, 0.0, 0.3}, kT0 + 10 * kMs);
-  const graph::Command c = fly_once(fc, s);
+  graph::VehicleState s = state_at({0.03, 0.0, 0.3}, kT0 + 10 * kMs);
+  const graph::ControlCommand c = fly_once(fc, s);
   EXPECT_EQ(c.kind, CommandKind::kFly);
   EXPECT_EQ(c.phase, control::Phase::kDescend);
   EXPECT_EQ(c.thrust_n, p.bhc.descend_thrust_n);
@@ -141,7 +141,7 @@ TEST(FlightController, LandRampsTheHeightDownThenStopsUntilANewFlightGoal) {
   const double weight = p.mass_kg * p.gravity_mps2;
   EXPECT_DOUBLE_EQ(fly_once(fc, state_at(at, kT0 + 20 * kMs)).thrust_n, weight) << "the ramp starts where it is";
   // One second later the height setpoint is 0.2 m lower.
-  const graph::Command later = fly_once(fc, state_at(at, kT0 + 1020 * kMs));
+  const graph::ControlCommand later = fly_once(fc, state_at(at, kT0 + 1020 * kMs));
   EXPECT_NEAR(later.thrust_n, p.mass_kg * (p.gravity_mps2 - p.gains.kp_pos_1ps2.z() * p.land.speed_mps), 1e-12);
   EXPECT_EQ(later.phase, control::Phase::kHover);
   // A repeated land goal does not restart the ramp.
@@ -164,7 +164,7 @@ TEST(FlightController, EmergencyStopLatchesForTheHoldThenANewGoalReleasesIt) {
   graph::Goal estop = goal_at(Eigen::Vector3d::Constant(std::nan("")), GoalMode::kEmergencyStop, kT0 + 20 * kMs);
   ASSERT_TRUE(fc.on_goal(estop)) << "an e-stop is never refused over its unused fields";
   EXPECT_EQ(fly_once(fc, state_at(kHoverAt, kT0 + 30 * kMs)).kind, CommandKind::kEmergencyStop);
-  graph::State bad = state_at(kHoverAt, kT0 + 40 * kMs);
+  graph::VehicleState bad = state_at(kHoverAt, kT0 + 40 * kMs);
   bad.validity = graph::StateValidity::kInvalid;
   EXPECT_EQ(fly_once(fc, bad).kind, CommandKind::kEmergencyStop) << "whatever the state";
   const auto watchdog = fc.tick(kT0 + 500 * kMs);
@@ -198,7 +198,7 @@ TEST(FlightController, BadGoalsAreRejectedAndTheLastGoodOneKept) {
 TEST(FlightController, ForeignAndOutOfOrderStatesGetNoCommand) {
   FlightController fc(test::shipped(), kVehicle);
   ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0)));
-  graph::State other = state_at(kHoverAt, kT0 + 10 * kMs);
+  graph::VehicleState other = state_at(kHoverAt, kT0 + 10 * kMs);
   other.vehicle_id = kVehicle + 1;
   EXPECT_FALSE(fc.on_state(other, kT0 + 10 * kMs).has_value());
   EXPECT_TRUE(fc.on_state(state_at(kHoverAt, kT0 + 20 * kMs), kT0 + 20 * kMs).has_value());

@@ -26,10 +26,10 @@ struct Flying : ::testing::Test {
     ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0)));
     ASSERT_EQ(command(state_at(kAt, kT0 + 10 * kMs), kT0 + 10 * kMs).kind, CommandKind::kFly);
   }
-  graph::Command command(const graph::State& s, std::int64_t now_ns) {
+  graph::ControlCommand command(const graph::VehicleState& s, std::int64_t now_ns) {
     const auto c = fc.on_state(s, now_ns);
     EXPECT_TRUE(c.has_value());
-    return c.value_or(graph::Command{});
+    return c.value_or(graph::ControlCommand{});
   }
   // Feeds the state produced by make(stamp) every 10 ms from `from_ns`, with now = stamp, and returns
   // the first time the command kind changes away from kSafeLevel.
@@ -37,7 +37,7 @@ struct Flying : ::testing::Test {
   void expect_safe_level_then_stop(std::int64_t from_ns, Make make) {
     const std::int64_t safe_ns = static_cast<std::int64_t>(std::llround(p.safety.safe_level_s * 1e9));
     for (std::int64_t t = from_ns; t < from_ns + safe_ns; t += 10 * kMs) {
-      const graph::Command c = command(make(t), t);
+      const graph::ControlCommand c = command(make(t), t);
       ASSERT_EQ(c.kind, CommandKind::kSafeLevel) << "at +" << (t - from_ns) / kMs << " ms";
       EXPECT_EQ(c.thrust_n, p.safety.safe_thrust_n);
       EXPECT_EQ(c.roll_rad, 0.0);
@@ -61,7 +61,7 @@ TEST_F(Flying, StaleStatesGiveSafeLevelThenStop) {
 
 TEST_F(Flying, InvalidStatesGiveSafeLevelThenStop) {
   expect_safe_level_then_stop(kT0 + 20 * kMs, [](std::int64_t now) {
-    graph::State s = state_at(kAt, now);
+    graph::VehicleState s = state_at(kAt, now);
     s.validity = graph::StateValidity::kInvalid;
     return s;
   });
@@ -70,7 +70,7 @@ TEST_F(Flying, InvalidStatesGiveSafeLevelThenStop) {
 
 TEST_F(Flying, NonFiniteStatesGiveSafeLevelThenStopAndCount) {
   expect_safe_level_then_stop(kT0 + 20 * kMs, [](std::int64_t now) {
-    graph::State s = state_at(kAt, now);
+    graph::VehicleState s = state_at(kAt, now);
     s.velocity_mps.y() = std::numeric_limits<double>::quiet_NaN();
     return s;
   });
@@ -78,14 +78,14 @@ TEST_F(Flying, NonFiniteStatesGiveSafeLevelThenStopAndCount) {
 }
 
 TEST_F(Flying, ANonUnitRotationIsInvalid) {
-  graph::State s = state_at(kAt, kT0 + 20 * kMs);
+  graph::VehicleState s = state_at(kAt, kT0 + 20 * kMs);
   s.attitude.coeffs() *= 1.1;
   EXPECT_EQ(command(s, kT0 + 20 * kMs).kind, CommandKind::kSafeLevel);
   EXPECT_EQ(fc.stats().invalid_states, 1u);
 }
 
 TEST_F(Flying, AGoodStateInsideTheSafePeriodResumesFlight) {
-  graph::State bad = state_at(kAt, kT0 + 20 * kMs);
+  graph::VehicleState bad = state_at(kAt, kT0 + 20 * kMs);
   bad.validity = graph::StateValidity::kInvalid;
   EXPECT_EQ(command(bad, kT0 + 20 * kMs).kind, CommandKind::kSafeLevel);
   EXPECT_EQ(command(state_at(kAt, kT0 + 500 * kMs), kT0 + 500 * kMs).kind, CommandKind::kFly);
@@ -110,7 +110,7 @@ TEST_F(Flying, TheWatchdogCoversStatesThatStopComing) {
 }
 
 TEST_F(Flying, AFarFutureStampIsRejectedAndDoesNotBlockLaterStates) {
-  graph::State wild = state_at(kAt, std::numeric_limits<std::int64_t>::max());
+  graph::VehicleState wild = state_at(kAt, std::numeric_limits<std::int64_t>::max());
   EXPECT_EQ(command(wild, kT0 + 20 * kMs).kind, CommandKind::kSafeLevel);
   wild.time.stamp_ns = std::numeric_limits<std::int64_t>::min();
   EXPECT_EQ(command(wild, kT0 + 25 * kMs).kind, CommandKind::kSafeLevel);

@@ -48,15 +48,15 @@ void PoseMapper::set_model(const natnet::ModelDef& model) {
   }
 }
 
-std::vector<graph::Pose> PoseMapper::map(const natnet::FrameOfData& frame, graph::StampNs arrival_ns) {
-  std::map<graph::VehicleId, graph::Pose> fresh;
+std::vector<graph::MocapPose> PoseMapper::map(const natnet::FrameOfData& frame, graph::StampNs arrival_ns) {
+  std::map<graph::VehicleId, graph::MocapPose> fresh;
   for (const auto& body : frame.rigid_bodies) {
     const auto it = by_id_.find(body.id);
     if (it == by_id_.end()) {
       ++stats_.unknown_bodies;
       continue;
     }
-    graph::Pose p;
+    graph::MocapPose p;
     p.vehicle_id = it->second;
     p.position_m = Eigen::Vector3d(body.position_m.x, body.position_m.y, body.position_m.z);
     p.attitude = Eigen::Quaterniond(body.orientation.w, body.orientation.x, body.orientation.y, body.orientation.z);
@@ -72,11 +72,11 @@ std::vector<graph::Pose> PoseMapper::map(const natnet::FrameOfData& frame, graph
   return finish(fresh, static_cast<std::uint32_t>(frame.frame_number), arrival_ns);
 }
 
-std::vector<graph::Pose> PoseMapper::map(const std::vector<vrpn::Pose>& reports, std::uint32_t frame,
+std::vector<graph::MocapPose> PoseMapper::map(const std::vector<vrpn::Pose>& reports, std::uint32_t frame,
                                          graph::StampNs arrival_ns) {
-  std::map<graph::VehicleId, graph::Pose> fresh;
+  std::map<graph::VehicleId, graph::MocapPose> fresh;
   for (const auto& r : reports) {
-    graph::Pose p;
+    graph::MocapPose p;
     p.vehicle_id = static_cast<graph::VehicleId>(r.vehicle_id);
     p.position_m = Eigen::Vector3d(r.position_m[0], r.position_m[1], r.position_m[2]);
     p.attitude = Eigen::Quaterniond(r.quat_xyzw[3], r.quat_xyzw[0], r.quat_xyzw[1], r.quat_xyzw[2]);
@@ -91,17 +91,17 @@ std::vector<graph::Pose> PoseMapper::map(const std::vector<vrpn::Pose>& reports,
   return finish(fresh, frame, arrival_ns);
 }
 
-std::vector<graph::Pose> PoseMapper::finish(std::map<graph::VehicleId, graph::Pose>& fresh, std::uint32_t frame,
+std::vector<graph::MocapPose> PoseMapper::finish(std::map<graph::VehicleId, graph::MocapPose>& fresh, std::uint32_t frame,
                                             graph::StampNs arrival_ns) {
   ++stats_.frames;
-  std::vector<graph::Pose> out;
+  std::vector<graph::MocapPose> out;
   out.reserve(bindings_.size());
   for (const auto& b : bindings_) {
-    graph::Pose p;
+    graph::MocapPose p;
     if (const auto it = fresh.find(b.vehicle_id); it != fresh.end()) {
       p = it->second;
     } else {
-      p = last_.count(b.vehicle_id) ? last_[b.vehicle_id] : graph::Pose{};
+      p = last_.count(b.vehicle_id) ? last_[b.vehicle_id] : graph::MocapPose{};
       p.vehicle_id = b.vehicle_id;
       p.tracking_valid = false;
     }

@@ -63,7 +63,7 @@ std::optional<graph::StampNs> RadioBridge::stale_at_ns(graph::StampNs now_ns) co
   return *last_command_ns_ + timeout_ns_;
 }
 
-std::optional<crtp::Packet> RadioBridge::flight_setpoint(const graph::Command& c, LegacyThrust& thrust) {
+std::optional<crtp::Packet> RadioBridge::flight_setpoint(const graph::ControlCommand& c, LegacyThrust& thrust) {
   const bool fly = c.kind == CommandKind::kFly;
   const double values[] = {c.thrust_n, c.roll_rad, c.pitch_rad, c.yaw_rate_radps};
   for (std::size_t i = 0; i < (fly ? 4u : 1u); ++i) {
@@ -92,7 +92,7 @@ std::optional<crtp::Packet> RadioBridge::flight_setpoint(const graph::Command& c
   return packet;
 }
 
-std::vector<crtp::Packet> RadioBridge::on_command(const graph::Command& c, graph::StampNs now_ns) {
+std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c, graph::StampNs now_ns) {
   if (c.vehicle_id != vehicle_) {
     ++counters_.foreign;
     return {};
@@ -156,7 +156,7 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
     const bool seen_down = pose_fresh && (*pose_z_m_ <= p_.descent.landed_height_m || rebounded);
     const bool bounded = diff_ns(now_ns, *descent_since_ns_) >= graph::to_ns(p_.descent.max_s);
     if (!seen_down && !bounded) {
-      graph::Command level;
+      graph::ControlCommand level;
       level.kind = CommandKind::kSafeLevel;
       level.thrust_n = p_.descent.thrust_n;
       LegacyThrust thrust;
@@ -182,7 +182,7 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
   return {std::move(*stop)};
 }
 
-std::optional<crtp::Packet> RadioBridge::on_pose(const graph::Pose& pose, graph::StampNs now_ns) {
+std::optional<crtp::Packet> RadioBridge::on_pose(const graph::MocapPose& pose, graph::StampNs now_ns) {
   if (pose.vehicle_id != vehicle_) {
     ++counters_.foreign;
     return std::nullopt;

@@ -21,9 +21,9 @@ inline constexpr std::int64_t kT0 = 1'700'000'000'000'000'000LL;
 
 inline Params shipped() { return load_params(config::ParamFile::load(POGO_DEPLOY_DIR "/radio_bridge.yaml")); }
 
-inline graph::Command command(graph::CommandKind kind, std::int64_t stamp_ns, double thrust_n = 0.3, double roll_rad = 0.0,
+inline graph::ControlCommand command(graph::CommandKind kind, std::int64_t stamp_ns, double thrust_n = 0.3, double roll_rad = 0.0,
                               double pitch_rad = 0.0, double yaw_rate_radps = 0.0) {
-  graph::Command c;
+  graph::ControlCommand c;
   c.vehicle_id = kVehicle;
   c.time.stamp_ns = stamp_ns;
   c.kind = kind;
@@ -35,8 +35,8 @@ inline graph::Command command(graph::CommandKind kind, std::int64_t stamp_ns, do
 }
 
 /// A tracked pose of the test vehicle.
-inline graph::Pose pose_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns) {
-  graph::Pose p;
+inline graph::MocapPose pose_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns) {
+  graph::MocapPose p;
   p.vehicle_id = kVehicle;
   p.time.stamp_ns = stamp_ns;
   p.position_m = position_m;

@@ -72,7 +72,7 @@ TEST(PoseForwarding, TheAverageNeverExceedsTheLimit) {
 
 TEST(PoseForwarding, UntrackedNonFiniteAndNonUnitPosesAreRejected) {
   RadioBridge bridge(test::shipped(), test::kVehicle);
-  graph::Pose p = pose_at({0, 0, 0.3}, kT0);
+  graph::MocapPose p = pose_at({0, 0, 0.3}, kT0);
   p.tracking_valid = false;
   EXPECT_FALSE(bridge.on_pose(p, kT0));
   p = pose_at({NAN, 0, 0.3}, kT0);

@@ -20,7 +20,7 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 struct Bridge : ::testing::Test {
   RadioBridge bridge{test::shipped(), test::kVehicle};
-  std::vector<Bytes> send(const graph::Command& c, std::int64_t now_ns) { return wires(bridge.on_command(c, now_ns)); }
+  std::vector<Bytes> send(const graph::ControlCommand& c, std::int64_t now_ns) { return wires(bridge.on_command(c, now_ns)); }
   std::vector<Bytes> fly(std::int64_t t) { return send(command(CommandKind::kFly, t), t); }
 };
 
@@ -65,7 +65,7 @@ TEST_F(Bridge, UnlockPrecedesTheFirstSetpointAfterStartAndAfterEveryStop) {
 
 TEST_F(Bridge, SafeLevelIsLevelRpytAtTheCommandedThrust) {
   (void)fly(kT0);
-  graph::Command safe = command(CommandKind::kSafeLevel, kT0 + 10 * kMs, 0.29, kNan, 0.3, kNan);
+  graph::ControlCommand safe = command(CommandKind::kSafeLevel, kT0 + 10 * kMs, 0.29, kNan, 0.3, kNan);
   const auto out = send(safe, kT0 + 10 * kMs);
   // PWM 45740 = 0xB2AC through the curve; angles and rate ignored (a NaN there does not block it).
   const Bytes level{0x3C, 0, 0, 0, 0, 0, 0, 0, 0x80, 0, 0, 0, 0, 0xAC, 0xB2};
@@ -73,11 +73,11 @@ TEST_F(Bridge, SafeLevelIsLevelRpytAtTheCommandedThrust) {
 }
 
 TEST_F(Bridge, StopAndEmergencyStopAreNeverRefused) {
-  graph::Command estop = command(CommandKind::kEmergencyStop, kT0 - 60'000 * kMs, kNan, kNan, kNan, kNan);
+  graph::ControlCommand estop = command(CommandKind::kEmergencyStop, kT0 - 60'000 * kMs, kNan, kNan, kNan, kNan);
   EXPECT_EQ(send(estop, kT0), std::vector<Bytes>{test::kEmergencyStop}) << "old and full of NaN: still sent";
-  graph::Command stop = command(CommandKind::kStop, kT0 - 60'000 * kMs, kNan);
+  graph::ControlCommand stop = command(CommandKind::kStop, kT0 - 60'000 * kMs, kNan);
   EXPECT_EQ(send(stop, kT0), std::vector<Bytes>{test::kStop});
-  graph::Command other = estop;
+  graph::ControlCommand other = estop;
   other.vehicle_id = test::kVehicle + 1;
   EXPECT_TRUE(send(other, kT0).empty()) << "another vehicle's";
   EXPECT_EQ(bridge.counters().foreign, 1u);
@@ -139,7 +139,7 @@ TEST_F(Bridge, SameInputsGiveTheSameBytes) {
   for (int k = 0; k < 200; ++k) {
     const std::int64_t t = kT0 + k * 7 * kMs;
     const auto kind = k % 50 == 49 ? CommandKind::kStop : CommandKind::kFly;
-    const graph::Command c = command(kind, t, 0.3 + 0.001 * (k % 13), 0.01 * (k % 7), -0.02 * (k % 5), 0.1 * (k % 3));
+    const graph::ControlCommand c = command(kind, t, 0.3 + 0.001 * (k % 13), 0.01 * (k % 7), -0.02 * (k % 5), 0.1 * (k % 3));
     EXPECT_EQ(wires(bridge.on_command(c, t + kMs)), wires(other.on_command(c, t + kMs)));
     EXPECT_EQ(wires(bridge.tick(t + 3 * kMs)), wires(other.tick(t + 3 * kMs)));
   }

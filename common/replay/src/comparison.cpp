@@ -31,7 +31,7 @@ void Comparison::note(FieldDiff& d, double diff, graph::StampNs stamp) {
   }
 }
 
-void Comparison::compare(const graph::State& rec, const graph::State& out) {
+void Comparison::compare(const graph::VehicleState& rec, const graph::VehicleState& out) {
   if (compared_++ == 0) first_output_ns_ = rec.time.stamp_ns;
   const auto t = rec.time.stamp_ns;
   exact("validity", static_cast<int>(rec.validity), static_cast<int>(out.validity), t);
@@ -49,7 +49,7 @@ void Comparison::compare(const graph::State& rec, const graph::State& out) {
   exact("time.mocap_frame", rec.time.mocap_frame, out.time.mocap_frame, t);
 }
 
-void Comparison::compare(const graph::Command& rec, const graph::Command& out) {
+void Comparison::compare(const graph::ControlCommand& rec, const graph::ControlCommand& out) {
   if (compared_++ == 0) first_output_ns_ = rec.time.stamp_ns;
   const auto t = rec.time.stamp_ns;
   exact("kind", static_cast<int>(rec.kind), static_cast<int>(out.kind), t);

@@ -102,13 +102,13 @@ class GoalFeed {
 
 }  // namespace
 
-Comparison replay_estimator(const estimation::EstimatorParams& params, const std::vector<graph::Pose>& poses,
-                            const std::vector<graph::State>& states, const std::vector<graph::StampNs>& run_starts) {
+Comparison replay_estimator(const estimation::EstimatorParams& params, const std::vector<graph::MocapPose>& poses,
+                            const std::vector<graph::VehicleState>& states, const std::vector<graph::StampNs>& run_starts) {
   Comparison cmp;
   const auto pose_of = by_vehicle_and_stamp(poses);
   std::optional<estimation::Estimator> estimator(std::in_place, params);
   RunOf run(run_starts);
-  for (const graph::State* rec : in_making_order(states)) {
+  for (const graph::VehicleState* rec : in_making_order(states)) {
     const graph::StampNs now = rec->time.stamp_ns;
     if (run.restarts_at(now)) {
       estimator.emplace(params);
@@ -124,7 +124,7 @@ Comparison replay_estimator(const estimation::EstimatorParams& params, const std
       continue;
     }
     const auto made = estimator->tick(now);
-    const auto it = std::find_if(made.begin(), made.end(), [&](const graph::State& s) { return s.vehicle_id == rec->vehicle_id; });
+    const auto it = std::find_if(made.begin(), made.end(), [&](const graph::VehicleState& s) { return s.vehicle_id == rec->vehicle_id; });
     if (it == made.end()) {
       cmp.output_missing();
     } else {
@@ -134,8 +134,8 @@ Comparison replay_estimator(const estimation::EstimatorParams& params, const std
   return cmp;
 }
 
-Comparison replay_controller(const flight_control::Params& params, const std::vector<graph::State>& states,
-                             const std::vector<graph::Goal>& goals, const std::vector<graph::Command>& commands,
+Comparison replay_controller(const flight_control::Params& params, const std::vector<graph::VehicleState>& states,
+                             const std::vector<graph::Goal>& goals, const std::vector<graph::ControlCommand>& commands,
                              const std::vector<graph::StampNs>& run_starts) {
   Comparison cmp;
   const auto state_of = by_vehicle_and_stamp(states);
@@ -143,7 +143,7 @@ Comparison replay_controller(const flight_control::Params& params, const std::ve
   for (const auto& g : goals) feeds[g.vehicle_id].add(&g);
   std::map<graph::VehicleId, flight_control::FlightController> controllers;
   RunOf run(run_starts);
-  for (const graph::Command* rec : in_making_order(commands)) {
+  for (const graph::ControlCommand* rec : in_making_order(commands)) {
     const graph::StampNs now = rec->time.stamp_ns;
     if (run.restarts_at(now)) {
       controllers.clear();
@@ -153,7 +153,7 @@ Comparison replay_controller(const flight_control::Params& params, const std::ve
     const graph::VehicleId id = rec->vehicle_id;
     auto c = controllers.try_emplace(id, params, id).first;
     feeds[id].offer_until(rec->goal_stamp_ns, c->second);
-    std::optional<graph::Command> made;
+    std::optional<graph::ControlCommand> made;
     if (rec->time.trigger_stamp_ns != 0) {
       const auto it = state_of.find({id, rec->time.trigger_stamp_ns});
       if (it == state_of.end()) {

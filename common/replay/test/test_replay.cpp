@@ -28,10 +28,10 @@ flight_control::Params controller_params(const std::vector<std::string>& overrid
 // A run as the services make it: poses of two vehicles at 60 Hz with a gap (the watchdogs speak),
 // the estimator answering each pose a little later, the controller each state, goals in between.
 struct Recorded {
-  std::vector<graph::Pose> poses;
-  std::vector<graph::State> states;
+  std::vector<graph::MocapPose> poses;
+  std::vector<graph::VehicleState> states;
   std::vector<graph::Goal> goals;
-  std::vector<graph::Command> commands;
+  std::vector<graph::ControlCommand> commands;
 };
 
 constexpr StampNs kT0 = 1'700'000'000'000'000'000;
@@ -59,7 +59,7 @@ Recorded make_run(const flight_control::Params& fc_params, std::optional<int> re
     run.goals.push_back(g);
     ctl.at(v).on_goal(g);
   };
-  const auto answer = [&](const graph::State& s, StampNs now) {
+  const auto answer = [&](const graph::VehicleState& s, StampNs now) {
     run.states.push_back(s);
     if (auto c = ctl.at(s.vehicle_id).on_state(s, now)) run.commands.push_back(*c);
   };
@@ -88,7 +88,7 @@ Recorded make_run(const flight_control::Params& fc_params, std::optional<int> re
       continue;
     }
     for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) {
-      graph::Pose p;
+      graph::MocapPose p;
       p.vehicle_id = v;
       p.time = {t, t, static_cast<std::uint32_t>(k), t};
       const double s = static_cast<double>(k) / 60.0;

@@ -17,7 +17,7 @@ bool parse_field(std::string_view text, T& out) {
 
 }  // namespace
 
-HopStamps hop_stamps(const graph::Command& c, std::int64_t received_ns, std::int64_t sent_ns) {
+HopStamps hop_stamps(const graph::ControlCommand& c, std::int64_t received_ns, std::int64_t sent_ns) {
   return HopStamps{c.time.mocap_frame, c.time.mocap_stamp_ns, c.time.trigger_stamp_ns, c.time.stamp_ns,
                    received_ns,        sent_ns,              c.kind};
 }

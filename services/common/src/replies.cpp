@@ -5,7 +5,7 @@
 namespace pogo::service {
 
 Replier::Replier(dds::Participant& p, std::string service, std::shared_ptr<spdlog::logger> log)
-    : writer_(p, std::string(dds::kReplyTopic.name), std::string(dds::kReplyTopic.profile)),
+    : writer_(p, dds::kReplyTopic),
       service_(std::move(service)),
       log_(std::move(log)) {}
 

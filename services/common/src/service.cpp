@@ -31,7 +31,7 @@ StatusReporter::StatusReporter(dds::Participant& p, std::string service, std::in
   const std::string topic(dds::kStatusTopic.name);
   const std::string profile(dds::kStatusTopic.profile);
   if (!raw) {
-    typed_ = std::make_unique<dds::Writer<msg::ServiceStatusPubSubType>>(p, topic, profile);
+    typed_ = std::make_unique<dds::Writer<msg::ServiceStatusPubSubType>>(p, dds::kStatusTopic);
     return;
   }
   const auto* schema = schemas::find(dds::kStatusTopic.type);

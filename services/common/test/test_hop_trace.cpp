@@ -10,7 +10,7 @@ namespace pogo::service {
 namespace {
 
 TEST(HopTrace, CommandStampsMapToTheirHops) {
-  graph::Command c;
+  graph::ControlCommand c;
   c.time = graph::Provenance{300, 100, 42, 200};  // command made at 300 from the state of 200, frame 42 at 100
   c.kind = graph::CommandKind::kFly;
   const HopStamps h = hop_stamps(c, 400, 450);

@@ -1,4 +1,4 @@
-# The graph latency benchmark (issue 4 section 6): bench_latency.sh runs the graph, the raw Fast DDS
+# The graph latency benchmark: bench_latency.sh runs the graph, the raw Fast DDS
 # pair and a hover with pogo_bench_latency, then prints its report. A benchmark, not a timed test.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(pogo_latency_figures STATIC latency_figures.cpp)

@@ -29,7 +29,7 @@
 #include "request_client.hpp"
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/report/flight_summary.hpp"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 
 namespace {
 
@@ -37,7 +37,7 @@ namespace dds = pogo::dds;
 using pogo::bench::OneHopSample;
 
 // The raw pair's own topic, with the stream profile and the pose's type: the payload of the first hop.
-constexpr dds::TopicInfo kOneHopTopic{"pogo/bench/one_hop", "pogo::msg::MocapPose", "stream"};
+constexpr dds::Topic<pogo::msg::MocapPosePubSubType> kOneHopTopic{{"pogo/bench/one_hop", "pogo::msg::MocapPose", "stream"}};
 
 dds::DdsConfig dds_config(int domain) {
   dds::DdsConfig c;
@@ -49,7 +49,7 @@ dds::DdsConfig dds_config(int domain) {
 class TruthWatch {
  public:
   TruthWatch(dds::Participant& p, int vehicle)
-      : vehicle_(vehicle), reader_(p, std::string(dds::kTruthTopic.name), std::string(dds::kTruthTopic.profile)) {
+      : vehicle_(vehicle), reader_(p, dds::kTruthTopic) {
     trigger_.attach(reader_.data_condition());
   }
   std::optional<pogo::msg::EmulatorTruth> next(double timeout_s) {
@@ -138,9 +138,9 @@ void sleep_one_period(timespec& next, std::int64_t period_ns) {
 
 int dds_writer(int domain, double rate_hz) {
   dds::Participant participant(dds_config(domain));
-  dds::Writer<pogo::msg::MocapPosePubSubType> writer(participant, std::string(kOneHopTopic.name), std::string(kOneHopTopic.profile));
+  dds::Writer<pogo::msg::MocapPosePubSubType> writer(participant, kOneHopTopic);
   while (writer.matched() == 0 && !dds::Shutdown::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  pogo::graph::Pose p;  // a pose like the bridge's: same type, so the same serialized size
+  pogo::graph::MocapPose p;  // a pose like the bridge's: same type, so the same serialized size
   p.vehicle_id = 1;
   p.position_m = {0.01, -0.02, 0.3};
   p.tracking_valid = true;
@@ -152,14 +152,14 @@ int dds_writer(int domain, double rate_hz) {
     sleep_one_period(next, period_ns);
     p.time.mocap_frame = ++seq;
     p.time.stamp_ns = p.time.mocap_stamp_ns = dds::graph_now_ns();
-    writer.write(pogo::service::to_msg(p));
+    writer.write(pogo::msg::to_msg(p));
   }
   return 0;
 }
 
 int dds_reader(int domain, const std::string& out) {
   dds::Participant participant(dds_config(domain));
-  dds::Reader<pogo::msg::MocapPosePubSubType> reader(participant, std::string(kOneHopTopic.name), std::string(kOneHopTopic.profile));
+  dds::Reader<pogo::msg::MocapPosePubSubType> reader(participant, kOneHopTopic);
   std::vector<OneHopSample> samples;
   samples.reserve(1 << 16);
   dds::Trigger trigger;

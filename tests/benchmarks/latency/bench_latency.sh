@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The graph latency benchmark (issue 4 section 6). Runs the emulated graph as real processes on
+# The graph latency benchmark. Runs the emulated graph as real processes on
 # loopback (the services of deploy/emulator.yaml, started directly so the radio bridge can be given
 # --hop-trace), the raw Fast DDS pair (pogo_bench_latency dds-writer / dds-reader, two more processes,
 # the same profile and payload) beside it, flies a hover and, once it has settled, measures for FRAMES

@@ -75,11 +75,10 @@ bool wait_fd(int fd, int timeout_ms) {
 // takes commands and emulator controls. Exits 0; an abort inside Fast DDS shows as SIGABRT to the driver.
 int survivor() {
   dds::Participant p(dds::DdsConfig{});
-  dds::Writer<msg::MocapPosePubSubType> poses(p, std::string(dds::kPoseTopic.name), std::string(dds::kPoseTopic.profile));
-  dds::Writer<msg::ServiceStatusPubSubType> status(p, std::string(dds::kStatusTopic.name), std::string(dds::kStatusTopic.profile));
-  dds::Reader<msg::ControlCommandPubSubType> commands(p, std::string(dds::kCommandTopic.name), std::string(dds::kCommandTopic.profile));
-  dds::Reader<msg::EmulatorControlPubSubType> controls(p, std::string(dds::kEmulatorControlTopic.name),
-                                                       std::string(dds::kEmulatorControlTopic.profile));
+  dds::Writer<msg::MocapPosePubSubType> poses(p, dds::kPoseTopic);
+  dds::Writer<msg::ServiceStatusPubSubType> status(p, dds::kStatusTopic);
+  dds::Reader<msg::ControlCommandPubSubType> commands(p, dds::kCommandTopic);
+  dds::Reader<msg::EmulatorControlPubSubType> controls(p, dds::kEmulatorControlTopic);
   std::printf("ready\n");
   std::fflush(stdout);
   msg::MocapPose pose;
@@ -123,10 +122,10 @@ Exit parse_exit(const std::string& s) {
 
 struct LeaverEndpoints {
   explicit LeaverEndpoints(dds::Participant& p)
-      : poses(p, std::string(dds::kPoseTopic.name), std::string(dds::kPoseTopic.profile)),
-        status(p, std::string(dds::kStatusTopic.name), std::string(dds::kStatusTopic.profile)),
-        commands(p, std::string(dds::kCommandTopic.name), std::string(dds::kCommandTopic.profile)),
-        controls(p, std::string(dds::kEmulatorControlTopic.name), std::string(dds::kEmulatorControlTopic.profile)) {}
+      : poses(p, dds::kPoseTopic),
+        status(p, dds::kStatusTopic),
+        commands(p, dds::kCommandTopic),
+        controls(p, dds::kEmulatorControlTopic) {}
   bool matched() const { return poses.matched() > 0 && status.matched() > 0 && commands.matched() > 0 && controls.matched() > 0; }
   dds::Reader<msg::MocapPosePubSubType> poses;
   dds::Reader<msg::ServiceStatusPubSubType> status;

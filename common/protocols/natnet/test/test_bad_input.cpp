@@ -96,6 +96,7 @@ TEST_P(BadInput, GarbageNeverCrashes) {
   std::mt19937 rng(1234);
   std::uniform_int_distribution<int> byte(0, 255);
   std::uniform_int_distribution<std::size_t> length(0, 600);
+  int truncated_seen = 0;
   for (int i = 0; i < 2000; ++i) {
     Bytes junk(length(rng));
     for (auto& b : junk) b = static_cast<std::uint8_t>(byte(rng));
@@ -106,11 +107,26 @@ TEST_P(BadInput, GarbageNeverCrashes) {
       junk[2] = static_cast<std::uint8_t>(junk.size() - kHeaderBytes);
       junk[3] = static_cast<std::uint8_t>((junk.size() - kHeaderBytes) >> 8);
     }
-    (void)decode_server_message(junk, v);
-    (void)decode_client_message(junk);
-    (void)decode_frame(junk, v);
-    (void)decode_model_def(junk, v);
+    // Total: every call returns, an error always says what is wrong, and a message whose header declares more
+    // bytes than arrived (or that has no whole header) is never decoded.
+    const bool truncated =
+        junk.size() < kHeaderBytes || static_cast<std::size_t>(junk[2] | (junk[3] << 8)) + kHeaderBytes > junk.size();
+    const auto check = [&](const auto& r, const char* decoder) {
+      if (!r) {
+        EXPECT_FALSE(r.error().message.empty()) << decoder << " on junk " << i;
+      } else {
+        EXPECT_FALSE(truncated) << decoder << " decoded a truncated message (junk " << i << ")";
+      }
+    };
+    check(decode_server_message(junk, v), "decode_server_message");
+    check(decode_client_message(junk), "decode_client_message");
+    check(decode_frame(junk, v), "decode_frame");
+    check(decode_model_def(junk, v), "decode_model_def");
+    truncated_seen += truncated ? 1 : 0;
   }
+  // The junk exercised both paths: truncated messages, and whole ones that reached the payload decoders.
+  EXPECT_GT(truncated_seen, 500);
+  EXPECT_LT(truncated_seen, 2000);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBitstreams, BadInput, ::testing::ValuesIn(kAllBitstreams), test::bitstream_param_name);

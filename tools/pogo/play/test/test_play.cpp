@@ -1,4 +1,4 @@
-// The real `pogo play` on loopback against subscribers in this test: the recorded timing (issue 5:
+// The real `pogo play` on loopback against subscribers in this test: the recorded timing (target:
 // p99 error under 1 ms), the filters and remaps, the loop, SIGINT, and the errors a user meets.
 #include <fcntl.h>
 #include <pthread.h>

@@ -34,16 +34,16 @@ std::vector<T> of_vehicle(const std::vector<T>& all, VehicleId id) {
   return out;
 }
 
-std::vector<Meter> continuous_meters(const std::vector<Truth>& truth) {
+std::vector<Meter> continuous_meters(const std::vector<graph::EmulatorTruth>& truth) {
   std::vector<Meter> out;
   out.reserve(truth.size());
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    const Truth& t = truth[i];
+    const graph::EmulatorTruth& t = truth[i];
     if (i == 0) {
       out.push_back({t.stamp_ns, t.energy_sum_ns, t.energy_norm_ns});
       continue;
     }
-    const Truth& p = truth[i - 1];
+    const graph::EmulatorTruth& p = truth[i - 1];
     const bool reset = t.energy_sum_ns < p.energy_sum_ns || t.energy_norm_ns < p.energy_norm_ns;
     const Meter& last = out.back();
     out.push_back({t.stamp_ns, last.sum_ns + (reset ? t.energy_sum_ns : t.energy_sum_ns - p.energy_sum_ns),
@@ -178,7 +178,7 @@ void compare_with_hover(VehicleReport& v) {
   }
 }
 
-void count_frames(VehicleReport& v, const std::vector<graph::Pose>& poses) {
+void count_frames(VehicleReport& v, const std::vector<graph::MocapPose>& poses) {
   v.poses = poses.size();
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (!poses[i].tracking_valid) ++v.tracking_lost;
@@ -241,20 +241,20 @@ VehicleReport analyze_vehicle(VehicleId id, const Recording& rec, const FlightRe
   std::vector<Kin> kin;
   if (!truth.empty()) {
     v.track_source = TrackSource::kTruth;
-    for (const Truth& t : truth) kin.push_back({t.stamp_ns, t.position_m, t.velocity_mps});
+    for (const graph::EmulatorTruth& t : truth) kin.push_back({t.stamp_ns, t.position_m, t.velocity_mps});
   } else if (!states.empty()) {
     v.track_source = TrackSource::kState;
-    for (const graph::State& s : states) kin.push_back({s.time.stamp_ns, s.position_m, s.velocity_mps});
+    for (const graph::VehicleState& s : states) kin.push_back({s.time.stamp_ns, s.position_m, s.velocity_mps});
   }
   StampNs last_ns = rec.end_ns;
   for (const Kin& k : kin) last_ns = std::max(last_ns, k.stamp_ns);
-  for (const graph::Command& c : commands) last_ns = std::max(last_ns, c.time.stamp_ns);
+  for (const graph::ControlCommand& c : commands) last_ns = std::max(last_ns, c.time.stamp_ns);
   StampNs last_sample_ns = kin.empty() ? rec.start_ns : kin.back().stamp_ns;
 
   std::vector<StampNs> drops, compressions, contacts;
   DropCounter counter;
   control::Phase prev_phase = control::Phase::kHover;
-  for (const graph::Command& c : commands) {
+  for (const graph::ControlCommand& c : commands) {
     if (counter.update(c.phase)) drops.push_back(c.time.stamp_ns);
     if (c.phase == control::Phase::kCompression && prev_phase != control::Phase::kCompression) {
       compressions.push_back(c.time.stamp_ns);
@@ -285,7 +285,7 @@ VehicleReport analyze_vehicle(VehicleId id, const Recording& rec, const FlightRe
   }
 
   count_frames(v, poses);
-  for (const RadioStatus& r : radio) {
+  for (const graph::RadioLinkStatus& r : radio) {
     v.latency_us.insert(v.latency_us.end(), r.latency_us.begin(), r.latency_us.end());
     v.max_command_age_s = std::max(v.max_command_age_s, r.command_age_s);
   }

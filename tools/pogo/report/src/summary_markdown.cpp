@@ -1,4 +1,5 @@
 #include "pogo/report/summary_markdown.hpp"
+#include "pogo/graph/goal_modes.hpp"
 
 #include <cmath>
 #include <iomanip>

@@ -58,7 +58,7 @@ inline Recording synthetic_flight(bool with_truth = true) {
     const Eigen::Vector3d r = i < 100 ? Eigen::Vector3d(0.0, 0.0, 0.003 * i) : Eigen::Vector3d(0.003, 0.004, 0.3);
     const Eigen::Vector3d v = i < 100 ? Eigen::Vector3d(0.0, 0.0, 0.3) : Eigen::Vector3d::Zero();
     if (with_truth) {
-      Truth tr;
+      graph::EmulatorTruth tr;
       tr.vehicle_id = 1;
       tr.stamp_ns = stamp;
       tr.position_m = r;
@@ -71,7 +71,7 @@ inline Recording synthetic_flight(bool with_truth = true) {
       tr.energy_norm_ns = 0.5 * e_sum;
       rec.truth.push_back(tr);
     } else {
-      graph::State s;
+      graph::VehicleState s;
       s.vehicle_id = 1;
       s.time.stamp_ns = stamp;
       s.position_m = r;
@@ -79,7 +79,7 @@ inline Recording synthetic_flight(bool with_truth = true) {
       s.validity = graph::StateValidity::kValid;
       rec.states.push_back(s);
     }
-    graph::Command c;
+    graph::ControlCommand c;
     c.vehicle_id = 1;
     c.time.stamp_ns = stamp;
     c.phase = phase_at(i);
@@ -91,7 +91,7 @@ inline Recording synthetic_flight(bool with_truth = true) {
 
     frame += 1 + (i == 99 ? 1 : 0) + (i == 198 ? 3 : 0);  // 1 + 3 frames missing
     if (i == 1500) frame = 1;                               // the mocap restarted its numbering
-    graph::Pose p;
+    graph::MocapPose p;
     p.vehicle_id = 1;
     p.time.stamp_ns = stamp;
     p.time.mocap_frame = frame;
@@ -100,7 +100,7 @@ inline Recording synthetic_flight(bool with_truth = true) {
     rec.poses.push_back(p);
   }
   for (int s = 0; s < 4; ++s) {
-    RadioStatus st;
+    graph::RadioLinkStatus st;
     st.vehicle_id = 1;
     st.stamp_ns = at(5.0 * s + 1.0);
     st.command_age_s = 0.001 * (s + 1);

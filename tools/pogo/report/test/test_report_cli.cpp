@@ -16,7 +16,7 @@
 #include "pogo/msg/GoalPubSubTypes.h"
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/msg/RadioLinkStatusPubSubTypes.h"
-#include "pogo/service/convert.hpp"
+#include "pogo/msg/convert.hpp"
 #include "pogo/test_support/child_process.hpp"
 #include "pogo/test_support/temp_dir.hpp"
 #include "synthetic_flight.hpp"
@@ -32,36 +32,6 @@ using CliRun = pogo::test_support::Finished;
 
 CliRun pogo(const std::vector<std::string>& args, const TempDir& d) {
   return pogo::test_support::run_to_end(POGO_BIN, args, d, 120.0);
-}
-
-msg::EmulatorTruth to_truth_msg(const Truth& t) {
-  msg::EmulatorTruth m;
-  m.vehicle_id(t.vehicle_id);
-  m.stamp_ns(t.stamp_ns);
-  m.position_m().x(t.position_m.x());
-  m.position_m().y(t.position_m.y());
-  m.position_m().z(t.position_m.z());
-  m.velocity_mps().x(t.velocity_mps.x());
-  m.velocity_mps().y(t.velocity_mps.y());
-  m.velocity_mps().z(t.velocity_mps.z());
-  m.attitude().w(1.0);
-  m.contact(t.contact);
-  m.spring_length_m(t.spring_length_m);
-  m.spring_force_n(t.spring_force_n);
-  for (std::size_t i = 0; i < 4; ++i) m.rotor_force_n()[i] = t.rotor_force_n[i];
-  m.energy_sum_ns(t.energy_sum_ns);
-  m.energy_norm_ns(t.energy_norm_ns);
-  return m;
-}
-
-msg::RadioLinkStatus to_radio_msg(const RadioStatus& r) {
-  msg::RadioLinkStatus m;
-  m.vehicle_id(r.vehicle_id);
-  m.stamp_ns(r.stamp_ns);
-  m.uri("udp://127.0.0.1:19950");
-  m.command_age_s(r.command_age_s);
-  m.latency_us(r.latency_us);
-  return m;
 }
 
 /// The synthetic flight as a recorder would write it: one channel per topic, log time 1 ms after the stamp.
@@ -84,14 +54,14 @@ std::size_t write_recording(const fs::path& path, const Recording& rec) {
     ++n;
   };
   namespace d = pogo::dds;
-  for (const auto& g : rec.goals) put(d::kGoalTopic.name, g.stamp_ns, d::encode_cdr<msg::GoalPubSubType>(service::to_msg(g)));
+  for (const auto& g : rec.goals) put(d::kGoalTopic.name, g.stamp_ns, d::encode_cdr<msg::GoalPubSubType>(msg::to_msg(g)));
   for (std::size_t i = 0; i < rec.commands.size(); ++i) {
     const StampNs t = rec.commands[i].time.stamp_ns;
-    put(d::kPoseTopic.name, t, d::encode_cdr<msg::MocapPosePubSubType>(service::to_msg(rec.poses[i])));
-    put(d::kTruthTopic.name, t, d::encode_cdr<msg::EmulatorTruthPubSubType>(to_truth_msg(rec.truth[i])));
-    put(d::kCommandTopic.name, t, d::encode_cdr<msg::ControlCommandPubSubType>(service::to_msg(rec.commands[i])));
+    put(d::kPoseTopic.name, t, d::encode_cdr<msg::MocapPosePubSubType>(msg::to_msg(rec.poses[i])));
+    put(d::kTruthTopic.name, t, d::encode_cdr<msg::EmulatorTruthPubSubType>(msg::to_msg(rec.truth[i])));
+    put(d::kCommandTopic.name, t, d::encode_cdr<msg::ControlCommandPubSubType>(msg::to_msg(rec.commands[i])));
   }
-  for (const auto& r : rec.radio) put(d::kRadioStatusTopic.name, r.stamp_ns, d::encode_cdr<msg::RadioLinkStatusPubSubType>(to_radio_msg(r)));
+  for (const auto& r : rec.radio) put(d::kRadioStatusTopic.name, r.stamp_ns, d::encode_cdr<msg::RadioLinkStatusPubSubType>(msg::to_msg(r)));
   // One undecodable sample: counted as rejected, never a crash.
   put(d::kCommandTopic.name, rec.commands.back().time.stamp_ns, {0x00, 0x01, 0x00, 0x00, 0x07});
   const auto closed = w->close();

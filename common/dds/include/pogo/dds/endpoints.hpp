@@ -17,6 +17,7 @@
 #include "pogo/dds/deadline_monitor.hpp"
 #include "pogo/dds/participant.hpp"
 #include "pogo/dds/profile_qos.hpp"
+#include "pogo/dds/topic.hpp"
 
 namespace pogo::dds {
 
@@ -25,6 +26,9 @@ class Writer {
  public:
   using Sample = typename PubSubType::type;
 
+  /// On a topic of the table: its name and profile, and a type that cannot differ from the writer's.
+  Writer(Participant& p, const Topic<PubSubType>& t) : Writer(p, std::string(t.name), std::string(t.profile)) {}
+  /// On a topic outside the table (tests, benchmarks).
   Writer(Participant& p, const std::string& topic_name, const std::string& profile)
       : participant_(p), type_(new PubSubType()) {
     auto* topic = p.topic(topic_name, type_);
@@ -59,10 +63,16 @@ class Writer {
 };
 
 template <class PubSubType>
+Writer(Participant&, const Topic<PubSubType>&) -> Writer<PubSubType>;
+
+template <class PubSubType>
 class Reader {
  public:
   using Sample = typename PubSubType::type;
 
+  /// On a topic of the table: its name and profile, and a type that cannot differ from the reader's.
+  Reader(Participant& p, const Topic<PubSubType>& t) : Reader(p, std::string(t.name), std::string(t.profile)) {}
+  /// On a topic outside the table (tests, benchmarks).
   Reader(Participant& p, const std::string& topic_name, const std::string& profile)
       : participant_(p), type_(new PubSubType()) {
     auto* topic = p.topic(topic_name, type_);
@@ -144,5 +154,8 @@ class Reader {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   DeadlineMonitor deadline_;
 };
+
+template <class PubSubType>
+Reader(Participant&, const Topic<PubSubType>&) -> Reader<PubSubType>;
 
 }  // namespace pogo::dds

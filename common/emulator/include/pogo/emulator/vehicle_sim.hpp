@@ -61,6 +61,9 @@ struct VehicleTruth {
   bool on_stand = false;
 };
 
+/// The truth as its topic carries it (pogo/emulator/truth).
+graph::EmulatorTruth truth_sample(const VehicleTruth& t);
+
 struct VehicleStats {
   std::uint64_t late_packets = 0;  ///< stamped before the simulation's time
   std::uint64_t blacked_out = 0;   ///< lost to VehicleFaults::radio_blackout

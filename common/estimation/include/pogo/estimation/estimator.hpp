@@ -22,11 +22,11 @@ class Estimator {
 
   /// The updated state of the pose's vehicle (see VehicleFilter::on_pose). A vehicle beyond
   /// max_vehicles gets a kInvalid state and is counted as refused.
-  graph::State on_pose(const graph::Pose& pose, graph::StampNs now_ns);
+  graph::VehicleState on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
 
   /// The states at now_ns of the vehicles whose poses stopped coming (none for pose_timeout_s):
   /// kPredicting up to predict_for_s after their last fused pose, then kInvalid. In id order.
-  std::vector<graph::State> tick(graph::StampNs now_ns) const;
+  std::vector<graph::VehicleState> tick(graph::StampNs now_ns) const;
 
   Counters counters() const;                   ///< all vehicles, plus the refused poses
   Counters counters(graph::VehicleId id) const;  ///< zero for an unknown vehicle

@@ -25,10 +25,10 @@ class VehicleFilter {
 
   /// Fuses (or rejects) the pose and returns the estimate at its stamp, stamped now_ns, with the
   /// pose's mocap stamp and frame. Never throws.
-  graph::State on_pose(const graph::Pose& pose, graph::StampNs now_ns);
+  graph::VehicleState on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
 
   /// The estimate at now_ns if the last pose is more than pose_timeout_s older, else nothing.
-  std::optional<graph::State> stale_state(graph::StampNs now_ns) const;
+  std::optional<graph::VehicleState> stale_state(graph::StampNs now_ns) const;
 
   const Counters& counters() const { return counters_; }
   graph::VehicleId id() const { return id_; }
@@ -39,11 +39,11 @@ class VehicleFilter {
     Eigen::Quaterniond attitude;
   };
 
-  std::optional<Measurement> admit(const graph::Pose& pose);  // counts what it rejects
+  std::optional<Measurement> admit(const graph::MocapPose& pose);  // counts what it rejects
   bool admit_stamp(graph::StampNs stamp_ns);                   // counts what it rejects
   void start(const Measurement& z, const graph::Provenance& from);
-  void fuse(const Measurement& z, const graph::Pose& pose);
-  graph::State state_at(graph::StampNs t_ns, graph::StampNs now_ns, const graph::Provenance& from) const;
+  void fuse(const Measurement& z, const graph::MocapPose& pose);
+  graph::VehicleState state_at(graph::StampNs t_ns, graph::StampNs now_ns, const graph::Provenance& from) const;
 
   graph::VehicleId id_;
   EstimatorParams params_;
@@ -53,7 +53,7 @@ class VehicleFilter {
   AttitudeFilter attitude_;
 
   bool started_ = false;         // the halves hold an estimate
-  std::optional<graph::Pose> last_measured_;  // to tell a stalled stream from a vehicle at rest
+  std::optional<graph::MocapPose> last_measured_;  // to tell a stalled stream from a vehicle at rest
   graph::StampNs fused_ns_ = 0;  // stamp of the pose the estimate is at
   graph::Provenance fused_from_;
   bool seen_ = false;            // a pose with an in-order stamp has arrived

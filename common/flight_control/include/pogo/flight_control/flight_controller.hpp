@@ -87,11 +87,11 @@ class FlightController {
   GoalDecision on_goal(const graph::Goal& goal);
 
   /// The command for this state, stamped now_ns.
-  std::optional<graph::Command> on_state(const graph::State& state, graph::StampNs now_ns);
+  std::optional<graph::ControlCommand> on_state(const graph::VehicleState& state, graph::StampNs now_ns);
 
   /// The watchdog: when no state was answered within max_state_age_s, the command that stands in for
   /// the missing one; otherwise nullopt (the states are being answered).
-  std::optional<graph::Command> tick(graph::StampNs now_ns);
+  std::optional<graph::ControlCommand> tick(graph::StampNs now_ns);
 
   const Stats& stats() const { return stats_; }
   /// The regime after the last call, and why it was entered (for the logs).
@@ -111,12 +111,12 @@ class FlightController {
   std::string goal_refusal(const graph::Goal& goal) const;
   void enter(Regime r, std::string reason);
   /// Why the state cannot be flown on (counted), or nullptr when it can.
-  const char* state_problem(const graph::State& state, graph::StampNs now_ns);
-  graph::Command make(graph::CommandKind kind, graph::StampNs now_ns, const graph::Provenance& from) const;
-  graph::Command held(graph::StampNs now_ns, const graph::Provenance& from) const;
-  graph::Command stop_and_latch(graph::StampNs now_ns, const graph::Provenance& from, std::string reason);
-  graph::Command fallback(graph::StampNs now_ns, const graph::Provenance& from, const char* why);
-  graph::Command fly(const graph::State& state, graph::StampNs now_ns);
+  const char* state_problem(const graph::VehicleState& state, graph::StampNs now_ns);
+  graph::ControlCommand make(graph::CommandKind kind, graph::StampNs now_ns, const graph::Provenance& from) const;
+  graph::ControlCommand held(graph::StampNs now_ns, const graph::Provenance& from) const;
+  graph::ControlCommand stop_and_latch(graph::StampNs now_ns, const graph::Provenance& from, std::string reason);
+  graph::ControlCommand fallback(graph::StampNs now_ns, const graph::Provenance& from, const char* why);
+  graph::ControlCommand fly(const graph::VehicleState& state, graph::StampNs now_ns);
 
   Params p_;
   graph::VehicleId vehicle_;

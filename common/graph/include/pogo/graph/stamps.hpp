@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "pogo/graph/samples.hpp"
+#include "pogo/graph/ids.hpp"
 
 namespace pogo::graph {
 

@@ -39,20 +39,20 @@ class PoseMapper {
   /// Resolves names to streaming ids (call on every MODELDEF).
   void set_model(const natnet::ModelDef& model);
 
-  std::vector<graph::Pose> map(const natnet::FrameOfData& frame, graph::StampNs arrival_ns);
+  std::vector<graph::MocapPose> map(const natnet::FrameOfData& frame, graph::StampNs arrival_ns);
   /// VRPN reports carry the vehicle id already (the client applies the tracker/sensor bindings).
-  std::vector<graph::Pose> map(const std::vector<vrpn::Pose>& reports, std::uint32_t frame, graph::StampNs arrival_ns);
+  std::vector<graph::MocapPose> map(const std::vector<vrpn::Pose>& reports, std::uint32_t frame, graph::StampNs arrival_ns);
 
   const MapperStats& stats() const { return stats_; }
   const std::vector<Binding>& bindings() const { return bindings_; }
 
  private:
-  std::vector<graph::Pose> finish(std::map<graph::VehicleId, graph::Pose>& fresh, std::uint32_t frame,
+  std::vector<graph::MocapPose> finish(std::map<graph::VehicleId, graph::MocapPose>& fresh, std::uint32_t frame,
                                   graph::StampNs arrival_ns);
 
   std::vector<Binding> bindings_;
   std::map<std::int32_t, graph::VehicleId> by_id_;
-  std::map<graph::VehicleId, graph::Pose> last_;
+  std::map<graph::VehicleId, graph::MocapPose> last_;
   MapperStats stats_;
 };
 

@@ -70,9 +70,9 @@ class RadioBridge {
  public:
   RadioBridge(const Params& params, graph::VehicleId vehicle);
 
-  std::vector<crtp::Packet> on_command(const graph::Command& command, graph::StampNs now_ns);
+  std::vector<crtp::Packet> on_command(const graph::ControlCommand& command, graph::StampNs now_ns);
   /// An external-pose packet, or nullopt when the pose is refused or inside the rate limit.
-  std::optional<crtp::Packet> on_pose(const graph::Pose& pose, graph::StampNs now_ns);
+  std::optional<crtp::Packet> on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
   /// Stop setpoints while no command is fresh; nothing otherwise.
   std::vector<crtp::Packet> tick(graph::StampNs now_ns);
   /// For publishing; the link window runs from the previous call.
@@ -95,7 +95,7 @@ class RadioBridge {
 
  private:
   bool fresh(graph::StampNs now_ns) const;
-  std::optional<crtp::Packet> flight_setpoint(const graph::Command& c, LegacyThrust& thrust);
+  std::optional<crtp::Packet> flight_setpoint(const graph::ControlCommand& c, LegacyThrust& thrust);
 
   Params p_;
   graph::VehicleId vehicle_;

@@ -20,8 +20,8 @@ struct FieldDiff {
 
 class Comparison {
  public:
-  void compare(const graph::State& recorded, const graph::State& replayed);
-  void compare(const graph::Command& recorded, const graph::Command& replayed);
+  void compare(const graph::VehicleState& recorded, const graph::VehicleState& replayed);
+  void compare(const graph::ControlCommand& recorded, const graph::ControlCommand& replayed);
 
   /// A recorded output whose input is not in the recording. Before the first compared output it means
   /// the recorder's subscription to the input started later than the core's (counted apart: it skips

@@ -24,15 +24,15 @@ namespace pogo::replay {
 
 /// pogo-estimator: each recorded state is re-made from the pose it names (on_pose), or by the
 /// watchdog (tick) when it names none.
-Comparison replay_estimator(const estimation::EstimatorParams& params, const std::vector<graph::Pose>& poses,
-                            const std::vector<graph::State>& states, const std::vector<graph::StampNs>& run_starts = {});
+Comparison replay_estimator(const estimation::EstimatorParams& params, const std::vector<graph::MocapPose>& poses,
+                            const std::vector<graph::VehicleState>& states, const std::vector<graph::StampNs>& run_starts = {});
 
 /// pogo-controller: one controller per vehicle; `goals` are the goals in force the controller published
 /// (pogo/goal, each one it accepted). Before each recorded command every such goal of that vehicle stamped
 /// no later than the command's goal is offered, then the command is re-made from
 /// the state it names (on_state), or by the watchdog (tick).
-Comparison replay_controller(const flight_control::Params& params, const std::vector<graph::State>& states,
-                             const std::vector<graph::Goal>& goals, const std::vector<graph::Command>& commands,
+Comparison replay_controller(const flight_control::Params& params, const std::vector<graph::VehicleState>& states,
+                             const std::vector<graph::Goal>& goals, const std::vector<graph::ControlCommand>& commands,
                              const std::vector<graph::StampNs>& run_starts = {});
 
 }  // namespace pogo::replay

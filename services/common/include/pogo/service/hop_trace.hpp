@@ -28,7 +28,7 @@ struct HopStamps {
 };
 
 /// What a command says about the stages before the radio bridge.
-HopStamps hop_stamps(const graph::Command& c, std::int64_t received_ns, std::int64_t sent_ns);
+HopStamps hop_stamps(const graph::ControlCommand& c, std::int64_t received_ns, std::int64_t sent_ns);
 
 inline constexpr std::string_view kHopTraceHeader = "frame,mocap_ns,state_ns,command_ns,received_ns,sent_ns,kind";
 

@@ -1,0 +1,11 @@
+#pragma once
+// The two scalar kinds every sample carries.
+
+#include <cstdint>
+
+namespace pogo::graph {
+
+using VehicleId = std::uint16_t;  ///< the IDL's `@key unsigned short vehicle_id`
+using StampNs = std::int64_t;     ///< nanoseconds of the graph clock (CLOCK_REALTIME of the host)
+
+}  // namespace pogo::graph

@@ -1,0 +1,148 @@
+"""The IDL reader and generators on small fixtures: what they accept, what they refuse with file and line."""
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+import idl_model  # noqa: E402
+import generate  # noqa: E402
+
+COMMON = """module pogo { module msg {
+  struct Vector3 { double x; double y; double z; };
+  struct Quaternion { double x; double y; double z; double w; };
+}; };
+"""
+
+
+def model_of(files):
+    d = tempfile.TemporaryDirectory()
+    for name, text in files.items():
+        Path(d.name, name + ".idl").write_text(text)
+    try:
+        return idl_model.load(d.name)
+    finally:
+        d.cleanup()
+
+
+class Reader(unittest.TestCase):
+    def test_fields_enums_defaults_and_comments(self):
+        m = model_of({"Common": COMMON, "T": """#include "Common.idl"
+module pogo { module msg {
+  enum Kind {
+    KIND_ONE,   // the first
+    KIND_TWO_WORDS
+  };
+  struct T {
+    @key unsigned short vehicle_id;
+    @default(Kind::KIND_TWO_WORDS) Kind kind;  // what it is
+                                         // and more
+    unsigned long long n;
+    string<8> who;
+    sequence<unsigned long, 4> seen;
+    double f[3];
+    Vector3 v;
+  };
+}; };
+"""})
+        t = m.structs["pogo::msg::T"]
+        self.assertEqual([f.name for f in t.fields], ["vehicle_id", "kind", "n", "who", "seen", "f", "v"])
+        self.assertTrue(t.fields[0].key)
+        self.assertEqual(t.fields[1].default, "Kind::KIND_TWO_WORDS")
+        self.assertEqual(t.fields[1].comment, "what it is and more")
+        self.assertEqual(t.fields[2].type.name, "unsigned long long")
+        self.assertEqual((t.fields[3].type.kind, t.fields[3].type.bound), ("string", 8))
+        self.assertEqual((t.fields[4].type.kind, t.fields[4].type.bound, t.fields[4].type.element.name),
+                         ("sequence", 4, "unsigned long"))
+        self.assertEqual(t.fields[5].array, 3)
+        self.assertEqual(t.fields[6].type.name, "pogo::msg::Vector3")
+        kind = m.enums["pogo::msg::Kind"]
+        self.assertEqual(kind.enumerators[0], ("KIND_ONE", "the first"))
+        self.assertEqual(idl_model.cpp_enumerator(kind, "KIND_TWO_WORDS"), "kTwoWords")
+        self.assertEqual(idl_model.enumerator_label(kind, "KIND_TWO_WORDS"), "two_words")
+        self.assertEqual(m.files, ["Common", "T"])
+
+    def test_refusals_name_file_and_line(self):
+        cases = {
+            "struct S { @optional double x; };": "unsupported annotation @optional",
+            "struct S { Unknown x; };": "unknown type 'Unknown'",
+            "union U switch (long) { case 1: double x; };": "unsupported IDL construct 'union'",
+            "enum E { lower };": "enumerators are UPPER_CASE",
+            "struct S { double x };": "expected ';'",
+        }
+        for text, expected in cases.items():
+            with self.subTest(text=text):
+                with self.assertRaises(idl_model.IdlError) as e:
+                    model_of({"Bad": "module pogo { module msg {\n" + text + "\n}; };\n"})
+                self.assertIn(expected, str(e.exception))
+                self.assertIn("Bad.idl:2", str(e.exception))
+
+    def test_enum_prefix(self):
+        e = idl_model.Enum("E", [("GOAL_HOVER", ""), ("GOAL_EMERGENCY_STOP", "")], "", "f")
+        self.assertEqual(idl_model.enum_prefix(e), "GOAL_")
+        e = idl_model.Enum("E", [("STATE_VALID", ""), ("STATE_VALIDATING", "")], "", "f")
+        self.assertEqual(idl_model.enum_prefix(e), "STATE_")  # the prefix stops at an underscore
+
+
+class TopicTable(unittest.TestCase):
+    def setUp(self):
+        self.model = model_of({"Common": COMMON, "T": "module pogo { module msg { struct T { double x; }; }; };"})
+
+    def table(self, text):
+        with tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False) as f:
+            f.write(text)
+        try:
+            return idl_model.load_topics(f.name, self.model)
+        finally:
+            Path(f.name).unlink()
+
+    def test_a_line_a_topic(self):
+        t = self.table("# comment\nThing  pogo/thing  T  stream  What it carries, in words.\n")
+        self.assertEqual((t[0].constant, t[0].name, t[0].type, t[0].profile, t[0].doc),
+                         ("Thing", "pogo/thing", "pogo::msg::T", "stream", "What it carries, in words."))
+
+    def test_refusals(self):
+        for text, expected in {
+            "Thing pogo/thing Missing stream doc\n": "no struct pogo::msg::Missing",
+            "Thing pogo/thing T stream\n": "a topic needs",
+            "A pogo/a T stream doc\nB pogo/a T stream doc\n": "listed twice",
+            "thing pogo/thing T stream doc\n": "must be CamelCase",
+            "": "no topics",
+        }.items():
+            with self.subTest(text=text):
+                with self.assertRaises(idl_model.IdlError) as e:
+                    self.table(text)
+                self.assertIn(expected, str(e.exception))
+
+
+class Emitters(unittest.TestCase):
+    def test_mapped_enum_ordinals_are_asserted(self):
+        m = model_of({"Common": COMMON, "C": "module pogo { module msg { enum BhcPhase { PHASE_HOVER, PHASE_DESCEND }; }; };"})
+        text = generate.emit_samples(m)
+        self.assertIn("static_assert(static_cast<int>(pogo::control::Phase::kDescend) == 1", text)
+        self.assertNotIn("enum class BhcPhase", text)
+
+    def test_default_must_be_an_enumerator_written_with_its_enum(self):
+        for default, expected in {"E::E_C": "@default(E::E_C) is not an enumerator",
+                                  "E_B": "write an enum default as E::ENUMERATOR"}.items():
+            m = model_of({"Common": COMMON, "C": "module pogo { module msg { enum E { E_A, E_B };"
+                                                f" struct S {{ @default({default}) E e; }}; }}; }};"})
+            with self.assertRaises(idl_model.IdlError) as e:
+                generate.emit_samples(m)
+            self.assertIn(expected, str(e.exception))
+
+    def test_the_projects_idl_generates(self):
+        idl = HERE.parent.parent
+        with tempfile.TemporaryDirectory() as out:
+            r = subprocess.run([sys.executable, str(HERE.parent / "generate.py"), "--idl", str(idl), "--topics",
+                                str(idl / "topics.txt"), "--plain-out", out, "--out", out], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            topics = Path(out, "pogo/dds/topics.hpp").read_text()
+            for t in idl_model.load_topics(idl / "topics.txt", idl_model.load(idl)):
+                self.assertIn(f'k{t.constant}Topic{{{{"{t.name}"', topics)
+
+
+if __name__ == "__main__":
+    unittest.main()
