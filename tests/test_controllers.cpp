@@ -168,10 +168,10 @@ TEST(Study, BouncingSavesEnergyAtTheReferencePointInBothContactModels) {
       o.mode = sim::Mode::kBounce;
       const sim::RunResult b = sim::run_planar(test::planar_study(), o);
       EXPECT_GE(b.bounces, 1);
-      hover_sum += h.energy_sum_ns;
-      bounce_sum += b.energy_sum_ns;
-      hover_norm += h.energy_norm_ns;
-      bounce_norm += b.energy_norm_ns;
+      hover_sum += h.energy_sum_newton_s;
+      bounce_sum += b.energy_sum_newton_s;
+      hover_norm += h.energy_norm_newton_s;
+      bounce_norm += b.energy_norm_newton_s;
     }
     EXPECT_LT(bounce_sum, hover_sum) << (v == control::Variant::kPaper ? "paper" : "notebook");
     EXPECT_LT(bounce_norm, hover_norm);
@@ -185,8 +185,8 @@ TEST(Study, HoverEnergyIsWeightTimesTimeWithoutNoise) {
   sim::RunOptions o;
   o.mode = sim::Mode::kHover;
   const sim::RunResult r = sim::run_planar(st, o);
-  EXPECT_NEAR(r.energy_sum_ns, st.vehicle.mass_kg * st.vehicle.gravity_mps2 * 18.0, 1e-9);
-  EXPECT_NEAR(r.energy_norm_ns, r.energy_sum_ns / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(r.energy_sum_newton_s, st.vehicle.mass_kg * st.vehicle.gravity_mps2 * 18.0, 1e-9);
+  EXPECT_NEAR(r.energy_norm_newton_s, r.energy_sum_newton_s / std::sqrt(2.0), 1e-9);
 }
 
 }  // namespace

@@ -46,8 +46,8 @@ TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
   ASSERT_EQ(one.size(), 21u * 2u * 2u);
   int with_bounces = 0;
   for (std::size_t i = 0; i < one.size(); ++i) {
-    EXPECT_EQ(one[i].result.energy_sum_ns, two[i].result.energy_sum_ns);  // bit-identical
-    EXPECT_EQ(one[i].result.energy_norm_ns, two[i].result.energy_norm_ns);
+    EXPECT_EQ(one[i].result.energy_sum_newton_s, two[i].result.energy_sum_newton_s);  // bit-identical
+    EXPECT_EQ(one[i].result.energy_norm_newton_s, two[i].result.energy_norm_newton_s);
     EXPECT_EQ(one[i].result.bounces, two[i].result.bounces);
     if (one[i].result.bounces > 0) ++with_bounces;
   }

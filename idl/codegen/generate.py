@@ -29,7 +29,6 @@ VECTOR3 = "pogo::msg::Vector3"
 QUATERNION = "pogo::msg::Quaternion"
 MAPPED_STRUCTS = {VECTOR3: "Eigen::Vector3d", QUATERNION: "Eigen::Quaterniond"}
 MAPPED_ENUMS = {"pogo::msg::BhcPhase": ("pogo::control::Phase", "pogo/control/bounce_hover_logic.hpp")}
-QUATERNION_NORM_TOLERANCE = "1e-3"
 
 PRIMITIVE_CPP = {
     "boolean": "bool", "octet": "std::uint8_t", "char": "char", "short": "std::int16_t",
@@ -163,7 +162,7 @@ def emit_convert_header(model):
     out = [HEADER, "#pragma once\n",
            "// Between fastddsgen's topic types and the plain samples of pogo/graph/samples.hpp, for the mains and\n"
            "// tools. from_msg refuses (nullopt) a sample with a non-finite number, a quaternion off unit norm\n"
-           f"// (|norm - 1| > {QUATERNION_NORM_TOLERANCE}) or an enum out of the IDL's range, so no core is handed one."
+           "// (graph::is_unit_quaternion) or an enum out of the IDL's range, so no core is handed one."
            " Quaternions are kept\n// bit for bit (not renormalised): to_msg and from_msg are exact inverses, "
            "which replay relies on.\n// to_msg cuts strings and sequences at their IDL bound.\n\n",
            "#include <optional>\n\n", '#include "pogo/graph/samples.hpp"\n', msg_includes(model),
@@ -227,7 +226,7 @@ def emit_from_field(model, f, out):
 
 
 def emit_convert_source(model):
-    out = [HEADER, '#include "pogo/msg/convert.hpp"\n\n#include <algorithm>\n#include <cmath>\n\n',
+    out = [HEADER, '#include "pogo/msg/convert.hpp"\n\n#include <algorithm>\n#include <cmath>\n\n#include "pogo/graph/attitude.hpp"\n\n',
            "namespace pogo::msg {\nnamespace {\n\n",
            "Vector3 vec(const Eigen::Vector3d& v) {\n  Vector3 m;\n  m.x(v.x());\n  m.y(v.y());\n  m.z(v.z());\n"
            "  return m;\n}\n\n",
@@ -236,7 +235,7 @@ def emit_convert_source(model):
            "  m.z(q.z());\n  m.w(q.w());\n  return m;\n}\n\n",
            "std::optional<Eigen::Quaterniond> quat(const Quaternion& m) {\n"
            "  const Eigen::Quaterniond q(m.w(), m.x(), m.y(), m.z());\n"
-           f"  if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > {QUATERNION_NORM_TOLERANCE}) return std::nullopt;\n"
+           "  if (!graph::is_unit_quaternion(q)) return std::nullopt;\n"
            "  return q;\n}\n\n",
            "template <class T>\nstd::vector<T> bounded(const std::vector<T>& v, std::size_t bound) {\n"
            "  return {v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size(), bound))};\n}\n\n",

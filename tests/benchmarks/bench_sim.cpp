@@ -64,7 +64,7 @@ void BM_StudyRun(benchmark::State& state) {
     sim::RunOptions o;
     o.seed = seed++;
     o.mode = seed % 2 ? sim::Mode::kBounce : sim::Mode::kHover;
-    benchmark::DoNotOptimize(sim::run_planar(st, o).energy_sum_ns);
+    benchmark::DoNotOptimize(sim::run_planar(st, o).energy_sum_newton_s);
   }
   state.SetItemsProcessed(state.iterations());
 }

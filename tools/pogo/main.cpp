@@ -7,7 +7,7 @@
 #include "pogo/config/param_file.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"pogo: PogoDrone stack tool (simulation, sweeps; more subcommands arrive with the services)"};
+  CLI::App app{"pogo: the PogoDrone stack tool: simulate and sweep the study, launch and command the graph, inspect its\ntopics, and read, play, replay and report recordings"};
   app.require_subcommand(1);
   std::map<CLI::App*, pogo::cli::Runner> runners;
   const auto add = [&](auto&& adder) {

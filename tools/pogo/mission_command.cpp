@@ -122,7 +122,7 @@ class Flight {
         last_ = Sample{static_cast<double>(m.stamp_ns()) * 1e-9,
                        {m.position_m().x(), m.position_m().y(), m.position_m().z()},
                        {m.velocity_mps().x(), m.velocity_mps().y(), m.velocity_mps().z()},
-                       m.energy_sum_ns(), m.energy_norm_ns(), f[0] + f[1] + f[2] + f[3], body_up};
+                       m.energy_sum_newton_s(), m.energy_norm_newton_s(), f[0] + f[1] + f[2] + f[3], body_up};
         have_ = true;
         last_truth_s_ = elapsed();
       }

@@ -122,7 +122,7 @@ void vehicle_figures(FigureWriter& w, const FlightReport& rep, const Recording& 
               << ',' << f[0] << ',' << f[1] << ',' << f[2] << ',' << f[3] << ',' << f[0] + f[1] + f[2] + f[3] << '\n';
     }
     r.close();
-    Csv e(w.path(energy_csv), "t_s,energy_sum_ns,energy_norm_ns,hover_sum_ns,hover_norm_ns");
+    Csv e(w.path(energy_csv), "t_s,energy_sum_newton_s,energy_norm_newton_s,hover_sum_ns,hover_norm_ns");
     for (const report::EnergyPoint& x : v.energy) {
       e.row() << x.t_s << ',' << x.sum_ns << ',' << x.norm_ns << ',' << x.hover_sum_ns << ',' << x.hover_norm_ns << '\n';
     }

@@ -68,8 +68,8 @@ Runner add_sim_command(CLI::App& app) {
     j["contact"] = args->contact;
     j["seed"] = args->seed;
     j["t_final_s"] = r.t_final_s;
-    j["energy_sum"] = r.energy_sum_ns;
-    j["energy_norm"] = r.energy_norm_ns;
+    j["energy_sum"] = r.energy_sum_newton_s;
+    j["energy_norm"] = r.energy_norm_newton_s;
     j["bounces"] = r.bounces;
     j["touchdowns"] = r.touchdowns;
     j["hard_stops"] = r.hard_stops;

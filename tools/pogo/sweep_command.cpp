@@ -62,7 +62,7 @@ std::vector<ReferencePoint> reference_points(const sim::PlanarStudy& base, const
   std::vector<std::pair<double, int>> bounce_energy;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (contacts[contact_of[i]] == a.contact && rows[i].mode == sim::Mode::kBounce) {
-      bounce_energy.emplace_back(rows[i].result.energy_sum_ns, rows[i].run);
+      bounce_energy.emplace_back(rows[i].result.energy_sum_newton_s, rows[i].run);
     }
   }
   std::sort(bounce_energy.begin(), bounce_energy.end());

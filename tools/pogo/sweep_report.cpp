@@ -77,11 +77,11 @@ std::vector<ValueSummary> summarize(const std::vector<sim::SweepRow>& rows, sim:
       continue;
     }
     if (r.mode == sim::Mode::kHover) {
-      b.hs.push_back(r.result.energy_sum_ns);
-      b.hn.push_back(r.result.energy_norm_ns);
+      b.hs.push_back(r.result.energy_sum_newton_s);
+      b.hn.push_back(r.result.energy_norm_newton_s);
     } else {
-      b.bs.push_back(r.result.energy_sum_ns);
-      b.bn.push_back(r.result.energy_norm_ns);
+      b.bs.push_back(r.result.energy_sum_newton_s);
+      b.bn.push_back(r.result.energy_norm_newton_s);
       b.bc.push_back(r.result.bounces);
     }
   }
@@ -106,7 +106,7 @@ void write_runs_csv(const std::filesystem::path& path, const std::vector<sim::Sw
   for (const auto& r : rows) {
     if (r.factor != factor) continue;
     out << r.value << ',' << (r.mode == sim::Mode::kHover ? "hover" : "bounce") << ',' << r.run << ','
-        << r.result.energy_sum_ns << ',' << r.result.energy_norm_ns << ',' << r.result.bounces << ','
+        << r.result.energy_sum_newton_s << ',' << r.result.energy_norm_newton_s << ',' << r.result.bounces << ','
         << r.result.touchdowns << ',' << (r.result.crashed ? 1 : 0) << "\n";
   }
   close_out(out, path);

@@ -129,8 +129,8 @@ inline msg::EmulatorTruth emulator_truth(unsigned short id) {
   m.spring_length_m(0.085);
   m.spring_force_n(12.5);
   m.rotor_force_n({0.07, 0.08, 0.09, 0.1});
-  m.energy_sum_ns(8.097);
-  m.energy_norm_ns(5.73);
+  m.energy_sum_newton_s(8.097);
+  m.energy_norm_newton_s(5.73);
   m.touchdowns(2);
   return m;
 }

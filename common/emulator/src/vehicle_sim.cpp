@@ -106,8 +106,8 @@ VehicleTruth VehicleSim::truth() const {
   t.spring_length_m = plant_.contact().spring_length_m;
   t.spring_force_n = plant_.contact().spring_force_n;
   t.rotor_force_n = rotor_force_n_;
-  t.energy_sum_ns = energy_.sum_ns();
-  t.energy_norm_ns = energy_.norm_ns();
+  t.energy_sum_newton_s = energy_.sum_ns();
+  t.energy_norm_newton_s = energy_.norm_ns();
   t.touchdowns = plant_.touchdowns();
   t.crashed = plant_.crashed();
   t.on_stand = on_stand_;
@@ -126,8 +126,8 @@ graph::EmulatorTruth truth_sample(const VehicleTruth& t) {
   m.spring_length_m = t.spring_length_m;
   m.spring_force_n = t.spring_force_n;
   for (int i = 0; i < 4; ++i) m.rotor_force_n[static_cast<std::size_t>(i)] = t.rotor_force_n[i];
-  m.energy_sum_ns = t.energy_sum_ns;
-  m.energy_norm_ns = t.energy_norm_ns;
+  m.energy_sum_newton_s = t.energy_sum_newton_s;
+  m.energy_norm_newton_s = t.energy_norm_newton_s;
   m.touchdowns = static_cast<std::uint32_t>(t.touchdowns);
   return m;
 }

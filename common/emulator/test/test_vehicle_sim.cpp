@@ -99,7 +99,7 @@ TEST(VehicleSim, WaitsOnTheStandUntilTheRotorsLiftIt) {
   sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 1 * kS);
   stream(sim, 1 * kS, 2 * kS, 0.0f, 0.0f, 30000.0f);  // below the weight
   EXPECT_TRUE(sim.truth().on_stand);
-  EXPECT_GT(sim.truth().energy_sum_ns, 0.0) << "the rotors spin on the stand";
+  EXPECT_GT(sim.truth().energy_sum_newton_s, 0.0) << "the rotors spin on the stand";
   stream(sim, 2 * kS, 2500 * kMs, 0.0f, 0.0f, 55000.0f);
   EXPECT_FALSE(sim.truth().on_stand);
   EXPECT_GT(sim.truth().state.position_m.z(), c.start_m.z() + 0.05);
@@ -109,7 +109,7 @@ TEST(VehicleSim, WithoutAStandItFallsOntoItsPogoStick) {
   VehicleSim sim(in_the_air(0.1), test::airframe(), 0);
   sim.advance_to(300 * kMs);
   EXPECT_GE(sim.truth().touchdowns, 1);
-  EXPECT_EQ(sim.truth().energy_sum_ns, 0.0);
+  EXPECT_EQ(sim.truth().energy_sum_newton_s, 0.0);
 }
 
 TEST(VehicleSim, PushChangesTheVelocityAtOnce) {
@@ -153,7 +153,7 @@ TEST(VehicleSim, ResetPowerCyclesTheCrazyflieOnTheStartPose) {
   const VehicleTruth t = sim.truth();
   EXPECT_EQ(t.state.position_m, Eigen::Vector3d(0.0, 0.0, 1.0));
   EXPECT_EQ(t.state.velocity_mps, Eigen::Vector3d::Zero());
-  EXPECT_EQ(t.energy_sum_ns, 0.0);
+  EXPECT_EQ(t.energy_sum_newton_s, 0.0);
   EXPECT_FALSE(sim.crazyflie().supervisor().locked());
   EXPECT_TRUE(sim.crazyflie().commander().thrust_locked());
   EXPECT_EQ(sim.now_ns(), 300 * kMs) << "time goes on";
@@ -167,8 +167,8 @@ TEST(VehicleSim, EnergyIntegratesBothMetrics) {
   stream(sim, 0, 2 * kS, 0.0f, 0.0f, hover);
   const VehicleTruth t = sim.truth();
   const double expected = 4.0 * motor_thrust_n(hover) * 2.0;
-  EXPECT_NEAR(t.energy_sum_ns, expected, 1e-3 * expected);
-  EXPECT_NEAR(t.energy_norm_ns, 0.5 * t.energy_sum_ns, 1e-6) << "four equal forces: |f| = 2 f";
+  EXPECT_NEAR(t.energy_sum_newton_s, expected, 1e-3 * expected);
+  EXPECT_NEAR(t.energy_norm_newton_s, 0.5 * t.energy_sum_newton_s, 1e-6) << "four equal forces: |f| = 2 f";
 }
 
 TEST(VehicleSim, SamePacketsAtTheSameTimesGiveBitIdenticalTruth) {
@@ -201,8 +201,8 @@ TEST(VehicleSim, SamePacketsAtTheSameTimesGiveBitIdenticalTruth) {
     EXPECT_EQ(a[i].state.attitude.coeffs(), b[i].state.attitude.coeffs()) << i;
     EXPECT_EQ(a[i].state.angular_velocity_radps, b[i].state.angular_velocity_radps) << i;
     EXPECT_EQ(a[i].rotor_force_n, b[i].rotor_force_n) << i;
-    EXPECT_EQ(a[i].energy_sum_ns, b[i].energy_sum_ns) << i;
-    EXPECT_EQ(a[i].energy_norm_ns, b[i].energy_norm_ns) << i;
+    EXPECT_EQ(a[i].energy_sum_newton_s, b[i].energy_sum_newton_s) << i;
+    EXPECT_EQ(a[i].energy_norm_newton_s, b[i].energy_norm_newton_s) << i;
     EXPECT_EQ(a[i].spring_force_n, b[i].spring_force_n) << i;
     differs = differs || a[i].state.position_m != other[i].state.position_m;
   }

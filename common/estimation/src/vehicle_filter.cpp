@@ -1,6 +1,10 @@
 #include "pogo/estimation/vehicle_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "pogo/graph/attitude.hpp"
+#include "pogo/graph/stamps.hpp"
 
 namespace pogo::estimation {
 namespace {
@@ -11,14 +15,14 @@ using graph::StampNs;
 using graph::VehicleState;
 using graph::StateValidity;
 
-// Stamps are any int64 (bad input included), so differences go through uint64 and never overflow.
+// Stamps are any int64 (bad input included): graph::diff_ns saturates; a stamp earlier than `from` is no time.
 std::uint64_t elapsed_ns(StampNs from, StampNs to) {
-  return to > from ? static_cast<std::uint64_t>(to) - static_cast<std::uint64_t>(from) : 0;
+  return static_cast<std::uint64_t>(std::max<std::int64_t>(0, graph::diff_ns(to, from)));
 }
 
 double seconds(std::uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
-std::uint64_t nanoseconds(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e9)); }
+std::uint64_t nanoseconds(double s) { return static_cast<std::uint64_t>(graph::to_ns(s)); }
 
 const EstimatorParams& validated(const EstimatorParams& p) {
   p.validate();
@@ -92,7 +96,7 @@ std::optional<VehicleFilter::Measurement> VehicleFilter::admit(const MocapPose& 
     return std::nullopt;
   }
   // A quaternion far from unit norm is a decoding or conversion bug, not noise: normalizing it would hide that.
-  if (std::abs(pose.attitude.norm() - 1.0) > params_.quaternion_norm_tolerance) {
+  if (!graph::is_unit_quaternion(pose.attitude, params_.quaternion_norm_tolerance)) {
     ++counters_.non_unit;
     return std::nullopt;
   }

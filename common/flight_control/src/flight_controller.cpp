@@ -8,6 +8,7 @@
 #include <string>
 
 #include "pogo/flight_control/attitude_setpoint.hpp"
+#include "pogo/graph/attitude.hpp"
 #include "pogo/graph/goal_modes.hpp"
 
 namespace pogo::flight_control {
@@ -19,7 +20,6 @@ using graph::GoalMode;
 using graph::StampNs;
 
 // A rotation whose quaternion is this far from unit norm came from a bug or a corrupt sample.
-constexpr double kUnitQuaternionTolerance = 1e-3;
 
 using graph::diff_ns;
 using graph::to_ns;
@@ -161,7 +161,7 @@ const char* FlightController::state_problem(const graph::VehicleState& s, StampN
     return "a non-finite state";
   }
   const bool known = s.validity == graph::StateValidity::kValid || s.validity == graph::StateValidity::kPredicting;
-  if (!known || std::abs(s.attitude.norm() - 1.0) > kUnitQuaternionTolerance) {
+  if (!known || !graph::is_unit_quaternion(s.attitude)) {
     ++stats_.invalid_states;
     return "the state is invalid (tracking lost or the estimator gave up)";
   }

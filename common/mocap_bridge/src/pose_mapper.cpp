@@ -4,15 +4,13 @@
 #include <set>
 #include <stdexcept>
 
+#include "pogo/graph/attitude.hpp"
+
 namespace pogo::mocap_bridge {
 namespace {
 
-// The mocap's quaternions are single precision: allow for that, then renormalise.
-constexpr double kUnitTolerance = 1e-3;
-
-bool usable(const Eigen::Vector3d& r, const Eigen::Quaterniond& q) {
-  return r.allFinite() && q.coeffs().allFinite() && std::abs(q.norm() - 1.0) < kUnitTolerance;
-}
+// The mocap's quaternions are single precision: graph::is_unit_quaternion allows for that; then renormalise.
+bool usable(const Eigen::Vector3d& r, const Eigen::Quaterniond& q) { return r.allFinite() && graph::is_unit_quaternion(q); }
 
 }  // namespace
 

@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pogo/graph/stamps.hpp"
+
 namespace pogo::recorder {
 
 namespace {
 
 std::uint64_t unsigned_ns(std::int64_t t) { return t < 0 ? 0 : static_cast<std::uint64_t>(t); }
 
-std::uint64_t to_ns(double seconds) { return static_cast<std::uint64_t>(seconds * 1e9); }
+std::uint64_t to_ns(double seconds) { return static_cast<std::uint64_t>(graph::to_ns(seconds)); }
 
 }  // namespace
 

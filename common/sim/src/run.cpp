@@ -29,8 +29,8 @@ struct Tally {
     if (plant.contact().in_contact) min_length_m = std::min(min_length_m, plant.contact().spring_length_m);
   }
   void finish(RunResult& r, const Plant& plant, double rest_length_m) const {
-    r.energy_sum_ns = energy.sum_ns();
-    r.energy_norm_ns = energy.norm_ns();
+    r.energy_sum_newton_s = energy.sum_ns();
+    r.energy_norm_newton_s = energy.norm_ns();
     r.touchdowns = plant.touchdowns();
     r.hard_stops = plant.hard_stops();
     r.max_compression_m = rest_length_m - min_length_m;

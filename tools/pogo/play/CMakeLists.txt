@@ -2,6 +2,7 @@
 # names, timing statistics; no clock, no DDS); pogo_player republishes a recording with it over raw writers.
 add_library(pogo_playback STATIC playback_schedule.cpp topic_selection.cpp timing_stats.cpp)
 target_include_directories(pogo_playback PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pogo_playback PUBLIC pogo_graph_types)
 
 add_library(pogo_player STATIC player.cpp)
 target_link_libraries(pogo_player PUBLIC pogo_playback pogo_dds pogo_mcap)

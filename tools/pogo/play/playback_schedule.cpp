@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pogo/graph/stamps.hpp"
+
 namespace pogo::play {
 namespace {
 
@@ -13,7 +15,7 @@ std::string seconds(double s) {
   return o.str();
 }
 
-std::uint64_t offset_ns(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e9)); }
+std::uint64_t offset_ns(double s) { return static_cast<std::uint64_t>(graph::to_ns(s)); }
 
 }  // namespace
 

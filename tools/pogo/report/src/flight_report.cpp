@@ -40,14 +40,14 @@ std::vector<Meter> continuous_meters(const std::vector<graph::EmulatorTruth>& tr
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const graph::EmulatorTruth& t = truth[i];
     if (i == 0) {
-      out.push_back({t.stamp_ns, t.energy_sum_ns, t.energy_norm_ns});
+      out.push_back({t.stamp_ns, t.energy_sum_newton_s, t.energy_norm_newton_s});
       continue;
     }
     const graph::EmulatorTruth& p = truth[i - 1];
-    const bool reset = t.energy_sum_ns < p.energy_sum_ns || t.energy_norm_ns < p.energy_norm_ns;
+    const bool reset = t.energy_sum_newton_s < p.energy_sum_newton_s || t.energy_norm_newton_s < p.energy_norm_newton_s;
     const Meter& last = out.back();
-    out.push_back({t.stamp_ns, last.sum_ns + (reset ? t.energy_sum_ns : t.energy_sum_ns - p.energy_sum_ns),
-                   last.norm_ns + (reset ? t.energy_norm_ns : t.energy_norm_ns - p.energy_norm_ns)});
+    out.push_back({t.stamp_ns, last.sum_ns + (reset ? t.energy_sum_newton_s : t.energy_sum_newton_s - p.energy_sum_newton_s),
+                   last.norm_ns + (reset ? t.energy_norm_newton_s : t.energy_norm_newton_s - p.energy_norm_newton_s)});
   }
   return out;
 }
@@ -221,8 +221,8 @@ std::vector<EnergyPoint> energy_table(const std::vector<Meter>& meters, const st
     for (const BounceSegment& b : bounces) {
       if (!b.against_hover || m.stamp_ns < b.window_start_ns || m.stamp_ns > b.window_end_ns) continue;
       const double dt = p.t_s - b.energy_start.t_s;
-      p.hover_sum_ns = b.energy_start.energy_sum_ns + b.against_hover->hover_rate_sum_n * dt;
-      p.hover_norm_ns = b.energy_start.energy_norm_ns + b.against_hover->hover_rate_norm_n * dt;
+      p.hover_sum_ns = b.energy_start.energy_sum_newton_s + b.against_hover->hover_rate_sum_n * dt;
+      p.hover_norm_ns = b.energy_start.energy_norm_newton_s + b.against_hover->hover_rate_norm_n * dt;
     }
     out.push_back(p);
   }

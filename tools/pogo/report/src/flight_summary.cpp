@@ -31,10 +31,10 @@ EnergyComparison compare_energy(const EnergyReading& hover_start, const EnergyRe
   const double hover_t = hover_end.t_s - hover_start.t_s;
   EnergyComparison c;
   c.bounce_time_s = bounce_end.t_s - bounce_start.t_s;
-  c.bounce_sum_ns = bounce_end.energy_sum_ns - bounce_start.energy_sum_ns;
-  c.bounce_norm_ns = bounce_end.energy_norm_ns - bounce_start.energy_norm_ns;
-  c.hover_rate_sum_n = (hover_end.energy_sum_ns - hover_start.energy_sum_ns) / hover_t;
-  c.hover_rate_norm_n = (hover_end.energy_norm_ns - hover_start.energy_norm_ns) / hover_t;
+  c.bounce_sum_ns = bounce_end.energy_sum_newton_s - bounce_start.energy_sum_newton_s;
+  c.bounce_norm_ns = bounce_end.energy_norm_newton_s - bounce_start.energy_norm_newton_s;
+  c.hover_rate_sum_n = (hover_end.energy_sum_newton_s - hover_start.energy_sum_newton_s) / hover_t;
+  c.hover_rate_norm_n = (hover_end.energy_norm_newton_s - hover_start.energy_norm_newton_s) / hover_t;
   return c;
 }
 

@@ -43,8 +43,8 @@ std::string hover_result(const HoverSegment& h, const FlightReport& rep) {
                   " mm over " + num(h.window_s(), 1) + " s";
   if (h.has_energy) {
     const double t = h.energy_end.t_s - h.energy_start.t_s;
-    s += "; energy rate " + num((h.energy_end.energy_sum_ns - h.energy_start.energy_sum_ns) / t, 3) + " N (eq. 7), " +
-         num((h.energy_end.energy_norm_ns - h.energy_start.energy_norm_ns) / t, 3) + " N (norm)";
+    s += "; energy rate " + num((h.energy_end.energy_sum_newton_s - h.energy_start.energy_sum_newton_s) / t, 3) + " N (eq. 7), " +
+         num((h.energy_end.energy_norm_newton_s - h.energy_start.energy_norm_newton_s) / t, 3) + " N (norm)";
   }
   return s;
 }

@@ -67,8 +67,8 @@ inline Recording synthetic_flight(bool with_truth = true) {
       tr.rotor_force_n = {0.1, 0.1, 0.1, 0.1};
       if (i > 0) e_sum += 1e-2 * (i <= 1000 ? 3.0 : i <= 1710 ? 2.0 : 0.5);
       if (i == 2100) e_sum = 0.0;  // emulator reset at 21 s
-      tr.energy_sum_ns = e_sum;
-      tr.energy_norm_ns = 0.5 * e_sum;
+      tr.energy_sum_newton_s = e_sum;
+      tr.energy_norm_newton_s = 0.5 * e_sum;
       rec.truth.push_back(tr);
     } else {
       graph::VehicleState s;

@@ -36,7 +36,7 @@ TEST(FlightReport, SyntheticFlightPhasesAndHover) {
   EXPECT_EQ(h.samples, 698u);
   EXPECT_NEAR(h.rms_error_m, 0.005, 1e-12);
   ASSERT_TRUE(h.has_energy);
-  EXPECT_NEAR((h.energy_end.energy_sum_ns - h.energy_start.energy_sum_ns) / h.window_s(), 3.0, 1e-9);
+  EXPECT_NEAR((h.energy_end.energy_sum_newton_s - h.energy_start.energy_sum_newton_s) / h.window_s(), 3.0, 1e-9);
 }
 
 TEST(FlightReport, SyntheticFlightHasTwoBouncesAndAThirdSaving) {

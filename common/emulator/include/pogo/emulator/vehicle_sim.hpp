@@ -54,8 +54,8 @@ struct VehicleTruth {
   double spring_length_m = 0.0;
   double spring_force_n = 0.0;
   Eigen::Vector4d rotor_force_n = Eigen::Vector4d::Zero();  ///< produced, M1..M4
-  double energy_sum_ns = 0.0;   ///< integral of sum f_i dt since the last reset (paper eq. 7)
-  double energy_norm_ns = 0.0;  ///< integral of |f| dt since the last reset
+  double energy_sum_newton_s = 0.0;   ///< integral of sum f_i dt since the last reset (paper eq. 7)
+  double energy_norm_newton_s = 0.0;  ///< integral of |f| dt since the last reset
   int touchdowns = 0;
   bool crashed = false;
   bool on_stand = false;

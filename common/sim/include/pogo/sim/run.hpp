@@ -33,8 +33,8 @@ struct Sample {
 };
 
 struct RunResult {
-  double energy_sum_ns = 0.0;   ///< paper eq. 7
-  double energy_norm_ns = 0.0;  ///< the authors' simulator's metric
+  double energy_sum_newton_s = 0.0;   ///< paper eq. 7
+  double energy_norm_newton_s = 0.0;  ///< the authors' simulator's metric
   int bounces = 0;              ///< drops started by the BHC
   int touchdowns = 0;
   int hard_stops = 0;

@@ -60,8 +60,8 @@ class RmsError {
 /// The running energy meters of the plant (both metrics, N s) at a time.
 struct EnergyReading {
   double t_s = 0.0;
-  double energy_sum_ns = 0.0;   ///< paper eq. 7: integral of sum f_i
-  double energy_norm_ns = 0.0;  ///< integral of |f|
+  double energy_sum_newton_s = 0.0;   ///< paper eq. 7: integral of sum f_i
+  double energy_norm_newton_s = 0.0;  ///< integral of |f|
 };
 
 /// Bouncing against hovering for the same time: the hover's energy rate times the bounce's duration.
