@@ -67,12 +67,25 @@ enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Where the shipped parameter files live, so tests and tools find them from any working directory.
-set(POGO_PARAMS_DIR ${CMAKE_SOURCE_DIR}/deploy/params)
-
 add_subdirectory(tests/support)
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(services)
 add_subdirectory(tools)
+add_subdirectory(deploy)
 add_subdirectory(tests)
+
+# A Debian package of the binaries and the deploy files (cmake --build build --target package, or cpack -G DEB
+# in build/): /usr/bin/pogo and the services, /usr/share/pogodrone/deploy; the library dependencies from
+# dpkg-shlibdeps.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME pogodrone)
+set(CPACK_PACKAGE_VENDOR "PogoDrone")
+set(CPACK_PACKAGE_CONTACT "PogoDrone maintainers <pogodrone@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "PogoDrone stack: a bouncing quadrotor's simulator, controllers and distributed real-time graph")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")  # pogo report and pogo sweep --out draw their figures with it
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+include(CPack)

@@ -9,11 +9,12 @@ grace_period_s: 3
 processes:
   # First, then the cores, then the emulator whose poses start the data flow: every subscription is
   # matched before the first pose, so the recording holds each core's whole input history (pogo replay
-  # needs it). Every topic to runs/<POGO_RUN_NAME or start time>.mcap
+  # needs it). Every topic to $(runs)/<POGO_RUN_NAME or start time>.mcap
+  # ($(runs): $POGO_RUNS_DIR, else runs/ in the working directory)
   # (deploy/recorder.yaml). Not required: a full disk mid-flight ends the recording, not the flight;
   # a recorder that cannot start at all keeps the graph from starting.
   - name: recorder
-    command: [pogo-recorder, --config, ./recorder.yaml, --out, ./../runs]
+    command: [pogo-recorder, --config, ./recorder.yaml, --out, "$(runs)"]
     ready_line: "recording [0-9]+ topics"
   - name: emulator
     command: [pogo-emulator, --config, ./emulator_params.yaml, --natnet-port, "$(port 1510)", --natnet-data-port, "$(port 1511)",

@@ -6,11 +6,12 @@ graph: lab
 grace_period_s: 3
 processes:
   # First, so that it has subscribed before any sample flows and the recording holds each core's whole
-  # input history (pogo replay needs it). Every topic to runs/<POGO_RUN_NAME or start time>.mcap
+  # input history (pogo replay needs it). Every topic to $(runs)/<POGO_RUN_NAME or start time>.mcap
+  # ($(runs): $POGO_RUNS_DIR, else runs/ in the working directory)
   # (deploy/recorder.yaml). Not required: a full disk mid-flight ends the recording, not the flight;
   # a recorder that cannot start at all keeps the graph from starting.
   - name: recorder
-    command: [pogo-recorder, --config, ./recorder.yaml, --out, ./../runs]
+    command: [pogo-recorder, --config, ./recorder.yaml, --out, "$(runs)"]
     ready_line: "recording [0-9]+ topics"
   - name: mocap-bridge
     command: [pogo-mocap-bridge, --config, ./mocap_bridge.yaml, --set, natnet.server_address=192.168.1.100,

@@ -1,4 +1,5 @@
 # One folder per service: a thin main over a pure core in common/. common/ here is what the mains share.
+include(GNUInstallDirs)
 add_subdirectory(common)
 add_subdirectory(mocap_bridge)
 add_subdirectory(controller)

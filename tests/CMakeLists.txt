@@ -32,3 +32,7 @@ else()
   add_test(NAME graph_two_vehicles COMMAND ${two_vehicles_test})
 endif()
 set_tests_properties(graph_two_vehicles PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+
+# The Debian package, unpacked and used with the checkout and the build tree hidden (tests/install).
+add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -2,8 +2,7 @@
 add_library(pogo_dds src/participant.cpp src/trigger.cpp src/raw_reader.cpp src/raw_key.cpp src/raw_writer.cpp
             src/profile_qos.cpp src/deadline_monitor.cpp)
 target_include_directories(pogo_dds PUBLIC include)
-target_link_libraries(pogo_dds PUBLIC pogo_msgs pogo_protocols_core fastrtps fastcdr Threads::Threads)
-target_compile_definitions(pogo_dds PRIVATE POGO_DEFAULT_DDS_PROFILES="${CMAKE_SOURCE_DIR}/deploy/dds/profiles.xml")
+target_link_libraries(pogo_dds PUBLIC pogo_msgs pogo_protocols_core pogo_config fastrtps fastcdr Threads::Threads)
 
 # Key hashes against the generated types and the deadline arithmetic: no participants, plain unit tests.
 add_executable(pogo_dds_key_tests test/test_raw_key.cpp test/test_deadline_monitor.cpp)

@@ -4,4 +4,3 @@ add_library(pogo_sim
   src/sweep.cpp)
 target_include_directories(pogo_sim PUBLIC include)
 target_link_libraries(pogo_sim PUBLIC pogo_control pogo_model pogo_config Threads::Threads)
-target_compile_definitions(pogo_sim PRIVATE POGO_DEFAULT_PARAMS_DIR="${POGO_PARAMS_DIR}")

@@ -2,7 +2,6 @@ find_package(spdlog REQUIRED)
 add_library(pogo_service src/service.cpp src/hop_trace.cpp src/replies.cpp)
 target_include_directories(pogo_service PUBLIC include)
 target_link_libraries(pogo_service PUBLIC pogo_dds pogo_msgs_convert pogo_schemas pogo_graph_types pogo_config pogo_protocols_core CLI11::CLI11 spdlog::spdlog)
-target_compile_definitions(pogo_service PRIVATE POGO_DEFAULT_DEPLOY_DIR="${CMAKE_SOURCE_DIR}/deploy")
 
 add_executable(pogo_service_tests test/test_hop_trace.cpp test/test_request_ledger.cpp)
 target_link_libraries(pogo_service_tests PRIVATE pogo_service GTest::gtest_main)

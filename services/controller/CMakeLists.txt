@@ -9,3 +9,4 @@ target_link_libraries(pogo-controller PRIVATE pogo_service pogo_flight_control p
 add_executable(pogo_controller_tests test/test_goal_store.cpp)
 target_link_libraries(pogo_controller_tests PRIVATE pogo_controller_store pogo_test_support GTest::gtest_main)
 gtest_discover_tests(pogo_controller_tests DISCOVERY_TIMEOUT 60)
+install(TARGETS pogo-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

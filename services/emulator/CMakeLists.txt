@@ -1,2 +1,3 @@
 add_executable(pogo-emulator main.cpp)
 target_link_libraries(pogo-emulator PRIVATE pogo_service pogo_emulator_core pogo_natnet)
+install(TARGETS pogo-emulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

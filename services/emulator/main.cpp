@@ -33,9 +33,6 @@ namespace emu = pogo::emulator;
 
 constexpr std::int64_t kNatNetPollPeriodNs = 10'000'000;
 
-std::string g_natnet_address = "127.0.0.1";
-int g_natnet_port = 1510;
-int g_natnet_data_port = 1511;
 
 struct Vehicle {
   emu::VehicleSim sim;
@@ -77,7 +74,8 @@ pogo::service::Answer apply(const pogo::msg::EmulatorControl& c, std::vector<Veh
   return {false, "vehicle " + std::to_string(c.vehicle_id()) + " is not emulated (vehicles: " + ids + ")"};
 }
 
-int run(pogo::service::ServiceContext& ctx) {
+/// `natnet`: the emulated Motive's address and ports, from the command line.
+int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& natnet) {
   const std::filesystem::path file(ctx.params.name());
   const emu::EmulatorParams params = emu::read_emulator_params(ctx.params.node(), ctx.params.name(), file.parent_path());
   const emu::PlantSetup plant = emu::load_plant(params);
@@ -94,15 +92,12 @@ int run(pogo::service::ServiceContext& ctx) {
     ctx.log->info("vehicle {} ({}): CRTP on udp://127.0.0.1:{}", slot.id, slot.rigid_body_name, slot.crtp_port);
   }
   emu::MocapEmulator mocap(params.mocap, ids, start_ns);
-  pogo::natnet::ServerConfig ncfg;
-  ncfg.bind_address = g_natnet_address;
-  ncfg.command_port = static_cast<std::uint16_t>(g_natnet_port);
-  ncfg.data_port = static_cast<std::uint16_t>(g_natnet_data_port);
+  pogo::natnet::ServerConfig ncfg = natnet;
   ncfg.high_res_clock_frequency_hz = params.mocap.clock_hz;
   auto server = pogo::natnet::Server::open(ncfg);
   if (!server) throw std::runtime_error("NatNet server: " + server.error().message);
   server->set_model_def(emu::model_def(params));
-  ctx.log->info("NatNet server on {}:{}", g_natnet_address, server->command_port());
+  ctx.log->info("NatNet server on {}:{}", ncfg.bind_address, server->command_port());
 
   dds::Writer<pogo::msg::EmulatorTruthPubSubType> truth(ctx.participant, dds::kTruthTopic);
   dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, dds::kEmulatorControlTopic);
@@ -164,15 +159,17 @@ int run(pogo::service::ServiceContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pogo::natnet::ServerConfig natnet;
+  natnet.bind_address = "127.0.0.1";
   return pogo::service::service_main(
       argc, argv,
       {std::string(pogo::graph::kEmulatorService), "PogoDrone plant emulator: NatNet out, CRTP in, ground truth on DDS", "emulator_params.yaml",
-       [](CLI::App& app) {
-         app.add_option("--natnet-address", g_natnet_address, "address the emulated Motive binds")->capture_default_str();
-         app.add_option("--natnet-port", g_natnet_port, "NatNet command port")->check(CLI::Range(0, 65535))->capture_default_str();
-         app.add_option("--natnet-data-port", g_natnet_data_port, "NatNet data port (frames' source)")
+       [&](CLI::App& app) {
+         app.add_option("--natnet-address", natnet.bind_address, "address the emulated Motive binds")->capture_default_str();
+         app.add_option("--natnet-port", natnet.command_port, "NatNet command port")->check(CLI::Range(0, 65535))->capture_default_str();
+         app.add_option("--natnet-data-port", natnet.data_port, "NatNet data port (frames' source)")
              ->check(CLI::Range(0, 65535))
              ->capture_default_str();
        },
-       run});
+       [&](pogo::service::ServiceContext& ctx) { return run(ctx, natnet); }});
 }

@@ -1,2 +1,3 @@
 add_executable(pogo-mocap-bridge main.cpp)
 target_link_libraries(pogo-mocap-bridge PRIVATE pogo_service pogo_mocap_bridge)
+install(TARGETS pogo-mocap-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,2 +1,3 @@
 add_executable(pogo-radio-bridge main.cpp)
 target_link_libraries(pogo-radio-bridge PRIVATE pogo_service pogo_radio_bridge pogo_link)
+install(TARGETS pogo-radio-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -23,6 +23,7 @@
 #include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/service.hpp"
 #include "pogo/graph/service_names.hpp"
+#include "pogo/graph/stamps.hpp"
 
 namespace {
 
@@ -38,8 +39,6 @@ struct Vehicle {
   rb::RadioBridge core;
   rb::CommandOwner owner;
   std::int64_t last_status_ns = 0;
-  std::vector<std::uint32_t> latency_us;  // since the last status
-  std::int64_t last_command_ns = 0;       // when the newest command for this vehicle arrived
   std::uint64_t refused_seen = 0;
   pogo::service::RateLimiter intruder_log, refused_log;
   std::uint64_t landed_seen = 0;          // stale descents that reached the ground, as last logged
@@ -55,13 +54,15 @@ std::string writer_name(const rb::WriterId& w) {
   return out;
 }
 
-std::vector<std::string> g_links;  // VEHICLE=URI from the command line
-std::string g_hop_trace;          // --hop-trace FILE: every command's stamps, for the latency benchmark
+struct Options {
+  std::vector<std::string> links;  ///< VEHICLE=URI
+  std::string hop_trace;           ///< every command's stamps to this file, for the latency benchmark
+};
 
-int run(pogo::service::ServiceContext& ctx) {
+int run(pogo::service::ServiceContext& ctx, const Options& options) {
   const rb::Params params = rb::load_params(ctx.params);
   std::map<VehicleId, Vehicle> vehicles;
-  for (const auto& spec : g_links) {
+  for (const auto& spec : options.links) {
     const auto eq = spec.find('=');
     int id = -1;
     try {
@@ -77,7 +78,7 @@ int run(pogo::service::ServiceContext& ctx) {
     ctx.log->info("vehicle {}: link {}", id, (*link)->uri());
     vehicles.emplace(static_cast<VehicleId>(id),
                      Vehicle{std::move(*link), rb::RadioBridge(params, static_cast<VehicleId>(id)),
-                             rb::CommandOwner(static_cast<std::int64_t>(params.owner_release_s * 1e9)), 0, {}, 0, 0,
+                             rb::CommandOwner(pogo::graph::to_ns(params.owner_release_s)), 0, 0,
                              pogo::service::RateLimiter(), pogo::service::RateLimiter()});
   }
   dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, dds::kCommandTopic);
@@ -85,7 +86,7 @@ int run(pogo::service::ServiceContext& ctx) {
   dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, dds::kRadioStatusTopic);
   pogo::service::require_instances(vehicles.size(), status.max_instances(), "--link");
   std::optional<pogo::service::HopTraceWriter> trace;
-  if (!g_hop_trace.empty()) trace.emplace(g_hop_trace);
+  if (!options.hop_trace.empty()) trace.emplace(options.hop_trace);
   const auto send = [&](Vehicle& v, const std::vector<pogo::crtp::Packet>& packets) {
     for (const auto& p : packets) {
       if (auto s = v.link->send(p); s) {
@@ -136,11 +137,8 @@ int run(pogo::service::ServiceContext& ctx) {
       const auto packets = it->second.core.on_command(*c, now);
       send(it->second, packets);
       const auto sent = dds::graph_now_ns();
-      it->second.last_command_ns = now;
+      it->second.core.on_sent(*c, sent);
       if (trace && !packets.empty()) trace->add(pogo::service::hop_stamps(*c, now, sent));
-      if (c->time.mocap_stamp_ns > 0 && it->second.latency_us.size() < 256) {
-        it->second.latency_us.push_back(static_cast<std::uint32_t>(std::max<std::int64_t>(0, sent - c->time.mocap_stamp_ns) / 1000));
-      }
     }
     for (const auto& m : poses.take_all()) {
       const auto p = pogo::msg::from_msg(m);
@@ -189,24 +187,7 @@ int run(pogo::service::ServiceContext& ctx) {
         }
       }
       if (now - v.last_status_ns >= kStatusPeriodNs) {
-        const rb::Status st = v.core.status(now, v.link->stats());
-        const pogo::link::LinkStats ls = v.link->stats();
-        pogo::msg::RadioLinkStatus m;
-        m.vehicle_id(id);
-        m.stamp_ns(now);
-        m.uri(v.link->uri());
-        m.sent(ls.sent);
-        m.acked(ls.acked);
-        m.retries(ls.retries);
-        m.lost(ls.lost);
-        m.received(ls.received);
-        m.link_lost(ls.link_lost);
-        // Seconds since the newest command arrived; -1 before any has.
-        m.command_age_s(v.last_command_ns == 0 ? -1.0 : static_cast<double>(now - v.last_command_ns) * 1e-9);
-        m.stop_setpoints(st.counters.stale_stops);
-        m.latency_us(v.latency_us);
-        v.latency_us.clear();
-        if (!status.write(m)) ctx.status.error("vehicle " + std::to_string(id) + ": the link status could not be written");
+        if (!status.write(pogo::msg::to_msg(v.core.link_status(now, v.link->stats(), v.link->uri())))) ctx.status.error("vehicle " + std::to_string(id) + ": the link status could not be written");
         v.last_status_ns = now;
         if (trace) trace->flush();
       }
@@ -221,13 +202,14 @@ int run(pogo::service::ServiceContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  Options options;
   return pogo::service::service_main(
       argc, argv,
       {std::string(pogo::graph::kRadioBridgeService), "pogo/command to Crazyflie CRTP over udp:// or radio:// links", "radio_bridge.yaml",
-       [](CLI::App& app) {
-         app.add_option("--link", g_links, "VEHICLE=URI, e.g. 1=radio://0/80/2M/E7E7E7E7E7 or 1=udp://127.0.0.1:19950")
+       [&](CLI::App& app) {
+         app.add_option("--link", options.links, "VEHICLE=URI, e.g. 1=radio://0/80/2M/E7E7E7E7E7 or 1=udp://127.0.0.1:19950")
              ->required();
-         app.add_option("--hop-trace", g_hop_trace, "write every command's hop stamps to FILE (CSV, for the latency benchmark)");
+         app.add_option("--hop-trace", options.hop_trace, "write every command's hop stamps to FILE (CSV, for the latency benchmark)");
        },
-       run});
+       [&](pogo::service::ServiceContext& ctx) { return run(ctx, options); }});
 }

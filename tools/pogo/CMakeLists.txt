@@ -31,6 +31,8 @@ target_link_libraries(pogo_cli PUBLIC pogo_request_client pogo_info_report pogo_
 
 add_executable(pogo main.cpp)
 target_link_libraries(pogo PRIVATE pogo_cli)
+include(GNUInstallDirs)
+install(TARGETS pogo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(pogo_cli_tests test/test_topic_census.cpp)
 target_link_libraries(pogo_cli_tests PRIVATE pogo_cli GTest::gtest_main)

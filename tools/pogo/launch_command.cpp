@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "pogo/config/install_paths.hpp"
 #include "pogo/dds/participant.hpp"
 #include "pogo/launch/launch_file.hpp"
 #include "pogo/launch/supervisor.hpp"
@@ -69,8 +70,9 @@ Runner add_launch_command(CLI::App& app) {
     launch::LaunchFile file = launch::load_launch_file(args->file);
     for (const auto& s : args->sets) launch::apply_set(file, s);
     const int domain = args->domain >= 0 ? args->domain : file.domain ? *file.domain : dds::resolve_domain(dds::kDomainFromEnvironment);
-    launch::apply_identity(file, domain);
-    const launch::Graph graph = launch::select_graph(file, args->only, args->skip, launch::self_exe_dir());
+    const char* runs = std::getenv("POGO_RUNS_DIR");
+    launch::apply_identity(file, domain, runs != nullptr && *runs != '\0' ? std::filesystem::path(runs) : std::filesystem::absolute("runs"));
+    const launch::Graph graph = launch::select_graph(file, args->only, args->skip, config::executable_dir());
     launch::RunOptions o;
     o.duration_s = args->duration_s;
     if (args->grace_s >= 0.0) o.grace_period_s = args->grace_s;

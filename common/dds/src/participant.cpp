@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <typeinfo>
 
+#include "pogo/config/install_paths.hpp"
+
 namespace pogo::dds {
 
 using eprosima::fastdds::dds::DomainParticipantFactory;
@@ -14,7 +16,7 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 std::string default_profiles_file() {
   if (const char* env = std::getenv("POGO_DDS_PROFILES"); env != nullptr && *env != '\0') return env;
-  return POGO_DEFAULT_DDS_PROFILES;
+  return (config::deploy_dir() / "dds" / "profiles.xml").string();
 }
 
 int resolve_domain(int requested) {

@@ -97,6 +97,7 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
     ++counters_.foreign;
     return {};
   }
+  arrived_ns_ = now_ns;
   if (!known(c.kind)) {
     ++counters_.rejected_range;
     return {};
@@ -213,6 +214,35 @@ std::optional<crtp::Packet> RadioBridge::on_pose(const graph::MocapPose& pose, g
   next_pose_due_ns_ = on_schedule ? *next_pose_due_ns_ + pose_period_ns_ : now_ns + pose_period_ns_;
   ++counters_.poses_forwarded;
   return packet;
+}
+
+void RadioBridge::on_sent(const graph::ControlCommand& c, graph::StampNs sent_ns) {
+  // The IDL's bound of latency_us: at 60 Hz a one-second status holds 60.
+  constexpr std::size_t kMaxLatencies = 256;
+  if (c.vehicle_id != vehicle_ || c.time.mocap_stamp_ns <= 0 || latency_us_.size() >= kMaxLatencies) return;
+  latency_us_.push_back(static_cast<std::uint32_t>(std::max<std::int64_t>(0, graph::diff_ns(sent_ns, c.time.mocap_stamp_ns)) / 1000));
+}
+
+graph::RadioLinkStatus RadioBridge::link_status(graph::StampNs now_ns, const link::LinkStats& stats, const std::string& uri) {
+  const LinkSummary w = link_.summarise(now_ns, stats);
+  graph::RadioLinkStatus m;
+  m.vehicle_id = vehicle_;
+  m.stamp_ns = now_ns;
+  m.uri = uri;
+  m.sent = stats.sent;
+  m.acked = stats.acked;
+  m.retries = stats.retries;
+  m.lost = stats.lost;
+  m.received = stats.received;
+  m.link_lost = stats.link_lost;
+  m.command_age_s = arrived_ns_ ? 1e-9 * static_cast<double>(graph::diff_ns(now_ns, *arrived_ns_)) : -1.0;
+  m.stop_setpoints = counters_.stale_stops;
+  m.window_s = w.window_s;
+  m.window_loss_ratio = w.window_loss_ratio;
+  m.window_sent_per_s = w.window_sent_per_s;
+  m.latency_us = std::move(latency_us_);
+  latency_us_.clear();
+  return m;
 }
 
 Status RadioBridge::status(graph::StampNs now_ns, const link::LinkStats& link) {

@@ -132,5 +132,40 @@ TEST(BridgeStatus, SummarisesTheBridgeAndTheLinkWindow) {
   EXPECT_TRUE(s3.link.total.link_lost);
 }
 
+TEST(BridgeStatus, TheLinkStatusSampleCarriesTotalsWindowAgeAndLatencies) {
+  RadioBridge bridge(test::shipped(), test::kVehicle);
+  link::LinkStats stats;
+  stats.sent = 50;
+  stats.acked = 48;
+  stats.lost = 2;
+  stats.received = 7;
+  const graph::RadioLinkStatus before = bridge.link_status(kT0, stats, "udp://127.0.0.1:19950");
+  EXPECT_EQ(before.command_age_s, -1.0) << "no command yet";
+  EXPECT_TRUE(before.latency_us.empty());
+  EXPECT_EQ(before.window_s, 0.0);
+
+  auto c = test::command(graph::CommandKind::kFly, kT0 + 100 * kMs);
+  c.time.mocap_stamp_ns = kT0 + 97 * kMs;
+  (void)bridge.on_command(c, kT0 + 100 * kMs);
+  bridge.on_sent(c, kT0 + 100 * kMs + 250'000);  // left 3.25 ms after the mocap frame
+  auto unstamped = c;
+  unstamped.time.mocap_stamp_ns = 0;
+  bridge.on_sent(unstamped, kT0 + 101 * kMs);  // no mocap frame: no latency
+  stats.sent = 150;
+  stats.lost = 12;
+  const graph::RadioLinkStatus s = bridge.link_status(kT0 + 1000 * kMs, stats, "udp://127.0.0.1:19950");
+  EXPECT_EQ(s.vehicle_id, test::kVehicle);
+  EXPECT_EQ(s.uri, "udp://127.0.0.1:19950");
+  EXPECT_EQ(s.sent, 150u);
+  EXPECT_EQ(s.acked, 48u);
+  EXPECT_EQ(s.received, 7u);
+  EXPECT_DOUBLE_EQ(s.command_age_s, 0.9);
+  EXPECT_DOUBLE_EQ(s.window_s, 1.0);
+  EXPECT_DOUBLE_EQ(s.window_loss_ratio, 0.1);
+  EXPECT_DOUBLE_EQ(s.window_sent_per_s, 100.0);
+  EXPECT_EQ(s.latency_us, std::vector<std::uint32_t>{3250});
+  EXPECT_TRUE(bridge.link_status(kT0 + 2000 * kMs, stats, "x").latency_us.empty()) << "latencies are reported once";
+}
+
 }  // namespace
 }  // namespace pogo::radio_bridge

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "pogo/config/install_paths.hpp"
+
 namespace pogo::sim {
 namespace {
 
@@ -144,7 +146,7 @@ QuadStudy load_quad_study(const config::ParamFile& file) {
 
 std::filesystem::path params_dir() {
   if (const char* env = std::getenv("POGO_PARAMS_DIR"); env != nullptr && *env != '\0') return env;
-  return POGO_DEFAULT_PARAMS_DIR;
+  return config::deploy_dir() / "params";
 }
 
 }  // namespace pogo::sim

@@ -10,13 +10,11 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/schemas/schemas.hpp"
+#include "pogo/config/install_paths.hpp"
 
 namespace pogo::service {
 
-std::string deploy_dir() {
-  if (const char* env = std::getenv("POGO_DEPLOY_DIR"); env != nullptr && *env != '\0') return env;
-  return POGO_DEFAULT_DEPLOY_DIR;
-}
+std::string deploy_dir() { return config::deploy_dir().string(); }
 
 void require_instances(std::size_t vehicles, std::int32_t max_instances, const std::string& what) {
   if (max_instances > 0 && vehicles > static_cast<std::size_t>(max_instances)) {

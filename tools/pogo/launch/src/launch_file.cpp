@@ -199,7 +199,7 @@ const ProcessSpec* LaunchFile::find(std::string_view name) const {
 
 int port_for(int base, int domain) { return base + kPortsPerDomain * domain; }
 
-void apply_identity(LaunchFile& file, int domain) {
+void apply_identity(LaunchFile& file, int domain, const std::filesystem::path& runs_dir) {
   if (domain < 0 || domain > kMaxDomain) throw std::invalid_argument("DDS domain " + std::to_string(domain) + " is outside 0..232");
   static const std::regex kSubstitution(R"(\$\(([a-z]+)([^)]*)\))");
   for (auto& p : file.processes) {
@@ -215,13 +215,15 @@ void apply_identity(LaunchFile& file, int domain) {
         const std::string rest = m[2].str();
         if (what == "domain" && rest.empty()) {
           out += std::to_string(domain);
+        } else if (what == "runs" && rest.empty()) {
+          out += runs_dir.string();
         } else if (what == "port" && std::regex_match(rest, std::regex(" +[0-9]{1,5}"))) {
           const int base = std::stoi(rest);
           const int port = port_for(base, domain);
           if (base < 1 || port > 65535) throw ParamError(key + ": $(port " + std::to_string(base) + ") is outside 1..65535 in domain " + std::to_string(domain));
           out += std::to_string(port);
         } else {
-          throw ParamError(key + ": unknown substitution '" + m[0].str() + "' (known: $(domain), $(port N))");
+          throw ParamError(key + ": unknown substitution '" + m[0].str() + "' (known: $(domain), $(port N), $(runs))");
         }
         begin = m[0].second;
       }
@@ -335,12 +337,6 @@ std::string resolve_executable(const std::string& exe, const std::filesystem::pa
     rest.remove_prefix(colon + 1);
   }
   return {};
-}
-
-std::filesystem::path self_exe_dir() {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path() : exe.parent_path();
 }
 
 Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,

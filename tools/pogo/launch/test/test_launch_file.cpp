@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "launch_test_support.hpp"
+#include "pogo/config/install_paths.hpp"
 #include "pogo/config/param_file.hpp"
 #include "pogo/launch/launch_file.hpp"
 
@@ -217,7 +218,7 @@ TEST(LaunchSelect, ExecutablesAreLookedUpInTheToolsFolderThenInPath) {
   EXPECT_TRUE(sh.size() > 3 && sh.substr(sh.size() - 3) == "/sh") << sh;
   EXPECT_EQ(resolve_executable("notexec", d.path), "");
   EXPECT_EQ(resolve_executable("./rel/x", d.path), "./rel/x");  // with a slash: as it is
-  EXPECT_FALSE(self_exe_dir().empty());
+  EXPECT_FALSE(config::executable_dir().empty());
 }
 
 TEST(LaunchSet, ArgsAreAppendedToTheNamedProcess) {
@@ -261,13 +262,20 @@ TEST(LaunchIdentity, DomainZeroKeepsTheShippedPorts) {
   EXPECT_EQ(f.processes[0].command[1], "1510");
 }
 
+TEST(LaunchIdentity, RunsBecomesTheFolderForRecordings) {
+  LaunchFile f = parse_launch_file("graph: g\nprocesses: [{name: r, command: [x, --out, \"$(runs)\", \"$(runs)/a\"]}]", "t.yaml", "/");
+  apply_identity(f, 3, "/data/flights");
+  EXPECT_EQ(f.processes[0].command[2], "/data/flights");
+  EXPECT_EQ(f.processes[0].command[3], "/data/flights/a");
+}
+
 TEST(LaunchIdentity, UnknownSubstitutionsAndPortsOutOfRangeAreErrorsNamingTheElement) {
   LaunchFile f = parse_launch_file("graph: g\nprocesses: [{name: a, command: [x, \"$(prot 1510)\"]}]", "t.yaml", "/");
   try {
     apply_identity(f, 0);
     FAIL() << "an unknown substitution was accepted";
   } catch (const config::ParamError& e) {
-    EXPECT_EQ(std::string(e.what()), "t.yaml: key 'processes[a].command[1]': unknown substitution '$(prot 1510)' (known: $(domain), $(port N))");
+    EXPECT_EQ(std::string(e.what()), "t.yaml: key 'processes[a].command[1]': unknown substitution '$(prot 1510)' (known: $(domain), $(port N), $(runs))");
   }
   LaunchFile g = parse_launch_file("graph: g\nprocesses: [{name: a, command: [x, \"$(port 65000)\"]}]", "t.yaml", "/");
   EXPECT_THROW(apply_identity(g, 10), config::ParamError);

@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "pogo/crtp/packet.hpp"
@@ -77,6 +78,12 @@ class RadioBridge {
   std::vector<crtp::Packet> tick(graph::StampNs now_ns);
   /// For publishing; the link window runs from the previous call.
   Status status(graph::StampNs now_ns, const link::LinkStats& link);
+  /// After a command's packets left the link at sent_ns: its latency from the mocap frame goes into the next
+  /// link_status.
+  void on_sent(const graph::ControlCommand& command, graph::StampNs sent_ns);
+  /// The link's status for pogo/radio/status: its totals, the window since the previous call (status() and
+  /// link_status() share it), the newest command's age, and the latencies since the previous call.
+  graph::RadioLinkStatus link_status(graph::StampNs now_ns, const link::LinkStats& stats, const std::string& uri);
 
   /// Stale: what tick() does now for want of a fresh command.
   enum class Stale { kFresh, kDescending, kStopping };
@@ -104,6 +111,8 @@ class RadioBridge {
   std::int64_t pose_period_ns_;
   bool unlocked_ = false;
   std::optional<graph::StampNs> last_command_ns_;
+  std::optional<graph::StampNs> arrived_ns_;  ///< when the newest command for this vehicle arrived, accepted or not
+  std::vector<std::uint32_t> latency_us_;      ///< since the previous link_status
   graph::CommandKind last_kind_ = graph::CommandKind::kStop;
   std::optional<graph::StampNs> next_pose_due_ns_;
   std::optional<graph::StampNs> descent_since_ns_;

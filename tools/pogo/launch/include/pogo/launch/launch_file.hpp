@@ -15,8 +15,9 @@
 //                                launcher's $POGO_DOMAIN, else 0. Every process gets POGO_DOMAIN=N, which
 //                                every service and tool honours, and in command elements $(domain)
 //                                becomes N and $(port BASE) becomes BASE + 128 N (kPortsPerDomain), so two
-//                                graphs run side by side on one host with one option. An unknown $(...)
-//                                is an error naming the element.
+//                                graphs run side by side on one host with one option. $(runs) becomes
+//                                the folder for recordings: $POGO_RUNS_DIR, else runs/ in the launcher's
+//                                working directory. An unknown $(...) is an error naming the element.
 //   env: {KEY: VALUE, ...}       optional. Added to the environment of every process (over the
 //                                launcher's own). Values are taken as written (7400 -> "7400").
 //   processes:                   required, a non-empty list; started in file order, subject to
@@ -114,10 +115,10 @@ LaunchFile load_launch_file(const std::filesystem::path& path);
 /// BASE + kPortsPerDomain * domain.
 int port_for(int base, int domain);
 
-/// Gives the graph its identity: substitutes $(domain) and $(port BASE) in every command element and
-/// adds POGO_DOMAIN to every process's environment. Throws ParamError naming the element for an unknown
-/// substitution or a port out of range.
-void apply_identity(LaunchFile& file, int domain);
+/// Gives the graph its identity: substitutes $(domain), $(port BASE) and $(runs) (the folder for recordings)
+/// in every command element and adds POGO_DOMAIN to every process's environment. Throws ParamError naming
+/// the element for an unknown substitution or a port out of range.
+void apply_identity(LaunchFile& file, int domain, const std::filesystem::path& runs_dir = "runs");
 
 /// Applies one `--set NAME.args+=VALUE`. Throws std::invalid_argument on a bad form or unknown NAME.
 void apply_set(LaunchFile& file, std::string_view assignment);
@@ -140,8 +141,5 @@ Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
 /// `exe` with a '/' is returned as it is; otherwise the first executable regular file named `exe` in
 /// `first_dir`, then in the folders of PATH. Empty if there is none.
 std::string resolve_executable(const std::string& exe, const std::filesystem::path& first_dir);
-
-/// The folder of the running executable (/proc/self/exe), e.g. build/bin for `pogo`.
-std::filesystem::path self_exe_dir();
 
 }  // namespace pogo::launch
