@@ -1,5 +1,10 @@
-# Pure libraries (no DDS, no clock reads: time arrives with the samples), except dds/, the DDS layer
-# that only service mains and tools link.
+# The shared libraries, below every service: pure ones (no DDS, no clock reads: time arrives with the samples)
+#   math            model (the plants), control (controllers, Bounce-Hover logic, energy), sim (runs, the sweep),
+#                   crazyflie (the vehicle's measured constants)
+#   infrastructure  config (strict YAML parameters, install paths), protocols (NatNet, VRPN, CRTP, links),
+#                   mcap (recordings), dds (the DDS layer: only service mains and tools link it)
+#   sample types    graph (the plain samples generated from idl/, stamps, service names)
+# Each service's core lives beside its main in services/<name>/core.
 add_subdirectory(config)
 add_subdirectory(model)
 add_subdirectory(control)
@@ -8,11 +13,4 @@ add_subdirectory(protocols)
 add_subdirectory(graph)
 add_subdirectory(crazyflie)
 add_subdirectory(dds)
-add_subdirectory(estimation)
-add_subdirectory(emulator)
-add_subdirectory(flight_control)
-add_subdirectory(radio_bridge)
-add_subdirectory(mocap_bridge)
 add_subdirectory(mcap)
-add_subdirectory(recorder)
-add_subdirectory(replay)

@@ -1,6 +1,6 @@
-# State estimator (common/estimation): 60 Hz mocap poses to vehicle states, one filter per vehicle.
+# State estimator (services/estimator/core): 60 Hz mocap poses to vehicle states, one filter per vehicle.
 # Every key is required; a missing, unknown, negative or out-of-range key is an error naming it.
-# The figures quoted are from common/estimation/test (0.5 mm / 0.005 rad mocap noise, 60 Hz).
+# The figures quoted are from services/estimator/core/test (0.5 mm / 0.005 rad mocap noise, 60 Hz).
 estimator:
   # Mocap noise, one sigma per axis. 0.5 mm is the upper end of a calibrated OptiTrack or Vicon on a
   # Crazyflie-sized marker set; the attitude is about that over the ~4 cm marker spread, averaged

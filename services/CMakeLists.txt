@@ -1,6 +1,7 @@
-# One folder per service: a thin main over a pure core in common/. common/ here is what the mains share.
+# One folder per service: its pure core (core/: a library that links no DDS and reads no clock, with its tests)
+# beside its thin main. runtime/ is what the mains share (participant, parameters, status, replies).
 include(GNUInstallDirs)
-add_subdirectory(common)
+add_subdirectory(runtime)
 add_subdirectory(mocap_bridge)
 add_subdirectory(controller)
 add_subdirectory(radio_bridge)

@@ -4,3 +4,7 @@ add_library(pogo_sim
   src/sweep.cpp)
 target_include_directories(pogo_sim PUBLIC include)
 target_link_libraries(pogo_sim PUBLIC pogo_control pogo_model pogo_config Threads::Threads)
+
+add_executable(pogo_sim_tests test/test_params.cpp test/test_sweep.cpp)
+target_link_libraries(pogo_sim_tests PRIVATE pogo_sim GTest::gtest_main)
+gtest_discover_tests(pogo_sim_tests DISCOVERY_TIMEOUT 60)

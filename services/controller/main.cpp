@@ -11,8 +11,8 @@
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
-#include "pogo/flight_control/flight_controller.hpp"
-#include "pogo/flight_control/params.hpp"
+#include "pogo/controller/flight_controller.hpp"
+#include "pogo/controller/params.hpp"
 #include "pogo/graph/service_names.hpp"
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/GoalPubSubTypes.h"
@@ -26,7 +26,7 @@
 namespace {
 
 namespace dds = pogo::dds;
-namespace fc = pogo::flight_control;
+namespace fc = pogo::controller;
 using pogo::graph::VehicleId;
 
 constexpr double kWatchdogS = 0.01;

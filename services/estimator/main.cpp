@@ -7,8 +7,8 @@
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
-#include "pogo/estimation/estimator.hpp"
-#include "pogo/estimation/params.hpp"
+#include "pogo/estimator/estimator.hpp"
+#include "pogo/estimator/params.hpp"
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/msg/convert.hpp"
@@ -28,9 +28,9 @@ constexpr std::int64_t kMinWaitNs = 1'000'000;
 
 int run(pogo::service::ServiceContext& ctx) {
   pogo::config::Section root = ctx.params.root();
-  const auto params = pogo::estimation::load_estimator_params(root.section("estimator"));
+  const auto params = pogo::estimator::load_estimator_params(root.section("estimator"));
   root.finish();
-  pogo::estimation::Estimator estimator(params);
+  pogo::estimator::Estimator estimator(params);
   dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, dds::kPoseTopic);
   dds::Writer<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
   pogo::service::require_instances(static_cast<std::size_t>(params.max_vehicles), states.max_instances(), "estimator.max_vehicles");

@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(pogo_bench bench_sim.cpp)
 target_link_libraries(pogo_bench PRIVATE pogo_sim benchmark::benchmark)
+target_include_directories(pogo_bench PRIVATE ${CMAKE_SOURCE_DIR}/common/sim/test)
 add_executable(pogo_bench_mcap bench_mcap.cpp)
 target_link_libraries(pogo_bench_mcap PRIVATE pogo_mcap benchmark::benchmark)
 add_subdirectory(latency)

@@ -7,7 +7,7 @@
 #include "pogo/model/planar_plant.hpp"
 #include "pogo/model/quad_plant.hpp"
 #include "pogo/sim/run.hpp"
-#include "../test_support.hpp"
+#include "sim_test_support.hpp"
 
 namespace {
 

@@ -20,3 +20,16 @@ start() {
   pids+=($!)
   eval "pid_${name//-/_}=$!"
 }
+# wait_for WHAT SECONDS CMD...: runs CMD every 0.1 s until it succeeds; fails the test naming WHAT after SECONDS.
+wait_for() {
+  local what="$1" seconds="$2"; shift 2
+  local end=$(( $(date +%s%N) + seconds * 1000000000 ))
+  until "$@"; do
+    [ "$(date +%s%N)" -lt "$end" ] || fail "no $what within $seconds s"
+    sleep 0.1
+  done
+}
+# logged NAME REGEX: the log of the process started as NAME has a line matching REGEX.
+logged() { grep -Eq "$2" "$work/$1.log" 2>/dev/null; }
+# has_lines FILE N: FILE holds at least N lines (a tool's output has begun).
+has_lines() { [ "$(grep -c . "$1" 2>/dev/null)" -ge "$2" ]; }

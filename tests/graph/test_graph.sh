@@ -23,22 +23,27 @@ py() { python3 -c "$1"; }
 # the recording must hold each core's whole input history for a bit-identical replay, so every
 # subscription is matched before the first pose flows.
 start pogo-recorder --config "$deploy/recorder.yaml" --out "$work" --name flight
-sleep 1
+wait_for "recorder ready" 15 logged pogo-recorder "recording [0-9]+ topics"
 start pogo-estimator --config "$deploy/estimator.yaml"
 start pogo-controller --config "$deploy/controller.yaml"
-sleep 3
+wait_for "estimator start" 15 logged pogo-estimator "started"
+wait_for "controller start" 15 logged pogo-controller "started"
+# No log line tells that the recorder has matched the cores' writers (the mocap bridge itself waits for its
+# three pose readers): give discovery its usual time before the first pose.
+sleep 2
 start pogo-emulator --config "$deploy/emulator_params.yaml" --natnet-port "$natnet" --natnet-data-port $((natnet + 2)) \
   --set vehicles.crtp_base_port="$crtp"
-sleep 0.5
+wait_for "emulated NatNet server" 15 logged pogo-emulator "NatNet server on"
 start pogo-mocap-bridge --config "$deploy/mocap_bridge.yaml" --set natnet.command_port="$natnet"
 start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp"
 
 # The controller dies and is restarted before take-off, as `pogo launch` restarts a failed service: the
 # replay below must model the two runs (each run's ServiceStatus carries when it started).
-sleep 2
+wait_for "a valid state" 20 logged pogo-estimator "vehicle 1: state valid"
+wait_for "commands at the radio bridge" 20 logged pogo-radio-bridge "commands from controller writer"
 kill -KILL "$pid_pogo_controller"
 start pogo-controller --config "$deploy/controller.yaml"
-sleep 3  # the new participant's discovery
+wait_for "the restarted controller's commands" 20 logged pogo-radio-bridge "took over"
 
 # 1. Take-off, hover, three bounces, landing.
 "$bin/pogo" mission --domain "$domain" --bounces 3 --hover-s 5 --timeout 90 --stall 10 >"$work/mission.out" 2>"$work/mission.log" \
@@ -120,7 +125,7 @@ hover() {
 hover
 "$bin/pogo" topic echo pogo/emulator/truth --domain "$domain" --duration 8 >"$work/truth_kill.json" &
 echo_pid=$!
-sleep 5  # a new participant takes a few seconds to discover the graph
+wait_for "hover truth at the echo" 15 has_lines "$work/truth_kill.json" 60  # a second of it
 killed_ns=$(date +%s%N)
 kill -KILL "$pid_pogo_controller"
 wait $echo_pid || true
@@ -142,13 +147,14 @@ print('controller killed: the radio bridge landed the vehicle, motors off %.0f m
 
 # 4. Frozen mocap in a hover: the estimator marks the state invalid, the controller takes its safe action.
 start pogo-controller --config "$deploy/controller.yaml"
-sleep 1
+wait_for "controller start" 15 logged pogo-controller "started"
 hover
 "$bin/pogo" topic echo pogo/state --domain "$domain" --duration 7 >"$work/state.json" &
 state_pid=$!
 "$bin/pogo" topic echo pogo/command --domain "$domain" --duration 7 >"$work/command.json" &
 command_pid=$!
-sleep 4  # discovery of the two echo participants
+wait_for "states at the echo" 15 has_lines "$work/state.json" 30
+wait_for "commands at the echo" 15 has_lines "$work/command.json" 30
 "$bin/pogo" emulator freeze-mocap --domain "$domain" --wait 15 >/dev/null || fail "emulator control not taken"
 wait $state_pid || true
 wait $command_pid || true

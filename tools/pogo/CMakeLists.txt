@@ -1,5 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(launch)
+add_subdirectory(replay)
 add_subdirectory(info)
 add_subdirectory(play)
 add_subdirectory(report)

@@ -7,9 +7,9 @@
 
 #include "commands.hpp"
 #include "pogo/config/param_file.hpp"
-#include "pogo/estimation/params.hpp"
+#include "pogo/estimator/params.hpp"
 #include "pogo/graph/service_names.hpp"
-#include "pogo/flight_control/params.hpp"
+#include "pogo/controller/params.hpp"
 #include "pogo/replay/replay.hpp"
 #include "flight_recording.hpp"
 #include "pogo/mcap/reader.hpp"
@@ -69,11 +69,11 @@ replay::Comparison run_replay(const ReplayArgs& a, const config::ParamFile& para
   const auto runs = service_runs(a, run);
   if (a.through == "estimator") {
     config::Section root = params.root();
-    const auto p = estimation::load_estimator_params(root.section("estimator"));
+    const auto p = estimator::load_estimator_params(root.section("estimator"));
     root.finish();
     return replay::replay_estimator(p, run.poses, run.states, runs);
   }
-  return replay::replay_controller(flight_control::load_params(params), run.states, run.goals, run.commands, runs);
+  return replay::replay_controller(controller::load_params(params), run.states, run.goals, run.commands, runs);
 }
 
 void print(const ReplayArgs& a, const std::string& source, const report::Recording& run, const replay::Comparison& c) {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "crtp_test_util.hpp"
+#include "crtp_test_support.hpp"
 #include "pogo/crtp/codec.hpp"
 
 namespace pogo::crtp {

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "crtp_test_util.hpp"
+#include "crtp_test_support.hpp"
 #include "pogo/crtp/commander.hpp"
 
 namespace pogo::crtp {

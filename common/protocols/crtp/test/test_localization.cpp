@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "crtp_test_util.hpp"
+#include "crtp_test_support.hpp"
 #include "pogo/crtp/localization.hpp"
 
 namespace pogo::crtp {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "crtp_test_util.hpp"
+#include "crtp_test_support.hpp"
 #include "pogo/crtp/console.hpp"
 #include "pogo/crtp/link.hpp"
 #include "pogo/crtp/link_quality.hpp"

@@ -1,7 +1,0 @@
-add_library(pogo_mocap_bridge src/pose_mapper.cpp)
-target_include_directories(pogo_mocap_bridge PUBLIC include)
-target_link_libraries(pogo_mocap_bridge PUBLIC pogo_graph_types pogo_natnet pogo_vrpn pogo_config)
-
-add_executable(pogo_mocap_bridge_tests test/test_pose_mapper.cpp)
-target_link_libraries(pogo_mocap_bridge_tests PRIVATE pogo_mocap_bridge GTest::gtest_main)
-gtest_discover_tests(pogo_mocap_bridge_tests DISCOVERY_TIMEOUT 60)

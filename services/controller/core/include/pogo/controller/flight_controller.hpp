@@ -1,0 +1,143 @@
+#pragma once
+// The off-board controller of one vehicle: one Command per State sample, the paper's Bounce-Hover
+// Controller over the geometric position law, ending in the firmware's legacy interface (collective
+// thrust, roll and pitch, a yaw rate). Pure: time is the now_ns argument and the sample stamps.
+//
+// Precedence, highest first:
+//   e-stop     kEmergencyStop, latched. Only a hover/bounce/land goal stamped at least estop_hold_s after
+//              the latest e-stop goal releases it, so a goal publisher that was still repeating the old goal
+//              cannot undo it; the firmware latches too, so the vehicle must be restarted anyway.
+//   stopped    kStop, latched after landing or after a safe-level period ran out. Only a hover or
+//              bounce goal stamped after the latch releases it: a vehicle that fell does not take off
+//              again on its own when the mocap returns.
+//   bad input  a state that is kInvalid, non-finite, not a unit rotation, or more than max_state_age_s
+//              from now_ns, or no goal yet: never a command from old data. An airborne vehicle (one that
+//              was sent kFly since the last stop) gets kSafeLevel for safe_level_s from the first bad
+//              sample, then kStop (latched); a vehicle that is not airborne gets kStop at once, so motors
+//              do not spin up on the ground at start-up. A good sample inside the safe-level period
+//              resumes flight, with the BHC restarted in HOVER.
+//   land       the height setpoint falls at land.speed_mps from where the vehicle was when the landing
+//              began, at the goal's x and y; at or below landed_height_m: kStop (latched). A vehicle not
+//              flown since the last stop (on the ground or a stand, after an e-stop) is stopped at once.
+//   hover / bounce  kFly from the BHC (bounce only in kBounce).
+//
+// A restored goal (GoalOrigin::kRestored: the goal in force before the controller service restarted) is
+// taken like any other, but the first usable state decides whether it resumes: a vehicle still in the air
+// flies on; one at or below landed_height_m is stopped and latched, so a vehicle that fell while the
+// controller was down waits for a new goal instead of taking off on its own.
+//
+// Every goal gets a decision with its reason (the service sends it to the requester and the log), and the
+// controller's regime (idle, flying, safe level, stopped, e-stop) with the reason it was entered is
+// readable after every call, so the service can log each safety transition once.
+//
+// States of other vehicles, and states not newer than the last one, get no command (nullopt), and count.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "pogo/control/bounce_hover_logic.hpp"
+#include "pogo/control/geometric_controller.hpp"
+#include "pogo/controller/params.hpp"
+#include "pogo/graph/samples.hpp"
+
+namespace pogo::controller {
+
+struct Stats {
+  std::uint64_t states = 0;             ///< answered with a command
+  std::uint64_t invalid_states = 0;     ///< kInvalid or not a unit rotation
+  std::uint64_t nonfinite_states = 0;
+  std::uint64_t stale_states = 0;
+  std::uint64_t out_of_order_states = 0;
+  std::uint64_t foreign_samples = 0;    ///< states and goals of another vehicle
+  std::uint64_t goals = 0;              ///< accepted
+  std::uint64_t rejected_goals = 0;     ///< non-finite, unknown mode, outside the goal box
+  std::uint64_t held_goals = 0;         ///< valid, but ignored while an e-stop holds
+  std::uint64_t tilt_limited = 0;
+  std::uint64_t thrust_limited = 0;
+  std::uint64_t watchdog_commands = 0;  ///< from tick()
+  std::uint64_t drops = 0;              ///< bounces the BHC started
+  std::uint64_t transitions = 0;        ///< regime changes (see regime())
+};
+
+/// The answer to a goal: accepted as the goal in force, or refused with the reason (which limit was
+/// crossed, what holds the vehicle). Converts to bool: accepted.
+struct GoalDecision {
+  bool accepted = false;
+  std::string reason;  ///< for a refusal: why; for an acceptance: empty
+  explicit operator bool() const { return accepted; }
+};
+
+/// What the controller is doing with its vehicle; a change is a safety transition the service logs.
+enum class Regime : std::uint8_t {
+  kIdle,           ///< motors off, not latched: no goal yet, or on the ground without a usable state
+  kFlying,         ///< kFly from the goal in force
+  kSafeLevel,      ///< bad input while airborne: level, low thrust
+  kStopped,        ///< motors off, latched (landed, safe level ran out, restored goal on the ground)
+  kEmergencyStop,  ///< latched e-stop
+};
+
+const char* regime_name(Regime r);
+
+class FlightController {
+ public:
+  FlightController(const Params& params, graph::VehicleId vehicle);
+
+  /// Takes the goal as the latest one, or refuses it with the reason (and counts it).
+  GoalDecision on_goal(const graph::Goal& goal);
+
+  /// The command for this state, stamped now_ns.
+  std::optional<graph::ControlCommand> on_state(const graph::VehicleState& state, graph::StampNs now_ns);
+
+  /// The watchdog: when no state was answered within max_state_age_s, the command that stands in for
+  /// the missing one; otherwise nullopt (the states are being answered).
+  std::optional<graph::ControlCommand> tick(graph::StampNs now_ns);
+
+  const Stats& stats() const { return stats_; }
+  /// The regime after the last call, and why it was entered (for the logs).
+  Regime regime() const { return regime_; }
+  const std::string& regime_reason() const { return regime_reason_; }
+  const std::optional<graph::Goal>& goal() const { return goal_; }
+  control::Phase phase() const { return logic_.phase(); }
+  const Params& params() const { return p_; }
+
+ private:
+  enum class Hold : std::uint8_t { kNone, kStopped, kEmergencyStop };
+  struct LandRamp {
+    graph::StampNs start_ns;
+    double start_z_m;
+  };
+
+  std::string goal_refusal(const graph::Goal& goal) const;
+  void enter(Regime r, std::string reason);
+  /// Why the state cannot be flown on (counted), or nullptr when it can.
+  const char* state_problem(const graph::VehicleState& state, graph::StampNs now_ns);
+  graph::ControlCommand make(graph::CommandKind kind, graph::StampNs now_ns, const graph::Provenance& from) const;
+  graph::ControlCommand held(graph::StampNs now_ns, const graph::Provenance& from) const;
+  graph::ControlCommand stop_and_latch(graph::StampNs now_ns, const graph::Provenance& from, std::string reason);
+  graph::ControlCommand fallback(graph::StampNs now_ns, const graph::Provenance& from, const char* why);
+  graph::ControlCommand fly(const graph::VehicleState& state, graph::StampNs now_ns);
+
+  Params p_;
+  graph::VehicleId vehicle_;
+  control::GeometricController position_;
+  control::BounceHoverLogic logic_;
+  std::int64_t max_state_age_ns_;
+  std::int64_t safe_level_ns_;
+  std::int64_t estop_hold_ns_;
+
+  std::optional<graph::Goal> goal_;
+  Hold hold_ = Hold::kNone;
+  graph::StampNs hold_since_ns_ = 0;
+  std::optional<graph::StampNs> fallback_since_ns_;
+  bool airborne_ = false;
+  std::optional<graph::StampNs> last_state_stamp_ns_;
+  std::optional<graph::StampNs> last_answer_ns_;
+  std::optional<LandRamp> ramp_;
+  bool resume_check_ = false;  ///< a restored goal waits for the first usable state to see if it may resume
+  Regime regime_ = Regime::kIdle;
+  std::string regime_reason_ = "no goal yet";
+  Stats stats_;
+};
+
+}  // namespace pogo::controller

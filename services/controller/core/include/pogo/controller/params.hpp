@@ -1,0 +1,71 @@
+#pragma once
+// Parameters of the off-board controller core (deploy/controller.yaml). SI units, the unit in every name.
+// validate() throws std::invalid_argument naming the field; load_params() turns that and every file
+// problem into a config::ParamError naming the file and the key.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pogo/config/param_file.hpp"
+#include "pogo/control/bounce_hover_logic.hpp"
+
+namespace pogo::controller {
+
+/// Only the position half of the geometric controller runs off-board: the firmware closes the attitude
+/// loop, so its attitude gains and the inertia are not ours to set.
+struct PositionGains {
+  Eigen::Vector3d kp_pos_1ps2{7.0, 7.0, 7.0};
+  Eigen::Vector3d kd_pos_1ps{4.0, 4.0, 4.0};
+};
+
+struct HeadingParams {
+  double yaw_gain_1ps = 2.0;             ///< yaw rate per radian of heading error
+  double max_yaw_rate_radps = 1.5;
+};
+
+struct LimitParams {
+  double max_tilt_rad = 0.35;            ///< cone around up that the thrust direction must stay in
+  double min_thrust_n = 0.0;
+  double max_thrust_n = 0.48;            ///< 4 x 0.12 N
+  Eigen::Vector3d goal_min_m{-3.0, -3.0, 0.05};  ///< goals outside this box are rejected
+  Eigen::Vector3d goal_max_m{3.0, 3.0, 2.5};
+};
+
+struct LandParams {
+  double speed_mps = 0.2;                ///< the height setpoint falls at this speed
+  double landed_height_m = 0.03;         ///< at or below: motors off
+};
+
+struct SafetyParams {
+  double max_state_age_s = 0.05;         ///< older (or this far in the future) than now: not flown on; at most 1 s
+  double safe_thrust_n = 0.29;           ///< level, slightly below the weight: a slow sink
+  double safe_level_s = 1.0;             ///< then motors off; at most 10 s
+  double estop_hold_s = 2.0;             ///< goals stamped sooner after an e-stop cannot release it; at most 60 s
+};
+
+/// Where the service keeps the goals in force so that a restarted controller resumes them. Read by the
+/// service main (the core never touches files); kept here so that one loader checks every key of the file.
+struct GoalStoreParams {
+  std::string path = "auto";       ///< auto: $POGO_STATE_DIR, else /tmp/pogo-state-<uid>, one file per DDS domain
+  double resume_within_s = 10.0;   ///< stored goals older than this (the controller was down longer) are not resumed
+};
+
+struct Params {
+  std::vector<std::uint16_t> vehicle_ids{1};  ///< the vehicles this controller flies; others' goals are refused
+  GoalStoreParams goal_store;
+  double mass_kg = 0.033;
+  double gravity_mps2 = 9.81;
+  PositionGains gains;
+  control::BounceHoverParams bhc;
+  HeadingParams heading;
+  LimitParams limits;
+  LandParams land;
+  SafetyParams safety;
+  void validate() const;
+};
+
+Params load_params(const config::ParamFile& file);
+
+}  // namespace pogo::controller

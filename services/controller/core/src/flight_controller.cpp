@@ -1,0 +1,316 @@
+#include "pogo/controller/flight_controller.hpp"
+#include "pogo/graph/stamps.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "pogo/controller/attitude_setpoint.hpp"
+#include "pogo/graph/attitude.hpp"
+#include "pogo/graph/goal_modes.hpp"
+
+namespace pogo::controller {
+namespace {
+
+using graph::ControlCommand;
+using graph::CommandKind;
+using graph::GoalMode;
+using graph::StampNs;
+
+// A rotation whose quaternion is this far from unit norm came from a bug or a corrupt sample.
+
+using graph::diff_ns;
+using graph::to_ns;
+
+template <class... Args>
+std::string fmt(const char* format, Args... args) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer), format, args...);
+  return buffer;
+}
+
+std::string flying_reason(const graph::Goal& g) {
+  return fmt("%s goal at (%.2f, %.2f, %.2f)", graph::goal_mode_name(g.mode).data(), g.position_m.x(), g.position_m.y(), g.position_m.z());
+}
+
+bool known_mode(GoalMode m) {
+  switch (m) {
+    case GoalMode::kHover:
+    case GoalMode::kBounce:
+    case GoalMode::kLand:
+    case GoalMode::kEmergencyStop:
+      return true;
+  }
+  return false;
+}
+
+bool finite(const graph::VehicleState& s) {
+  return s.position_m.allFinite() && s.velocity_mps.allFinite() && s.attitude.coeffs().allFinite() &&
+         s.angular_velocity_radps.allFinite();
+}
+
+// The torque output of the geometric controller is unused (the firmware closes the attitude loop), so
+// the position law needs neither attitude gains nor the real inertia.
+control::GeometricGains position_only(const PositionGains& g) {
+  control::GeometricGains out;
+  out.kp_pos_1ps2 = g.kp_pos_1ps2;
+  out.kd_pos_1ps = g.kd_pos_1ps;
+  out.k_rot_nmprad.setZero();
+  out.k_rate_nmsprad.setZero();
+  return out;
+}
+
+const Params& validated(const Params& p) {
+  p.validate();
+  return p;
+}
+
+}  // namespace
+
+FlightController::FlightController(const Params& params, graph::VehicleId vehicle)
+    : p_(validated(params)),
+      vehicle_(vehicle),
+      position_(position_only(p_.gains), p_.mass_kg, Eigen::Vector3d::Ones(), p_.gravity_mps2),
+      logic_(p_.bhc),
+      max_state_age_ns_(to_ns(p_.safety.max_state_age_s)),
+      safe_level_ns_(to_ns(p_.safety.safe_level_s)),
+      estop_hold_ns_(to_ns(p_.safety.estop_hold_s)) {}
+
+const char* regime_name(Regime r) {
+  switch (r) {
+    case Regime::kIdle: return "idle";
+    case Regime::kFlying: return "flying";
+    case Regime::kSafeLevel: return "safe-level";
+    case Regime::kStopped: return "stopped";
+    case Regime::kEmergencyStop: return "emergency-stop";
+  }
+  return "unknown";
+}
+
+void FlightController::enter(Regime r, std::string reason) {
+  if (r == regime_) return;
+  regime_ = r;
+  regime_reason_ = std::move(reason);
+  ++stats_.transitions;
+}
+
+std::string FlightController::goal_refusal(const graph::Goal& g) const {
+  if (!known_mode(g.mode)) return "unknown goal mode " + std::to_string(static_cast<int>(g.mode));
+  if (g.mode == GoalMode::kEmergencyStop) return {};  // never refused over fields it does not use
+  if (!g.position_m.allFinite() || !std::isfinite(g.yaw_rad)) return "the goal position and yaw must be finite";
+  const int axes = g.mode == GoalMode::kLand ? 2 : 3;  // a landing ignores the goal height
+  static constexpr const char* kAxis[] = {"x", "y", "z"};
+  for (int i = 0; i < axes; ++i) {
+    const double v = g.position_m[i];
+    if (v < p_.limits.goal_min_m[i]) {
+      return fmt("goal %s %g m is below limits.goal_min_m %g m", kAxis[i], v, p_.limits.goal_min_m[i]);
+    }
+    if (v > p_.limits.goal_max_m[i]) {
+      return fmt("goal %s %g m is above limits.goal_max_m %g m", kAxis[i], v, p_.limits.goal_max_m[i]);
+    }
+  }
+  return {};
+}
+
+GoalDecision FlightController::on_goal(const graph::Goal& g) {
+  if (g.vehicle_id != vehicle_) {
+    ++stats_.foreign_samples;
+    return {false, "vehicle " + std::to_string(g.vehicle_id) + " is not this controller's vehicle " + std::to_string(vehicle_)};
+  }
+  if (std::string why = goal_refusal(g); !why.empty()) {
+    ++stats_.rejected_goals;
+    return {false, std::move(why)};
+  }
+  if (g.mode == GoalMode::kEmergencyStop) {
+    // Every e-stop restarts the hold: a goal must come estop_hold_s after the last one, not the first.
+    if (hold_ == Hold::kEmergencyStop) hold_since_ns_ = std::max(hold_since_ns_, g.stamp_ns);
+    if (hold_ != Hold::kEmergencyStop) {
+      hold_ = Hold::kEmergencyStop;
+      hold_since_ns_ = g.stamp_ns;
+      airborne_ = false;
+      fallback_since_ns_.reset();
+      ramp_.reset();
+      logic_.reset();
+      enter(Regime::kEmergencyStop, "emergency stop goal");
+    }
+  } else {
+    if (hold_ == Hold::kEmergencyStop) {
+      if (diff_ns(g.stamp_ns, hold_since_ns_) < estop_hold_ns_) {
+        ++stats_.held_goals;
+        return {false, fmt("held by the emergency stop: a goal must be stamped at least safety.estop_hold_s %g s after it",
+                           p_.safety.estop_hold_s)};
+      }
+      hold_ = Hold::kNone;
+    }
+    if (hold_ == Hold::kStopped && g.mode != GoalMode::kLand && diff_ns(g.stamp_ns, hold_since_ns_) > 0) {
+      hold_ = Hold::kNone;
+    }
+    if (g.mode != GoalMode::kLand) ramp_.reset();
+  }
+  goal_ = g;
+  resume_check_ = g.origin == graph::GoalOrigin::kRestored;
+  ++stats_.goals;
+  return {true, {}};
+}
+
+const char* FlightController::state_problem(const graph::VehicleState& s, StampNs now_ns) {
+  if (!finite(s)) {
+    ++stats_.nonfinite_states;
+    return "a non-finite state";
+  }
+  const bool known = s.validity == graph::StateValidity::kValid || s.validity == graph::StateValidity::kPredicting;
+  if (!known || !graph::is_unit_quaternion(s.attitude)) {
+    ++stats_.invalid_states;
+    return "the state is invalid (tracking lost or the estimator gave up)";
+  }
+  const std::int64_t age = diff_ns(now_ns, s.time.stamp_ns);
+  if (age > max_state_age_ns_ || age < -max_state_age_ns_) {
+    ++stats_.stale_states;
+    return "the state is older than safety.max_state_age_s (or stamped in the future: clocks apart?)";
+  }
+  return nullptr;
+}
+
+std::optional<ControlCommand> FlightController::on_state(const graph::VehicleState& s, StampNs now_ns) {
+  if (s.vehicle_id != vehicle_) {
+    ++stats_.foreign_samples;
+    return std::nullopt;
+  }
+  // Only usable states set the order, so one garbage stamp far in the future cannot block the rest.
+  const char* problem = state_problem(s, now_ns);
+  const bool usable = problem == nullptr;
+  if (usable && last_state_stamp_ns_ && s.time.stamp_ns <= *last_state_stamp_ns_) {
+    ++stats_.out_of_order_states;
+    return std::nullopt;
+  }
+  if (usable) last_state_stamp_ns_ = s.time.stamp_ns;
+  last_answer_ns_ = now_ns;
+  ++stats_.states;
+  if (hold_ != Hold::kNone) return held(now_ns, s.time);
+  if (!goal_) return fallback(now_ns, s.time, "no goal yet");
+  if (!usable) return fallback(now_ns, s.time, problem);
+  if (resume_check_) {
+    resume_check_ = false;
+    if (s.position_m.z() <= p_.land.landed_height_m) {
+      return stop_and_latch(now_ns, s.time,
+                            fmt("restored goal not resumed: the vehicle is on the ground (z %.3f m); send a new goal to fly",
+                                s.position_m.z()));
+    }
+    airborne_ = true;  // still flying after the restart: a loss from here on gets the safe level
+  }
+  return fly(s, now_ns);
+}
+
+std::optional<ControlCommand> FlightController::tick(StampNs now_ns) {
+  if (last_answer_ns_ && diff_ns(now_ns, *last_answer_ns_) <= max_state_age_ns_) return std::nullopt;
+  ++stats_.watchdog_commands;
+  const graph::Provenance none{};
+  if (hold_ != Hold::kNone) return held(now_ns, none);
+  return fallback(now_ns, none, "no state within safety.max_state_age_s");
+}
+
+ControlCommand FlightController::make(CommandKind kind, StampNs now_ns, const graph::Provenance& from) const {
+  ControlCommand c;
+  c.vehicle_id = vehicle_;
+  c.time.stamp_ns = now_ns;
+  c.time.mocap_stamp_ns = from.mocap_stamp_ns;
+  c.time.mocap_frame = from.mocap_frame;
+  c.time.trigger_stamp_ns = from.stamp_ns;
+  c.goal_stamp_ns = goal_ ? goal_->stamp_ns : 0;
+  c.kind = kind;
+  c.phase = logic_.phase();
+  return c;
+}
+
+ControlCommand FlightController::held(StampNs now_ns, const graph::Provenance& from) const {
+  return make(hold_ == Hold::kEmergencyStop ? CommandKind::kEmergencyStop : CommandKind::kStop, now_ns, from);
+}
+
+ControlCommand FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance& from, std::string reason) {
+  enter(Regime::kStopped, std::move(reason));
+  hold_ = Hold::kStopped;
+  hold_since_ns_ = now_ns;
+  airborne_ = false;
+  fallback_since_ns_.reset();
+  ramp_.reset();
+  logic_.reset();
+  return make(CommandKind::kStop, now_ns, from);
+}
+
+ControlCommand FlightController::fallback(StampNs now_ns, const graph::Provenance& from, const char* why) {
+  if (!airborne_) {
+    if (regime_ != Regime::kIdle) enter(Regime::kIdle, std::string("motors off on the ground: ") + why);
+    return make(CommandKind::kStop, now_ns, from);
+  }
+  if (!fallback_since_ns_) {
+    fallback_since_ns_ = now_ns;
+    logic_.reset();  // whatever bounce phase was running, flight resumes from HOVER
+    enter(Regime::kSafeLevel, why);
+  }
+  if (diff_ns(now_ns, *fallback_since_ns_) >= safe_level_ns_) {
+    return stop_and_latch(now_ns, from, fmt("safe level ran out after safety.safe_level_s %g s (%s)", p_.safety.safe_level_s,
+                                            regime_reason_.c_str()));
+  }
+  ControlCommand c = make(CommandKind::kSafeLevel, now_ns, from);
+  c.thrust_n = p_.safety.safe_thrust_n;
+  return c;
+}
+
+ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_ns) {
+  fallback_since_ns_.reset();
+  const graph::Goal& g = *goal_;
+  Eigen::Vector3d target = g.position_m;
+  if (g.mode == GoalMode::kLand) {
+    if (s.position_m.z() <= p_.land.landed_height_m) return stop_and_latch(now_ns, s.time, "landed");
+    // Not flown since the last stop (on the ground, on a stand, after an e-stop): nothing to land.
+    if (!airborne_) return stop_and_latch(now_ns, s.time, "land: the vehicle is not flying");
+    if (!ramp_) ramp_ = LandRamp{s.time.stamp_ns, s.position_m.z()};
+    // The ramp runs on below the ground so that a mass error cannot leave the vehicle hovering short.
+    target.z() = ramp_->start_z_m - p_.land.speed_mps * 1e-9 * static_cast<double>(diff_ns(s.time.stamp_ns, ramp_->start_ns));
+  }
+
+  model::RigidState rs;
+  rs.position_m = s.position_m;
+  rs.velocity_mps = s.velocity_mps;
+  rs.attitude = s.attitude.normalized();
+  rs.angular_velocity_radps = s.angular_velocity_radps;
+  const Eigen::Matrix3d r = rs.attitude.toRotationMatrix();
+
+  control::Observation obs;
+  obs.position_m = rs.position_m;
+  obs.velocity_mps = rs.velocity_mps;
+  obs.body_axis_up = r(2, 2);
+  obs.rate_norm_radps = rs.angular_velocity_radps.norm();
+  const int drops_before = logic_.drops();
+  const control::Decision d = logic_.update(obs, target, g.mode == GoalMode::kBounce);
+  if (logic_.drops() > drops_before) ++stats_.drops;
+
+  double thrust_n = p_.bhc.descend_thrust_n;
+  Eigen::Vector3d b3_desired = Eigen::Vector3d::UnitZ();  // attitude-only: R_d = Rot_z(psi_d)
+  if (d.position_control) {
+    const control::AttitudeWrench w = position_.position(rs, target, g.yaw_rad);
+    thrust_n = w.thrust_n;
+    b3_desired = w.attitude_setpoint.col(2);
+  }
+  const double limited = std::clamp(thrust_n, p_.limits.min_thrust_n, p_.limits.max_thrust_n);
+  if (limited != thrust_n) ++stats_.thrust_limited;
+
+  const double heading = heading_rad(r);
+  const RollPitch rp = roll_pitch_at_heading(b3_desired, heading, p_.limits.max_tilt_rad);
+  if (rp.tilt_limited) ++stats_.tilt_limited;
+  const double max_rate = p_.heading.max_yaw_rate_radps;
+
+  airborne_ = true;
+  if (regime_ != Regime::kFlying) enter(Regime::kFlying, flying_reason(g));
+  ControlCommand c = make(CommandKind::kFly, now_ns, s.time);
+  c.thrust_n = limited;
+  c.roll_rad = rp.roll_rad;
+  c.pitch_rad = rp.pitch_rad;
+  c.yaw_rad = wrap_rad(g.yaw_rad);
+  c.yaw_rate_radps = std::clamp(p_.heading.yaw_gain_1ps * wrap_rad(g.yaw_rad - heading), -max_rate, max_rate);
+  return c;
+}
+
+}  // namespace pogo::controller

@@ -1,0 +1,130 @@
+#include "pogo/controller/params.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pogo::controller {
+namespace {
+
+using config::Section;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
+
+}  // namespace
+
+void Params::validate() const {
+  require(!vehicle_ids.empty(), "vehicles.ids must name at least one vehicle");
+  require(!goal_store.path.empty(), "goal_store.path must not be empty");
+  require(nonneg(goal_store.resume_within_s), "goal_store.resume_within_s must be non-negative and finite");
+  require(positive(mass_kg), "vehicle.mass_kg must be positive and finite");
+  require(positive(gravity_mps2), "vehicle.gravity_mps2 must be positive and finite");
+  require(gains.kp_pos_1ps2.allFinite() && (gains.kp_pos_1ps2.array() >= 0.0).all() && gains.kd_pos_1ps.allFinite() &&
+              (gains.kd_pos_1ps.array() >= 0.0).all(),
+          "position_gains must be non-negative and finite");
+  bhc.validate();
+  require(nonneg(heading.yaw_gain_1ps), "heading.yaw_gain_1ps must be non-negative and finite");
+  require(positive(heading.max_yaw_rate_radps), "heading.max_yaw_rate_radps must be positive and finite");
+  require(positive(limits.max_tilt_rad) && limits.max_tilt_rad < M_PI / 2,
+          "limits.max_tilt_rad must be in (0, pi/2)");
+  require(nonneg(limits.min_thrust_n) && std::isfinite(limits.max_thrust_n) && limits.max_thrust_n > limits.min_thrust_n,
+          "limits: need 0 <= min_thrust_n < max_thrust_n");
+  require(limits.max_thrust_n > mass_kg * gravity_mps2, "limits.max_thrust_n must exceed the weight");
+  require(limits.goal_min_m.allFinite() && limits.goal_max_m.allFinite() &&
+              (limits.goal_min_m.array() < limits.goal_max_m.array()).all(),
+          "limits.goal_min_m must be below limits.goal_max_m in every axis");
+  require(bhc.descend_thrust_n >= limits.min_thrust_n && bhc.descend_thrust_n <= limits.max_thrust_n,
+          "bhc.descend_thrust_n must be inside the thrust limits");
+  require(positive(land.speed_mps), "land.speed_mps must be positive and finite");
+  require(positive(land.landed_height_m), "land.landed_height_m must be positive and finite");
+  require(positive(safety.max_state_age_s) && safety.max_state_age_s <= 1.0, "safety.max_state_age_s must be in (0, 1] s");
+  require(std::isfinite(safety.safe_thrust_n) && safety.safe_thrust_n >= limits.min_thrust_n &&
+              safety.safe_thrust_n <= limits.max_thrust_n,
+          "safety.safe_thrust_n must be inside the thrust limits");
+  require(nonneg(safety.safe_level_s) && safety.safe_level_s <= 10.0, "safety.safe_level_s must be in [0, 10] s");
+  require(nonneg(safety.estop_hold_s) && safety.estop_hold_s <= 60.0, "safety.estop_hold_s must be in [0, 60] s");
+}
+
+Params load_params(const config::ParamFile& file) {
+  try {
+    Section root = file.root();
+    Params p;
+    {
+      Section v = root.section("vehicle");
+      p.mass_kg = v.positive("mass_kg");
+      p.gravity_mps2 = v.positive("gravity_mps2");
+      v.finish();
+    }
+    {
+      Section g = root.section("position_gains");
+      p.gains.kp_pos_1ps2 = g.vec3_nonneg("kp_pos_1ps2");
+      p.gains.kd_pos_1ps = g.vec3_nonneg("kd_pos_1ps");
+      g.finish();
+    }
+    {
+      Section b = root.section("bhc");
+      p.bhc.sphere_radius_m = b.positive("sphere_radius_m");
+      p.bhc.max_rate_radps = b.positive("max_rate_radps");
+      p.bhc.max_speed_mps = b.positive("max_speed_mps");
+      p.bhc.rest_length_m = b.positive("rest_length_m");
+      p.bhc.min_length_m = b.positive("min_length_m");
+      p.bhc.descend_thrust_n = b.nonneg("descend_thrust_n");
+      p.bhc.reengage = b.choice("reengage", {"rebound", "touchdown"}) == "touchdown" ? control::Reengage::kTouchdown
+                                                                                    : control::Reengage::kRebound;
+      b.finish();
+    }
+    {
+      Section h = root.section("heading");
+      p.heading.yaw_gain_1ps = h.nonneg("yaw_gain_1ps");
+      p.heading.max_yaw_rate_radps = h.positive("max_yaw_rate_radps");
+      h.finish();
+    }
+    {
+      Section l = root.section("limits");
+      p.limits.max_tilt_rad = l.positive("max_tilt_rad");
+      p.limits.min_thrust_n = l.nonneg("min_thrust_n");
+      p.limits.max_thrust_n = l.positive("max_thrust_n");
+      p.limits.goal_min_m = l.vec3("goal_min_m");
+      p.limits.goal_max_m = l.vec3("goal_max_m");
+      l.finish();
+    }
+    {
+      Section l = root.section("land");
+      p.land.speed_mps = l.positive("speed_mps");
+      p.land.landed_height_m = l.positive("landed_height_m");
+      l.finish();
+    }
+    {
+      Section s = root.section("safety");
+      p.safety.max_state_age_s = s.in_range("max_state_age_s", 1e-3, 1.0);
+      p.safety.safe_thrust_n = s.nonneg("safe_thrust_n");
+      p.safety.safe_level_s = s.in_range("safe_level_s", 0.0, 10.0);
+      p.safety.estop_hold_s = s.in_range("estop_hold_s", 0.0, 60.0);
+      s.finish();
+    }
+    {
+      Section v = root.section("vehicles");
+      p.vehicle_ids.clear();
+      for (int id : v.distinct_integers_in_range("ids", 0, 65535)) p.vehicle_ids.push_back(static_cast<std::uint16_t>(id));
+      v.finish();
+    }
+    {
+      Section g = root.section("goal_store");
+      p.goal_store.path = g.word("path");
+      p.goal_store.resume_within_s = g.in_range("resume_within_s", 0.0, 3600.0);
+      g.finish();
+    }
+    root.finish();
+    p.validate();
+    return p;
+  } catch (const std::invalid_argument& e) {
+    throw config::ParamError(file.name() + ": " + e.what());
+  }
+}
+
+}  // namespace pogo::controller

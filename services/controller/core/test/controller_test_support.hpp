@@ -1,0 +1,43 @@
+#pragma once
+// Shared by the flight-control tests: the shipped parameters and sample builders.
+
+#include <cstdint>
+
+#include "pogo/config/param_file.hpp"
+#include "pogo/controller/flight_controller.hpp"
+#include "pogo/controller/params.hpp"
+
+namespace pogo::controller::test {
+
+inline constexpr graph::VehicleId kVehicle = 7;
+inline constexpr std::int64_t kMs = 1'000'000;
+inline constexpr std::int64_t kS = 1'000'000'000;
+/// An arbitrary epoch, so that nothing passes only because stamps start at zero.
+inline constexpr std::int64_t kT0 = 1'700'000'000LL * kS;
+
+inline Params shipped() { return load_params(config::ParamFile::load(POGO_DEPLOY_DIR "/controller.yaml")); }
+
+inline graph::VehicleState state_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns, double yaw_rad = 0.0) {
+  graph::VehicleState s;
+  s.vehicle_id = kVehicle;
+  s.time.stamp_ns = stamp_ns;
+  s.time.mocap_stamp_ns = stamp_ns - 3 * kMs;
+  s.time.mocap_frame = static_cast<std::uint32_t>((stamp_ns / (10 * kMs)) & 0xFFFFFFFF);
+  s.position_m = position_m;
+  s.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
+  s.validity = graph::StateValidity::kValid;
+  return s;
+}
+
+inline graph::Goal goal_at(const Eigen::Vector3d& position_m, graph::GoalMode mode, std::int64_t stamp_ns,
+                           double yaw_rad = 0.0) {
+  graph::Goal g;
+  g.vehicle_id = kVehicle;
+  g.stamp_ns = stamp_ns;
+  g.position_m = position_m;
+  g.yaw_rad = yaw_rad;
+  g.mode = mode;
+  return g;
+}
+
+}  // namespace pogo::controller::test

@@ -1,0 +1,136 @@
+// Every goal's decision carries its reason; a restored goal resumes only a vehicle still in the air; each
+// regime change is counted once, with the reason the service logs.
+#include <gtest/gtest.h>
+
+#include "controller_test_support.hpp"
+
+namespace pogo::controller {
+namespace {
+
+using graph::CommandKind;
+using graph::GoalMode;
+using test::goal_at;
+using test::kMs;
+using test::kS;
+using test::kT0;
+using test::kVehicle;
+using test::state_at;
+
+const Eigen::Vector3d kAt(0.0, 0.0, 0.3);
+
+TEST(GoalDecision, ARefusalNamesTheLimitAndTheValue) {
+  FlightController fc(test::shipped(), kVehicle);
+  const auto high = fc.on_goal(goal_at({0.0, 0.0, 100.0}, GoalMode::kHover, kT0));
+  EXPECT_FALSE(high);
+  EXPECT_EQ(high.reason, "goal z 100 m is above limits.goal_max_m 2.5 m");
+  EXPECT_EQ(fc.on_goal(goal_at({0.0, 0.0, -1.0}, GoalMode::kHover, kT0)).reason, "goal z -1 m is below limits.goal_min_m 0.05 m");
+  EXPECT_EQ(fc.on_goal(goal_at({5.0, 0.0, 0.3}, GoalMode::kBounce, kT0)).reason, "goal x 5 m is above limits.goal_max_m 3 m");
+  EXPECT_EQ(fc.on_goal(goal_at({0.0, 0.0, std::nan("")}, GoalMode::kHover, kT0)).reason,
+            "the goal position and yaw must be finite");
+  EXPECT_EQ(fc.on_goal(goal_at(kAt, static_cast<GoalMode>(9), kT0)).reason, "unknown goal mode 9");
+  auto other = goal_at(kAt, GoalMode::kHover, kT0);
+  other.vehicle_id = kVehicle + 1;
+  EXPECT_FALSE(fc.on_goal(other));
+  EXPECT_EQ(fc.stats().rejected_goals, 5u);
+  EXPECT_FALSE(fc.goal());  // nothing refused became the goal in force
+
+  const auto ok = fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0));
+  EXPECT_TRUE(ok);
+  EXPECT_TRUE(ok.reason.empty());
+  ASSERT_TRUE(fc.goal());
+  EXPECT_EQ(fc.goal()->stamp_ns, kT0);
+}
+
+TEST(GoalDecision, AGoalHeldByTheEmergencyStopSaysSo) {
+  FlightController fc(test::shipped(), kVehicle);
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, kT0)));
+  const auto held = fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + kS));
+  EXPECT_FALSE(held);
+  EXPECT_EQ(held.reason, "held by the emergency stop: a goal must be stamped at least safety.estop_hold_s 2 s after it");
+  EXPECT_EQ(fc.goal()->mode, GoalMode::kEmergencyStop);
+  // A repeated e-stop restarts the hold.
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, kT0 + 2 * kS)));
+  EXPECT_FALSE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + 3 * kS)));
+  EXPECT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + 4 * kS)));
+}
+
+graph::Goal restored(const Eigen::Vector3d& at, GoalMode mode, std::int64_t stamp_ns) {
+  graph::Goal g = goal_at(at, mode, stamp_ns);
+  g.origin = graph::GoalOrigin::kRestored;
+  return g;
+}
+
+TEST(RestoredGoal, AVehicleOnTheGroundWaitsForANewGoal) {
+  FlightController fc(test::shipped(), kVehicle);
+  ASSERT_TRUE(fc.on_goal(restored(kAt, GoalMode::kHover, kT0)));
+  const std::int64_t t = kT0 + 5 * kS;
+  const auto c = fc.on_state(state_at({0.0, 0.0, 0.018}, t), t);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, CommandKind::kStop);
+  EXPECT_EQ(fc.regime(), Regime::kStopped);
+  EXPECT_NE(fc.regime_reason().find("restored goal not resumed: the vehicle is on the ground"), std::string::npos)
+      << fc.regime_reason();
+  EXPECT_EQ(fc.on_state(state_at({0.0, 0.0, 0.018}, t + 10 * kMs), t + 10 * kMs)->kind, CommandKind::kStop);
+  // A goal asked for after the restart flies it.
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, t + 15 * kMs)));
+  EXPECT_EQ(fc.on_state(state_at({0.0, 0.0, 0.018}, t + 20 * kMs), t + 20 * kMs)->kind, CommandKind::kFly);
+}
+
+TEST(RestoredGoal, AVehicleStillInTheAirFliesOnAndIsCoveredByTheSafeLevel) {
+  const Params p = test::shipped();
+  FlightController fc(p, kVehicle);
+  ASSERT_TRUE(fc.on_goal(restored(kAt, GoalMode::kHover, kT0)));
+  const std::int64_t t = kT0 + 5 * kS;
+  EXPECT_EQ(fc.on_state(state_at({0.0, 0.0, 0.25}, t), t)->kind, CommandKind::kFly);
+  EXPECT_EQ(fc.regime(), Regime::kFlying);
+  auto bad = state_at(kAt, t + 10 * kMs);
+  bad.validity = graph::StateValidity::kInvalid;
+  EXPECT_EQ(fc.on_state(bad, t + 10 * kMs)->kind, CommandKind::kSafeLevel);
+}
+
+TEST(Regime, EachTransitionIsCountedOnceWithItsReason) {
+  const Params p = test::shipped();
+  FlightController fc(p, kVehicle);
+  EXPECT_EQ(fc.regime(), Regime::kIdle);
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0)));
+  std::int64_t t = kT0 + 10 * kMs;
+  for (int i = 0; i < 5; ++i, t += 10 * kMs) ASSERT_EQ(fc.on_state(state_at(kAt, t), t)->kind, CommandKind::kFly);
+  EXPECT_EQ(fc.regime(), Regime::kFlying);
+  EXPECT_EQ(fc.regime_reason(), "hover goal at (0.00, 0.00, 0.30)");
+  EXPECT_EQ(fc.stats().transitions, 1u);
+  // The states stop: the watchdog's safe level, then the stop.
+  const std::int64_t lost = t + 100 * kMs;
+  ASSERT_EQ(fc.tick(lost)->kind, CommandKind::kSafeLevel);
+  EXPECT_EQ(fc.regime(), Regime::kSafeLevel);
+  EXPECT_EQ(fc.regime_reason(), "no state within safety.max_state_age_s");
+  for (std::int64_t u = lost; u < lost + 900 * kMs; u += 10 * kMs) ASSERT_EQ(fc.tick(u)->kind, CommandKind::kSafeLevel);
+  EXPECT_EQ(fc.stats().transitions, 2u);
+  ASSERT_EQ(fc.tick(lost + kS)->kind, CommandKind::kStop);
+  EXPECT_EQ(fc.regime(), Regime::kStopped);
+  EXPECT_EQ(fc.regime_reason(), "safe level ran out after safety.safe_level_s 1 s (no state within safety.max_state_age_s)");
+  (void)fc.tick(lost + 2 * kS);
+  EXPECT_EQ(fc.stats().transitions, 3u);
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, lost + 2 * kS)));
+  EXPECT_EQ(fc.regime(), Regime::kEmergencyStop);
+  EXPECT_EQ(fc.stats().transitions, 4u);
+}
+
+}  // namespace
+}  // namespace pogo::controller
+
+namespace pogo::controller {
+namespace {
+
+TEST(Land, AVehicleThatIsNotFlyingIsStoppedAtOnce) {
+  FlightController fc(test::shipped(), test::kVehicle);
+  // On the emulator's stand, 0.1 m up, never flown: a landing has nothing to do but stop the motors.
+  ASSERT_TRUE(fc.on_goal(test::goal_at({0.0, 0.0, 0.3}, graph::GoalMode::kLand, test::kT0)));
+  const auto c = fc.on_state(test::state_at({0.0, 0.0, 0.1}, test::kT0 + test::kMs), test::kT0 + test::kMs);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, graph::CommandKind::kStop);
+  EXPECT_EQ(fc.regime(), Regime::kStopped);
+  EXPECT_EQ(fc.regime_reason(), "land: the vehicle is not flying");
+}
+
+}  // namespace
+}  // namespace pogo::controller

@@ -1,0 +1,109 @@
+// The emulator's parameter file: the shipped one loads, and mistakes name the file and the key.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "emulator_test_support.hpp"
+
+namespace pogo::emulator {
+namespace {
+
+const char* const kGood = R"(
+seed: 7
+plant_params_file: params/crazyflie21_pogo.yaml
+vehicles:
+  count: 2
+  crtp_base_port: 20000
+  start_on_stand: false
+  vehicle_0: {id: 1, rigid_body_name: cf1, start_m: [0.0, 0.0, 0.1], start_yaw_rad: 0.0}
+  vehicle_1: {id: 5, rigid_body_name: "pogo two", start_m: [1.0, 0.0, 0.1], start_yaw_rad: 1.5}
+mocap: {rate_hz: 120, latency_s: 0.01, position_noise_m: 0.001, drop_probability: 0.1, up_axis: y, clock_hz: 10000000}
+attitude_controller:
+  k_rot_nmprad: [0.007, 0.007, 0.008]
+  k_rate_nmsprad: [0.00115, 0.00115, 0.002]
+  gyro_noise_radps: 0.01
+)";
+
+EmulatorParams parse(const std::string& yaml) {
+  return read_emulator_params(YAML::Load(yaml), "test.yaml", test::deploy_dir());
+}
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse(yaml);
+  } catch (const config::ParamError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? s : s.replace(at, from.size(), to);
+}
+
+TEST(EmulatorParams, ShippedFileLoadsWithItsPlant) {
+  const EmulatorParams p = load_emulator_params(test::deploy_dir() / "emulator_params.yaml");
+  ASSERT_EQ(p.vehicles.size(), 1u);
+  EXPECT_EQ(p.vehicles[0].id, 1);
+  EXPECT_EQ(p.vehicles[0].rigid_body_name, "cf1");
+  EXPECT_EQ(p.vehicles[0].crtp_port, p.crtp_base_port);
+  EXPECT_EQ(p.mocap.rate_hz, 60.0);
+  EXPECT_EQ(p.mocap.clock_hz, 1'000'000u);
+  EXPECT_TRUE(p.mocap.y_up) << "as deploy/mocap_bridge.yaml expects";
+  const PlantSetup plant = load_plant(p);
+  EXPECT_DOUBLE_EQ(plant.vehicle.mass_kg, 0.033);
+  EXPECT_EQ(plant.integrator, model::Integrator::kRk4);
+  VehicleSim sim(vehicle_config(p, 0, plant), plant.vehicle, 0);
+  sim.advance_to(100 * test::kMs);
+  EXPECT_TRUE(sim.truth().on_stand);
+}
+
+TEST(EmulatorParams, ReadsEveryKey) {
+  const EmulatorParams p = parse(kGood);
+  ASSERT_EQ(p.vehicles.size(), 2u);
+  EXPECT_EQ(p.vehicles[1].id, 5);
+  EXPECT_EQ(p.vehicles[1].rigid_body_name, "pogo two");
+  EXPECT_EQ(p.vehicles[1].crtp_port, 20001);
+  EXPECT_DOUBLE_EQ(p.vehicles[1].start_yaw_rad, 1.5);
+  EXPECT_FALSE(p.start_on_stand);
+  EXPECT_EQ(p.plant_params_file, test::deploy_dir() / "params/crazyflie21_pogo.yaml");
+  EXPECT_TRUE(p.mocap.y_up);
+  EXPECT_EQ(p.mocap.rate_hz, 120.0);
+  EXPECT_EQ(p.mocap.clock_hz, 10'000'000u);
+  EXPECT_DOUBLE_EQ(p.attitude.gyro_noise_radps, 0.01);
+  const PlantSetup plant = load_plant(p);
+  EXPECT_NE(vehicle_config(p, 0, plant).seed, vehicle_config(p, 1, plant).seed);
+  const natnet::ModelDef def = model_def(p);
+  ASSERT_EQ(def.rigid_bodies.size(), 2u);
+  EXPECT_EQ(def.rigid_bodies[1].name, "pogo two");
+  EXPECT_EQ(def.rigid_bodies[1].id, 5);
+}
+
+TEST(EmulatorParams, MistakesNameTheFileAndTheKey) {
+  const std::string good = kGood;
+  const auto expect_error = [&](const std::string& yaml, const std::string& want) {
+    const std::string e = error_of(yaml);
+    EXPECT_NE(e.find("test.yaml"), std::string::npos) << e;
+    EXPECT_NE(e.find(want), std::string::npos) << "want '" << want << "' in: " << e;
+  };
+  expect_error(good + "extra: 1\n", "key 'extra': unknown key");
+  expect_error(replaced(good, "up_axis: y", "up_axis: x"), "mocap.up_axis");
+  expect_error(replaced(good, "rate_hz: 120", "rate_hz: 0"), "mocap.rate_hz");
+  expect_error(replaced(good, "count: 2", "count: 3"), "vehicles.vehicle_2': missing");
+  expect_error(replaced(good, "count: 2", "count: 1"), "vehicles.vehicle_1': unknown key");
+  expect_error(replaced(good, "id: 5", "id: 1"), "is used twice");
+  expect_error(replaced(good, "rigid_body_name: cf1", "rigid_body_name: [a, b]"), "vehicle_0.rigid_body_name': must be a word");
+  expect_error(replaced(good, "rigid_body_name: cf1, ", ""), "vehicle_0.rigid_body_name': missing");
+  expect_error(replaced(good, "start_m: [0.0, 0.0, 0.1]", "start_m: [0.0, 0.0, -0.1]"), "vehicle_0.start_m");
+  expect_error(replaced(good, "crtp_base_port: 20000", "crtp_base_port: 65535"), "crtp_base_port");
+  expect_error(replaced(good, "gyro_noise_radps: 0.01", "gyro_noise_radps: .nan"), "gyro_noise_radps");
+  expect_error(replaced(good, "k_rot_nmprad: [0.007, 0.007, 0.008]", "k_rot_nmprad: [0.007, 0.0, 0.008]"),
+               "k_rot_nmprad");
+  expect_error(replaced(good, "start_on_stand: false", "start_on_stand: maybe"), "start_on_stand");
+  EXPECT_THROW(load_emulator_params("/nonexistent/emulator.yaml"), config::ParamError);
+}
+
+}  // namespace
+}  // namespace pogo::emulator

@@ -1,0 +1,213 @@
+// The vehicle simulation: hover, attitude signs, stand, push, faults, reset, energy, determinism.
+#include <gtest/gtest.h>
+
+#include "emulator_test_support.hpp"
+#include "pogo/emulator/vehicle_sim.hpp"
+
+namespace pogo::emulator {
+namespace {
+
+using test::kMs;
+using test::kS;
+using test::rpyt;
+
+VehicleConfig in_the_air(double z_m = 1.0) {
+  VehicleConfig c;
+  c.start_m = {0.0, 0.0, z_m};
+  c.start_on_stand = false;
+  return c;
+}
+
+/// Streams one RPYT setpoint every 10 ms (the lab's 100 Hz) from `from` to `to`, after the unlock.
+void stream(VehicleSim& sim, StampNs from, StampNs to, float roll, float pitch, float thrust) {
+  for (StampNs t = from; t < to; t += 10 * kMs) sim.receive(rpyt(roll, pitch, 0.0f, thrust), t);
+  sim.advance_to(to);
+}
+
+TEST(VehicleSim, HoversLevelOnTheCurvesHoverPwm) {
+  const model::QuadParams p = test::airframe();
+  VehicleSim sim(in_the_air(), p, 0);
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+  const float hover = test::hover_pwm(p);
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, hover), 0);
+  sim.advance_to(200 * kMs);
+  sim.push(Eigen::Vector3d::Zero(), {3.0, -2.0, 0.0});  // knocked over: the onboard loop must level it
+  double worst_dz = 0.0;
+  double worst_tilt = 0.0;
+  for (StampNs t = 200 * kMs; t < 5 * kS; t += 10 * kMs) {
+    sim.receive(rpyt(0.0f, 0.0f, 0.0f, hover), t);
+    const VehicleTruth truth = sim.truth();
+    worst_dz = std::max(worst_dz, std::abs(truth.state.position_m.z() - 1.0));
+    if (t > 700 * kMs) worst_tilt = std::max(worst_tilt, test::tilt_rad(truth.state));
+  }
+  EXPECT_LT(worst_dz, 0.03);
+  EXPECT_LT(worst_tilt, 0.2 * M_PI / 180.0);
+  EXPECT_LT(sim.truth().state.angular_velocity_radps.norm(), 1e-3);
+  EXPECT_FALSE(sim.truth().crashed);
+}
+
+TEST(VehicleSim, PositiveRollAndPitchSetpointsGivePositiveAngles) {
+  const model::QuadParams p = test::airframe();
+  const float hover = test::hover_pwm(p);
+  for (const bool roll : {true, false}) {
+    VehicleSim sim(in_the_air(), p, 0);
+    sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+    stream(sim, 0, 800 * kMs, roll ? 10.0f : 0.0f, roll ? 0.0f : 10.0f, hover);
+    const VehicleTruth t = sim.truth();
+    const Eigen::Vector3d rpy = euler_zyx(t.state.attitude);
+    const double angle = roll ? rpy.x() : rpy.y();
+    EXPECT_NEAR(angle, 10.0 * M_PI / 180.0, 0.5 * M_PI / 180.0) << (roll ? "roll" : "pitch");
+    if (roll) {
+      EXPECT_LT(t.state.velocity_mps.y(), -0.1) << "right side down: thrust tilts toward -y";
+    } else {
+      EXPECT_GT(t.state.velocity_mps.x(), 0.1) << "nose down: thrust tilts toward +x";
+    }
+  }
+}
+
+TEST(VehicleSim, YawRateSetpointTurnsTheVehicle) {
+  const model::QuadParams p = test::airframe();
+  VehicleSim sim(in_the_air(), p, 0);
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+  // The legacy wire's yaw rate is negated by the firmware: +45 deg/s on the wire turns clockwise.
+  for (StampNs t = 0; t < 2 * kS; t += 10 * kMs) sim.receive(rpyt(0.0f, 0.0f, 45.0f, test::hover_pwm(p)), t);
+  EXPECT_NEAR(sim.truth().state.angular_velocity_radps.z(), -45.0 * M_PI / 180.0, 0.01);
+}
+
+TEST(VehicleSim, StepsExactlyOnTheMillisecondGrid) {
+  VehicleSim sim(in_the_air(), test::airframe(), 5);
+  sim.advance_to(5 + 3 * kMs - 1);
+  EXPECT_EQ(sim.now_ns(), 5 + 2 * kMs);
+  sim.advance_to(5 + 3 * kMs);
+  EXPECT_EQ(sim.now_ns(), 5 + 3 * kMs);
+  sim.advance_to(0);
+  EXPECT_EQ(sim.now_ns(), 5 + 3 * kMs) << "time never runs back";
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 1 * kMs);
+  EXPECT_EQ(sim.stats().late_packets, 1u);
+  EXPECT_EQ(sim.crazyflie().stats().setpoints, 1u) << "a late packet still counts, applied now";
+}
+
+TEST(VehicleSim, WaitsOnTheStandUntilTheRotorsLiftIt) {
+  const model::QuadParams p = test::airframe();
+  VehicleConfig c;
+  c.start_m = {0.3, -0.2, 0.1};
+  c.start_yaw_rad = 0.5;
+  VehicleSim sim(c, p, 0);
+  sim.advance_to(1 * kS);
+  EXPECT_TRUE(sim.truth().on_stand);
+  EXPECT_TRUE(sim.truth().state.position_m.isApprox(c.start_m));
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 1 * kS);
+  stream(sim, 1 * kS, 2 * kS, 0.0f, 0.0f, 30000.0f);  // below the weight
+  EXPECT_TRUE(sim.truth().on_stand);
+  EXPECT_GT(sim.truth().energy_sum_newton_s, 0.0) << "the rotors spin on the stand";
+  stream(sim, 2 * kS, 2500 * kMs, 0.0f, 0.0f, 55000.0f);
+  EXPECT_FALSE(sim.truth().on_stand);
+  EXPECT_GT(sim.truth().state.position_m.z(), c.start_m.z() + 0.05);
+}
+
+TEST(VehicleSim, WithoutAStandItFallsOntoItsPogoStick) {
+  VehicleSim sim(in_the_air(0.1), test::airframe(), 0);
+  sim.advance_to(300 * kMs);
+  EXPECT_GE(sim.truth().touchdowns, 1);
+  EXPECT_EQ(sim.truth().energy_sum_newton_s, 0.0);
+}
+
+TEST(VehicleSim, PushChangesTheVelocityAtOnce) {
+  VehicleSim sim(in_the_air(), test::airframe(), 0);
+  sim.advance_to(10 * kMs);
+  const Eigen::Vector3d v0 = sim.truth().state.velocity_mps;
+  sim.push({0.5, 0.0, 0.0}, {0.0, 0.0, 1.0});
+  EXPECT_TRUE(sim.truth().state.velocity_mps.isApprox(v0 + Eigen::Vector3d(0.5, 0.0, 0.0)));
+  EXPECT_NEAR(sim.truth().state.angular_velocity_radps.z(), 1.0, 1e-12);
+  EXPECT_EQ(sim.stats().pushes, 1u);
+  EXPECT_THROW(sim.push({NAN, 0.0, 0.0}, Eigen::Vector3d::Zero()), std::invalid_argument);
+}
+
+TEST(VehicleSim, FailedMotorAndRadioBlackout) {
+  const model::QuadParams p = test::airframe();
+  VehicleSim sim(in_the_air(), p, 0);
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+  VehicleFaults faults;
+  faults.motor_failed[0] = true;
+  sim.set_faults(faults);
+  stream(sim, 0, 100 * kMs, 0.0f, 0.0f, test::hover_pwm(p));
+  EXPECT_EQ(sim.truth().rotor_force_n[0], 0.0);
+  EXPECT_GT(sim.truth().rotor_force_n[1], 0.0);
+  faults = VehicleFaults{};
+  faults.radio_blackout = true;
+  sim.set_faults(faults);
+  const auto before = sim.crazyflie().stats().packets;
+  EXPECT_TRUE(sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 200 * kMs).empty());
+  EXPECT_EQ(sim.crazyflie().stats().packets, before);
+  EXPECT_EQ(sim.stats().blacked_out, 1u);
+}
+
+TEST(VehicleSim, ResetPowerCyclesTheCrazyflieOnTheStartPose) {
+  const model::QuadParams p = test::airframe();
+  VehicleSim sim(in_the_air(), p, 0);
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+  stream(sim, 0, 300 * kMs, 5.0f, 0.0f, 45000.0f);
+  sim.receive(test::packet(crtp::EmergencyStop{}), 300 * kMs);
+  ASSERT_TRUE(sim.crazyflie().supervisor().locked());
+  sim.reset();
+  const VehicleTruth t = sim.truth();
+  EXPECT_EQ(t.state.position_m, Eigen::Vector3d(0.0, 0.0, 1.0));
+  EXPECT_EQ(t.state.velocity_mps, Eigen::Vector3d::Zero());
+  EXPECT_EQ(t.energy_sum_newton_s, 0.0);
+  EXPECT_FALSE(sim.crazyflie().supervisor().locked());
+  EXPECT_TRUE(sim.crazyflie().commander().thrust_locked());
+  EXPECT_EQ(sim.now_ns(), 300 * kMs) << "time goes on";
+}
+
+TEST(VehicleSim, EnergyIntegratesBothMetrics) {
+  const model::QuadParams p = test::airframe();
+  VehicleSim sim(in_the_air(), p, 0);
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+  const float hover = test::hover_pwm(p);
+  stream(sim, 0, 2 * kS, 0.0f, 0.0f, hover);
+  const VehicleTruth t = sim.truth();
+  const double expected = 4.0 * motor_thrust_n(hover) * 2.0;
+  EXPECT_NEAR(t.energy_sum_newton_s, expected, 1e-3 * expected);
+  EXPECT_NEAR(t.energy_norm_newton_s, 0.5 * t.energy_sum_newton_s, 1e-6) << "four equal forces: |f| = 2 f";
+}
+
+TEST(VehicleSim, SamePacketsAtTheSameTimesGiveBitIdenticalTruth) {
+  const model::QuadParams p = test::airframe(true);  // rotor and ground noise on
+  VehicleConfig c = in_the_air(0.3);
+  c.gains.gyro_noise_radps = 0.05;
+  c.seed = 42;
+  const auto fly = [&](std::uint64_t seed) {
+    VehicleConfig cs = c;
+    cs.seed = seed;
+    VehicleSim sim(cs, p, 1234);
+    std::vector<VehicleTruth> out;
+    sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 1234);
+    for (int k = 0; k < 300; ++k) {
+      const StampNs t = 1234 + k * 10 * kMs + (k % 7) * 1000;
+      const float thrust = k < 100 ? 52000.0f : 30000.0f;  // up, then down onto the pogo stick
+      sim.receive(rpyt(static_cast<float>(k % 5) - 2.0f, 1.0f, 10.0f, thrust), t);
+      if (k == 150) sim.push({0.1, 0.0, 0.0}, {0.0, 1.0, 0.0});
+      out.push_back(sim.truth());
+    }
+    return out;
+  };
+  const auto a = fly(42);
+  const auto b = fly(42);
+  const auto other = fly(43);
+  ASSERT_EQ(a.size(), b.size());
+  bool differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].state.position_m, b[i].state.position_m) << i;
+    EXPECT_EQ(a[i].state.attitude.coeffs(), b[i].state.attitude.coeffs()) << i;
+    EXPECT_EQ(a[i].state.angular_velocity_radps, b[i].state.angular_velocity_radps) << i;
+    EXPECT_EQ(a[i].rotor_force_n, b[i].rotor_force_n) << i;
+    EXPECT_EQ(a[i].energy_sum_newton_s, b[i].energy_sum_newton_s) << i;
+    EXPECT_EQ(a[i].energy_norm_newton_s, b[i].energy_norm_newton_s) << i;
+    EXPECT_EQ(a[i].spring_force_n, b[i].spring_force_n) << i;
+    differs = differs || a[i].state.position_m != other[i].state.position_m;
+  }
+  EXPECT_TRUE(differs) << "another seed, other noise";
+}
+
+}  // namespace
+}  // namespace pogo::emulator

@@ -1,0 +1,44 @@
+#pragma once
+// Parameters of the radio bridge core (deploy/radio_bridge.yaml). validate() throws std::invalid_argument
+// naming the field; load_params() reports it, and every file problem, as config::ParamError naming the
+// file and the key.
+
+#include "pogo/config/param_file.hpp"
+#include "pogo/radio_bridge/legacy_thrust.hpp"
+
+namespace pogo::radio_bridge {
+
+/// What the bridge does for a vehicle that was flying when its commands went stale (a dead or stalled
+/// controller): level at a thrust a little below the weight, so it sinks, until the mocap pose shows it at
+/// the ground, then motors off; bounded in time for a vehicle it cannot see.
+struct StaleDescent {
+  double thrust_n = 0.29;          ///< collective thrust of the level descent
+  double landed_height_m = 0.03;   ///< a fresh pose at or below: touchdown, motors off
+  /// Below this height a pose higher than the lowest of the descent (by kReboundRiseM) is a rebound off the
+  /// spring: touchdown happened between two mocap frames; motors off.
+  double rebound_below_m = 0.1;
+  double pose_timeout_s = 0.1;     ///< an older pose does not count
+  double max_s = 2.0;              ///< motors off after this long in any case
+};
+
+struct Params {
+  ThrustCurveParams curve;
+  ThrustFloor floor;
+  /// Commands beyond these are refused, not clamped: the controller limits itself well inside them, so
+  /// a command outside means a bug upstream.
+  double max_thrust_n = 0.48;
+  double max_angle_rad = 0.6;
+  double max_yaw_rate_radps = 3.5;
+  /// No fresh command for this long: stop setpoints. Also the age beyond which a fly command is refused.
+  double command_timeout_s = 0.1;
+  double pose_rate_hz = 100.0;  ///< external poses forwarded at most this often on average
+  /// A vehicle's commands come from one controller (command_owner.hpp); another writer takes over only
+  /// after the owner has been silent this long.
+  double owner_release_s = 0.5;
+  StaleDescent descent;
+  void validate() const;
+};
+
+Params load_params(const config::ParamFile& file);
+
+}  // namespace pogo::radio_bridge

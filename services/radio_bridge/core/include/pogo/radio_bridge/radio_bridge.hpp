@@ -1,0 +1,127 @@
+#pragma once
+// The radio bridge of one vehicle: Commands in, CRTP packets out, in the order they are to be sent.
+// Pure: time is the now_ns argument; the service main owns the link.
+//
+//   kFly           legacy RPYT: roll and pitch in degrees (the codec applies the firmware's pitch sign),
+//                  the yaw rate in deg/s with the legacy sign (the firmware negates it: see kYawRateWireSign),
+//                  thrust through the measured curve (legacy_thrust).
+//   kSafeLevel     legacy RPYT, level, at the command's thrust.
+//   kStop          the generic stop setpoint.
+//   kEmergencyStop the supervisor's emergency stop.
+//
+// The firmware ignores legacy thrust until one setpoint with thrust 0 arrives, and locks again when its
+// commander stops; so the first RPYT after start-up and after any stop is preceded by a zero-thrust one.
+// A stop or an e-stop is never refused over its unused fields or its age; a fly or safe-level command is
+// refused (nothing sent, counted) when it is non-finite, outside the limits, or older than the timeout.
+// With no accepted command for command_timeout_s, tick() acts for the missing controller: a vehicle that was
+// flying (last command kFly or kSafeLevel) gets the stale descent, level at stale_descent.thrust_n, until a
+// fresh pose shows it at stale_descent.landed_height_m, or rising off the spring below rebound_below_m (a
+// touchdown between two mocap frames), or max_s has passed; then, and for a vehicle that was
+// not flying, a stop setpoint every call. So a dead controller's vehicle sinks and stops on the ground instead
+// of falling from its hover height.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pogo/crtp/packet.hpp"
+#include "pogo/graph/samples.hpp"
+#include "pogo/link/link.hpp"
+#include "pogo/radio_bridge/link_summary.hpp"
+#include "pogo/radio_bridge/params.hpp"
+#include "pogo/radio_bridge/legacy_thrust.hpp"
+
+namespace pogo::radio_bridge {
+
+/// crtp_commander_rpyt.c: "legacy rate input is inverted" (attitudeRate.yaw = -values->yaw), so a
+/// counter-clockwise (positive, z-up) yaw rate goes on the wire negated.
+inline constexpr double kYawRateWireSign = -1.0;
+
+struct Counters {
+  std::uint64_t commands = 0;            ///< accepted and turned into packets
+  std::uint64_t foreign = 0;             ///< commands and poses of another vehicle
+  std::uint64_t rejected_nonfinite = 0;
+  std::uint64_t rejected_range = 0;      ///< unknown kind, or thrust, angle or rate beyond the limits
+  std::uint64_t rejected_stale = 0;      ///< stamped further than command_timeout_s from now
+  std::uint64_t thrust_clamps = 0;       ///< sent as kRpytMaxThrust
+  std::uint64_t thrust_floors = 0;       ///< at or below the floor thrust: sent as the floor PWM
+  std::uint64_t unlocks = 0;             ///< zero-thrust setpoints sent to open the thrust lock
+  std::uint64_t stale_stops = 0;         ///< stop setpoints tick() sent for want of a fresh command
+  std::uint64_t descent_setpoints = 0;   ///< level setpoints of the stale descent
+  std::uint64_t descents_landed = 0;     ///< stale descents ended by a pose at the ground
+  std::uint64_t descents_bounded = 0;    ///< stale descents ended by stale_descent.max_s
+  std::uint64_t poses_forwarded = 0;
+  std::uint64_t poses_rate_limited = 0;
+  std::uint64_t poses_rejected = 0;      ///< untracked, non-finite, or refused by the encoder
+  std::uint64_t encode_errors = 0;       ///< a command the encoder refused (nothing sent)
+};
+
+struct Status {
+  graph::VehicleId vehicle_id = 0;
+  graph::StampNs stamp_ns = 0;
+  bool command_fresh = false;
+  bool thrust_unlocked = false;
+  graph::CommandKind last_kind = graph::CommandKind::kStop;
+  Counters counters;
+  LinkSummary link;
+};
+
+class RadioBridge {
+ public:
+  RadioBridge(const Params& params, graph::VehicleId vehicle);
+
+  std::vector<crtp::Packet> on_command(const graph::ControlCommand& command, graph::StampNs now_ns);
+  /// An external-pose packet, or nullopt when the pose is refused or inside the rate limit.
+  std::optional<crtp::Packet> on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
+  /// Stop setpoints while no command is fresh; nothing otherwise.
+  std::vector<crtp::Packet> tick(graph::StampNs now_ns);
+  /// For publishing; the link window runs from the previous call.
+  Status status(graph::StampNs now_ns, const link::LinkStats& link);
+  /// After a command's packets left the link at sent_ns: its latency from the mocap frame goes into the next
+  /// link_status.
+  void on_sent(const graph::ControlCommand& command, graph::StampNs sent_ns);
+  /// The link's status for pogo/radio/status: its totals, the window since the previous call (status() and
+  /// link_status() share it), the newest command's age, and the latencies since the previous call.
+  graph::RadioLinkStatus link_status(graph::StampNs now_ns, const link::LinkStats& stats, const std::string& uri);
+
+  /// Stale: what tick() does now for want of a fresh command.
+  enum class Stale { kFresh, kDescending, kStopping };
+  Stale stale() const { return stale_; }
+
+  /// When the newest accepted command goes stale (tick() then sends stops); nullopt while none is fresh.
+  /// The service wakes at this instant, so the first stop leaves on time, not on the next watchdog tick.
+  std::optional<graph::StampNs> stale_at_ns(graph::StampNs now_ns) const;
+  /// Commands refused so far (non-finite, out of range, stale, not encodable).
+  std::uint64_t refused() const {
+    return counters_.rejected_nonfinite + counters_.rejected_range + counters_.rejected_stale + counters_.encode_errors;
+  }
+
+  const Counters& counters() const { return counters_; }
+  const Params& params() const { return p_; }
+
+ private:
+  bool fresh(graph::StampNs now_ns) const;
+  std::optional<crtp::Packet> flight_setpoint(const graph::ControlCommand& c, LegacyThrust& thrust);
+
+  Params p_;
+  graph::VehicleId vehicle_;
+  ThrustCurve curve_;
+  std::int64_t timeout_ns_;
+  std::int64_t pose_period_ns_;
+  bool unlocked_ = false;
+  std::optional<graph::StampNs> last_command_ns_;
+  std::optional<graph::StampNs> arrived_ns_;  ///< when the newest command for this vehicle arrived, accepted or not
+  std::vector<std::uint32_t> latency_us_;      ///< since the previous link_status
+  graph::CommandKind last_kind_ = graph::CommandKind::kStop;
+  std::optional<graph::StampNs> next_pose_due_ns_;
+  std::optional<graph::StampNs> descent_since_ns_;
+  std::optional<double> pose_z_m_;  ///< the newest tracked pose's height
+  std::optional<double> descent_low_m_;  ///< the lowest pose height seen during the stale descent
+  graph::StampNs pose_ns_ = 0;
+  Stale stale_ = Stale::kFresh;
+  LinkSummariser link_;
+  Counters counters_;
+};
+
+}  // namespace pogo::radio_bridge

@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "radio_bridge_test_support.hpp"
+
+namespace pogo::radio_bridge {
+namespace {
+
+const char* kText = R"(
+thrust_curve: {grams_per_pwm2: 1.71479058e-9, grams_per_pwm: 8.80284482e-5, offset_g: -0.221152097}
+thrust_floor: {thrust_n: 0.0326, pwm: 10000}
+limits: {max_thrust_n: 0.48, max_angle_rad: 0.6, max_yaw_rate_radps: 3.5}
+command_timeout_s: 0.1
+pose_rate_hz: 100.0
+owner_release_s: 0.5
+stale_descent: {thrust_n: 0.29, landed_height_m: 0.03, rebound_below_m: 0.1, pose_timeout_s: 0.1, max_s: 2.0}
+)";
+
+std::string load_error(const std::string& assignment) {
+  auto file = config::ParamFile::from_string(kText, "radio_bridge.yaml");
+  if (!assignment.empty()) file.set(assignment);
+  try {
+    (void)load_params(file);
+  } catch (const config::ParamError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RadioBridgeParams, ShippedFileLoads) {
+  const Params p = test::shipped();
+  EXPECT_EQ(p.curve.grams_per_pwm2, 1.71479058e-9);
+  EXPECT_EQ(p.curve.grams_per_pwm, 8.80284482e-5);
+  EXPECT_EQ(p.curve.offset_g, -0.221152097);
+  EXPECT_EQ(p.floor.thrust_n, 0.0326);
+  EXPECT_EQ(p.floor.pwm, 10000.0);
+  EXPECT_EQ(p.command_timeout_s, 0.1);
+  EXPECT_EQ(load_error(""), "");
+}
+
+TEST(RadioBridgeParams, ErrorsNameTheFileAndTheKey) {
+  EXPECT_EQ(load_error("thrust_floor.pwm=500"),
+            "radio_bridge.yaml: key 'thrust_floor.pwm': must be in [1000, 60000], got 500");
+  EXPECT_EQ(load_error("thrust_floor.pwm=10000.5"),
+            "radio_bridge.yaml: key 'thrust_floor.pwm': must be a whole number, got 10000.5");
+  EXPECT_EQ(load_error("pose_rate_hz=0"), "radio_bridge.yaml: key 'pose_rate_hz': must be positive, got 0");
+  EXPECT_NE(load_error("thrust_curve.grams_per_pwm=-1").find("radio_bridge.yaml: thrust_curve: the force must rise"),
+            std::string::npos);
+  EXPECT_NE(load_error("command_timeout_s=5").find("command_timeout_s must be in (0, 2]"), std::string::npos);
+  auto extra = config::ParamFile::from_string(std::string(kText) + "extra: 1\n", "radio_bridge.yaml");
+  EXPECT_THROW((void)load_params(extra), config::ParamError);
+}
+
+TEST(RadioBridgeParams, ConstructorValidates) {
+  Params p = test::shipped();
+  p.max_angle_rad = 2.0;
+  EXPECT_THROW(RadioBridge(p, test::kVehicle), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pogo::radio_bridge

@@ -1,0 +1,113 @@
+// A vehicle whose commands stop while it flies sinks level at stale_descent.thrust_n and is stopped when
+// the mocap shows it at the ground (or after max_s), instead of falling from its hover height.
+#include <gtest/gtest.h>
+
+#include "pogo/crtp/codec.hpp"
+#include "radio_bridge_test_support.hpp"
+
+namespace pogo::radio_bridge {
+namespace {
+
+using graph::CommandKind;
+using test::Bytes;
+using test::command;
+using test::kMs;
+using test::kT0;
+using test::pose_at;
+using test::wires;
+
+struct Descent : ::testing::Test {
+  Params p = test::shipped();
+  RadioBridge bridge{p, test::kVehicle};
+  void fly_until(std::int64_t t) {
+    for (std::int64_t u = kT0; u <= t; u += 17 * kMs) {
+      (void)bridge.on_command(command(CommandKind::kFly, u), u);
+      (void)bridge.on_pose(pose_at({0.0, 0.0, 0.3}, u), u);
+    }
+  }
+  static float thrust_of(const crtp::Packet& packet) {
+    const auto sp = crtp::decode<crtp::RpytSetpoint>(packet);
+    EXPECT_TRUE(sp.ok());
+    EXPECT_EQ(sp->roll_deg, 0.0f);
+    return sp.ok() ? static_cast<float>(sp->thrust) : -1.0f;
+  }
+};
+
+TEST_F(Descent, LevelAtTheDescentThrustUntilThePoseShowsTheGround) {
+  fly_until(kT0 + 500 * kMs);
+  const std::int64_t last = kT0 + 493 * kMs;  // the last command (17 ms steps from kT0)
+  EXPECT_TRUE(bridge.tick(last + 99 * kMs).empty()) << "still fresh";
+  EXPECT_EQ(bridge.stale(), RadioBridge::Stale::kFresh);
+  double z = 0.3;
+  std::int64_t t = last + 100 * kMs;
+  int level = 0;
+  for (; z > 0.03; t += 10 * kMs, z -= 0.01) {
+    (void)bridge.on_pose(pose_at({0.0, 0.0, z}, t), t);
+    const auto out = bridge.tick(t);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_GT(thrust_of(out[0]), 10000.0f) << "motors on while it sinks, at " << z << " m";
+    EXPECT_EQ(bridge.stale(), RadioBridge::Stale::kDescending);
+    ++level;
+  }
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.025}, t), t);
+  EXPECT_EQ(wires(bridge.tick(t)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.stale(), RadioBridge::Stale::kStopping);
+  EXPECT_EQ(bridge.counters().descent_setpoints, static_cast<std::uint64_t>(level));
+  EXPECT_EQ(bridge.counters().descents_landed, 1u);
+  // Latched: stops from now on, though the vehicle bounces back up.
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.1}, t + 10 * kMs), t + 10 * kMs);
+  EXPECT_EQ(wires(bridge.tick(t + 10 * kMs)), std::vector<Bytes>{test::kStop});
+}
+
+TEST_F(Descent, ATouchdownBetweenTwoFramesIsSeenByTheRebound) {
+  fly_until(kT0);
+  std::int64_t t = kT0 + 100 * kMs;
+  for (const double z : {0.3, 0.2, 0.1, 0.05, 0.035}) {  // the frame at the ground was missed
+    (void)bridge.on_pose(pose_at({0.0, 0.0, z}, t), t);
+    ASSERT_EQ(bridge.tick(t).size(), 1u);
+    ASSERT_EQ(bridge.stale(), RadioBridge::Stale::kDescending) << z;
+    t += 17 * kMs;
+  }
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.045}, t), t);  // rising off the spring
+  EXPECT_EQ(wires(bridge.tick(t)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.counters().descents_landed, 1u);
+}
+
+TEST_F(Descent, TheSameThrustAsASafeLevelCommandOfThatThrust) {
+  fly_until(kT0);
+  const auto out = bridge.tick(kT0 + 200 * kMs);
+  ASSERT_EQ(out.size(), 1u);
+  RadioBridge other(p, test::kVehicle);
+  (void)other.on_command(command(CommandKind::kFly, kT0), kT0);
+  const auto safe = other.on_command(command(CommandKind::kSafeLevel, kT0 + kMs, p.descent.thrust_n), kT0 + kMs);
+  ASSERT_EQ(safe.size(), 1u);
+  EXPECT_EQ(test::wire(out[0]), test::wire(safe[0]));
+}
+
+TEST_F(Descent, WithoutFreshPosesItStopsAfterMaxS) {
+  fly_until(kT0);
+  const std::int64_t start = kT0 + 100 * kMs;
+  for (std::int64_t t = start; t < start + 2000 * kMs; t += 10 * kMs) {
+    ASSERT_EQ(bridge.tick(t).size(), 1u);
+    ASSERT_EQ(bridge.stale(), RadioBridge::Stale::kDescending) << (t - start) / kMs << " ms";
+  }
+  EXPECT_EQ(wires(bridge.tick(start + 2000 * kMs)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.counters().descents_bounded, 1u);
+}
+
+TEST_F(Descent, AVehicleThatWasNotFlyingGetsStopsAtOnce) {
+  (void)bridge.on_command(command(CommandKind::kStop, kT0), kT0);
+  EXPECT_EQ(wires(bridge.tick(kT0 + 200 * kMs)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.counters().descent_setpoints, 0u);
+}
+
+TEST_F(Descent, AFreshCommandEndsTheDescent) {
+  fly_until(kT0);
+  ASSERT_EQ(bridge.tick(kT0 + 200 * kMs).size(), 1u);
+  (void)bridge.on_command(command(CommandKind::kFly, kT0 + 210 * kMs), kT0 + 210 * kMs);
+  EXPECT_TRUE(bridge.tick(kT0 + 220 * kMs).empty());
+  EXPECT_EQ(bridge.stale(), RadioBridge::Stale::kFresh);
+}
+
+}  // namespace
+}  // namespace pogo::radio_bridge
