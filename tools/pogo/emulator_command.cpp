@@ -5,7 +5,7 @@
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/msg/EmulatorControlPubSubTypes.h"
-#include "request_client.hpp"
+#include "pogo/requests/request_client.hpp"
 
 namespace pogo::cli {
 namespace {

@@ -8,7 +8,7 @@
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
-#include "request_client.hpp"
+#include "pogo/requests/request_client.hpp"
 #include "pogo/graph/goal_modes.hpp"
 
 namespace pogo::cli {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "info_report.hpp"
+#include "pogo/info/info_report.hpp"
 
 namespace pogo::cli {
 namespace {

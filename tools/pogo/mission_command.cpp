@@ -23,7 +23,7 @@
 #include "pogo/graph/service_names.hpp"
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/msg/convert.hpp"
-#include "request_client.hpp"
+#include "pogo/requests/request_client.hpp"
 #include "pogo/graph/goal_modes.hpp"
 
 namespace pogo::cli {

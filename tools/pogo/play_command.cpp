@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "player.hpp"
+#include "pogo/play/player.hpp"
 #include "pogo/dds/trigger.hpp"
 
 namespace pogo::cli {

@@ -11,7 +11,7 @@
 #include "pogo/graph/service_names.hpp"
 #include "pogo/controller/params.hpp"
 #include "pogo/replay/replay.hpp"
-#include "flight_recording.hpp"
+#include "pogo/report/flight_recording.hpp"
 #include "pogo/mcap/reader.hpp"
 
 namespace pogo::cli {

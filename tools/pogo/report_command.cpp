@@ -8,10 +8,10 @@
 #include <stdexcept>
 
 #include "commands.hpp"
-#include "flight_recording.hpp"
+#include "pogo/report/flight_recording.hpp"
 #include "pogo/report/flight_report.hpp"
 #include "pogo/report/summary_markdown.hpp"
-#include "report_figures.hpp"
+#include "pogo/report/report_figures.hpp"
 
 namespace pogo::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "series_csv.hpp"
+#include "pogo/figures/series_csv.hpp"
 #include "pogo/sim/run.hpp"
 #include "pogo/sim/study_params.hpp"
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "plot.hpp"
-#include "series_csv.hpp"
-#include "sweep_report.hpp"
+#include "pogo/figures/plot.hpp"
+#include "pogo/figures/series_csv.hpp"
+#include "pogo/sweep/sweep_report.hpp"
 #include "pogo/sim/study_params.hpp"
 #include "pogo/sim/sweep.hpp"
 

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "topic_census.hpp"
+#include "pogo/topic/topic_census.hpp"
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/raw_reader.hpp"
 #include "pogo/dds/topics.hpp"

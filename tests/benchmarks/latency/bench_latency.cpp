@@ -26,7 +26,7 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/msg/EmulatorTruthPubSubTypes.h"
-#include "request_client.hpp"
+#include "pogo/requests/request_client.hpp"
 #include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/msg/convert.hpp"

@@ -1,7 +1,7 @@
 # `pogo info FILE`: what a recording holds, or how much of a damaged one could be recovered (pure: the
 # report is computed from pogo::mcap::FileInfo; the command in ../info_command.cpp opens the file).
-add_library(pogo_info_report STATIC info_report.cpp)
-target_include_directories(pogo_info_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(pogo_info_report STATIC src/info_report.cpp)
+target_include_directories(pogo_info_report PUBLIC include)
 target_link_libraries(pogo_info_report PUBLIC pogo_mcap nlohmann_json::nlohmann_json)
 
 add_executable(pogo_info_report_tests test/test_info_report.cpp)

@@ -7,4 +7,9 @@ add_library(pogo_report STATIC
 target_include_directories(pogo_report PUBLIC include)
 target_link_libraries(pogo_report PUBLIC pogo_graph_types)
 
+# Reading a recording into the report's samples, and drawing the report's figures: for `pogo report` and
+# `pogo replay` (decodes CDR with the generated types; writes files).
+add_library(pogo_report_io STATIC src/flight_recording.cpp src/report_figures.cpp)
+target_link_libraries(pogo_report_io PUBLIC pogo_report pogo_mcap pogo_dds pogo_msgs_convert pogo_figures)
+
 add_subdirectory(test)

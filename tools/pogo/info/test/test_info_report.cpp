@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "info_report.hpp"
+#include "pogo/info/info_report.hpp"
 #include "pogo/mcap/writer.hpp"
 
 namespace pogo::cli {

@@ -34,7 +34,7 @@
 #include "pogo/schemas/schemas.hpp"
 #include "pogo/test_support/child_process.hpp"
 #include "pogo/test_support/temp_dir.hpp"
-#include "timing_stats.hpp"
+#include "pogo/play/timing_stats.hpp"
 
 namespace pogo::play {
 namespace {

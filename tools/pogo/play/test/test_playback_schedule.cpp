@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "playback_schedule.hpp"
+#include "pogo/play/playback_schedule.hpp"
 
 namespace pogo::play {
 namespace {

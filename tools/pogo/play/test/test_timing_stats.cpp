@@ -1,7 +1,7 @@
 // Nearest-rank percentiles of the playback timing error.
 #include <gtest/gtest.h>
 
-#include "timing_stats.hpp"
+#include "pogo/play/timing_stats.hpp"
 
 namespace pogo::play {
 namespace {

@@ -1,7 +1,7 @@
 // --topics (exact names and globs) and --remap (FROM=TO) on recorded topic names.
 #include <gtest/gtest.h>
 
-#include "topic_selection.hpp"
+#include "pogo/play/topic_selection.hpp"
 
 namespace pogo::play {
 namespace {

@@ -1,4 +1,4 @@
-#include "series_csv.hpp"
+#include "pogo/figures/series_csv.hpp"
 
 #include <fstream>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "timing_stats.hpp"
+#include "pogo/play/timing_stats.hpp"
 
 #include <algorithm>
 #include <cmath>

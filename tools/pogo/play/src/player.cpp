@@ -1,4 +1,4 @@
-#include "player.hpp"
+#include "pogo/play/player.hpp"
 
 #include <pthread.h>
 #include <sched.h>
@@ -19,7 +19,7 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/mcap/reader.hpp"
-#include "topic_selection.hpp"
+#include "pogo/play/topic_selection.hpp"
 
 namespace pogo::play {
 namespace {

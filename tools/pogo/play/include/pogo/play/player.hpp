@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "playback_schedule.hpp"
+#include "pogo/play/playback_schedule.hpp"
 #include "pogo/dds/participant.hpp"
-#include "timing_stats.hpp"
+#include "pogo/play/timing_stats.hpp"
 
 namespace pogo::play {
 

@@ -1,4 +1,4 @@
-#include "request_client.hpp"
+#include "pogo/requests/request_client.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "plot.hpp"
+#include "pogo/figures/plot.hpp"
 
 #include <cstdio>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "topic_census.hpp"
+#include "pogo/topic/topic_census.hpp"
 
 #include <iomanip>
 #include <sstream>

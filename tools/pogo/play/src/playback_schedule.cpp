@@ -1,4 +1,4 @@
-#include "playback_schedule.hpp"
+#include "pogo/play/playback_schedule.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "topic_selection.hpp"
+#include "pogo/play/topic_selection.hpp"
 
 #include <fnmatch.h>
 

@@ -1,4 +1,4 @@
-#include "flight_recording.hpp"
+#include "pogo/report/flight_recording.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "report_figures.hpp"
+#include "pogo/report/report_figures.hpp"
 
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "plot.hpp"
+#include "pogo/figures/plot.hpp"
 
 namespace pogo::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "sweep_report.hpp"
+#include "pogo/sweep/sweep_report.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "info_report.hpp"
+#include "pogo/info/info_report.hpp"
 
 #include <cinttypes>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "pogo/dds/topics.hpp"
-#include "topic_census.hpp"
+#include "pogo/topic/topic_census.hpp"
 
 namespace pogo::cli {
 namespace {

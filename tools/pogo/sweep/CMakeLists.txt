@@ -1,0 +1,4 @@
+# The sweep's summary and figures (`pogo sweep --out DIR`).
+add_library(pogo_sweep_report STATIC src/sweep_report.cpp)
+target_include_directories(pogo_sweep_report PUBLIC include)
+target_link_libraries(pogo_sweep_report PUBLIC pogo_sim pogo_figures)
