@@ -178,7 +178,7 @@ def is_float(t):
     return t.kind == "primitive" and t.name in ("float", "double")
 
 
-def to_msg_expr(model, t, expr, bound_hint=0):
+def to_msg_expr(model, t, expr):
     if t.kind == "named" and t.name == VECTOR3:
         return f"vec({expr})"
     if t.kind == "named" and t.name == QUATERNION:

@@ -152,3 +152,18 @@ TEST(Convert, EnumTraitsFollowTheIdl) {
 
 }  // namespace
 }  // namespace pogo::msg
+
+#include "pogo/graph/emulator_actions.hpp"
+
+namespace pogo::graph {
+namespace {
+
+TEST(ToolNames, EmulatorActionsAreTheIdlLabelsWithHyphens) {
+  EXPECT_EQ(emulator_action_names(), (std::vector<std::string>{"reset", "push", "freeze-mocap", "drop-mocap", "resume-mocap"}));
+  EXPECT_EQ(emulator_action_of("drop-mocap"), EmulatorAction::kDropMocap);
+  EXPECT_FALSE(emulator_action_of("drop_mocap"));
+  EXPECT_EQ(emulator_action_name(static_cast<EmulatorAction>(9)), "unknown");
+}
+
+}  // namespace
+}  // namespace pogo::graph

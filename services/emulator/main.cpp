@@ -24,6 +24,7 @@
 #include "pogo/protocols/sockets.hpp"
 #include "pogo/service/replies.hpp"
 #include "pogo/service/service.hpp"
+#include "pogo/graph/emulator_actions.hpp"
 #include "pogo/graph/service_names.hpp"
 
 namespace {
@@ -38,17 +39,6 @@ struct Vehicle {
   emu::VehicleSim sim;
   pogo::proto::UdpSocket crtp;
 };
-
-const char* action_name(pogo::msg::EmulatorAction a) {
-  switch (a) {
-    case pogo::msg::EMULATOR_RESET: return "reset";
-    case pogo::msg::EMULATOR_PUSH: return "push";
-    case pogo::msg::EMULATOR_FREEZE_MOCAP: return "freeze-mocap";
-    case pogo::msg::EMULATOR_DROP_MOCAP: return "drop-mocap";
-    case pogo::msg::EMULATOR_RESUME_MOCAP: return "resume-mocap";
-  }
-  return "unknown action";
-}
 
 pogo::service::Answer apply(const pogo::msg::EmulatorControl& c, std::vector<Vehicle>& vehicles, emu::MocapEmulator& mocap) {
   for (auto& v : vehicles) {
@@ -141,7 +131,8 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
       last_natnet_poll_ns = now;
     }
     for (const auto& c : control.take_all()) {
-      const pogo::service::Request r{c.request_id(), c.vehicle_id(), c.requester().to_string(), action_name(c.action())};
+      const pogo::service::Request r{c.request_id(), c.vehicle_id(), c.requester().to_string(),
+                                           pogo::graph::emulator_action_name(static_cast<pogo::graph::EmulatorAction>(c.action()))};
       if (!replies.answer(r, now, [&] { return apply(c, vehicles, mocap); }).accepted) ++ctx.status.rejected;
     }
     ctx.status.write_failures = truth.failures() + replies.failures();

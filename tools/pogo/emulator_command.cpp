@@ -1,9 +1,11 @@
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/topics.hpp"
+#include "pogo/graph/emulator_actions.hpp"
 #include "pogo/msg/EmulatorControlPubSubTypes.h"
 #include "pogo/requests/request_client.hpp"
 
@@ -26,9 +28,9 @@ Runner add_emulator_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("emulator",
                                      "Control the plant emulator: reset, push, freeze/drop/resume the mocap; exit 0 when the "
                                      "emulator acted on it, 1 when it refused (with the reason), 3 when no emulator answered");
-  sub->add_option("action", a->action, "reset, push, freeze-mocap, drop-mocap or resume-mocap")
+  sub->add_option("action", a->action, "what the emulator is to do (one of the names in braces)")
       ->required()
-      ->check(CLI::IsMember({"reset", "push", "freeze-mocap", "drop-mocap", "resume-mocap"}));
+      ->check(CLI::IsMember(graph::emulator_action_names()));
   sub->add_option("--vehicle", a->vehicle, "vehicle id")->check(CLI::Range(0, 65535))->capture_default_str();
   sub->add_option("--dv", a->dv, "push: velocity change [m/s], world x y z")->expected(3);
   sub->add_option("--dw", a->dw, "push: angular-rate change [rad/s], body x y z")->expected(3);
@@ -38,11 +40,9 @@ Runner add_emulator_command(CLI::App& app) {
     dds::Shutdown::install();
     msg::EmulatorControl c;
     c.vehicle_id(static_cast<std::uint16_t>(a->vehicle));
-    c.action(a->action == "reset"          ? msg::EMULATOR_RESET
-             : a->action == "push"         ? msg::EMULATOR_PUSH
-             : a->action == "freeze-mocap" ? msg::EMULATOR_FREEZE_MOCAP
-             : a->action == "drop-mocap"   ? msg::EMULATOR_DROP_MOCAP
-                                           : msg::EMULATOR_RESUME_MOCAP);
+    const auto action = graph::emulator_action_of(a->action);
+    if (!action) throw std::invalid_argument("unknown action '" + a->action + "'");
+    c.action(static_cast<msg::EmulatorAction>(*action));
     for (int i = 0; i < 3; ++i) {
       c.delta_v_mps()[static_cast<std::size_t>(i)] = a->dv[static_cast<std::size_t>(i)];
       c.delta_w_radps()[static_cast<std::size_t>(i)] = a->dw[static_cast<std::size_t>(i)];
