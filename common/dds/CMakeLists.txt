@@ -4,9 +4,13 @@ add_library(pogo_dds src/participant.cpp src/trigger.cpp src/raw_reader.cpp src/
 target_include_directories(pogo_dds PUBLIC include)
 target_link_libraries(pogo_dds PUBLIC pogo_msgs pogo_protocols_core pogo_config fastrtps fastcdr Threads::Threads)
 
+# Clean-up of the shared-memory segments dead participants leave: files only, no Fast DDS (the launcher uses it).
+add_library(pogo_dds_shm STATIC src/shm_segments.cpp)
+target_include_directories(pogo_dds_shm PUBLIC include)
+
 # Key hashes against the generated types and the deadline arithmetic: no participants, plain unit tests.
-add_executable(pogo_dds_key_tests test/test_raw_key.cpp test/test_deadline_monitor.cpp)
-target_link_libraries(pogo_dds_key_tests PRIVATE pogo_dds pogo_msgs_examples GTest::gtest_main)
+add_executable(pogo_dds_key_tests test/test_raw_key.cpp test/test_deadline_monitor.cpp test/test_shm_segments.cpp)
+target_link_libraries(pogo_dds_key_tests PRIVATE pogo_dds pogo_dds_shm pogo_msgs_examples GTest::gtest_main)
 target_compile_definitions(pogo_dds_key_tests PRIVATE POGO_IDL_DIR="${CMAKE_SOURCE_DIR}/idl")
 gtest_discover_tests(pogo_dds_key_tests DISCOVERY_TIMEOUT 60)
 

@@ -78,6 +78,7 @@ Runner add_launch_command(CLI::App& app) {
     if (args->grace_s >= 0.0) o.grace_period_s = args->grace_s;
     o.color_out = use_color(args->color, 1);
     o.color_err = use_color(args->color, 2);
+    o.shm_dir = "/dev/shm";  // Fast DDS's shared-memory transport keeps its segments there
     const launch::RunResult r = launch::run(graph, o);
     if (!r.error.empty()) throw std::runtime_error(r.error);
     return r.exit_code;

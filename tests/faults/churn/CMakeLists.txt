@@ -1,7 +1,7 @@
 # Participant churn against a long-running participant (README.md here): a survivor with service-like endpoints,
 # rounds of leavers that match it and then all leave at one moment. Fails when the survivor dies.
 add_executable(pogo_churn churn.cpp)
-target_link_libraries(pogo_churn PRIVATE pogo_dds pogo_msgs)
+target_link_libraries(pogo_churn PRIVATE pogo_dds pogo_dds_shm pogo_msgs)
 # Test-only fault injection preloaded into the survivor (--widen-us): delays each Fast DDS lease check (widen_shim.cpp).
 add_library(pogo_churn_widen MODULE widen_shim.cpp)
 target_link_libraries(pogo_churn_widen PRIVATE ${CMAKE_DL_LIBS})

@@ -13,7 +13,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <sys/file.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,6 +32,7 @@
 
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/participant.hpp"
+#include "pogo/dds/shm_segments.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/msg/ControlCommandPubSubTypes.h"
 #include "pogo/msg/EmulatorControlPubSubTypes.h"
@@ -285,30 +285,6 @@ Survivor start_survivor(const std::string& log) {
   return s;
 }
 
-/// Shared-memory segments of participants that died without deleting themselves (kill, quick, vanish, an aborted
-/// survivor) stay in /dev/shm (~0.5 MB each). Removes those made since `since` whose "_el" lock nobody holds (the
-/// owner is gone: Fast DDS's own zombie test), as `fastdds shm clean` would, so repeated runs do not fill /dev/shm.
-int remove_zombie_segments(std::filesystem::file_time_type since) {
-  namespace fs = std::filesystem;
-  int removed = 0;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator("/dev/shm", ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("fastrtps_", 0) != 0 || name.size() < 4 || name.substr(name.size() - 3) != "_el") continue;
-    const auto t = fs::last_write_time(e.path(), ec);
-    if (ec || t < since || fs::file_time_type::clock::now() - t < 2s) continue;
-    const int fd = ::open(e.path().c_str(), O_RDONLY);
-    if (fd < 0) continue;
-    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      fs::remove(e.path().string().substr(0, e.path().string().size() - 3), ec);
-      fs::remove(e.path(), ec);
-      ++removed;
-    }
-    ::close(fd);
-  }
-  return removed;
-}
-
 std::string tail_of(const std::string& path) {
   std::ifstream in(path);
   std::string line, out;
@@ -341,7 +317,6 @@ int run(int argc, char** argv) {
   std::fflush(stdout);
 
   const auto t0 = Clock::now();
-  const auto shm_since = std::filesystem::file_time_type::clock::now() - 1s;
   int unmatched_rounds = 0, zombies = 0;
   int survivor_no = 0;
   Survivor s = start_survivor(dir + "/survivor" + std::to_string(survivor_no) + ".log");
@@ -382,7 +357,7 @@ int run(int argc, char** argv) {
     while (Clock::now() < settle_end && (gone = ::waitpid(s.pid, &status, WNOHANG)) == 0) std::this_thread::sleep_for(10ms);
     ++done;
     if (matched < leavers) ++unmatched_rounds;
-    zombies += remove_zombie_segments(shm_since);
+    zombies += dds::remove_zombie_shm_segments().removed;
     std::printf("round %2d: %2d/%d leavers matched, left; survivor %s\n", r + 1, matched, leavers,
                 gone == s.pid ? describe(status).c_str() : "alive");
     std::fflush(stdout);
@@ -408,7 +383,7 @@ int run(int argc, char** argv) {
     }
   }
   std::this_thread::sleep_for(2s);  // the last round's segments must be 2 s old to count as zombies
-  zombies += remove_zombie_segments(shm_since);
+  zombies += dds::remove_zombie_shm_segments().removed;
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
   std::printf("RESULT exit=%s leavers=%d lease_ms=%d widen_us=%ld rounds=%d survivor_aborts=%d (PDP.cpp assert: %d) "
               "stuck_leaver_rounds=%d unmatched_rounds=%d zombie_shm_segments_removed=%d in %.1f s\n",

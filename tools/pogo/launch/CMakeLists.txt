@@ -3,6 +3,6 @@ add_library(pogo_launch STATIC
   src/launch_file.cpp
   src/supervisor.cpp)
 target_include_directories(pogo_launch PUBLIC include)
-target_link_libraries(pogo_launch PUBLIC pogo_config)
+target_link_libraries(pogo_launch PUBLIC pogo_config PRIVATE pogo_dds_shm)
 
 add_subdirectory(test)

@@ -24,6 +24,8 @@
 #include <system_error>
 #include <vector>
 
+#include "pogo/dds/shm_segments.hpp"
+
 extern char** environ;
 
 namespace pogo::launch {
@@ -366,6 +368,7 @@ class Supervisor {
       for (const auto& n : graph_.not_started) msg += " " + n;
     }
     log(msg);
+    clean_shm("before the start");
     for (auto& p : procs_) {
       p.state = State::kScheduled;
       p.start_at = t0;
@@ -592,6 +595,7 @@ class Supervisor {
     p.pid = -1;
     const ProcessSpec& s = *p.spec;
     const std::string how = describe_wait_status(status);
+    if (WIFSIGNALED(status)) clean_shm("after " + s.name + " was " + how);
     if (stopping_) {
       p.state = State::kDone;
       log(s.name + " stopped (" + how + ")");
@@ -691,7 +695,16 @@ class Supervisor {
     prune_lingering(Clock::now());
     if (!lingering_.empty()) return false;
     if (!stopping_) log("every process has ended");
+    clean_shm("at the end");
     return true;
+  }
+
+  void clean_shm(const std::string& when) {
+    if (opts_.shm_dir.empty()) return;
+    const dds::ShmCleanup c = dds::remove_zombie_shm_segments(opts_.shm_dir);
+    if (c.removed == 0) return;
+    log("removed " + std::to_string(c.removed) + " shared-memory segment" + (c.removed == 1 ? "" : "s") + " (" +
+        std::to_string(c.bytes / 1024) + " KiB) that dead DDS participants left in " + opts_.shm_dir + " (" + when + ")");
   }
 
   int timeout_ms(Clock::time_point now, Clock::time_point t0) const {

@@ -19,6 +19,9 @@
 //   after half the grace period, SIGKILL when it has passed; a second signal skips to the next step.
 //   The exit code is 130 after SIGINT, 0 after SIGTERM, SIGHUP or --duration, unless a required process
 //   had failed first (1).
+// - A child killed by a signal cannot remove its Fast DDS shared-memory segment (about 0.5 MB in /dev/shm, never
+//   reused): at start, after such a death and at the end, the segments that no living process holds are removed
+//   (RunOptions::shm_dir; pogo/dds/shm_segments.hpp) and the launcher says how many.
 
 #include <optional>
 #include <string>
@@ -34,6 +37,7 @@ struct RunOptions {
   int err_fd = 2;
   bool color_out = false;  ///< ANSI colours for the prefixes on out_fd
   bool color_err = false;  ///< ... and on err_fd
+  std::string shm_dir;     ///< where dead participants' shared-memory segments are removed from; empty: nowhere
 };
 
 struct RunResult {
