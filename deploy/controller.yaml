@@ -33,6 +33,9 @@ land:
   landed_height_m: 0.03         # centre of mass this low (spring touches at 0.018 m): motors off
 safety:
   max_state_age_s: 0.05         # three mocap frames at 60 Hz; at most 1 s
-  safe_thrust_n: 0.29           # level, ~0.9 of the weight (0.324 N): sinks at ~1 m/s^2
-  safe_level_s: 1.0             # then motors off; from 0.3 m the vehicle is down well before this; at most 10 s
+  safe_thrust_n: 0.29           # level, ~0.9 of the weight (0.324 N): sinks at ~1 m/s^2; must be below the weight
+  touchdown_delay_s: 0.01       # motors off this long after the predicted touchdown: near the spring's deepest
+                                # (a quarter period of 33 g on 395 N/m is 14 ms), so the rebound is unpowered (3 cm)
+  safe_level_s: 3.0             # motors off after this long wherever the vehicle is (from the goal box's 2.5 m the
+                                # predicted touchdown comes at about 2.2 s); at most 10 s
   estop_hold_s: 2.0             # an e-stop ignores goals stamped sooner after it; at most 60 s

@@ -12,7 +12,9 @@ limits:                         # commands beyond are refused (the controller st
   max_angle_rad: 0.6
   max_yaw_rate_radps: 3.5
 command_timeout_s: 0.1          # no fresh command for this long: the stale descent below, or stop setpoints
-stale_descent:                  # a vehicle that was flying when its commands went stale (controller dead or stalled)
+stale_descent:                  # a vehicle that was flying when its commands went stale (controller dead or stalled);
+                                # its ground rule (landed_height_m, rebound_below_m, pose_timeout_s) also ends the
+                                # controller's safe level: stop setpoints from the first pose at the ground
   thrust_n: 0.29                # level at this thrust (~0.9 of the weight, as the controller's safe level): it sinks
   landed_height_m: 0.03         # a fresh mocap pose this low (spring touching at 0.018 m): motors off
   rebound_below_m: 0.1          # below this, rising 5 mm above the descent's lowest pose: it touched and bounced, motors off

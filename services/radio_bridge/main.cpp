@@ -42,6 +42,7 @@ struct Vehicle {
   std::uint64_t refused_seen = 0;
   pogo::service::RateLimiter intruder_log, refused_log;
   std::uint64_t landed_seen = 0;          // stale descents that reached the ground, as last logged
+  std::uint64_t level_landed_seen = 0;    // the controller's safe levels that reached the ground, as last logged
 };
 
 std::string writer_name(const rb::WriterId& w) {
@@ -167,6 +168,11 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
           ctx.log->info("vehicle {}: fresh commands again", id);
         }
         v.landed_seen = k.descents_landed;
+      }
+      if (v.core.counters().safe_levels_landed != v.level_landed_seen) {
+        v.level_landed_seen = v.core.counters().safe_levels_landed;
+        ctx.log->warn("vehicle {}: the controller's safe level reached the ground (a fresh mocap pose at or below {} m, or "
+                      "off the spring): stop setpoints until it sends another kind of command", id, params.descent.landed_height_m);
       }
       if (v.core.refused() != v.refused_seen) {
         ctx.status.rejected += v.core.refused() - v.refused_seen;

@@ -151,9 +151,13 @@ print(names[c[-1]['phase']] if c else 'unknown')")
 import json, sys
 d = json.loads('$after')
 sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)" && ok=0
-  # landing, bounce: the motors must go off at the ground, not in the air.
+  # landing, bounce: the motors must go off at the ground, not in the air (the radio bridge's ground rule sees the
+  # ground or the rebound, below 15 cm). A lost state: off at the predicted or seen touchdown, below 5 cm.
   if [ "$mode" = landing ] || [ "$mode" = bounce ]; then
     python3 -c "import json, sys; d=json.loads('$after'); sys.exit(0 if d['z_at_motors_off_m'] is not None and d['z_at_motors_off_m'] < 0.15 else 1)" || ok=1
+  fi
+  if [ "$name" = estimator ] || [ "$name" = mocap-bridge ]; then
+    python3 -c "import json, sys; d=json.loads('$after'); z=d['z_at_motors_off_m']; sys.exit(0 if z is None or z < 0.05 else 1)" || ok=1
   fi
   # bounce: killed high in the ascent, the vehicle may still be airborne under the radio bridge's descent when the
   # restarted controller resumes its goal from the goal store; then it must fly on, upright at the goal, without
@@ -174,9 +178,9 @@ kill_scenario controller "pogo-controller killed (SIGKILL) in hover" \
 kill_scenario controller "pogo-controller killed (SIGKILL) mid-bounce" \
   "the same: the radio bridge lands it (motors off below 15 cm, within 2.2 s), unless the restarted controller resumes the goal while the vehicle is still airborne and it flies on upright at the goal; restarted" 2200 bounce
 kill_scenario estimator "pogo-estimator killed (SIGKILL) in hover" \
-  "the controller's watchdog: safe level for safety.safe_level_s 1 s, then stop (motors off by 1.3 s); restarted, and when its states come back inside the safe level the vehicle flies on" 1300 relink
+  "the controller's watchdog: safe level (level, sinking); motors off at the ground (below 5 cm, by 1.3 s) when the radio bridge's mocap shows it, or at the controller's predicted touchdown; restarted, and when its states come back in the air the vehicle flies on" 1300 relink
 kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) in hover" \
-  "the estimator predicts 0.1 s, then invalid; the controller's safe level 1 s, then stop (motors off by 1.4 s); restarted" 1400
+  "the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at its predicted touchdown (below 5 cm, by 1.4 s); restarted" 1400
 kill_scenario radio-bridge "pogo-radio-bridge killed (SIGKILL) in hover" \
   "the emulated firmware's setpoint watchdog levels at 0.5 s and stops the motors at 2 s, unless the bridge, restarted after 1 s, takes the link back first and the vehicle hovers on" 2300 relink
 
@@ -226,8 +230,8 @@ mocap_scenario() {  # ACTION WHAT
   local off; off=$(python3 -c "import json; d=json.loads('$after'); print(d['motors_off_ms'] if d['motors_off_ms'] is not None else -1)")
   local ok=1
   local zoff; zoff=$(python3 -c "import json; d=json.loads('$after'); print(d['z_at_motors_off_m'] if d['z_at_motors_off_m'] is not None else 9)")
-  [ $code -eq 0 ] && python3 -c "import sys; sys.exit(0 if 0 <= $off <= 2500 else 1)" && ok=0
-  row "$2" "acknowledged by the emulator; state invalid after 0.1 s of prediction, safe level 1 s, then stop (motors off within 2.5 s of pogo emulator returning acknowledged)" \
+  [ $code -eq 0 ] && python3 -c "import sys; sys.exit(0 if 0 <= $off <= 2500 and $zoff < 0.05 else 1)" && ok=0
+  row "$2" "acknowledged by the emulator; state invalid after 0.1 s of prediction, the controller's safe level, motors off at its predicted touchdown (below 5 cm, within 2.5 s of pogo emulator returning acknowledged)" \
       "$(echo "$answer" | head -1); motors off ${off} ms after the tool returned, at ${zoff} m" $ok
 }
 mocap_scenario freeze-mocap "mocap frozen (the same pose repeated) in hover"

@@ -26,7 +26,7 @@ using graph::to_ns;
 
 template <class... Args>
 std::string fmt(const char* format, Args... args) {
-  char buffer[256];
+  char buffer[512];
   std::snprintf(buffer, sizeof(buffer), format, args...);
   return buffer;
 }
@@ -131,6 +131,8 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
       hold_since_ns_ = g.stamp_ns;
       airborne_ = false;
       fallback_since_ns_.reset();
+      last_flight_.reset();
+      touchdown_ns_.reset();
       ramp_.reset();
       logic_.reset();
       enter(Regime::kEmergencyStop, "emergency stop goal");
@@ -234,6 +236,8 @@ ControlCommand FlightController::stop_and_latch(StampNs now_ns, const graph::Pro
   hold_since_ns_ = now_ns;
   airborne_ = false;
   fallback_since_ns_.reset();
+  last_flight_.reset();
+  touchdown_ns_.reset();
   ramp_.reset();
   logic_.reset();
   return make(CommandKind::kStop, now_ns, from);
@@ -246,8 +250,19 @@ ControlCommand FlightController::fallback(StampNs now_ns, const graph::Provenanc
   }
   if (!fallback_since_ns_) {
     fallback_since_ns_ = now_ns;
+    touchdown_ns_.reset();
+    if (last_flight_) {
+      const SinkModel sink{p_.mass_kg, p_.gravity_mps2, p_.safety.safe_thrust_n, p_.bhc.rest_length_m};
+      touchdown_ns_ = predicted_touchdown_ns(*last_flight_, now_ns, sink);
+    }
     logic_.reset();  // whatever bounce phase was running, flight resumes from HOVER
-    enter(Regime::kSafeLevel, why);
+    enter(Regime::kSafeLevel, touchdown_ns_ ? fmt("%s; touchdown predicted in %.3f s (from z %.3f m, v_z %.2f m/s)", why,
+                                                  1e-9 * static_cast<double>(diff_ns(*touchdown_ns_, now_ns)),
+                                                  last_flight_->z_m, last_flight_->vz_mps)
+                                            : std::string(why));
+  }
+  if (touchdown_ns_ && diff_ns(now_ns, *touchdown_ns_) >= to_ns(p_.safety.touchdown_delay_s)) {
+    return stop_and_latch(now_ns, from, fmt("safe level: motors off at the predicted touchdown (%s)", regime_reason_.c_str()));
   }
   if (diff_ns(now_ns, *fallback_since_ns_) >= safe_level_ns_) {
     return stop_and_latch(now_ns, from, fmt("safe level ran out after safety.safe_level_s %g s (%s)", p_.safety.safe_level_s,
@@ -259,6 +274,9 @@ ControlCommand FlightController::fallback(StampNs now_ns, const graph::Provenanc
 }
 
 ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_ns) {
+  if (fallback_since_ns_ && s.position_m.z() <= p_.land.landed_height_m) {
+    return stop_and_latch(now_ns, s.time, fmt("safe level: the state is back and shows the vehicle down (z %.3f m)", s.position_m.z()));
+  }
   fallback_since_ns_.reset();
   const graph::Goal& g = *goal_;
   Eigen::Vector3d target = g.position_m;
@@ -303,6 +321,12 @@ ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_n
   const double max_rate = p_.heading.max_yaw_rate_radps;
 
   airborne_ = true;
+  // The dead reckoning starts from the last measured state: the estimator's predictions drift (3 mm and 0.04 m/s
+  // in 0.1 s of frozen mocap, which put the predicted touchdown 30 ms early), while the thrust is the newest.
+  if (s.validity == graph::StateValidity::kValid || !last_flight_) {
+    last_flight_ = LastFlight{s.time.stamp_ns, s.position_m.z(), s.velocity_mps.z(), r(2, 2), limited};
+  }
+  last_flight_->thrust_n = limited;
   if (regime_ != Regime::kFlying) enter(Regime::kFlying, flying_reason(g));
   ControlCommand c = make(CommandKind::kFly, now_ns, s.time);
   c.thrust_n = limited;

@@ -46,6 +46,9 @@ void Params::validate() const {
   require(std::isfinite(safety.safe_thrust_n) && safety.safe_thrust_n >= limits.min_thrust_n &&
               safety.safe_thrust_n <= limits.max_thrust_n,
           "safety.safe_thrust_n must be inside the thrust limits");
+  require(safety.safe_thrust_n < mass_kg * gravity_mps2,
+          "safety.safe_thrust_n must be below the weight (vehicle.mass_kg x vehicle.gravity_mps2), so the safe level sinks");
+  require(nonneg(safety.touchdown_delay_s) && safety.touchdown_delay_s <= 0.1, "safety.touchdown_delay_s must be in [0, 0.1] s");
   require(nonneg(safety.safe_level_s) && safety.safe_level_s <= 10.0, "safety.safe_level_s must be in [0, 10] s");
   require(nonneg(safety.estop_hold_s) && safety.estop_hold_s <= 60.0, "safety.estop_hold_s must be in [0, 60] s");
 }
@@ -103,6 +106,7 @@ Params load_params(const config::ParamFile& file) {
       Section s = root.section("safety");
       p.safety.max_state_age_s = s.in_range("max_state_age_s", 1e-3, 1.0);
       p.safety.safe_thrust_n = s.nonneg("safe_thrust_n");
+      p.safety.touchdown_delay_s = s.in_range("touchdown_delay_s", 0.0, 0.1);
       p.safety.safe_level_s = s.in_range("safe_level_s", 0.0, 10.0);
       p.safety.estop_hold_s = s.in_range("estop_hold_s", 0.0, 60.0);
       s.finish();

@@ -98,21 +98,49 @@ TEST(Regime, EachTransitionIsCountedOnceWithItsReason) {
   EXPECT_EQ(fc.regime(), Regime::kFlying);
   EXPECT_EQ(fc.regime_reason(), "hover goal at (0.00, 0.00, 0.30)");
   EXPECT_EQ(fc.stats().transitions, 1u);
-  // The states stop: the watchdog's safe level, then the stop.
+  // The states stop: the watchdog's safe level, then the stop at the predicted touchdown (0.743 s from 0.3 m).
   const std::int64_t lost = t + 100 * kMs;
   ASSERT_EQ(fc.tick(lost)->kind, CommandKind::kSafeLevel);
   EXPECT_EQ(fc.regime(), Regime::kSafeLevel);
-  EXPECT_EQ(fc.regime_reason(), "no state within safety.max_state_age_s");
-  for (std::int64_t u = lost; u < lost + 900 * kMs; u += 10 * kMs) ASSERT_EQ(fc.tick(u)->kind, CommandKind::kSafeLevel);
+  const std::string why = "no state within safety.max_state_age_s; touchdown predicted in 0.743 s (from z 0.300 m, v_z 0.00 m/s)";
+  EXPECT_EQ(fc.regime_reason(), why);
+  for (std::int64_t u = lost; u < lost + 750 * kMs; u += 10 * kMs) ASSERT_EQ(fc.tick(u)->kind, CommandKind::kSafeLevel);
   EXPECT_EQ(fc.stats().transitions, 2u);
-  ASSERT_EQ(fc.tick(lost + kS)->kind, CommandKind::kStop);
+  ASSERT_EQ(fc.tick(lost + 760 * kMs)->kind, CommandKind::kStop);
   EXPECT_EQ(fc.regime(), Regime::kStopped);
-  EXPECT_EQ(fc.regime_reason(), "safe level ran out after safety.safe_level_s 1 s (no state within safety.max_state_age_s)");
+  EXPECT_EQ(fc.regime_reason(), "safe level: motors off at the predicted touchdown (" + why + ")");
   (void)fc.tick(lost + 2 * kS);
   EXPECT_EQ(fc.stats().transitions, 3u);
   ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, lost + 2 * kS)));
   EXPECT_EQ(fc.regime(), Regime::kEmergencyStop);
   EXPECT_EQ(fc.stats().transitions, 4u);
+}
+
+TEST(Regime, ASafeLevelLongerThanSafeLevelSIsCutThere) {
+  Params p = test::shipped();
+  p.safety.safe_level_s = 0.5;  // shorter than the 0.743 s the sink from 0.3 m takes
+  FlightController fc(p, kVehicle);
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0)));
+  ASSERT_EQ(fc.on_state(state_at(kAt, kT0 + 10 * kMs), kT0 + 10 * kMs)->kind, CommandKind::kFly);
+  const std::int64_t lost = kT0 + 100 * kMs;
+  ASSERT_EQ(fc.tick(lost)->kind, CommandKind::kSafeLevel);
+  ASSERT_EQ(fc.tick(lost + 499 * kMs)->kind, CommandKind::kSafeLevel);
+  ASSERT_EQ(fc.tick(lost + 500 * kMs)->kind, CommandKind::kStop);
+  EXPECT_EQ(fc.regime_reason().rfind("safe level ran out after safety.safe_level_s 0.5 s (no state within", 0), 0u)
+      << fc.regime_reason();
+}
+
+TEST(Regime, AStateBackInsideTheSafeLevelAtTheGroundStopsTheVehicle) {
+  FlightController fc(test::shipped(), kVehicle);
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0)));
+  ASSERT_EQ(fc.on_state(state_at(kAt, kT0 + 10 * kMs), kT0 + 10 * kMs)->kind, CommandKind::kFly);
+  ASSERT_EQ(fc.tick(kT0 + 100 * kMs)->kind, CommandKind::kSafeLevel);
+  // The estimator is back while the spring holds the vehicle at the ground: not a take-off from there.
+  const std::int64_t back = kT0 + 300 * kMs;
+  EXPECT_EQ(fc.on_state(state_at({0.0, 0.0, 0.02}, back), back)->kind, CommandKind::kStop);
+  EXPECT_EQ(fc.regime(), Regime::kStopped);
+  EXPECT_EQ(fc.regime_reason(), "safe level: the state is back and shows the vehicle down (z 0.020 m)");
+  EXPECT_EQ(fc.on_state(state_at(kAt, back + 10 * kMs), back + 10 * kMs)->kind, CommandKind::kStop) << "latched";
 }
 
 }  // namespace

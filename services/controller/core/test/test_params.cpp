@@ -18,7 +18,7 @@ heading: {yaw_gain_1ps: 2.0, max_yaw_rate_radps: 1.5}
 limits: {max_tilt_rad: 0.35, min_thrust_n: 0.0, max_thrust_n: 0.48, goal_min_m: [-3, -3, 0.05],
          goal_max_m: [3, 3, 2.5]}
 land: {speed_mps: 0.2, landed_height_m: 0.03}
-safety: {max_state_age_s: 0.05, safe_thrust_n: 0.29, safe_level_s: 1.0, estop_hold_s: 2.0}
+safety: {max_state_age_s: 0.05, safe_thrust_n: 0.29, touchdown_delay_s: 0.01, safe_level_s: 3.0, estop_hold_s: 2.0}
 vehicles: {ids: [1, 2]}
 goal_store: {path: auto, resume_within_s: 10}
 )";
@@ -70,6 +70,8 @@ TEST(FlightControlParams, ErrorsNameTheFileAndTheKey) {
   EXPECT_EQ(load_error("position_gains.kd_pos_1ps=[0, 0, 0]"), "");  // zero gains are allowed
   EXPECT_EQ(load_error("safety.max_state_age_s=1e6"),
             "controller.yaml: key 'safety.max_state_age_s': must be in [0.001, 1], got 1e+06");
+  EXPECT_NE(load_error("safety.safe_thrust_n=0.33").find("safety.safe_thrust_n must be below the weight"), std::string::npos);
+  EXPECT_NE(load_error("safety.touchdown_delay_s=1").find("key 'safety.touchdown_delay_s'"), std::string::npos);
   EXPECT_NE(load_error("safety.safe_level_s=100").find("key 'safety.safe_level_s'"), std::string::npos);
   EXPECT_NE(load_error("safety.estop_hold_s=1000").find("key 'safety.estop_hold_s'"), std::string::npos);
   EXPECT_NE(load_error("vehicles.ids=[]").find("key 'vehicles.ids': must be a non-empty list"), std::string::npos);

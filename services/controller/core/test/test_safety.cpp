@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "controller_test_support.hpp"
+#include "pogo/graph/stamps.hpp"
 
 namespace pogo::controller {
 namespace {
@@ -31,12 +32,20 @@ struct Flying : ::testing::Test {
     EXPECT_TRUE(c.has_value());
     return c.value_or(graph::ControlCommand{});
   }
-  // Feeds the state produced by make(stamp) every 10 ms from `from_ns`, with now = stamp, and returns
-  // the first time the command kind changes away from kSafeLevel.
+  // From a hover at kAt (the weight held exactly), level at safe_thrust_n sinks at g - T/m: the foot touches after
+  // sqrt(2 (z - rest_length) / (g - T/m)), 0.743 s, and the motors go off touchdown_delay_s later.
+  std::int64_t safe_level_ns() const {
+    const double sink_mps2 = p.gravity_mps2 - p.safety.safe_thrust_n / p.mass_kg;
+    return graph::to_ns(std::sqrt(2.0 * (kAt.z() - p.bhc.rest_length_m) / sink_mps2) + p.safety.touchdown_delay_s);
+  }
+  // Feeds the state produced by make(stamp) every 10 ms from `from_ns`, with now = stamp: the safe level
+  // until the predicted touchdown (to within one 10 ms step), then the stop, latched.
   template <class Make>
   void expect_safe_level_then_stop(std::int64_t from_ns, Make make) {
-    const std::int64_t safe_ns = static_cast<std::int64_t>(std::llround(p.safety.safe_level_s * 1e9));
-    for (std::int64_t t = from_ns; t < from_ns + safe_ns; t += 10 * kMs) {
+    const std::int64_t safe_ns = safe_level_ns();
+    ASSERT_NEAR(static_cast<double>(safe_ns) * 1e-9, 0.753, 0.001);
+    std::int64_t t = from_ns;
+    for (; t < from_ns + safe_ns - 10 * kMs; t += 10 * kMs) {
       const graph::ControlCommand c = command(make(t), t);
       ASSERT_EQ(c.kind, CommandKind::kSafeLevel) << "at +" << (t - from_ns) / kMs << " ms";
       EXPECT_EQ(c.thrust_n, p.safety.safe_thrust_n);
@@ -44,9 +53,12 @@ struct Flying : ::testing::Test {
       EXPECT_EQ(c.pitch_rad, 0.0);
       EXPECT_EQ(c.yaw_rate_radps, 0.0);
     }
-    EXPECT_EQ(command(make(from_ns + safe_ns), from_ns + safe_ns).kind, CommandKind::kStop);
+    t = from_ns + safe_ns + 10 * kMs;
+    EXPECT_EQ(command(make(t), t).kind, CommandKind::kStop);
+    EXPECT_EQ(fc.regime(), Regime::kStopped);
+    EXPECT_EQ(fc.regime_reason().rfind("safe level: motors off at the predicted touchdown (", 0), 0u) << fc.regime_reason();
     // Latched: even a good state does not fly again without a new goal.
-    const std::int64_t later = from_ns + safe_ns + 10 * kMs;
+    const std::int64_t later = t + 10 * kMs;
     EXPECT_EQ(command(state_at(kAt, later), later).kind, CommandKind::kStop);
     ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, later + 5 * kMs)));
     EXPECT_EQ(command(state_at(kAt, later + 10 * kMs), later + 10 * kMs).kind, CommandKind::kFly);
@@ -56,7 +68,7 @@ struct Flying : ::testing::Test {
 TEST_F(Flying, StaleStatesGiveSafeLevelThenStop) {
   // Samples that are 60 ms old when they arrive (the limit is 50 ms).
   expect_safe_level_then_stop(kT0 + 20 * kMs, [](std::int64_t now) { return state_at(kAt, now - 60 * kMs + 1); });
-  EXPECT_GT(fc.stats().stale_states, 90u);
+  EXPECT_GT(fc.stats().stale_states, 70u);
 }
 
 TEST_F(Flying, InvalidStatesGiveSafeLevelThenStop) {
@@ -65,7 +77,7 @@ TEST_F(Flying, InvalidStatesGiveSafeLevelThenStop) {
     s.validity = graph::StateValidity::kInvalid;
     return s;
   });
-  EXPECT_EQ(fc.stats().invalid_states, 101u);
+  EXPECT_EQ(fc.stats().invalid_states, 76u);
 }
 
 TEST_F(Flying, NonFiniteStatesGiveSafeLevelThenStopAndCount) {
@@ -74,7 +86,7 @@ TEST_F(Flying, NonFiniteStatesGiveSafeLevelThenStopAndCount) {
     s.velocity_mps.y() = std::numeric_limits<double>::quiet_NaN();
     return s;
   });
-  EXPECT_EQ(fc.stats().nonfinite_states, 101u);
+  EXPECT_EQ(fc.stats().nonfinite_states, 76u);
 }
 
 TEST_F(Flying, ANonUnitRotationIsInvalid) {
@@ -89,11 +101,34 @@ TEST_F(Flying, AGoodStateInsideTheSafePeriodResumesFlight) {
   bad.validity = graph::StateValidity::kInvalid;
   EXPECT_EQ(command(bad, kT0 + 20 * kMs).kind, CommandKind::kSafeLevel);
   EXPECT_EQ(command(state_at(kAt, kT0 + 500 * kMs), kT0 + 500 * kMs).kind, CommandKind::kFly);
-  // A new dropout starts a new safe-level period.
+  // A new dropout starts a new safe level, with its own prediction from the state flown on at 500 ms (held until 510 ms).
   bad.time.stamp_ns = kT0 + 510 * kMs;
   EXPECT_EQ(command(bad, kT0 + 510 * kMs).kind, CommandKind::kSafeLevel);
-  EXPECT_EQ(command(bad, kT0 + 1500 * kMs).kind, CommandKind::kSafeLevel);
-  EXPECT_EQ(command(bad, kT0 + 1510 * kMs).kind, CommandKind::kStop);
+  EXPECT_EQ(command(bad, kT0 + 510 * kMs + safe_level_ns() - kMs).kind, CommandKind::kSafeLevel);
+  EXPECT_EQ(command(bad, kT0 + 510 * kMs + safe_level_ns() + kMs).kind, CommandKind::kStop);
+}
+
+TEST_F(Flying, TheTouchdownIsPredictedFromTheLastMeasuredStateNotFromTheEstimatorsPredictions) {
+  // The mocap freezes after the state at 10 ms: the estimator's predictions drift down (3 mm, -0.04 m/s in 0.1 s)
+  // while the vehicle hovers on; then the state goes invalid.
+  for (std::int64_t t = kT0 + 20 * kMs; t <= kT0 + 110 * kMs; t += 10 * kMs) {
+    graph::VehicleState s = state_at({0.0, 0.0, 0.3 - 0.03 * 1e-9 * static_cast<double>(t - kT0 - 10 * kMs)}, t);
+    s.velocity_mps.z() = -0.04;
+    s.validity = graph::StateValidity::kPredicting;
+    ASSERT_EQ(command(s, t).kind, CommandKind::kFly);
+  }
+  graph::VehicleState bad = state_at(kAt, kT0 + 120 * kMs);
+  bad.validity = graph::StateValidity::kInvalid;
+  ASSERT_EQ(command(bad, kT0 + 120 * kMs).kind, CommandKind::kSafeLevel);
+  // From the predictions (0.297 m, -0.04 m/s) the motors would go off at +0.711 s, 30 ms before the touchdown;
+  // from the measured hover, at +0.753 s or a little later (the last thrust, raised against the drift, held).
+  std::int64_t off = 0;
+  for (std::int64_t t = kT0 + 130 * kMs; t < kT0 + 2 * test::kS && off == 0; t += kMs) {
+    bad.time.stamp_ns = t;
+    if (command(bad, t).kind == CommandKind::kStop) off = t - kT0 - 120 * kMs;
+  }
+  EXPECT_GE(off, safe_level_ns() - 2 * kMs);
+  EXPECT_LE(off, safe_level_ns() + 30 * kMs);
 }
 
 TEST_F(Flying, TheWatchdogCoversStatesThatStopComing) {
@@ -103,8 +138,8 @@ TEST_F(Flying, TheWatchdogCoversStatesThatStopComing) {
   EXPECT_EQ(first->kind, CommandKind::kSafeLevel);
   EXPECT_EQ(first->time.stamp_ns, kT0 + 61 * kMs);
   EXPECT_EQ(first->time.mocap_frame, 0u) << "derived from no mocap frame";
-  EXPECT_EQ(fc.tick(kT0 + 1060 * kMs)->kind, CommandKind::kSafeLevel);
-  EXPECT_EQ(fc.tick(kT0 + 1061 * kMs)->kind, CommandKind::kStop);
+  EXPECT_EQ(fc.tick(kT0 + 61 * kMs + safe_level_ns() - kMs)->kind, CommandKind::kSafeLevel);
+  EXPECT_EQ(fc.tick(kT0 + 61 * kMs + safe_level_ns() + kMs)->kind, CommandKind::kStop);
   EXPECT_EQ(fc.tick(kT0 + 5000 * kMs)->kind, CommandKind::kStop);
   EXPECT_EQ(fc.stats().watchdog_commands, 4u);
 }

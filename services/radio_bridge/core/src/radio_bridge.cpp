@@ -102,15 +102,27 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
     ++counters_.rejected_range;
     return {};
   }
-  std::vector<crtp::Packet> out;
-  bool unlocked_after = false;
-  LegacyThrust thrust;
-  if (c.kind == CommandKind::kFly || c.kind == CommandKind::kSafeLevel) {
+  const bool flight = c.kind == CommandKind::kFly || c.kind == CommandKind::kSafeLevel;
+  if (flight) {
     const std::int64_t age = diff_ns(now_ns, c.time.stamp_ns);
     if (age > timeout_ns_ || age < -timeout_ns_) {
       ++counters_.rejected_stale;
       return {};
     }
+  }
+  // A safe level runs on across its commands: the ground rule needs its lowest pose, and once down it stays down.
+  if (c.kind != CommandKind::kSafeLevel || last_kind_ != CommandKind::kSafeLevel) {
+    descent_low_m_.reset();
+    level_landed_ = false;
+  }
+  if (c.kind == CommandKind::kSafeLevel && !level_landed_ && seen_down(now_ns)) {
+    level_landed_ = true;
+    ++counters_.safe_levels_landed;
+  }
+  std::vector<crtp::Packet> out;
+  bool unlocked_after = false;
+  LegacyThrust thrust;
+  if (flight && !level_landed_) {
     auto setpoint = flight_setpoint(c, thrust);
     if (!setpoint) return {};
     if (!unlocked_) {
@@ -125,16 +137,16 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
     out.push_back(std::move(*setpoint));
     unlocked_after = true;
   } else {
-    auto stop = c.kind == CommandKind::kStop ? encoded(crtp::StopSetpoint{}) : encoded(crtp::EmergencyStop{});
+    auto stop = c.kind == CommandKind::kEmergencyStop ? encoded(crtp::EmergencyStop{}) : encoded(crtp::StopSetpoint{});
     if (!stop) {
       ++counters_.encode_errors;
       return {};
     }
     out.push_back(std::move(*stop));
+    if (c.kind == CommandKind::kSafeLevel) ++counters_.safe_level_stops;
   }
   unlocked_ = unlocked_after;
   descent_since_ns_.reset();
-  descent_low_m_.reset();
   last_command_ns_ = now_ns;
   last_kind_ = c.kind;
   ++counters_.commands;
@@ -150,13 +162,13 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
   }
   const bool was_flying = last_kind_ == CommandKind::kFly || last_kind_ == CommandKind::kSafeLevel;
   if (was_flying && unlocked_) {
-    if (!descent_since_ns_) descent_since_ns_ = now_ns;
-    const bool pose_fresh = pose_z_m_ && diff_ns(now_ns, pose_ns_) <= graph::to_ns(p_.descent.pose_timeout_s);
-    if (pose_fresh) descent_low_m_ = descent_low_m_ ? std::min(*descent_low_m_, *pose_z_m_) : *pose_z_m_;
-    const bool rebounded = pose_fresh && *pose_z_m_ < p_.descent.rebound_below_m && *pose_z_m_ > *descent_low_m_ + kReboundRiseM;
-    const bool seen_down = pose_fresh && (*pose_z_m_ <= p_.descent.landed_height_m || rebounded);
+    if (!descent_since_ns_) {
+      descent_since_ns_ = now_ns;
+      descent_low_m_.reset();
+    }
+    const bool down = seen_down(now_ns);
     const bool bounded = diff_ns(now_ns, *descent_since_ns_) >= graph::to_ns(p_.descent.max_s);
-    if (!seen_down && !bounded) {
+    if (!down && !bounded) {
       graph::ControlCommand level;
       level.kind = CommandKind::kSafeLevel;
       level.thrust_n = p_.descent.thrust_n;
@@ -167,7 +179,7 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
         return {std::move(*setpoint)};
       }
     }
-    ++(seen_down ? counters_.descents_landed : counters_.descents_bounded);
+    ++(down ? counters_.descents_landed : counters_.descents_bounded);
     last_kind_ = CommandKind::kStop;  // the descent is over: stop setpoints from now on
   }
   descent_since_ns_.reset();
@@ -181,6 +193,14 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
   unlocked_ = false;
   ++counters_.stale_stops;
   return {std::move(*stop)};
+}
+
+bool RadioBridge::seen_down(graph::StampNs now_ns) {
+  const bool pose_fresh = pose_z_m_ && diff_ns(now_ns, pose_ns_) <= graph::to_ns(p_.descent.pose_timeout_s);
+  if (!pose_fresh) return false;
+  descent_low_m_ = descent_low_m_ ? std::min(*descent_low_m_, *pose_z_m_) : *pose_z_m_;
+  const bool rebounded = *pose_z_m_ < p_.descent.rebound_below_m && *pose_z_m_ > *descent_low_m_ + kReboundRiseM;
+  return *pose_z_m_ <= p_.descent.landed_height_m || rebounded;
 }
 
 std::optional<crtp::Packet> RadioBridge::on_pose(const graph::MocapPose& pose, graph::StampNs now_ns) {

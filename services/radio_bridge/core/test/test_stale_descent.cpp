@@ -1,5 +1,6 @@
 // A vehicle whose commands stop while it flies sinks level at stale_descent.thrust_n and is stopped when
-// the mocap shows it at the ground (or after max_s), instead of falling from its hover height.
+// the mocap shows it at the ground (or after max_s), instead of falling from its hover height. The controller's
+// safe level (its states lost, the mocap still here) ends by the same ground rule.
 #include <gtest/gtest.h>
 
 #include "pogo/crtp/codec.hpp"
@@ -107,6 +108,70 @@ TEST_F(Descent, AFreshCommandEndsTheDescent) {
   (void)bridge.on_command(command(CommandKind::kFly, kT0 + 210 * kMs), kT0 + 210 * kMs);
   EXPECT_TRUE(bridge.tick(kT0 + 220 * kMs).empty());
   EXPECT_EQ(bridge.stale(), RadioBridge::Stale::kFresh);
+}
+
+TEST_F(Descent, TheControllersSafeLevelStopsAtTheGround) {
+  fly_until(kT0);
+  std::int64_t t = kT0 + 17 * kMs;
+  for (const double z : {0.3, 0.2, 0.1, 0.05}) {
+    (void)bridge.on_pose(pose_at({0.0, 0.0, z}, t), t);
+    const auto out = bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_GT(thrust_of(out[0]), 10000.0f) << "level while it sinks, at " << z << " m";
+    t += 17 * kMs;
+  }
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.02}, t), t);
+  EXPECT_EQ(wires(bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.counters().safe_levels_landed, 1u);
+  // Down for the rest of that safe level, though the spring throws it back up.
+  t += 17 * kMs;
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.06}, t), t);
+  EXPECT_EQ(wires(bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.counters().safe_level_stops, 2u);
+  EXPECT_EQ(bridge.counters().safe_levels_landed, 1u);
+  // Its commands stale now: stops, not a stale descent (the motors are off already).
+  EXPECT_EQ(wires(bridge.tick(t + 200 * kMs)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.counters().descent_setpoints, 0u);
+}
+
+TEST_F(Descent, ASafeLevelThatBouncesBetweenTwoFramesStopsOnTheRebound) {
+  fly_until(kT0);
+  std::int64_t t = kT0 + 17 * kMs;
+  for (const double z : {0.3, 0.1, 0.035}) {
+    (void)bridge.on_pose(pose_at({0.0, 0.0, z}, t), t);
+    ASSERT_NE(wires(bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t)), std::vector<Bytes>{test::kStop});
+    t += 17 * kMs;
+  }
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.045}, t), t);
+  EXPECT_EQ(wires(bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t)), std::vector<Bytes>{test::kStop});
+}
+
+TEST_F(Descent, FlightResumedAfterASafeLevelUnlocksAndFliesAgain) {
+  fly_until(kT0);
+  std::int64_t t = kT0 + 17 * kMs;
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.02}, t), t);
+  ASSERT_EQ(wires(bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t)), std::vector<Bytes>{test::kStop});
+  t += 17 * kMs;
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.05}, t), t);
+  const auto out = bridge.on_command(command(CommandKind::kFly, t), t);
+  ASSERT_EQ(out.size(), 2u) << "the thrust lock is opened again first";
+  EXPECT_EQ(thrust_of(out[0]), 0.0f);
+  EXPECT_GT(thrust_of(out[1]), 10000.0f);
+  // A new safe level starts a new ground watch: high up it flies level.
+  t += 17 * kMs;
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.3}, t), t);
+  const auto level = bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t);
+  ASSERT_EQ(level.size(), 1u);
+  EXPECT_GT(thrust_of(level[0]), 10000.0f);
+}
+
+TEST_F(Descent, WithoutFreshPosesTheSafeLevelFliesOn) {
+  fly_until(kT0);
+  const std::int64_t t = kT0 + 300 * kMs;  // the last pose is 0.3 s old: not fresh
+  const auto out = bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_GT(thrust_of(out[0]), 10000.0f);
+  EXPECT_EQ(bridge.counters().safe_levels_landed, 0u);
 }
 
 }  // namespace

@@ -12,10 +12,13 @@
 //              again on its own when the mocap returns.
 //   bad input  a state that is kInvalid, non-finite, not a unit rotation, or more than max_state_age_s
 //              from now_ns, or no goal yet: never a command from old data. An airborne vehicle (one that
-//              was sent kFly since the last stop) gets kSafeLevel for safe_level_s from the first bad
-//              sample, then kStop (latched); a vehicle that is not airborne gets kStop at once, so motors
-//              do not spin up on the ground at start-up. A good sample inside the safe-level period
-//              resumes flight, with the BHC restarted in HOVER.
+//              was sent kFly since the last stop) gets kSafeLevel (level at safe_thrust_n, which sinks it)
+//              from the first bad sample until touchdown_delay_s after the touchdown predicted from the last
+//              state flown on (touchdown.hpp), or safe_level_s at most, then kStop (latched): the motors go
+//              off with the spring compressed, not in the air after its rebound. A vehicle that is not
+//              airborne gets kStop at once, so motors do not spin up on the ground at start-up. A good
+//              sample inside the safe level resumes flight, with the BHC restarted in HOVER, unless it
+//              shows the vehicle down (at or below land.landed_height_m): then kStop, latched.
 //   land       the height setpoint falls at land.speed_mps from where the vehicle was when the landing
 //              began, at the goal's x and y; at or below landed_height_m: kStop (latched). A vehicle not
 //              flown since the last stop (on the ground or a stand, after an e-stop) is stopped at once.
@@ -39,6 +42,7 @@
 #include "pogo/control/bounce_hover_logic.hpp"
 #include "pogo/control/geometric_controller.hpp"
 #include "pogo/controller/params.hpp"
+#include "pogo/controller/touchdown.hpp"
 #include "pogo/graph/samples.hpp"
 
 namespace pogo::controller {
@@ -130,6 +134,8 @@ class FlightController {
   Hold hold_ = Hold::kNone;
   graph::StampNs hold_since_ns_ = 0;
   std::optional<graph::StampNs> fallback_since_ns_;
+  std::optional<LastFlight> last_flight_;           ///< the last state flown on, for the safe level's dead reckoning
+  std::optional<graph::StampNs> touchdown_ns_;      ///< the safe level's predicted touchdown
   bool airborne_ = false;
   std::optional<graph::StampNs> last_state_stamp_ns_;
   std::optional<graph::StampNs> last_answer_ns_;

@@ -40,8 +40,9 @@ struct LandParams {
 
 struct SafetyParams {
   double max_state_age_s = 0.05;         ///< older (or this far in the future) than now: not flown on; at most 1 s
-  double safe_thrust_n = 0.29;           ///< level, slightly below the weight: a slow sink
-  double safe_level_s = 1.0;             ///< then motors off; at most 10 s
+  double safe_thrust_n = 0.29;           ///< level, below the weight: a slow sink
+  double touchdown_delay_s = 0.01;       ///< motors off this long after the predicted touchdown; at most 0.1 s
+  double safe_level_s = 3.0;             ///< motors off after this long wherever the vehicle is; at most 10 s
   double estop_hold_s = 2.0;             ///< goals stamped sooner after an e-stop cannot release it; at most 60 s
 };
 

@@ -5,7 +5,10 @@
 //   kFly           legacy RPYT: roll and pitch in degrees (the codec applies the firmware's pitch sign),
 //                  the yaw rate in deg/s with the legacy sign (the firmware negates it: see kYawRateWireSign),
 //                  thrust through the measured curve (legacy_thrust).
-//   kSafeLevel     legacy RPYT, level, at the command's thrust.
+//   kSafeLevel     legacy RPYT, level, at the command's thrust, until a fresh pose shows the vehicle down (the
+//                  ground rule of the stale descent below); from then on, and until a command of another kind
+//                  arrives, stop setpoints. So the controller's safe level (its state lost, the mocap still here)
+//                  ends with the motors off at touchdown instead of flying the spring's rebound.
 //   kStop          the generic stop setpoint.
 //   kEmergencyStop the supervisor's emergency stop.
 //
@@ -18,7 +21,7 @@
 // fresh pose shows it at stale_descent.landed_height_m, or rising off the spring below rebound_below_m (a
 // touchdown between two mocap frames), or max_s has passed; then, and for a vehicle that was
 // not flying, a stop setpoint every call. So a dead controller's vehicle sinks and stops on the ground instead
-// of falling from its hover height.
+// of falling from its hover height. One ground rule serves both level descents (seen_down()).
 
 #include <cstdint>
 #include <optional>
@@ -51,6 +54,8 @@ struct Counters {
   std::uint64_t descent_setpoints = 0;   ///< level setpoints of the stale descent
   std::uint64_t descents_landed = 0;     ///< stale descents ended by a pose at the ground
   std::uint64_t descents_bounded = 0;    ///< stale descents ended by stale_descent.max_s
+  std::uint64_t safe_levels_landed = 0;  ///< the controller's safe levels ended by a pose at the ground
+  std::uint64_t safe_level_stops = 0;    ///< stop setpoints sent for safe-level commands after that
   std::uint64_t poses_forwarded = 0;
   std::uint64_t poses_rate_limited = 0;
   std::uint64_t poses_rejected = 0;      ///< untracked, non-finite, or refused by the encoder
@@ -103,6 +108,9 @@ class RadioBridge {
  private:
   bool fresh(graph::StampNs now_ns) const;
   std::optional<crtp::Packet> flight_setpoint(const graph::ControlCommand& c, LegacyThrust& thrust);
+  /// Whether a fresh pose shows a vehicle in a level descent down: at stale_descent.landed_height_m, or rising
+  /// off the spring below rebound_below_m (a touchdown between two mocap frames). Tracks the descent's lowest pose.
+  bool seen_down(graph::StampNs now_ns);
 
   Params p_;
   graph::VehicleId vehicle_;
@@ -117,7 +125,8 @@ class RadioBridge {
   std::optional<graph::StampNs> next_pose_due_ns_;
   std::optional<graph::StampNs> descent_since_ns_;
   std::optional<double> pose_z_m_;  ///< the newest tracked pose's height
-  std::optional<double> descent_low_m_;  ///< the lowest pose height seen during the stale descent
+  std::optional<double> descent_low_m_;  ///< the lowest pose height seen during the level descent
+  bool level_landed_ = false;            ///< the controller's safe level has reached the ground: stops until another kind
   graph::StampNs pose_ns_ = 0;
   Stale stale_ = Stale::kFresh;
   LinkSummariser link_;
