@@ -44,7 +44,10 @@ pogo::service::Answer apply(const pogo::msg::EmulatorControl& c, std::vector<Veh
   for (auto& v : vehicles) {
     if (v.sim.id() != c.vehicle_id()) continue;
     switch (c.action()) {
-      case pogo::msg::EMULATOR_RESET: v.sim.reset(); break;
+      case pogo::msg::EMULATOR_RESET:
+        if (std::string why = v.sim.reset_refusal(); !why.empty()) return {false, "reset refused: " + why};
+        v.sim.reset();
+        break;
       case pogo::msg::EMULATOR_PUSH: {
         const Eigen::Vector3d dv(c.delta_v_mps()[0], c.delta_v_mps()[1], c.delta_v_mps()[2]);
         const Eigen::Vector3d dw(c.delta_w_radps()[0], c.delta_w_radps()[1], c.delta_w_radps()[2]);

@@ -27,7 +27,8 @@ Runner add_emulator_command(CLI::App& app) {
   auto a = std::make_shared<EmulatorArgs>();
   CLI::App* sub = app.add_subcommand("emulator",
                                      "Control the plant emulator: reset, push, freeze/drop/resume the mocap; exit 0 when the "
-                                     "emulator acted on it, 1 when it refused (with the reason), 3 when no emulator answered");
+                                     "emulator acted on it, 1 when it refused (with the reason; it refuses to reset a flying vehicle), 3 when no "
+                                     "emulator answered");
   sub->add_option("action", a->action, "what the emulator is to do (one of the names in braces)")
       ->required()
       ->check(CLI::IsMember(graph::emulator_action_names()));

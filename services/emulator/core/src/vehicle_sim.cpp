@@ -1,6 +1,7 @@
 #include "pogo/emulator/vehicle_sim.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -89,6 +90,16 @@ void VehicleSim::reset() {
   rotor_force_n_.setZero();
   energy_ = control::EnergyMeter{};
   ++stats_.resets;
+}
+
+std::string VehicleSim::reset_refusal() const {
+  // One percent of the weight: what the motor lag leaves a few time constants after a stop is far below it, the
+  // idling motors of a bounce's descent (about 10 % of the weight) far above.
+  const double lift_n = rotor_force_n_.sum();
+  if (on_stand_ || lift_n <= 0.01 * vehicle_.mass_kg * vehicle_.gravity_mps2) return {};
+  char why[160];
+  std::snprintf(why, sizeof why, "vehicle %u is flying (its rotors lift %.3f N): land or stop it first", config_.id, lift_n);
+  return why;
 }
 
 void VehicleSim::push(const Eigen::Vector3d& delta_v_mps_world, const Eigen::Vector3d& delta_w_radps_body) {

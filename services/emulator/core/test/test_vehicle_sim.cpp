@@ -159,6 +159,28 @@ TEST(VehicleSim, ResetPowerCyclesTheCrazyflieOnTheStartPose) {
   EXPECT_EQ(sim.now_ns(), 300 * kMs) << "time goes on";
 }
 
+TEST(VehicleSim, AResetIsRefusedWhileTheRotorsLiftAVehicleOffItsStand) {
+  const model::QuadParams p = test::airframe();
+  VehicleSim sim(in_the_air(), p, 0);
+  EXPECT_EQ(sim.reset_refusal(), "") << "motors off";
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+  stream(sim, 0, 300 * kMs, 0.0f, 0.0f, test::hover_pwm(p));
+  const std::string why = sim.reset_refusal();
+  EXPECT_EQ(why.rfind("vehicle 1 is flying (its rotors lift 0.3", 0), 0u) << why;
+  EXPECT_NE(why.find("land or stop it first"), std::string::npos);
+  // Stopped, the motors spin down within the motor lag: then it may be reset, wherever it fell.
+  sim.receive(test::packet(crtp::StopSetpoint{}), 300 * kMs);
+  sim.advance_to(600 * kMs);
+  EXPECT_EQ(sim.reset_refusal(), "");
+
+  VehicleConfig stand;  // on the launch stand the rotors may spin: it is not flying
+  VehicleSim on_stand(stand, p, 0);
+  on_stand.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+  stream(on_stand, 0, 300 * kMs, 0.0f, 0.0f, 20000.0f);
+  ASSERT_TRUE(on_stand.truth().on_stand);
+  EXPECT_EQ(on_stand.reset_refusal(), "");
+}
+
 TEST(VehicleSim, EnergyIntegratesBothMetrics) {
   const model::QuadParams p = test::airframe();
   VehicleSim sim(in_the_air(), p, 0);

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "pogo/control/energy_meter.hpp"
@@ -83,6 +84,11 @@ class VehicleSim {
   /// Back to the start pose at rest (on the stand if configured), with a freshly started Crazyflie
   /// (as after a power cycle: thrust locked, no emergency stop) and the energy meters at zero.
   void reset();
+  /// Why a reset must not be applied now, or empty: a vehicle off its stand whose rotors still lift is flying
+  /// under some controller, which would go on commanding it from the start pose (the lab's equivalent is
+  /// power-cycling a Crazyflie in the air). Stopped (motors off, after a landing, a stop or a crash) or on the
+  /// stand, it may be reset.
+  std::string reset_refusal() const;
   /// A push disturbance, now (see QuadPlant::apply_impulse). Throws on non-finite input.
   void push(const Eigen::Vector3d& delta_v_mps_world, const Eigen::Vector3d& delta_w_radps_body);
   void set_faults(const VehicleFaults& faults) { faults_ = faults; }
