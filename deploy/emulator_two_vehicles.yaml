@@ -1,50 +1,18 @@
 # The emulated graph with two PogoDrones (vehicle ids 1 and 2, 0.6 m apart): one emulator, one of each
-# service, every per-vehicle topic keyed by vehicle id. As deploy/emulator.yaml otherwise.
+# service, every per-vehicle topic keyed by vehicle id. deploy/emulator.yaml with four commands changed.
 #   pogo launch deploy/emulator_two_vehicles.yaml
 #   pogo mission --vehicle 1 &  pogo mission --vehicle 2 --at 0.6,0
-# Config paths starting with ./ are relative to this file. Format: tools/pogo/launch/include/pogo/launch/launch_file.hpp.
+# Format (include: and how its keys merge): tools/pogo/launch/include/pogo/launch/launch_file.hpp.
+include: ./emulator.yaml
 graph: emulator-two-vehicles
-grace_period_s: 3
-# The graph's identity (DDS domain and port offset) is not fixed here: `pogo launch FILE --domain N` or
-# POGO_DOMAIN=N runs a second graph beside the first ($(port P) = P + 128 N; see launch_file.hpp).
 processes:
-  # First, then the cores, then the emulator whose poses start the data flow: every subscription is
-  # matched before the first pose, so the recording holds each core's whole input history (pogo replay
-  # needs it). Every topic to $(runs)/<POGO_RUN_NAME or start time>.mcap
-  # ($(runs): $POGO_RUNS_DIR, else runs/ in the working directory)
-  # (deploy/recorder.yaml). Not required: a full disk mid-flight ends the recording, not the flight;
-  # a recorder that cannot start at all keeps the graph from starting.
-  - name: recorder
-    command: [pogo-recorder, --config, ./recorder.yaml, --out, "$(runs)"]
-    ready_line: "recording [0-9]+ topics"
   - name: emulator
     command: [pogo-emulator, --config, ./two_vehicles/emulator_params.yaml, --natnet-port, "$(port 1510)", --natnet-data-port, "$(port 1511)",
-              --set, "vehicles.crtp_base_port=$(port 19950)"]
-    required: true
-    ready_line: "NatNet server on"
-    start_after: {process: recorder, delay_s: 4}
+              --set, "crtp_base_port=$(port 19950)"]
   - name: mocap-bridge
     command: [pogo-mocap-bridge, --config, ./two_vehicles/mocap_bridge.yaml, --set, natnet.server_address=127.0.0.1,
               --set, "natnet.command_port=$(port 1510)", --set, "natnet.data_port=$(port 1511)"]
-    required: true
-    restart: on-failure
-    max_restarts: 3
-    start_after: {process: emulator}
-  - name: estimator
-    command: [pogo-estimator, --config, ./estimator.yaml]
-    required: true
-    restart: on-failure
-    max_restarts: 3
-    start_after: {process: recorder, delay_s: 1}
   - name: controller
     command: [pogo-controller, --config, ./controller.yaml, --set, "vehicles.ids=[1, 2]"]
-    required: true
-    restart: on-failure
-    max_restarts: 3
-    start_after: {process: recorder, delay_s: 1}
   - name: radio-bridge
     command: [pogo-radio-bridge, --config, ./radio_bridge.yaml, --link, "1=udp://127.0.0.1:$(port 19950)", --link, "2=udp://127.0.0.1:$(port 19951)"]
-    required: true
-    restart: on-failure
-    max_restarts: 3
-    start_after: {process: emulator}

@@ -2,17 +2,14 @@
 # deploy/emulator_params.yaml. Every key is required.
 seed: 1                                          # every random stream of the emulator derives from it
 plant_params_file: ../params/crazyflie21_pogo.yaml  # vehicle, pogo stick, noise, integrator; relative to this file
-vehicles:
-  count: 2
-  crtp_base_port: 19950   # vehicle_<i> takes CRTP datagrams (udp://) on crtp_base_port + i
-  start_on_stand: true    # held at the start pose until the rotors lift more than the weight
-  vehicle_0:
-    id: 1                 # graph vehicle id and NatNet rigid-body streaming id
+crtp_base_port: 19950       # the i-th vehicle below takes CRTP datagrams (udp://) on crtp_base_port + i
+start_on_stand: true        # held at the start pose until the rotors lift more than the weight
+vehicles:                   # one entry per vehicle, as in the mocap bridge's file
+  - vehicle_id: 1           # graph vehicle id and NatNet rigid-body streaming id
     rigid_body_name: cf1
     start_m: [0.0, 0.0, 0.1]
     start_yaw_rad: 0.0
-  vehicle_1:
-    id: 2
+  - vehicle_id: 2
     rigid_body_name: cf2
     start_m: [0.6, 0.0, 0.1]
     start_yaw_rad: 0.0

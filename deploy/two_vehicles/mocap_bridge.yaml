@@ -2,7 +2,8 @@
 source: natnet                  # natnet (OptiTrack Motive) or vrpn
 reconnect_after_s: 1.0          # re-CONNECT (or reconnect VRPN) after this long without a frame
 wait_for_subscribers:           # before streaming, so that a recording holds the estimator's whole input
-  count: 3                      # pogo/mocap/pose readers in the graph: estimator, radio bridge, recorder
+  readers: [estimator, radio-bridge, recorder]  # the pose topic's readers, by launch process name; under pogo
+                                # launch only those the graph starts are waited for (POGO_GRAPH_PROCESSES)
   timeout_s: 5.0                # then stream anyway (logged): a graph without a recorder costs this once
 natnet:
   server_address: 127.0.0.1     # Motive's address (the emulator in deploy/emulator.yaml)

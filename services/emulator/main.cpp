@@ -17,8 +17,6 @@
 #include "pogo/emulator/emulator_params.hpp"
 #include "pogo/emulator/mocap.hpp"
 #include "pogo/emulator/vehicle_sim.hpp"
-#include "pogo/msg/EmulatorControlPubSubTypes.h"
-#include "pogo/msg/EmulatorTruthPubSubTypes.h"
 #include "pogo/msg/convert.hpp"
 #include "pogo/natnet/server.hpp"
 #include "pogo/protocols/sockets.hpp"
@@ -95,7 +93,7 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
   dds::Writer<pogo::msg::EmulatorTruthPubSubType> truth(ctx.participant, dds::kTruthTopic);
   dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, dds::kEmulatorControlTopic);
   pogo::service::Replier replies(ctx.participant, ctx.name, ctx.log);
-  pogo::service::require_instances(vehicles.size(), truth.max_instances(), "vehicles.count");
+  pogo::service::require_instances(vehicles.size(), truth.max_instances(), "vehicles");
   std::vector<pollfd> fds;
   for (const auto& v : vehicles) fds.push_back(pollfd{v.crtp.fd(), POLLIN, 0});
 

@@ -1,14 +1,15 @@
 // pogo-mocap-bridge: OptiTrack NatNet (or VRPN) to pogo/mocap/pose at the mocap rate.
 // The trigger is the mocap socket itself; each frame becomes one pose per configured vehicle.
 #include <chrono>
-#include <thread>
+#include <cstdlib>
 #include <optional>
+#include <thread>
 
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/mocap_bridge/pose_mapper.hpp"
-#include "pogo/msg/MocapPosePubSubTypes.h"
+#include "pogo/mocap_bridge/readers.hpp"
 #include "pogo/natnet/client.hpp"
 #include "pogo/msg/convert.hpp"
 #include "pogo/service/service.hpp"
@@ -163,7 +164,7 @@ int run(service::ServiceContext& ctx) {
   mocap_bridge::PoseMapper mapper(mocap_bridge::load_bindings(root, "vehicles"));
   const double silence_s = root.in_range("reconnect_after_s", 0.1, 60.0);
   config::Section wait = root.section("wait_for_subscribers");
-  const auto want = static_cast<std::size_t>(wait.integer_in_range("count", 0, 64));
+  const std::size_t want = mocap_bridge::readers_in_graph(wait.words("readers"), std::getenv("POGO_GRAPH_PROCESSES"));
   const double wait_s = wait.in_range("timeout_s", 0.0, 60.0);
   wait.finish();
   Publisher out{pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, pogo::dds::kPoseTopic),

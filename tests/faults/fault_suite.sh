@@ -29,11 +29,10 @@ row() {  # SCENARIO EXPECTED OBSERVED OK(0/1)
   echo "$verdict: $1: $3"
 }
 
-# The graph as a user launches it; the recorder is left out (nothing to record here), so the mocap bridge
-# waits for its two other subscribers.
+# The graph as a user launches it; the recorder is left out (nothing to record here), and the mocap bridge
+# then waits for its two other readers only (pogo launch tells it what runs).
 launch_graph() {  # LOG [DOMAIN]
-  "$bin/pogo" launch "$deploy/emulator.yaml" --domain "${2:-$domain}" --skip recorder \
-    --set "mocap-bridge.args+=--set" --set "mocap-bridge.args+=wait_for_subscribers.count=2" --color never >"$1" 2>&1 &
+  "$bin/pogo" launch "$deploy/emulator.yaml" --domain "${2:-$domain}" --skip recorder --color never >"$1" 2>&1 &
   pids+=($!)
   graph_pid=$!
 }
@@ -160,12 +159,13 @@ sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)"
     python3 -c "import json, sys; d=json.loads('$after'); z=d['z_at_motors_off_m']; sys.exit(0 if z is None or z < 0.05 else 1)" || ok=1
   fi
   # bounce: killed high in the ascent, the vehicle may still be airborne under the radio bridge's descent when the
-  # restarted controller resumes its goal from the goal store; then it must fly on, upright at the goal, without
-  # the motors ever stopping in the air.
+  # restarted controller resumes its goal from the goal store; then it must fly on, upright, without the motors
+  # ever stopping in the air. The resumed goal is the bounce, so the echo may end anywhere in a bounce (0.19 m in
+  # one run): off the ground, below the bounce's apex, upright.
   [ "$mode" = bounce ] && [ "$off" = "-1" ] && [ "$now" -gt "$before" ] && python3 -c "
 import json, sys
 d = json.loads('$after')
-sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)" && ok=0
+sys.exit(0 if 0.0 < d['end_z_m'] < 0.6 and d['max_z_m'] < 0.8 and d['end_tilt_deg'] < 10 else 1)" && ok=0
   [ "$mode" = bounce ] && [ "$phase" = hover ] && ok=1  # not the scenario: the drop was not caught
   local observed="motors off ${off} ms after the kill"
   [ "$off" = "-1" ] && observed="motors never off"
@@ -176,7 +176,7 @@ sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)"
 kill_scenario controller "pogo-controller killed (SIGKILL) in hover" \
   "the radio bridge takes over 100 ms after the last command: level descent, motors off when the mocap shows the ground or the rebound off the spring (below 15 cm, within 2.2 s); pogo launch restarts it" 2200 landing
 kill_scenario controller "pogo-controller killed (SIGKILL) mid-bounce" \
-  "the same: the radio bridge lands it (motors off below 15 cm, within 2.2 s), unless the restarted controller resumes the goal while the vehicle is still airborne and it flies on upright at the goal; restarted" 2200 bounce
+  "the same: the radio bridge lands it (motors off below 15 cm, within 2.2 s), unless the restarted controller resumes the goal while the vehicle is still airborne and it flies on, bouncing upright; restarted" 2200 bounce
 kill_scenario estimator "pogo-estimator killed (SIGKILL) in hover" \
   "the controller's watchdog: safe level (level, sinking); motors off at the ground (below 5 cm, by 1.3 s) when the radio bridge's mocap shows it, or at the controller's predicted touchdown; restarted, and when its states come back in the air the vehicle flies on" 1300 relink
 kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) in hover" \

@@ -32,7 +32,7 @@ wait_for "controller start" 15 logged pogo-controller "started"
 # three pose readers): give discovery its usual time before the first pose.
 sleep 2
 start pogo-emulator --config "$deploy/emulator_params.yaml" --natnet-port "$natnet" --natnet-data-port $((natnet + 2)) \
-  --set vehicles.crtp_base_port="$crtp"
+  --set crtp_base_port="$crtp"
 wait_for "emulated NatNet server" 15 logged pogo-emulator "NatNet server on"
 start pogo-mocap-bridge --config "$deploy/mocap_bridge.yaml" --set natnet.command_port="$natnet"
 start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp"

@@ -18,10 +18,10 @@ start pogo-estimator --config "$deploy/estimator.yaml"
 start pogo-controller --config "$deploy/controller.yaml" --set "vehicles.ids=[1, 2]"
 sleep 2
 start pogo-emulator --config "$deploy/two_vehicles/emulator_params.yaml" --natnet-port "$natnet" \
-  --natnet-data-port $((natnet + 3)) --set vehicles.crtp_base_port="$crtp"
+  --natnet-data-port $((natnet + 3)) --set crtp_base_port="$crtp"
 sleep 0.5
 start pogo-mocap-bridge --config "$deploy/two_vehicles/mocap_bridge.yaml" --set natnet.command_port="$natnet" \
-  --set wait_for_subscribers.count=2  # the estimator and the radio bridge: no recorder here
+  --set "wait_for_subscribers.readers=[estimator, radio-bridge]"  # no recorder here
 start pogo-radio-bridge --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp" --link "2=udp://127.0.0.1:$((crtp + 1))"
 
 "$bin/pogo" mission --stall 10 --domain "$domain" --vehicle 1 --bounces 3 --hover-s 5 --timeout 90 >"$work/mission1.out" 2>"$work/mission1.log" &

@@ -1,6 +1,6 @@
 // pogo launch FILE.yaml: start the process graph a launch file describes and supervise it.
 // The file format is documented in launch/include/pogo/launch/launch_file.hpp, the supervisor's
-// behaviour (output, restarts, stopping, exit codes) in launch/include/pogo/launch/supervisor.hpp.
+// behaviour (output, restarts, stopping, exit codes) in launch/include/pogo/launch/process_supervisor.hpp.
 #include <unistd.h>
 
 #include <cstdlib>
@@ -14,7 +14,7 @@
 #include "pogo/config/install_paths.hpp"
 #include "pogo/dds/participant.hpp"
 #include "pogo/launch/launch_file.hpp"
-#include "pogo/launch/supervisor.hpp"
+#include "pogo/launch/process_supervisor.hpp"
 
 namespace pogo::cli {
 namespace {

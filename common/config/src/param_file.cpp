@@ -129,6 +129,8 @@ std::string Section::choice(std::string_view key, const std::vector<std::string>
   fail(key, "must be one of " + list + ", got '" + v + "'");
 }
 
+bool Section::boolean(std::string_view key) { return choice(key, {"true", "false"}) == "true"; }
+
 Section Section::section(std::string_view key) {
   const YAML::Node n = require(key);
   if (!n.IsMap()) fail(key, "must be a mapping of keys to values");
@@ -148,13 +150,39 @@ std::vector<Section> Section::sections(std::string_view key) {
 }
 
 std::vector<std::string> Section::words(std::string_view key) {
+  return word_list(key, true, "must be a list of words ([] for none)");
+}
+
+std::vector<std::string> Section::nonempty_words(std::string_view key, std::string_view what) {
+  return word_list(key, false, what);
+}
+
+std::vector<std::string> Section::word_list(std::string_view key, bool allow_empty, std::string_view what) {
   const YAML::Node n = require(key);
-  if (!n.IsSequence()) fail(key, "must be a list of words ([] for none)");
+  if (!n.IsSequence() || (!allow_empty && n.size() == 0)) fail(key, what);
   std::vector<std::string> out;
   for (const auto& item : n) {
-    if (!item.IsScalar() || item.Scalar().empty()) fail(key, "must be a list of words ([] for none)");
+    if (!item.IsScalar() || item.Scalar().empty()) fail(key, what);
     out.push_back(item.Scalar());
   }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> Section::scalar_map(std::string_view key) {
+  const YAML::Node n = require(key);
+  if (!n.IsMap()) fail(key, "must be a mapping of names to values");
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& kv : n) {
+    const std::string name = kv.first.Scalar();
+    if (!kv.second.IsScalar()) throw ParamError(file_ + ": key '" + full(key) + "." + name + "': must be a single value");
+    out.emplace_back(name, kv.second.Scalar());
+  }
+  return out;
+}
+
+Section Section::renamed(std::string prefix) const {
+  Section out = *this;
+  out.prefix_ = std::move(prefix);
   return out;
 }
 

@@ -62,10 +62,10 @@ if [ "$recorder" = 1 ]; then  # first, as in deploy/emulator.yaml: every topic t
   sleep 1
 fi
 start emulator "$bin/pogo-emulator" "${dds[@]}" --config "$deploy/emulator_params.yaml" --natnet-port "$natnet" \
-  --natnet-data-port $((natnet + 2)) --set vehicles.crtp_base_port="$crtp" --set mocap.rate_hz="$rate_hz"
+  --natnet-data-port $((natnet + 2)) --set crtp_base_port="$crtp" --set mocap.rate_hz="$rate_hz"
 sleep 0.5
 start mocap-bridge "$bin/pogo-mocap-bridge" "${dds[@]}" --config "$deploy/mocap_bridge.yaml" --set natnet.command_port="$natnet" \
-  --set wait_for_subscribers.count=$((2 + recorder))  # estimator, radio bridge (, recorder)
+  --set "wait_for_subscribers.readers=[estimator, radio-bridge$([ "$recorder" = 1 ] && echo ', recorder')]"
 start estimator "$bin/pogo-estimator" "${dds[@]}" --config "$deploy/estimator.yaml"
 start controller "$bin/pogo-controller" "${dds[@]}" --config "$deploy/controller.yaml"
 start radio-bridge "$bin/pogo-radio-bridge" "${dds[@]}" --config "$deploy/radio_bridge.yaml" --link "1=udp://127.0.0.1:$crtp" \

@@ -18,40 +18,16 @@ constexpr std::uint64_t kMocapStream = 0;
 constexpr std::uint64_t kFirstVehicleStream = 1;
 constexpr std::size_t kMaxNameChars = 255;  // NatNet's limit
 
-// Section reads numbers and words from fixed lists; names and paths are free text. They are read
-// from the same YAML mapping and then claimed through choice(), so that finish() still reports
-// unknown keys and a missing or non-scalar key gets Section's own error.
-std::string text(Section& s, const YAML::Node& map, const std::string& key) {
-  const YAML::Node n = map[key];
-  if (!n.IsDefined() || !n.IsScalar()) return s.choice(key, {});
-  return s.choice(key, {n.Scalar()});
-}
-
-VehicleSlot read_vehicle(Section s, const YAML::Node& raw) {
+VehicleSlot read_vehicle(Section s) {
   VehicleSlot v;
-  v.id = static_cast<VehicleId>(s.integer_in_range("id", 1, std::numeric_limits<VehicleId>::max()));
-  v.rigid_body_name = text(s, raw, "rigid_body_name");
-  if (v.rigid_body_name.empty() || v.rigid_body_name.size() > kMaxNameChars) {
-    s.fail("rigid_body_name", "must be 1 to 255 characters");
-  }
+  v.id = static_cast<VehicleId>(s.integer_in_range("vehicle_id", 1, std::numeric_limits<VehicleId>::max()));
+  v.rigid_body_name = s.word("rigid_body_name");
+  if (v.rigid_body_name.size() > kMaxNameChars) s.fail("rigid_body_name", "must be 1 to 255 characters");
   v.start_m = s.vec3("start_m");
   if (v.start_m.z() <= 0.0) s.fail("start_m", "must be above the ground (z > 0)");
   v.start_yaw_rad = s.in_range("start_yaw_rad", -M_PI, M_PI);
   s.finish();
   return v;
-}
-
-void read_vehicles(Section s, const YAML::Node& raw, EmulatorParams& out) {
-  const int count = s.integer_in_range("count", 1, static_cast<int>(kMaxVehicles));
-  out.crtp_base_port = static_cast<std::uint16_t>(s.integer_in_range("crtp_base_port", 1024, 65535 - count + 1));
-  out.start_on_stand = s.choice("start_on_stand", {"true", "false"}) == "true";
-  for (int i = 0; i < count; ++i) {
-    const std::string key = "vehicle_" + std::to_string(i);
-    VehicleSlot v = read_vehicle(s.section(key), raw[key]);
-    v.crtp_port = static_cast<std::uint16_t>(out.crtp_base_port + i);
-    out.vehicles.push_back(std::move(v));
-  }
-  s.finish();
 }
 
 MocapParams read_mocap(Section s) {
@@ -85,8 +61,8 @@ void EmulatorParams::validate() const {
   std::set<std::string> names;
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     const VehicleSlot& v = vehicles[i];
-    const std::string who = "vehicles.vehicle_" + std::to_string(i);
-    if (!ids.insert(v.id).second) throw std::invalid_argument(who + ".id: " + std::to_string(v.id) + " is used twice");
+    const std::string who = "vehicles[" + std::to_string(i) + "]";
+    if (!ids.insert(v.id).second) throw std::invalid_argument(who + ".vehicle_id: " + std::to_string(v.id) + " is used twice");
     if (!names.insert(v.rigid_body_name).second) {
       throw std::invalid_argument(who + ".rigid_body_name: '" + v.rigid_body_name + "' is used twice");
     }
@@ -102,9 +78,18 @@ EmulatorParams read_emulator_params(const YAML::Node& root, const std::string& f
   Section s(root, file_name, "");
   EmulatorParams out;
   out.seed = static_cast<std::uint64_t>(s.integer_in_range("seed", 0, std::numeric_limits<int>::max()));
-  const std::filesystem::path plant = text(s, root, "plant_params_file");
+  const std::filesystem::path plant = s.word("plant_params_file");
   out.plant_params_file = plant.is_absolute() ? plant : base_dir / plant;
-  read_vehicles(s.section("vehicles"), root["vehicles"], out);
+  const std::vector<Section> list = s.sections("vehicles");
+  if (list.size() > kMaxVehicles) s.fail("vehicles", "at most " + std::to_string(kMaxVehicles) + " vehicles");
+  out.crtp_base_port = static_cast<std::uint16_t>(
+      s.integer_in_range("crtp_base_port", 1024, 65535 - static_cast<int>(list.size()) + 1));
+  out.start_on_stand = s.boolean("start_on_stand");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    VehicleSlot v = read_vehicle(list[i]);
+    v.crtp_port = static_cast<std::uint16_t>(out.crtp_base_port + i);
+    out.vehicles.push_back(std::move(v));
+  }
   out.mocap = read_mocap(s.section("mocap"));
   out.mocap.seed = derive_seed(out.seed, kMocapStream);
   out.attitude = read_attitude(s.section("attitude_controller"));
@@ -118,15 +103,8 @@ EmulatorParams read_emulator_params(const YAML::Node& root, const std::string& f
 }
 
 EmulatorParams load_emulator_params(const std::filesystem::path& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw ParamError(file.string() + ": cannot open the parameter file");
-  } catch (const YAML::Exception& e) {
-    throw ParamError(file.string() + ": not valid YAML: " + e.what());
-  }
-  return read_emulator_params(root, file.string(), file.parent_path());
+  const config::ParamFile f = config::ParamFile::load(file);
+  return read_emulator_params(f.node(), f.name(), file.parent_path());
 }
 
 PlantSetup load_plant(const EmulatorParams& params) {

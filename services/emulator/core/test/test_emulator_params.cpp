@@ -11,12 +11,11 @@ namespace {
 const char* const kGood = R"(
 seed: 7
 plant_params_file: params/crazyflie21_pogo.yaml
+crtp_base_port: 20000
+start_on_stand: false
 vehicles:
-  count: 2
-  crtp_base_port: 20000
-  start_on_stand: false
-  vehicle_0: {id: 1, rigid_body_name: cf1, start_m: [0.0, 0.0, 0.1], start_yaw_rad: 0.0}
-  vehicle_1: {id: 5, rigid_body_name: "pogo two", start_m: [1.0, 0.0, 0.1], start_yaw_rad: 1.5}
+  - {vehicle_id: 1, rigid_body_name: cf1, start_m: [0.0, 0.0, 0.1], start_yaw_rad: 0.0}
+  - {vehicle_id: 5, rigid_body_name: "pogo two", start_m: [1.0, 0.0, 0.1], start_yaw_rad: 1.5}
 mocap: {rate_hz: 120, latency_s: 0.01, position_noise_m: 0.001, drop_probability: 0.1, up_axis: y, clock_hz: 10000000}
 attitude_controller:
   k_rot_nmprad: [0.007, 0.007, 0.008]
@@ -91,12 +90,13 @@ TEST(EmulatorParams, MistakesNameTheFileAndTheKey) {
   expect_error(good + "extra: 1\n", "key 'extra': unknown key");
   expect_error(replaced(good, "up_axis: y", "up_axis: x"), "mocap.up_axis");
   expect_error(replaced(good, "rate_hz: 120", "rate_hz: 0"), "mocap.rate_hz");
-  expect_error(replaced(good, "count: 2", "count: 3"), "vehicles.vehicle_2': missing");
-  expect_error(replaced(good, "count: 2", "count: 1"), "vehicles.vehicle_1': unknown key");
-  expect_error(replaced(good, "id: 5", "id: 1"), "is used twice");
-  expect_error(replaced(good, "rigid_body_name: cf1", "rigid_body_name: [a, b]"), "vehicle_0.rigid_body_name': must be a word");
-  expect_error(replaced(good, "rigid_body_name: cf1, ", ""), "vehicle_0.rigid_body_name': missing");
-  expect_error(replaced(good, "start_m: [0.0, 0.0, 0.1]", "start_m: [0.0, 0.0, -0.1]"), "vehicle_0.start_m");
+  expect_error(replaced(good, "vehicle_id: 5", "id: 5"), "vehicles[1].vehicle_id': missing");
+  expect_error(replaced(good, "vehicle_id: 5", "vehicle_id: 5, extra: 1"), "vehicles[1].extra': unknown key");
+  expect_error(replaced(good, "vehicle_id: 5", "vehicle_id: 1"), "vehicles[1].vehicle_id: 1 is used twice");
+  expect_error(replaced(good, "rigid_body_name: cf1", "rigid_body_name: [a, b]"), "vehicles[0].rigid_body_name': must be a word");
+  expect_error(replaced(good, "rigid_body_name: cf1, ", ""), "vehicles[0].rigid_body_name': missing");
+  expect_error(replaced(good, "start_m: [0.0, 0.0, 0.1]", "start_m: [0.0, 0.0, -0.1]"), "vehicles[0].start_m");
+  expect_error(replaced(good, "vehicles:\n", "vehicles: []\nunused:\n"), "key 'vehicles': must be a non-empty list");
   expect_error(replaced(good, "crtp_base_port: 20000", "crtp_base_port: 65535"), "crtp_base_port");
   expect_error(replaced(good, "gyro_noise_radps: 0.01", "gyro_noise_radps: .nan"), "gyro_noise_radps");
   expect_error(replaced(good, "k_rot_nmprad: [0.007, 0.007, 0.008]", "k_rot_nmprad: [0.007, 0.0, 0.008]"),

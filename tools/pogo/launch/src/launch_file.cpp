@@ -18,136 +18,43 @@ namespace {
 using config::ParamError;
 using config::Section;
 
-// The Section API reads numbers, words and sub-mappings; launch files also hold strings, lists of
-// strings and optional keys. Reader keeps a Section for those reads and for every error message (so
-// the wording and the "FILE: key 'a.b': ..." form are the parameter files'), and tracks the keys it
-// has consumed itself so that finish() can reject unknown keys whichever way a key was read.
-class Reader {
- public:
-  Reader(const YAML::Node& node, std::string file, std::string prefix)
-      : node_(node), section_(node, file, prefix), file_(std::move(file)), prefix_(std::move(prefix)) {}
+constexpr int kMaxRestarts = 1'000'000;
 
-  bool has(std::string_view key) const {
-    const YAML::Node n = node_[std::string(key)];
-    return n.IsDefined() && !n.IsNull();
+/// An env mapping: names that are valid environment variable names, each to one value.
+std::vector<std::pair<std::string, std::string>> env_map(Section& s, std::string_view key) {
+  static const std::regex kName("[A-Za-z_][A-Za-z0-9_]*");
+  auto out = s.scalar_map(key);
+  for (const auto& kv : out) {
+    if (!std::regex_match(kv.first, kName)) s.fail(std::string(key) + "." + kv.first, "not a valid environment variable name");
   }
-
-  [[noreturn]] void fail(std::string_view key, std::string_view what) const { section_.fail(key, what); }
-
-  std::string string(std::string_view key) {
-    const YAML::Node n = require(key);
-    if (!n.IsScalar()) fail(key, "must be a string");
-    if (n.Scalar().empty()) fail(key, "must not be empty");
-    return n.Scalar();
-  }
-
-  std::vector<std::string> strings(std::string_view key, std::string_view what) {
-    const YAML::Node n = require(key);
-    if (!n.IsSequence() || n.size() == 0) fail(key, what);
-    std::vector<std::string> out;
-    for (const auto& item : n) {
-      if (!item.IsScalar() || item.Scalar().empty()) fail(key, what);
-      out.push_back(item.Scalar());
-    }
-    return out;
-  }
-
-  std::vector<std::pair<std::string, std::string>> string_map(std::string_view key) {
-    const YAML::Node n = require(key);
-    if (!n.IsMap()) fail(key, "must be a mapping of names to values");
-    static const std::regex kName("[A-Za-z_][A-Za-z0-9_]*");
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const auto& kv : n) {
-      const std::string name = kv.first.Scalar();
-      const std::string sub = std::string(key) + "." + name;
-      if (!std::regex_match(name, kName)) fail(sub, "not a valid environment variable name");
-      if (!kv.second.IsScalar()) fail(sub, "must be a single value");
-      out.emplace_back(name, kv.second.Scalar());
-    }
-    return out;
-  }
-
-  bool boolean(std::string_view key) {
-    mark(key);
-    return section_.choice(key, {"true", "false"}) == "true";
-  }
-  std::string choice(std::string_view key, const std::vector<std::string>& allowed) {
-    mark(key);
-    return section_.choice(key, allowed);
-  }
-  double nonneg(std::string_view key) {
-    mark(key);
-    return section_.nonneg(key);
-  }
-  int integer_in_range(std::string_view key, int lo, int hi) {
-    mark(key);
-    return section_.integer_in_range(key, lo, hi);
-  }
-  int count(std::string_view key) {
-    const double v = nonneg(key);
-    if (v != std::floor(v) || v > 1e6) fail(key, "must be a whole number up to 1000000");
-    return static_cast<int>(v);
-  }
-  Reader sub(std::string_view key) {
-    mark(key);
-    section_.section(key);  // validates that it is a mapping
-    return Reader(node_[std::string(key)], file_, full(key));
-  }
-  YAML::Node raw(std::string_view key) { return require(key); }
-
-  void finish() const {
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.Scalar();
-      if (!read_.count(k)) fail(k, "unknown key");
-    }
-  }
-
-  std::string full(std::string_view key) const {
-    return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
-  }
-
- private:
-  void mark(std::string_view key) { read_.insert(std::string(key)); }
-  YAML::Node require(std::string_view key) {
-    if (!has(key)) fail(key, "missing");
-    mark(key);
-    return node_[std::string(key)];
-  }
-
-  YAML::Node node_;
-  Section section_;
-  std::string file_;
-  std::string prefix_;
-  std::set<std::string> read_;
-};
+  return out;
+}
 
 std::string resolve_dot_path(const std::string& s, const std::filesystem::path& dir) {
   if (s.rfind("./", 0) != 0) return s;
   return (dir / s.substr(2)).lexically_normal().string();
 }
 
-ProcessSpec parse_process(const YAML::Node& node, std::size_t index, const std::string& file,
-                          const std::filesystem::path& dir,
+// `item` is the list item processes[index]; once its name is known, errors name it by that.
+ProcessSpec parse_process(const Section& item, const std::filesystem::path& dir,
                           const std::vector<std::pair<std::string, std::string>>& graph_env) {
-  const std::string indexed = "processes[" + std::to_string(index) + "]";
   ProcessSpec p;
   {
-    Reader first(node, file, indexed);
-    p.name = first.string("name");
+    Section first = item;
+    p.name = first.word("name");
     static const std::regex kName("[A-Za-z0-9_][A-Za-z0-9_.-]*");
     if (!std::regex_match(p.name, kName)) {
       first.fail("name", "must be letters, digits, '_', '.' or '-', got '" + p.name + "'");
     }
     if (p.name == "launch") first.fail("name", "'launch' is reserved for the launcher's own messages");
   }
-  Reader r(node, file, "processes[" + p.name + "]");
-  r.string("name");
-  p.command = r.strings("command", "must be a non-empty list of strings: the executable, then its arguments");
+  Section r = item.renamed("processes[" + p.name + "]");
+  p.command = r.nonempty_words("command", "must be a non-empty list of strings: the executable, then its arguments");
   for (auto& c : p.command) c = resolve_dot_path(c, dir);
   if (r.has("enabled")) p.enabled = r.boolean("enabled");
   p.env = graph_env;
   if (r.has("env")) {
-    for (auto& [k, v] : r.string_map("env")) {
+    for (auto& [k, v] : env_map(r, "env")) {
       const auto same = std::find_if(p.env.begin(), p.env.end(), [&](const auto& e) { return e.first == k; });
       if (same != p.env.end()) {
         same->second = v;
@@ -166,18 +73,18 @@ ProcessSpec parse_process(const YAML::Node& node, std::size_t index, const std::
       r.fail(key, "has no effect with restart: never (set restart: on-failure or always)");
     }
   }
-  if (r.has("max_restarts")) p.max_restarts = r.count("max_restarts");
+  if (r.has("max_restarts")) p.max_restarts = r.integer_in_range("max_restarts", 0, kMaxRestarts);
   if (r.has("restart_delay_s")) p.restart_delay_s = r.nonneg("restart_delay_s");
   if (r.has("start_after")) {
-    Reader s = r.sub("start_after");
+    Section s = r.section("start_after");
     StartAfter sa;
-    sa.process = s.string("process");
+    sa.process = s.word("process");
     if (s.has("delay_s")) sa.delay_s = s.nonneg("delay_s");
     s.finish();
     p.start_after = sa;
   }
   if (r.has("ready_line")) {
-    p.ready_line = r.string("ready_line");
+    p.ready_line = r.word("ready_line");
     try {
       std::regex check(*p.ready_line);
     } catch (const std::regex_error& e) {
@@ -245,16 +152,15 @@ LaunchFile parse_root(const YAML::Node& node, const std::string& name, const std
   out.file = name;
   out.dir = std::filesystem::absolute(dir).lexically_normal();
   if (!node.IsMap()) throw ParamError(name + ": the file must be a mapping of keys to values");
-  Reader root(node, name, "");
-  out.graph = root.string("graph");
+  Section root(node, name, "");
+  out.graph = root.word("graph");
   if (root.has("grace_period_s")) out.grace_period_s = root.nonneg("grace_period_s");
   if (root.has("domain")) out.domain = root.integer_in_range("domain", 0, kMaxDomain);
   std::vector<std::pair<std::string, std::string>> env;
-  if (root.has("env")) env = root.string_map("env");
-  const YAML::Node list = root.raw("processes");
-  if (!list.IsSequence() || list.size() == 0) root.fail("processes", "must be a non-empty list of processes");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    ProcessSpec p = parse_process(list[i], i, name, out.dir, env);
+  if (root.has("env")) env = env_map(root, "env");
+  const std::vector<Section> items = root.sections("processes");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    ProcessSpec p = parse_process(items[i], out.dir, env);
     if (out.find(p.name)) {
       throw ParamError(name + ": key 'processes[" + std::to_string(i) + "].name': '" + p.name +
                        "' is already the name of another process");
@@ -284,6 +190,104 @@ LaunchFile parse_root(const YAML::Node& node, const std::string& name, const std
 
 }  // namespace
 
+namespace {
+
+constexpr int kMaxIncludeDepth = 8;
+
+YAML::Node load_yaml(const std::filesystem::path& path) {
+  try {
+    return YAML::LoadFile(path.string());
+  } catch (const YAML::BadFile&) {
+    throw ParamError(path.string() + ": cannot open the launch file");
+  } catch (const YAML::Exception& e) {
+    throw ParamError(path.string() + ": not valid YAML: " + e.what());
+  }
+}
+
+std::filesystem::path folder_of(const std::filesystem::path& path) {
+  return path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+}
+
+/// "./" command elements of an included file resolved against its own folder, before the including file's
+/// keys (resolved against theirs) go over them.
+void resolve_commands(YAML::Node& processes, const std::filesystem::path& dir) {
+  for (YAML::Node p : processes) {
+    YAML::Node command = p["command"];
+    for (std::size_t i = 0; i < command.size(); ++i) {
+      command[i] = resolve_dot_path(command[i].Scalar(), std::filesystem::absolute(dir));
+    }
+  }
+}
+
+std::string name_of(const YAML::Node& process) {
+  const YAML::Node n = process.IsMap() ? process["name"] : YAML::Node();
+  return n.IsDefined() && n.IsScalar() ? n.Scalar() : std::string();
+}
+
+/// `over`'s keys (a launch file with include:) over `base` (the included graph, already valid on its own). Keys
+/// `over` does not know are an error here; the values are checked when the merged graph is parsed.
+YAML::Node merged(YAML::Node base, const YAML::Node& over, const std::string& name, const std::string& included) {
+  Section keys(over, name, "");
+  (void)keys.word("include");
+  if (keys.has("graph")) base["graph"] = keys.word("graph");
+  if (keys.has("grace_period_s")) base["grace_period_s"] = keys.nonneg("grace_period_s");
+  if (keys.has("domain")) base["domain"] = keys.integer_in_range("domain", 0, kMaxDomain);
+  if (keys.has("env")) {
+    if (!base["env"]) base["env"] = YAML::Node(YAML::NodeType::Map);
+    for (const auto& [k, v] : keys.scalar_map("env")) base["env"][k] = v;
+  }
+  YAML::Node processes = base["processes"];
+  if (keys.has("remove")) {
+    for (const std::string& gone : keys.nonempty_words("remove", "must be a non-empty list of process names")) {
+      YAML::Node kept(YAML::NodeType::Sequence);
+      bool found = false;
+      for (const YAML::Node& p : processes) {
+        if (name_of(p) == gone) {
+          found = true;
+        } else {
+          kept.push_back(p);
+        }
+      }
+      if (!found) keys.fail("remove", "no process named '" + gone + "' in " + included);
+      processes = kept;
+    }
+  }
+  if (keys.has("processes")) {
+    const std::vector<Section> entries = keys.sections("processes");
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      Section entry = entries[i];
+      const std::string who = entry.word("name");
+      const YAML::Node given = over["processes"][i];
+      bool replaced = false;
+      for (YAML::Node p : processes) {  // handles: assignments change the list's own entries
+        if (name_of(p) != who) continue;
+        for (const auto& kv : given) p[kv.first.Scalar()] = YAML::Clone(kv.second);
+        replaced = true;
+      }
+      if (!replaced) processes.push_back(YAML::Clone(given));
+    }
+  }
+  keys.finish();
+  base["processes"] = processes;
+  return base;
+}
+
+/// A launch description (file `name`, "./" paths against `dir`) with its include resolved, recursively.
+YAML::Node resolved(YAML::Node node, const std::string& name, const std::filesystem::path& dir, int depth) {
+  if (!node.IsMap() || !node["include"]) return node;
+  Section top(node, name, "");
+  const std::filesystem::path included = dir / top.word("include");
+  if (depth >= kMaxIncludeDepth) top.fail("include", "more than 8 nested includes (does a file include itself?)");
+  const std::filesystem::path included_dir = folder_of(included);
+  YAML::Node base = YAML::Clone(resolved(load_yaml(included), included.string(), included_dir, depth + 1));
+  (void)parse_root(base, included.string(), included_dir);  // valid on its own, its errors naming it
+  YAML::Node processes = base["processes"];
+  resolve_commands(processes, included_dir);
+  return merged(base, node, name, included.string());
+}
+
+}  // namespace
+
 LaunchFile parse_launch_file(std::string_view yaml, const std::string& name, const std::filesystem::path& dir) {
   YAML::Node node;
   try {
@@ -291,20 +295,11 @@ LaunchFile parse_launch_file(std::string_view yaml, const std::string& name, con
   } catch (const YAML::Exception& e) {
     throw ParamError(name + ": not valid YAML: " + e.what());
   }
-  return parse_root(node, name, dir);
+  return parse_root(resolved(node, name, dir, 0), name, dir);
 }
 
 LaunchFile load_launch_file(const std::filesystem::path& path) {
-  YAML::Node node;
-  try {
-    node = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw ParamError(path.string() + ": cannot open the launch file");
-  } catch (const YAML::Exception& e) {
-    throw ParamError(path.string() + ": not valid YAML: " + e.what());
-  }
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  return parse_root(node, path.string(), dir);
+  return parse_root(resolved(load_yaml(path), path.string(), folder_of(path), 0), path.string(), folder_of(path));
 }
 
 void apply_set(LaunchFile& file, std::string_view assignment) {
@@ -375,6 +370,11 @@ Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
     g.processes.push_back(std::move(q));
   }
   if (g.processes.empty()) throw std::invalid_argument(file.file + ": no process left to start");
+  // What runs, for processes whose work depends on who else is in the graph (the mocap bridge waits for its
+  // readers): the names, space-separated.
+  std::string running;
+  for (const auto& p : g.processes) running += (running.empty() ? "" : " ") + p.name;
+  for (auto& p : g.processes) p.env.emplace_back(std::string(kGraphProcessesVariable), running);
   return g;
 }
 

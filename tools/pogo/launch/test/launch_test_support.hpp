@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "pogo/launch/launch_file.hpp"
-#include "pogo/launch/supervisor.hpp"
+#include "pogo/launch/process_supervisor.hpp"
 #include "pogo/test_support/child_process.hpp"
 #include "pogo/test_support/temp_dir.hpp"
 

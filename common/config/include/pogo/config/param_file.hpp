@@ -39,6 +39,8 @@ class Section {
   Eigen::Vector3d vec3_positive(std::string_view key);
   Eigen::Vector3d vec3_nonneg(std::string_view key);
   std::string choice(std::string_view key, const std::vector<std::string>& allowed);
+  /// true or false.
+  bool boolean(std::string_view key);
   Section section(std::string_view key);
   /// A non-empty list of mappings, each read as its own Section named key[i].
   std::vector<Section> sections(std::string_view key);
@@ -48,6 +50,13 @@ class Section {
   std::optional<std::string> optional_word(std::string_view key);
   /// A required list of non-empty strings; it may be empty ([]).
   std::vector<std::string> words(std::string_view key);
+  /// A required non-empty list of non-empty strings; `what` is the error for anything else.
+  std::vector<std::string> nonempty_words(std::string_view key, std::string_view what);
+  /// A mapping of names to single values (strings as written), in the file's order.
+  std::vector<std::pair<std::string, std::string>> scalar_map(std::string_view key);
+  /// The same section under another name in error messages (a list item known by its name, not its index); it
+  /// shares the record of keys read.
+  Section renamed(std::string prefix) const;
   bool has(std::string_view key) const;
 
   /// Throws ParamError naming the first key of this section that nobody read.
@@ -57,6 +66,7 @@ class Section {
 
  private:
   YAML::Node require(std::string_view key);
+  std::vector<std::string> word_list(std::string_view key, bool allow_empty, std::string_view what);
   double scalar(std::string_view key, const YAML::Node& n);
   std::string full(std::string_view key) const;
 

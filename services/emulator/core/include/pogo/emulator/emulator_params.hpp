@@ -3,9 +3,9 @@
 // file, the emulated mocap and the onboard attitude controller. Every key is required; an unknown,
 // missing or out-of-range key is a pogo::config::ParamError naming the file and the key.
 //
-// Vehicle i is read from vehicles.vehicle_<i> for i < vehicles.count and takes CRTP datagrams on
-// UDP port vehicles.crtp_base_port + i. Its id is both its graph vehicle id and its NatNet
-// rigid-body streaming id. plant_params_file is relative to the folder of the emulator file.
+// vehicles is a list, as in the mocap bridge's file; its i-th entry takes CRTP datagrams on UDP port
+// crtp_base_port + i. Its vehicle_id is both its graph vehicle id and its NatNet rigid-body streaming
+// id. plant_params_file is relative to the folder of the emulator file.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -6,7 +6,17 @@
 //   demo.yaml: key 'processes[talker].restart': must be one of never, on-failure, always, got 'often'
 // (a process is named processes[NAME] once its name is read, processes[INDEX] before, from 0).
 //
-//   graph: NAME                  required. Name of the graph, shown in the [launch] messages.
+//   include: FILE                optional. Another launch file (relative to this one's folder) that this one
+//                                builds on, so that related graphs share one description: the included
+//                                file must be valid on its own (its errors name it); this file's keys then go
+//                                over it. graph, grace_period_s and domain replace the included ones; env is
+//                                merged (this file's values win); a processes entry with the name of an
+//                                included process replaces only the keys it gives (start_after whole), an
+//                                entry with a new name is added at the end; "./" paths resolve against the
+//                                folder of the file they are written in. Includes nest, at most 8 deep.
+//   remove: [NAME, ...]          optional, only with include: included processes left out of this graph.
+//   graph: NAME                  required (or from the include). Name of the graph, shown in the [launch]
+//                                messages.
 //   grace_period_s: 5            optional, >= 0, default 5. On stop every child's process group gets
 //                                SIGINT, SIGTERM after half of it, SIGKILL when it has passed.
 //                                `pogo launch --grace S` overrides it.
@@ -18,6 +28,8 @@
 //                                graphs run side by side on one host with one option. $(runs) becomes
 //                                the folder for recordings: $POGO_RUNS_DIR, else runs/ in the launcher's
 //                                working directory. An unknown $(...) is an error naming the element.
+//                                Every started process also gets POGO_GRAPH_PROCESSES, the names of the
+//                                processes the graph starts (after --only and --skip), space-separated.
 //   env: {KEY: VALUE, ...}       optional. Added to the environment of every process (over the
 //                                launcher's own). Values are taken as written (7400 -> "7400").
 //   processes:                   required, a non-empty list; started in file order, subject to
@@ -132,8 +144,11 @@ struct Graph {
   std::vector<std::string> not_started;  ///< disabled or deselected, for the log
 };
 
+/// Set in every started process's environment: the names of the processes the graph starts, space-separated.
+inline constexpr std::string_view kGraphProcessesVariable = "POGO_GRAPH_PROCESSES";
+
 /// Chooses the enabled processes (all, or those in `only`, minus those in `skip`) and resolves their
-/// executables (see resolve_executable). Throws std::invalid_argument for names that do not exist,
+/// executables (see resolve_executable), and gives each kGraphProcessesVariable. Throws std::invalid_argument for names that do not exist,
 /// name a disabled process or leave nothing to start, ParamError for an executable that is not found.
 Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
                    const std::vector<std::string>& skip, const std::filesystem::path& first_dir);

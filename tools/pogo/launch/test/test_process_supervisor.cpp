@@ -25,7 +25,7 @@ RunOptions for_seconds(double s) {
   return o;
 }
 
-TEST(Supervisor, PrefixesEveryLineAlignedAndNeverMixesPartialLines) {
+TEST(ProcessSupervisor, PrefixesEveryLineAlignedAndNeverMixesPartialLines) {
   const std::string as(200, 'a');
   const std::string bs(300, 'b');
   const Graph g = graph_of(R"(
@@ -65,7 +65,7 @@ processes:
   EXPECT_NE(c.err.find("[launch] every process has ended"), std::string::npos);
 }
 
-TEST(Supervisor, ColoursThePrefixesWhenAsked) {
+TEST(ProcessSupervisor, ColoursThePrefixesWhenAsked) {
   const Graph g = graph_of("graph: g\nprocesses: [{name: a, command: [/bin/sh, -c, 'echo hi']}]");
   RunOptions o;
   o.color_out = true;
@@ -74,7 +74,7 @@ TEST(Supervisor, ColoursThePrefixesWhenAsked) {
   EXPECT_EQ(c.err.find('\033'), std::string::npos);
 }
 
-TEST(Supervisor, RestartsOnFailureUpToMaxRestartsWithTheDelay) {
+TEST(ProcessSupervisor, RestartsOnFailureUpToMaxRestartsWithTheDelay) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -94,7 +94,7 @@ processes:
   EXPECT_LT(c.seconds, 2.0);
 }
 
-TEST(Supervisor, OnFailureStopsRestartingOnceTheProcessSucceeds) {
+TEST(ProcessSupervisor, OnFailureStopsRestartingOnceTheProcessSucceeds) {
   TempDir d;
   const Graph g = graph_of(R"(
 graph: g
@@ -117,7 +117,7 @@ processes:
   EXPECT_NE(c.err.find("required process 'w' exited (exit code 0, after 2 restarts)"), std::string::npos) << c.err;
 }
 
-TEST(Supervisor, RestartAlwaysRestartsAfterSuccessToo) {
+TEST(ProcessSupervisor, RestartAlwaysRestartsAfterSuccessToo) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -128,7 +128,7 @@ processes:
   EXPECT_EQ(count_of(c.out, "tick"), 3);
 }
 
-TEST(Supervisor, ACrashLoopBacksOff) {
+TEST(ProcessSupervisor, ACrashLoopBacksOff) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -143,7 +143,7 @@ processes:
   EXPECT_NE(c.err.find("(backing off: it ended within 1 s of starting 4 times in a row)"), std::string::npos) << c.err;
 }
 
-TEST(Supervisor, AStoppedProcessIsKilledAndItsPolicyApplies) {
+TEST(ProcessSupervisor, AStoppedProcessIsKilledAndItsPolicyApplies) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -156,7 +156,7 @@ processes:
   EXPECT_LT(c.seconds, 6.0);
 }
 
-TEST(Supervisor, ARequiredProcessThatFailsStopsTheGraphAndNamesIt) {
+TEST(ProcessSupervisor, ARequiredProcessThatFailsStopsTheGraphAndNamesIt) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -174,14 +174,14 @@ processes:
   for (pid_t pid : pids_in(c.out)) EXPECT_FALSE(alive(pid)) << pid;
 }
 
-TEST(Supervisor, ARequiredProcessKilledByASignalIsAFailure) {
+TEST(ProcessSupervisor, ARequiredProcessKilledByASignalIsAFailure) {
   const Graph g = graph_of("graph: g\nprocesses: [{name: k, command: [/bin/sh, -c, 'kill -9 $$'], required: true}]");
   const Captured c = run_captured(g);
   EXPECT_EQ(c.result.exit_code, 1);
   EXPECT_EQ(c.result.error, "required process 'k' failed (killed by SIGKILL)");
 }
 
-TEST(Supervisor, ARequiredProcessThatExitsZeroEndsTheGraphCleanly) {
+TEST(ProcessSupervisor, ARequiredProcessThatExitsZeroEndsTheGraphCleanly) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -196,7 +196,7 @@ processes:
   for (pid_t pid : pids_in(c.out)) EXPECT_FALSE(alive(pid)) << pid;
 }
 
-TEST(Supervisor, AFailedExecIsReportedAsAFailure) {
+TEST(ProcessSupervisor, AFailedExecIsReportedAsAFailure) {
   TempDir d;
   test::write_text(d.file("notexec"), "x");
   const Graph g = graph_of("graph: g\nprocesses: [{name: x, command: [" + d.file("notexec") + "], required: true}]");
@@ -208,7 +208,7 @@ TEST(Supervisor, AFailedExecIsReportedAsAFailure) {
       << c.err;
 }
 
-TEST(Supervisor, DurationStopsTheGraphCleanly) {
+TEST(ProcessSupervisor, DurationStopsTheGraphCleanly) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -225,7 +225,7 @@ processes:
   for (pid_t pid : pids) EXPECT_FALSE(alive(pid)) << pid;
 }
 
-TEST(Supervisor, StartAfterWaitsForTheProcessAndTheDelay) {
+TEST(ProcessSupervisor, StartAfterWaitsForTheProcessAndTheDelay) {
   const Graph g = graph_of(R"y(
 graph: g
 processes:
@@ -254,7 +254,7 @@ processes:
   EXPECT_LT(time_of("c") - time_of("b"), 0.3);
 }
 
-TEST(Supervisor, ReadyLineMarksTheProcessReadyForThoseThatStartAfterIt) {
+TEST(ProcessSupervisor, ReadyLineMarksTheProcessReadyForThoseThatStartAfterIt) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -277,7 +277,7 @@ processes:
   EXPECT_LT(started, connecting);
 }
 
-TEST(Supervisor, AProcessWaitingForOneThatEndedUnreadyNeverStarts) {
+TEST(ProcessSupervisor, AProcessWaitingForOneThatEndedUnreadyNeverStarts) {
   const Graph g = graph_of(R"(
 graph: g
 processes:
@@ -290,7 +290,7 @@ processes:
   EXPECT_EQ(c.out.find("[client]"), std::string::npos);
 }
 
-TEST(Supervisor, EnvironmentIsTheLaunchersPlusTheGraphsPlusTheProcesss) {
+TEST(ProcessSupervisor, EnvironmentIsTheLaunchersPlusTheGraphsPlusTheProcesss) {
   ::setenv("POGO_LAUNCH_TEST_INHERITED", "inh", 1);
   const Graph g = graph_of(R"(
 graph: g
@@ -307,7 +307,7 @@ processes:
   EXPECT_NE(c.out.find("[b]      g unset graph\n"), std::string::npos) << c.out;
 }
 
-TEST(Supervisor, OnlyAndSkipStartASubset) {
+TEST(ProcessSupervisor, OnlyAndSkipStartASubset) {
   const std::string yaml = R"(
 graph: g
 processes:
@@ -337,7 +337,7 @@ processes:
   - {name: stubborn, command: [/bin/sh, -c, 'trap "" INT TERM; echo pid=$$; while :; do sleep 0.05; done']}
 )";
 
-TEST(Supervisor, SigintStopsEveryChildWithSigtermAndSigkillAfterTheGrace) {
+TEST(ProcessSupervisor, SigintStopsEveryChildWithSigtermAndSigkillAfterTheGrace) {
   TempDir d;
   const pid_t launcher = fork_launcher(graph_of(kStubborn), d);
   ASSERT_TRUE(wait_until([&] { return pids_in(read_text(d.file("out"))).size() == 4; }, 3.0));
@@ -359,7 +359,7 @@ TEST(Supervisor, SigintStopsEveryChildWithSigtermAndSigkillAfterTheGrace) {
   EXPECT_NE(err.find("stubborn stopped (killed by SIGKILL)"), std::string::npos) << err;
 }
 
-TEST(Supervisor, SigtermStopsTheGraphWithExitZeroAndASecondSignalEscalates) {
+TEST(ProcessSupervisor, SigtermStopsTheGraphWithExitZeroAndASecondSignalEscalates) {
   TempDir d;
   RunOptions o;
   o.grace_period_s = 20.0;  // only the second signal can make this quick
@@ -375,7 +375,7 @@ TEST(Supervisor, SigtermStopsTheGraphWithExitZeroAndASecondSignalEscalates) {
   for (pid_t pid : pids) EXPECT_FALSE(alive(pid)) << pid;
 }
 
-TEST(Supervisor, NoOrphansWhenTheLauncherIsSigkilled) {
+TEST(ProcessSupervisor, NoOrphansWhenTheLauncherIsSigkilled) {
   // Become a subreaper so that the orphans come to this test to be reaped (and checked).
   ::prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0);
   TempDir d;

@@ -1,6 +1,6 @@
 // The `pogo launch` supervisor: one thread, one poll loop over the children's pipes, a self-pipe for
 // signals and timers for delayed starts, restarts, --duration and the stop escalation.
-#include "pogo/launch/supervisor.hpp"
+#include "pogo/launch/process_supervisor.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -265,9 +265,9 @@ std::string make_prefix(const std::string& name, std::size_t width, const char* 
   return color ? std::string(color) + tag + "\033[0m" + pad : tag + pad;
 }
 
-class Supervisor {
+class ProcessSupervisor {
  public:
-  Supervisor(const Graph& g, const RunOptions& o) : graph_(g), opts_(o) {
+  ProcessSupervisor(const Graph& g, const RunOptions& o) : graph_(g), opts_(o) {
     grace_ = opts_.grace_period_s.value_or(graph_.grace_period_s);
     std::size_t width = 6;  // "launch"
     for (const auto& p : graph_.processes) width = std::max(width, p.name.size());
@@ -284,7 +284,7 @@ class Supervisor {
     }
   }
 
-  ~Supervisor() {
+  ~ProcessSupervisor() {
     // Only reached with children still running when something threw: leave nothing behind.
     for (auto& p : procs_) {
       if (p.state != State::kRunning) continue;
@@ -297,8 +297,8 @@ class Supervisor {
       close_stream(p.err);
     }
   }
-  Supervisor(const Supervisor&) = delete;
-  Supervisor& operator=(const Supervisor&) = delete;
+  ProcessSupervisor(const ProcessSupervisor&) = delete;
+  ProcessSupervisor& operator=(const ProcessSupervisor&) = delete;
 
   RunResult run() {
     const Clock::time_point t0 = Clock::now();
@@ -761,7 +761,7 @@ RunResult run(const Graph& graph, const RunOptions& options) {
   for (int fd = 0; fd <= 2; ++fd) {
     if (::fcntl(fd, F_GETFD) < 0 && errno == EBADF) ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
   }
-  Supervisor s(graph, options);
+  ProcessSupervisor s(graph, options);
   return s.run();
 }
 
