@@ -9,8 +9,6 @@
 #include "pogo/dds/trigger.hpp"
 #include "pogo/estimator/estimator.hpp"
 #include "pogo/estimator/params.hpp"
-#include "pogo/msg/MocapPosePubSubTypes.h"
-#include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/msg/convert.hpp"
 #include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/service.hpp"

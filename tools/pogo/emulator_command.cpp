@@ -6,7 +6,6 @@
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/graph/emulator_actions.hpp"
-#include "pogo/msg/EmulatorControlPubSubTypes.h"
 #include "pogo/requests/request_client.hpp"
 
 namespace pogo::cli {

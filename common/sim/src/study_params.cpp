@@ -53,10 +53,35 @@ void read_timing(Section& s, Scenario& out) {
   out.integrator = read_integrator(s);
 }
 
-template <class Fn>
-auto with_file_name(const config::ParamFile& file, Fn&& fn) {
+// The sections every study file has, in one order; only the vehicle's, the controller's and the scenario's keys
+// differ between the planar and the 3-D model (`vehicle`, `gains`, `scenario` read those).
+template <class Study, class ReadVehicle, class ReadGains, class ReadScenario>
+Study load_study(const config::ParamFile& file, ReadVehicle vehicle, ReadGains gains, ReadScenario scenario) {
   try {
-    return fn();
+    Section root = file.root();
+    Study out;
+    {
+      Section v = root.section("vehicle");
+      vehicle(v, out.vehicle);
+      v.finish();
+    }
+    out.vehicle.pogo = read_pogo(root.section("pogo"));
+    out.vehicle.noise = read_noise(root.section("noise"));
+    {
+      Section c = root.section("controller");
+      gains(c, out.gains);
+      c.finish();
+    }
+    out.bhc = read_bhc(root.section("bhc"), out.vehicle.pogo);
+    {
+      Section s = root.section("scenario");
+      scenario(s, out.scenario);
+      read_timing(s, out.scenario);
+      s.finish();
+    }
+    root.finish();
+    out.vehicle.validate();
+    return out;
   } catch (const std::invalid_argument& e) {
     throw ParamError(file.name() + ": " + e.what());
   }
@@ -65,83 +90,53 @@ auto with_file_name(const config::ParamFile& file, Fn&& fn) {
 }  // namespace
 
 PlanarStudy load_planar_study(const config::ParamFile& file) {
-  return with_file_name(file, [&] {
-    Section root = file.root();
-    PlanarStudy out;
-    {
-      Section v = root.section("vehicle");
-      out.vehicle.mass_kg = v.positive("mass_kg");
-      out.vehicle.inertia_kgm2 = v.positive("inertia_kgm2");
-      out.vehicle.gravity_mps2 = v.positive("gravity_mps2");
-      out.vehicle.rotor_arm_m = v.positive("rotor_arm_m");
-      out.vehicle.rotor_force_max_n = v.positive("rotor_force_max_n");
-      out.vehicle.motor_time_constant_s = v.nonneg("motor_time_constant_s");
-      v.finish();
-    }
-    out.vehicle.pogo = read_pogo(root.section("pogo"));
-    out.vehicle.noise = read_noise(root.section("noise"));
-    {
-      Section c = root.section("controller");
-      out.gains.kp_x = c.nonneg("kp_x");
-      out.gains.kd_x = c.nonneg("kd_x");
-      out.gains.kp_z = c.nonneg("kp_z");
-      out.gains.kd_z = c.nonneg("kd_z");
-      out.gains.k_theta = c.nonneg("k_theta");
-      out.gains.k_omega = c.nonneg("k_omega");
-      c.finish();
-    }
-    out.bhc = read_bhc(root.section("bhc"), out.vehicle.pogo);
-    {
-      Section s = root.section("scenario");
-      out.scenario.start_m = Eigen::Vector3d(s.finite("start_x_m"), 0.0, s.positive("start_z_m"));
-      out.scenario.goal_m = Eigen::Vector3d(s.finite("goal_x_m"), 0.0, s.positive("goal_z_m"));
-      read_timing(s, out.scenario);
-      s.finish();
-    }
-    root.finish();
-    out.vehicle.validate();
-    return out;
-  });
+  return load_study<PlanarStudy>(
+      file,
+      [](Section& v, model::PlanarParams& out) {
+        out.mass_kg = v.positive("mass_kg");
+        out.inertia_kgm2 = v.positive("inertia_kgm2");
+        out.gravity_mps2 = v.positive("gravity_mps2");
+        out.rotor_arm_m = v.positive("rotor_arm_m");
+        out.rotor_force_max_n = v.positive("rotor_force_max_n");
+        out.motor_time_constant_s = v.nonneg("motor_time_constant_s");
+      },
+      [](Section& c, control::PlanarGains& out) {
+        out.kp_x = c.nonneg("kp_x");
+        out.kd_x = c.nonneg("kd_x");
+        out.kp_z = c.nonneg("kp_z");
+        out.kd_z = c.nonneg("kd_z");
+        out.k_theta = c.nonneg("k_theta");
+        out.k_omega = c.nonneg("k_omega");
+      },
+      [](Section& s, Scenario& out) {
+        out.start_m = Eigen::Vector3d(s.finite("start_x_m"), 0.0, s.positive("start_z_m"));
+        out.goal_m = Eigen::Vector3d(s.finite("goal_x_m"), 0.0, s.positive("goal_z_m"));
+      });
 }
 
 QuadStudy load_quad_study(const config::ParamFile& file) {
-  return with_file_name(file, [&] {
-    Section root = file.root();
-    QuadStudy out;
-    {
-      Section v = root.section("vehicle");
-      out.vehicle.mass_kg = v.positive("mass_kg");
-      out.vehicle.inertia_kgm2 = v.vec3_positive("inertia_kgm2");
-      out.vehicle.gravity_mps2 = v.positive("gravity_mps2");
-      out.vehicle.arm_length_m = v.positive("arm_length_m");
-      out.vehicle.thrust_to_torque_m = v.positive("thrust_to_torque_m");
-      out.vehicle.rotor_force_max_n = v.positive("rotor_force_max_n");
-      out.vehicle.motor_time_constant_s = v.nonneg("motor_time_constant_s");
-      v.finish();
-    }
-    out.vehicle.pogo = read_pogo(root.section("pogo"));
-    out.vehicle.noise = read_noise(root.section("noise"));
-    {
-      Section c = root.section("controller");
-      out.gains.kp_pos_1ps2 = c.vec3_nonneg("kp_pos_1ps2");
-      out.gains.kd_pos_1ps = c.vec3_nonneg("kd_pos_1ps");
-      out.gains.k_rot_nmprad = c.vec3_nonneg("k_rot_nmprad");
-      out.gains.k_rate_nmsprad = c.vec3_nonneg("k_rate_nmsprad");
-      c.finish();
-    }
-    out.bhc = read_bhc(root.section("bhc"), out.vehicle.pogo);
-    {
-      Section s = root.section("scenario");
-      out.scenario.start_m = s.vec3("start_m");
-      out.scenario.goal_m = s.vec3("goal_m");
-      out.scenario.yaw_rad = s.in_range("yaw_rad", -M_PI, M_PI);
-      read_timing(s, out.scenario);
-      s.finish();
-    }
-    root.finish();
-    out.vehicle.validate();
-    return out;
-  });
+  return load_study<QuadStudy>(
+      file,
+      [](Section& v, model::QuadParams& out) {
+        out.mass_kg = v.positive("mass_kg");
+        out.inertia_kgm2 = v.vec3_positive("inertia_kgm2");
+        out.gravity_mps2 = v.positive("gravity_mps2");
+        out.arm_length_m = v.positive("arm_length_m");
+        out.thrust_to_torque_m = v.positive("thrust_to_torque_m");
+        out.rotor_force_max_n = v.positive("rotor_force_max_n");
+        out.motor_time_constant_s = v.nonneg("motor_time_constant_s");
+      },
+      [](Section& c, control::GeometricGains& out) {
+        out.kp_pos_1ps2 = c.vec3_nonneg("kp_pos_1ps2");
+        out.kd_pos_1ps = c.vec3_nonneg("kd_pos_1ps");
+        out.k_rot_nmprad = c.vec3_nonneg("k_rot_nmprad");
+        out.k_rate_nmsprad = c.vec3_nonneg("k_rate_nmsprad");
+      },
+      [](Section& s, Scenario& out) {
+        out.start_m = s.vec3("start_m");
+        out.goal_m = s.vec3("goal_m");
+        out.yaw_rad = s.in_range("yaw_rad", -M_PI, M_PI);
+      });
 }
 
 std::filesystem::path params_dir() {

@@ -25,9 +25,7 @@
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
-#include "pogo/msg/EmulatorTruthPubSubTypes.h"
 #include "pogo/requests/request_client.hpp"
-#include "pogo/msg/MocapPosePubSubTypes.h"
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/msg/convert.hpp"
 

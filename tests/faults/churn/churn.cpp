@@ -34,10 +34,6 @@
 #include "pogo/dds/participant.hpp"
 #include "pogo/dds/shm_segments.hpp"
 #include "pogo/dds/topics.hpp"
-#include "pogo/msg/ControlCommandPubSubTypes.h"
-#include "pogo/msg/EmulatorControlPubSubTypes.h"
-#include "pogo/msg/MocapPosePubSubTypes.h"
-#include "pogo/msg/ServiceStatusPubSubTypes.h"
 
 namespace {
 

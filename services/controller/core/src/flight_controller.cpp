@@ -1,4 +1,5 @@
 #include "pogo/controller/flight_controller.hpp"
+#include "pogo/config/validated.hpp"
 #include "pogo/graph/stamps.hpp"
 
 #include <algorithm>
@@ -62,15 +63,10 @@ control::GeometricGains position_only(const PositionGains& g) {
   return out;
 }
 
-const Params& validated(const Params& p) {
-  p.validate();
-  return p;
-}
-
 }  // namespace
 
 FlightController::FlightController(const Params& params, graph::VehicleId vehicle)
-    : p_(validated(params)),
+    : p_(config::validated(params)),
       vehicle_(vehicle),
       position_(position_only(p_.gains), p_.mass_kg, Eigen::Vector3d::Ones(), p_.gravity_mps2),
       logic_(p_.bhc),

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "pogo/config/validated.hpp"
 #include "pogo/emulator/seeds.hpp"
 #include "pogo/natnet/axis.hpp"
 
@@ -14,11 +15,6 @@ namespace {
 constexpr std::uint64_t kDropStream = 0;
 constexpr std::uint64_t kNoiseStream = 1;
 constexpr std::uint64_t kNsPerS = 1'000'000'000;
-
-const MocapParams& validated(const MocapParams& p) {
-  p.validate();
-  return p;
-}
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("mocap: ") + what);
@@ -35,7 +31,7 @@ void MocapParams::validate() const {
 }
 
 MocapEmulator::MocapEmulator(const MocapParams& params, std::vector<VehicleId> vehicles, StampNs start_ns)
-    : params_(validated(params)),
+    : params_(config::validated(params)),
       start_ns_(start_ns),
       latency_ns_(std::llround(params.latency_s * 1e9)),
       drop_rng_(derive_seed(params.seed, kDropStream)),

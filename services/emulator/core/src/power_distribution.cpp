@@ -4,20 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "pogo/config/validated.hpp"
 #include "pogo/emulator/motor_thrust.hpp"
 
 namespace pogo::emulator {
-namespace {
-
-const model::QuadParams& validated(const model::QuadParams& p) {
-  p.validate();
-  return p;
-}
-
-}  // namespace
-
 PowerDistribution::PowerDistribution(const model::QuadParams& vehicle)
-    : allocation_(model::quad_allocation(validated(vehicle)).mixing(),
+    : allocation_(model::quad_allocation(config::validated(vehicle)).mixing(),
                   std::min(vehicle.rotor_force_max_n, motor_thrust_n(kMaxMotorPwm))),
       force_max_n_(vehicle.rotor_force_max_n) {}
 

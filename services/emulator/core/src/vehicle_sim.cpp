@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "pogo/config/validated.hpp"
 #include "pogo/emulator/seeds.hpp"
 
 namespace pogo::emulator {
@@ -13,11 +14,6 @@ namespace {
 constexpr std::uint64_t kPlantStream = 0;
 constexpr std::uint64_t kFirmwareStream = 1;
 constexpr double kStepS = static_cast<double>(VehicleSim::kStepNs) * 1e-9;
-
-const VehicleConfig& validated(const VehicleConfig& c) {
-  c.validate();
-  return c;
-}
 
 }  // namespace
 
@@ -31,7 +27,7 @@ void VehicleConfig::validate() const {
 }
 
 VehicleSim::VehicleSim(const VehicleConfig& config, const model::QuadParams& vehicle, StampNs start_ns)
-    : config_(validated(config)),
+    : config_(pogo::config::validated(config)),
       vehicle_(vehicle),
       plant_(vehicle, config.integrator, derive_seed(config.seed, kPlantStream)),
       crazyflie_(vehicle, config.gains, derive_seed(config.seed, kFirmwareStream)),

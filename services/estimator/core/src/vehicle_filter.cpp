@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pogo/config/validated.hpp"
 #include "pogo/graph/attitude.hpp"
 #include "pogo/graph/stamps.hpp"
 
@@ -24,16 +25,11 @@ double seconds(std::uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 std::uint64_t nanoseconds(double s) { return static_cast<std::uint64_t>(graph::to_ns(s)); }
 
-const EstimatorParams& validated(const EstimatorParams& p) {
-  p.validate();
-  return p;
-}
-
 }  // namespace
 
 VehicleFilter::VehicleFilter(graph::VehicleId id, const EstimatorParams& params)
     : id_(id),
-      params_(validated(params)),
+      params_(config::validated(params)),
       predict_for_ns_(nanoseconds(params.predict_for_s)),
       pose_timeout_ns_(nanoseconds(params.pose_timeout_s)),
       translation_(params.position_sigma_m, params.jerk_density_m2ps5, params.impact_velocity_sigma_mps),

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pogo/config/validated.hpp"
 #include "pogo/crtp/codec.hpp"
 #include "pogo/graph/stamps.hpp"
 
@@ -19,11 +20,6 @@ constexpr double kReboundRiseM = 0.005;
 // A pose may arrive this much of a period early and still be sent: mocap at exactly the limit rate,
 // with jitter, is then not thinned out, while the average rate still never exceeds the limit.
 constexpr double kPoseSlackPeriods = 0.1;
-
-const Params& validated(const Params& p) {
-  p.validate();
-  return p;
-}
 
 bool known(CommandKind k) {
   switch (k) {
@@ -48,7 +44,7 @@ std::optional<crtp::Packet> encoded(const Message& m) {
 }  // namespace
 
 RadioBridge::RadioBridge(const Params& params, graph::VehicleId vehicle)
-    : p_(validated(params)),
+    : p_(config::validated(params)),
       vehicle_(vehicle),
       curve_(p_.curve),
       timeout_ns_(graph::to_ns(p_.command_timeout_s)),
@@ -263,18 +259,6 @@ graph::RadioLinkStatus RadioBridge::link_status(graph::StampNs now_ns, const lin
   m.latency_us = std::move(latency_us_);
   latency_us_.clear();
   return m;
-}
-
-Status RadioBridge::status(graph::StampNs now_ns, const link::LinkStats& link) {
-  Status s;
-  s.vehicle_id = vehicle_;
-  s.stamp_ns = now_ns;
-  s.command_fresh = fresh(now_ns);
-  s.thrust_unlocked = unlocked_;
-  s.last_kind = last_kind_;
-  s.counters = counters_;
-  s.link = link_.summarise(now_ns, link);
-  return s;
 }
 
 }  // namespace pogo::radio_bridge

@@ -90,46 +90,38 @@ TEST(PoseForwarding, UntrackedNonFiniteAndNonUnitPosesAreRejected) {
   EXPECT_TRUE(bridge.on_pose(pose_at({0, 0, 0.3}, kT0), kT0)) << "rejections do not use up the rate";
 }
 
-TEST(BridgeStatus, SummarisesTheBridgeAndTheLinkWindow) {
-  RadioBridge bridge(test::shipped(), test::kVehicle);
-  (void)bridge.on_command(test::command(graph::CommandKind::kFly, kT0), kT0);
+TEST(BridgeStatus, TheLinkWindowRunsFromThePreviousSummary) {
+  LinkSummariser link;
   link::LinkStats first;
   first.sent = 100;
   first.acked = 95;
   first.lost = 5;
   first.retries = 12;
-  const Status s1 = bridge.status(kT0 + 10 * kMs, first);
-  EXPECT_EQ(s1.vehicle_id, test::kVehicle);
-  EXPECT_EQ(s1.stamp_ns, kT0 + 10 * kMs);
-  EXPECT_TRUE(s1.command_fresh);
-  EXPECT_TRUE(s1.thrust_unlocked);
-  EXPECT_EQ(s1.last_kind, graph::CommandKind::kFly);
-  EXPECT_EQ(s1.counters.commands, 1u);
-  EXPECT_EQ(s1.link.total.sent, 100u);
-  EXPECT_EQ(s1.link.window_s, 0.0) << "no window before the second summary";
+  const LinkSummary s1 = link.summarise(kT0 + 10 * kMs, first);
+  EXPECT_EQ(s1.total.sent, 100u);
+  EXPECT_EQ(s1.window_s, 0.0) << "no window before the second summary";
 
   link::LinkStats second = first;
   second.sent = 300;
   second.acked = 285;
   second.lost = 15;
   second.retries = 20;
-  const Status s2 = bridge.status(kT0 + 1010 * kMs, second);
-  EXPECT_FALSE(s2.command_fresh);
-  EXPECT_DOUBLE_EQ(s2.link.window_s, 1.0);
-  EXPECT_EQ(s2.link.window_sent, 200u);
-  EXPECT_EQ(s2.link.window_lost, 10u);
-  EXPECT_EQ(s2.link.window_retries, 8u);
-  EXPECT_DOUBLE_EQ(s2.link.window_loss_ratio, 0.05);
-  EXPECT_DOUBLE_EQ(s2.link.window_sent_per_s, 200.0);
+  const LinkSummary s2 = link.summarise(kT0 + 1010 * kMs, second);
+  EXPECT_DOUBLE_EQ(s2.window_s, 1.0);
+  EXPECT_EQ(s2.window_sent, 200u);
+  EXPECT_EQ(s2.window_lost, 10u);
+  EXPECT_EQ(s2.window_retries, 8u);
+  EXPECT_DOUBLE_EQ(s2.window_loss_ratio, 0.05);
+  EXPECT_DOUBLE_EQ(s2.window_sent_per_s, 200.0);
 
   link::LinkStats reopened;
   reopened.sent = 10;
   reopened.lost = 1;
   reopened.link_lost = true;
-  const Status s3 = bridge.status(kT0 + 2010 * kMs, reopened);
-  EXPECT_EQ(s3.link.window_sent, 10u) << "totals went backwards: a new window from zero";
-  EXPECT_EQ(s3.link.window_lost, 1u);
-  EXPECT_TRUE(s3.link.total.link_lost);
+  const LinkSummary s3 = link.summarise(kT0 + 2010 * kMs, reopened);
+  EXPECT_EQ(s3.window_sent, 10u) << "totals went backwards: a new window from zero";
+  EXPECT_EQ(s3.window_lost, 1u);
+  EXPECT_TRUE(s3.total.link_lost);
 }
 
 TEST(BridgeStatus, TheLinkStatusSampleCarriesTotalsWindowAgeAndLatencies) {

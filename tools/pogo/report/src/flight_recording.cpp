@@ -8,14 +8,6 @@
 #include "pogo/dds/cdr_codec.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/mcap/reader.hpp"
-#include "pogo/msg/ControlCommandPubSubTypes.h"
-#include "pogo/msg/EmulatorControlPubSubTypes.h"
-#include "pogo/msg/EmulatorTruthPubSubTypes.h"
-#include "pogo/msg/GoalPubSubTypes.h"
-#include "pogo/msg/MocapPosePubSubTypes.h"
-#include "pogo/msg/RadioLinkStatusPubSubTypes.h"
-#include "pogo/msg/ServiceStatusPubSubTypes.h"
-#include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/msg/convert.hpp"
 
 namespace pogo::cli {

@@ -62,16 +62,6 @@ struct Counters {
   std::uint64_t encode_errors = 0;       ///< a command the encoder refused (nothing sent)
 };
 
-struct Status {
-  graph::VehicleId vehicle_id = 0;
-  graph::StampNs stamp_ns = 0;
-  bool command_fresh = false;
-  bool thrust_unlocked = false;
-  graph::CommandKind last_kind = graph::CommandKind::kStop;
-  Counters counters;
-  LinkSummary link;
-};
-
 class RadioBridge {
  public:
   RadioBridge(const Params& params, graph::VehicleId vehicle);
@@ -81,13 +71,11 @@ class RadioBridge {
   std::optional<crtp::Packet> on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
   /// Stop setpoints while no command is fresh; nothing otherwise.
   std::vector<crtp::Packet> tick(graph::StampNs now_ns);
-  /// For publishing; the link window runs from the previous call.
-  Status status(graph::StampNs now_ns, const link::LinkStats& link);
   /// After a command's packets left the link at sent_ns: its latency from the mocap frame goes into the next
   /// link_status.
   void on_sent(const graph::ControlCommand& command, graph::StampNs sent_ns);
-  /// The link's status for pogo/radio/status: its totals, the window since the previous call (status() and
-  /// link_status() share it), the newest command's age, and the latencies since the previous call.
+  /// The link's status for pogo/radio/status: its totals, the window since the previous call, the newest
+  /// command's age, and the latencies since the previous call.
   graph::RadioLinkStatus link_status(graph::StampNs now_ns, const link::LinkStats& stats, const std::string& uri);
 
   /// Stale: what tick() does now for want of a fresh command.

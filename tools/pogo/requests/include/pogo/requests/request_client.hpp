@@ -14,9 +14,6 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/graph/samples.hpp"
-#include "pogo/msg/CommandReplyPubSubTypes.h"
-#include "pogo/msg/EmulatorControlPubSubTypes.h"
-#include "pogo/msg/GoalPubSubTypes.h"
 
 namespace pogo::cli {
 
