@@ -134,21 +134,11 @@ void PlanarPlant::advance_flight(double h, const Input& u) {
     return d[1] - (d[6] * std::cos(flight_[2]) - flight_[6] * std::sin(flight_[2]) * d[2]) < 0.0;
   };
   if (foot_height(flight_) <= 0.0 && std::cos(flight_[2]) > 0.0 && sinking() && enter_contact(flight_, u)) return;
-  const Flight next = go(h);
-  const Crossing hit = earliest_crossing(flight_, next, [&](double f) { return go(f * h); }, foot_height, body_height);
-  if (hit.event < 0) {
-    flight_ = next;
-    remaining_ = 0.0;
-    return;
-  }
-  const Flight at = go(hit.fraction * h);
-  remaining_ -= hit.fraction * h;
-  flight_ = at;
-  if (hit.event == 0) {
-    enter_contact(at, u);
-  } else {
-    crashed_ = true;
-  }
+  double used = 0.0;
+  const FlightOutcome outcome = advance_flight_state(flight_, h, used, go, foot_height, body_height);
+  remaining_ -= used;
+  if (outcome == FlightOutcome::kTouchdown) enter_contact(Flight(flight_), u);
+  if (outcome == FlightOutcome::kCrash) crashed_ = true;
 }
 
 void PlanarPlant::advance_contact(double h, const Input& u) {

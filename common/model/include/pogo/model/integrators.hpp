@@ -61,6 +61,26 @@ Crossing earliest_crossing(const V& start, const V& end, Reach&& reach, G&&... g
   return first;
 }
 
+/// What ends a flight step, for the plants' shared flight stepping below.
+enum class FlightOutcome { kContinues, kTouchdown, kCrash };
+
+/// Advances a flight state s by up to h: locates the first of the foot reaching the ground (`foot` falls to
+/// zero: a touchdown) and the body reaching it (`body`: a crash), stops there, and returns how much of h it
+/// used. `go(dt)` integrates s by dt.
+template <class Flight, class Go, class Foot, class Body>
+FlightOutcome advance_flight_state(Flight& s, double h, double& used, Go&& go, Foot&& foot, Body&& body) {
+  const Flight next = go(h);
+  const Crossing hit = earliest_crossing(s, next, [&](double f) { return go(f * h); }, foot, body);
+  if (hit.event < 0) {
+    s = next;
+    used = h;
+    return FlightOutcome::kContinues;
+  }
+  s = go(hit.fraction * h);
+  used = hit.fraction * h;
+  return hit.event == 0 ? FlightOutcome::kTouchdown : FlightOutcome::kCrash;
+}
+
 /// What ends a contact step, for the plants' shared contact stepping below.
 enum class ContactOutcome { kContinues, kLiftOff, kStopped, kCrash };
 
