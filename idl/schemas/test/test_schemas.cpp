@@ -1,19 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <type_traits>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <pogo/msg/CommandReplyPubSubTypes.h>
-#include <pogo/msg/ControlCommandPubSubTypes.h>
-#include <pogo/msg/EmulatorControlPubSubTypes.h>
-#include <pogo/msg/EmulatorTruthPubSubTypes.h>
-#include <pogo/msg/GoalPubSubTypes.h>
-#include <pogo/msg/MocapPosePubSubTypes.h>
-#include <pogo/msg/RadioLinkStatusPubSubTypes.h>
-#include <pogo/msg/ServiceStatusPubSubTypes.h>
-#include <pogo/msg/VehicleStatePubSubTypes.h>
 
 #include "pogo/dds/topics.hpp"
 #include "pogo/schemas/schemas.hpp"
@@ -57,22 +48,16 @@ TEST(Schemas, TextIsSelfContainedIdl) {
 }
 
 TEST(Schemas, KeyedMatchesTheGeneratedTypes) {
-  std::vector<std::unique_ptr<eprosima::fastdds::dds::TopicDataType>> types;
-  types.push_back(std::make_unique<pogo::msg::MocapPosePubSubType>());
-  types.push_back(std::make_unique<pogo::msg::VehicleStatePubSubType>());
-  types.push_back(std::make_unique<pogo::msg::ControlCommandPubSubType>());
-  types.push_back(std::make_unique<pogo::msg::GoalPubSubType>());
-  types.push_back(std::make_unique<pogo::msg::RadioLinkStatusPubSubType>());
-  types.push_back(std::make_unique<pogo::msg::EmulatorTruthPubSubType>());
-  types.push_back(std::make_unique<pogo::msg::EmulatorControlPubSubType>());
-  types.push_back(std::make_unique<pogo::msg::ServiceStatusPubSubType>());
-  types.push_back(std::make_unique<pogo::msg::CommandReplyPubSubType>());
-  ASSERT_EQ(types.size(), pogo::schemas::all().size()) << "a topic type is missing from this test";
-  for (const auto& type : types) {
-    const TypeSchema* schema = pogo::schemas::find(type->getName());
-    ASSERT_NE(schema, nullptr) << type->getName();
-    EXPECT_EQ(schema->keyed, type->m_isGetKeyDefined) << type->getName();
-  }
+  // Every topic's own type from the topic table: a new topic is checked without touching this test.
+  std::set<std::string> checked;
+  pogo::dds::for_each_topic([&](const auto& topic) {
+    const typename std::decay_t<decltype(topic)>::pubsub_type type;
+    const TypeSchema* schema = pogo::schemas::find(type.getName());
+    ASSERT_NE(schema, nullptr) << type.getName();
+    EXPECT_EQ(schema->keyed, type.m_isGetKeyDefined) << type.getName();
+    checked.emplace(type.getName());
+  });
+  EXPECT_EQ(checked.size(), pogo::schemas::all().size()) << "a schema of no topic";
 }
 
 TEST(Schemas, UnknownNamesGiveNullptr) {
