@@ -1,4 +1,6 @@
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -6,6 +8,7 @@
 
 #include "commands.hpp"
 #include "pogo/figures/series_csv.hpp"
+#include "pogo/sim/convergence.hpp"
 #include "pogo/sim/run.hpp"
 #include "pogo/sim/study_params.hpp"
 
@@ -22,7 +25,15 @@ struct SimArgs {
   double t_final_s = 0.0;
   std::string integrator;
   std::string csv;
+  bool check_convergence = false;
 };
+
+/// A number as YAML reads it back bit for bit.
+std::string exact(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
 
 }  // namespace
 
@@ -42,24 +53,34 @@ Runner add_sim_command(CLI::App& app) {
   sub->add_option("--integrator", args->integrator, "euler or rk4 (default: the file's)")
       ->check(CLI::IsMember({"euler", "rk4"}));
   sub->add_option("--csv", args->csv, "write the time series to this CSV file");
+  sub->add_flag("--check-convergence", args->check_convergence,
+                "also run at half the step and report each energy's relative change (converged: within 0.1 %)");
 
   return [args] {
     const bool planar = args->model == "planar";
     const std::filesystem::path file = args->params_file.empty()
         ? sim::params_dir() / (planar ? "planar_study.yaml" : "crazyflie21_pogo.yaml")
         : std::filesystem::path(args->params_file);
-    config::ParamFile params = config::ParamFile::load(file);
-    params.set_all(args->overrides);
-    if (args->t_final_s > 0.0) params.set("scenario.t_final_s=" + std::to_string(args->t_final_s));
-    if (!args->integrator.empty()) params.set("scenario.integrator=" + args->integrator);
+    // The file with the command line's changes; `dt_s` > 0 also sets the step (the half-step rerun).
+    const auto load = [&](double dt_s) {
+      config::ParamFile p = config::ParamFile::load(file);
+      p.set_all(args->overrides);
+      if (args->t_final_s > 0.0) p.set("scenario.t_final_s=" + exact(args->t_final_s));
+      if (!args->integrator.empty()) p.set("scenario.integrator=" + args->integrator);
+      if (dt_s > 0.0) p.set("scenario.dt_s=" + exact(dt_s));
+      return p;
+    };
+    const config::ParamFile params = load(0.0);
 
     sim::RunOptions o;
     o.mode = args->mode == "hover" ? sim::Mode::kHover : sim::Mode::kBounce;
     o.contact = args->contact == "notebook" ? control::Variant::kNotebook : control::Variant::kPaper;
     o.seed = args->seed;
     o.record = !args->csv.empty();
-    const sim::RunResult r = planar ? sim::run_planar(sim::load_planar_study(params), o)
-                                    : sim::run_quad(sim::load_quad_study(params), o);
+    const auto run = [&](const config::ParamFile& p) {
+      return planar ? sim::run_planar(sim::load_planar_study(p), o) : sim::run_quad(sim::load_quad_study(p), o);
+    };
+    const sim::RunResult r = run(params);
     if (o.record) write_series_csv(args->csv, r);
 
     nlohmann::ordered_json j;
@@ -76,6 +97,20 @@ Runner add_sim_command(CLI::App& app) {
     j["max_compression_m"] = r.max_compression_m;
     j["position_error_m"] = r.position_error_m;
     j["crashed"] = r.crashed;
+    if (args->check_convergence) {
+      const double dt_s = planar ? sim::load_planar_study(params).scenario.dt_s : sim::load_quad_study(params).scenario.dt_s;
+      o.record = false;
+      const sim::Convergence c = sim::compare_runs(dt_s, r, run(load(dt_s / 2.0)));
+      nlohmann::ordered_json cj;
+      cj["dt_s"] = c.dt_s;
+      for (const sim::EnergyChange& e : c.energies) {
+        cj[e.name] = {{"at_dt", e.at_dt}, {"at_half_dt", e.at_half_dt}, {"relative_change", e.relative_change}};
+      }
+      cj["bounces"] = {c.bounces_at_dt, c.bounces_at_half_dt};
+      cj["criterion"] = "every energy within 0.1 % on halving dt";
+      cj["converged"] = c.converged();
+      j["convergence"] = cj;
+    }
     std::cout << j.dump() << std::endl;
     return 0;
   };
