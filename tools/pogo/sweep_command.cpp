@@ -1,9 +1,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -28,6 +31,7 @@ struct SweepArgs {
   std::string params_file;
   std::vector<std::string> overrides;
   bool plots = true;
+  bool check_convergence = false;
 };
 
 control::Variant variant_of(const std::string& s) {
@@ -94,14 +98,24 @@ Runner add_sweep_command(CLI::App& app) {
   sub->add_option("--params", args->params_file, "parameter file (default: deploy/params/planar_study.yaml)");
   sub->add_option("--param", args->overrides, "override KEY=VALUE (repeatable)");
   sub->add_flag("!--no-plots", args->plots, "write the CSV files and summary only");
+  sub->add_flag("--check-convergence", args->check_convergence,
+                "also run the sweep at half the step: DIR/<factor>_convergence.csv and a summary table (0.1 % criterion)");
 
   return [args] {
     const SweepArgs& a = *args;
     const std::filesystem::path file =
         a.params_file.empty() ? sim::params_dir() / "planar_study.yaml" : std::filesystem::path(a.params_file);
-    config::ParamFile params = config::ParamFile::load(file);
-    params.set_all(a.overrides);
-    const sim::PlanarStudy base = sim::load_planar_study(params);
+    const auto load = [&](std::optional<double> dt_s) {
+      config::ParamFile p = config::ParamFile::load(file);
+      p.set_all(a.overrides);
+      if (dt_s) {
+        std::ostringstream v;
+        v << std::setprecision(17) << *dt_s;
+        p.set("scenario.dt_s=" + v.str());
+      }
+      return sim::load_planar_study(p);
+    };
+    const sim::PlanarStudy base = load(std::nullopt);
     const std::filesystem::path out(a.out);
     std::filesystem::create_directories(out);
 
@@ -156,6 +170,19 @@ Runner add_sweep_command(CLI::App& app) {
     ref.seed = median_seed;
     ref.record = true;
     write_series_csv(out / "reference_series.csv", sim::run_planar(base, ref));
+    if (a.check_convergence) {
+      const auto t1 = std::chrono::steady_clock::now();
+      const std::vector<sim::SweepRow> half = sim::run_sweep(load(base.scenario.dt_s / 2.0), req, progress);
+      std::fprintf(stderr, "sweep: the same %zu runs at dt/2 in %.2f s\n", half.size(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+      summary.dt_s = base.scenario.dt_s;
+      summary.command += " --check-convergence";
+      for (sim::Factor f : req.factors) {
+        auto values = compare_sweeps(summarize(rows, f), summarize(half, f));
+        write_convergence_table(out / (std::string(sim::factor_name(f)) + "_convergence.csv"), values);
+        summary.convergence.emplace_back(f, std::move(values));
+      }
+    }
     write_summary(out / "summary.md", summary);
 
     if (a.plots) {

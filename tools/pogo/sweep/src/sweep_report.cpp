@@ -1,5 +1,6 @@
 #include "pogo/sweep/sweep_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -174,6 +175,52 @@ void write_summary(const std::filesystem::path& path, const SummaryInput& in) {
           << pct(v.saving_norm()) << " | " << num(v.bounce_count_mean, 1) << " | " << v.crashes << " |\n";
     }
     out << "\n";
+  }
+  if (!in.convergence.empty()) {
+    out << "## Convergence (each mean energy at dt = " << in.dt_s << " s against the same sweep at dt/2)\n\n"
+        << "Criterion: every energy within 0.1 % on halving dt. The noise is drawn per step, so the change also holds "
+           "the spread of the means. Per value: `<factor>_convergence.csv`.\n\n"
+        << "| factor | worst change | at value | values within 0.1 % |\n|---|---|---|---|\n";
+    for (const auto& [factor, values] : in.convergence) {
+      double worst = 0.0, at = 0.0;
+      int within = 0;
+      for (const auto& v : values) {
+        if (v.worst() >= worst) {
+          worst = v.worst();
+          at = v.value;
+        }
+        if (v.worst() <= 1e-3) ++within;
+      }
+      out << "| " << sim::factor_name(factor) << " | " << num(100.0 * worst, 2) << " % | " << at << " | " << within << " of "
+          << values.size() << " |\n";
+    }
+    out << "\n";
+  }
+  close_out(out, path);
+}
+
+double ValueConvergence::worst() const { return std::max({hover_sum, hover_norm, bounce_sum, bounce_norm}); }
+
+std::vector<ValueConvergence> compare_sweeps(const std::vector<ValueSummary>& at_dt, const std::vector<ValueSummary>& at_half_dt) {
+  if (at_dt.size() != at_half_dt.size()) throw std::invalid_argument("compare_sweeps: the two sweeps have different values");
+  const auto rel = [](double a, double b) { return b != 0.0 ? std::abs(b - a) / std::abs(b) : (a != b ? INFINITY : 0.0); };
+  std::vector<ValueConvergence> out;
+  for (std::size_t i = 0; i < at_dt.size(); ++i) {
+    const ValueSummary& a = at_dt[i];
+    const ValueSummary& b = at_half_dt[i];
+    if (a.value != b.value) throw std::invalid_argument("compare_sweeps: the two sweeps have different values");
+    out.push_back(ValueConvergence{a.value, rel(a.hover_sum.mean, b.hover_sum.mean), rel(a.hover_norm.mean, b.hover_norm.mean),
+                                   rel(a.bounce_sum.mean, b.bounce_sum.mean), rel(a.bounce_norm.mean, b.bounce_norm.mean)});
+  }
+  return out;
+}
+
+void write_convergence_table(const std::filesystem::path& path, const std::vector<ValueConvergence>& values) {
+  std::ofstream out(path);
+  out << "value,hover_sum_rel_change,hover_norm_rel_change,bounce_sum_rel_change,bounce_norm_rel_change\n";
+  out << std::setprecision(10);
+  for (const auto& v : values) {
+    out << v.value << ',' << v.hover_sum << ',' << v.hover_norm << ',' << v.bounce_sum << ',' << v.bounce_norm << '\n';
   }
   close_out(out, path);
 }

@@ -35,6 +35,20 @@ void write_runs_csv(const std::filesystem::path& path, const std::vector<sim::Sw
 /// The per-value statistics that plot_factor() draws.
 void write_factor_table(const std::filesystem::path& path, const std::vector<ValueSummary>& values);
 
+/// One value of a factor in the sweep at dt and in the same sweep at dt/2 (`--check-convergence`): the relative
+/// change of each mode's mean energies. The rotor and ground noise are drawn per step, so with noise on the two
+/// sweeps also see different noise: the change holds the sampling spread of the means as well as the step's error.
+struct ValueConvergence {
+  double value = 0.0;
+  double hover_sum = 0.0, hover_norm = 0.0, bounce_sum = 0.0, bounce_norm = 0.0;
+  double worst() const;
+};
+
+/// Pairs the values of two summaries of one factor (same values, same order; throws std::invalid_argument else).
+std::vector<ValueConvergence> compare_sweeps(const std::vector<ValueSummary>& at_dt, const std::vector<ValueSummary>& at_half_dt);
+/// DIR/<factor>_convergence.csv: value and the four relative changes.
+void write_convergence_table(const std::filesystem::path& path, const std::vector<ValueConvergence>& values);
+
 struct ReferencePoint {
   std::string contact;  ///< "paper" or "notebook"
   ValueSummary summary;
@@ -49,6 +63,8 @@ struct SummaryInput {
   std::size_t total_runs = 0;
   std::vector<ReferencePoint> reference;  ///< both contact models
   std::vector<std::pair<sim::Factor, std::vector<ValueSummary>>> factors;
+  double dt_s = 0.0;
+  std::vector<std::pair<sim::Factor, std::vector<ValueConvergence>>> convergence;  ///< empty: not checked
 };
 
 void write_summary(const std::filesystem::path& path, const SummaryInput& in);
