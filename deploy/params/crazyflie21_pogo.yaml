@@ -15,6 +15,7 @@ pogo:
   stop_restitution: 0.2
 noise:
   rotor_sigma: 0.02
+  rotor_interval_s: 0.001       # each rotor's factor drawn once per 1 ms and held: the same noise at any dt
   ground_sigma_rad: 0.1
 controller:                     # the firmware's Lee controller defaults
   kp_pos_1ps2: [7.0, 7.0, 7.0]

@@ -15,6 +15,7 @@ pogo:
   stop_restitution: 0.2         # the simulator reverses zdot with factor 0.2 at l_min
 noise:
   rotor_sigma: 0.02             # each rotor force times (1 + sigma N(0,1))
+  rotor_interval_s: 0.001       # that factor drawn once per 1 ms (the study's step) and held: the same noise at any dt
   ground_sigma_rad: 0.1         # ground-force direction noise (5 sigma)
 controller:                     # planar geometric controller, no integral action
   kp_x: 1.0

@@ -27,6 +27,8 @@ void PogoParams::validate() const {
 void NoiseParams::validate() const {
   require(nonneg(rotor_sigma), "noise.rotor_sigma", "must be non-negative and finite");
   require(nonneg(ground_sigma_rad), "noise.ground_sigma_rad", "must be non-negative and finite");
+  require(std::isfinite(rotor_interval_s) && rotor_interval_s > 0.0 && rotor_interval_s <= 1.0, "noise.rotor_interval_s",
+          "must be in (0, 1] s");
 }
 
 void PlanarParams::validate() const {

@@ -21,7 +21,7 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() 
 }  // namespace
 
 PlanarPlant::PlanarPlant(const PlanarParams& params, Integrator integrator, std::uint64_t seed)
-    : p_(params), integrator_(integrator), rng_(seed) {
+    : p_(params), integrator_(integrator), rng_(seed), rotor_noise_(p_.noise.rotor_sigma, p_.noise.rotor_interval_s) {
   p_.validate();
   reset(PlanarState{0.0, 1.0, 0.0, 0.0, 0.0, 0.0});
 }
@@ -39,6 +39,7 @@ void PlanarPlant::reset(const PlanarState& s) {
   in_contact_ = false;
   crashed_ = false;
   rotors_.setZero();
+  rotor_noise_.restart();
   touchdowns_ = 0;
   hard_stops_ = 0;
   contact_ = PlanarContact{};
@@ -168,8 +169,7 @@ void PlanarPlant::step(const Rotors& command_n, double dt_s) {
     update_contact_report(Input{0.0, 0.0});
     return;
   }
-  produce_rotor_forces(rotors_, command_n, p_.noise.rotor_sigma, p_.rotor_force_max_n, p_.motor_time_constant_s,
-                       dt_s, rng_);
+  rotor_noise_.produce(rotors_, command_n, p_.rotor_force_max_n, p_.motor_time_constant_s, dt_s, rng_);
   const Input u{rotors_.sum(), p_.rotor_arm_m * (rotors_[1] - rotors_[0])};
   remaining_ = dt_s;
   for (int events = 0; remaining_ > 0.0 && !crashed_ && events <= kMaxEventsPerStep; ++events) {

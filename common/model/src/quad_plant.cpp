@@ -32,7 +32,7 @@ const Eigen::Vector3d kLateral(1.0, 1.0, 0.0);  // diag(1, 1, 0) of the parallel
 }  // namespace
 
 QuadPlant::QuadPlant(const QuadParams& params, Integrator integrator, std::uint64_t seed)
-    : p_(params), integrator_(integrator), rng_(seed) {
+    : p_(params), integrator_(integrator), rng_(seed), rotor_noise_(p_.noise.rotor_sigma, p_.noise.rotor_interval_s) {
   p_.validate();
   inertia_ = p_.inertia_kgm2.asDiagonal();
   inertia_inv_ = p_.inertia_kgm2.cwiseInverse().asDiagonal();
@@ -56,6 +56,7 @@ void QuadPlant::reset(const RigidState& s) {
   in_contact_ = false;
   crashed_ = false;
   rotors_.setZero();
+  rotor_noise_.restart();
   touchdowns_ = 0;
   hard_stops_ = 0;
   contact_ = QuadContact{};
@@ -229,8 +230,7 @@ void QuadPlant::step(const Rotors& command_n, double dt_s) {
     update_contact_report(Input{0.0, Eigen::Vector3d::Zero()});
     return;
   }
-  produce_rotor_forces(rotors_, command_n, p_.noise.rotor_sigma, p_.rotor_force_max_n, p_.motor_time_constant_s,
-                       dt_s, rng_);
+  rotor_noise_.produce(rotors_, command_n, p_.rotor_force_max_n, p_.motor_time_constant_s, dt_s, rng_);
   const Eigen::Vector4d wrench = mix_ * rotors_;
   const Input u{wrench[0], wrench.tail<3>()};
   remaining_ = dt_s;

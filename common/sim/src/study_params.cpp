@@ -27,6 +27,7 @@ model::NoiseParams read_noise(Section s) {
   model::NoiseParams p;
   p.rotor_sigma = s.nonneg("rotor_sigma");
   p.ground_sigma_rad = s.nonneg("ground_sigma_rad");
+  p.rotor_interval_s = s.in_range("rotor_interval_s", 1e-6, 1.0);
   s.finish();
   return p;
 }

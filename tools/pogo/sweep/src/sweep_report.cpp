@@ -178,8 +178,9 @@ void write_summary(const std::filesystem::path& path, const SummaryInput& in) {
   }
   if (!in.convergence.empty()) {
     out << "## Convergence (each mean energy at dt = " << in.dt_s << " s against the same sweep at dt/2)\n\n"
-        << "Criterion: every energy within 0.1 % on halving dt. The noise is drawn per step, so the change also holds "
-           "the spread of the means. Per value: `<factor>_convergence.csv`.\n\n"
+        << "Criterion: every energy within 0.1 % on halving dt. Both sweeps see the same noise (each rotor's factor "
+           "is held over noise.rotor_interval_s); a large change is a discrete event that moved (a drop one step "
+           "earlier or later, a bounce more or less in the run). Per value: `<factor>_convergence.csv`.\n\n"
         << "| factor | worst change | at value | values within 0.1 % |\n|---|---|---|---|\n";
     for (const auto& [factor, values] : in.convergence) {
       double worst = 0.0, at = 0.0;

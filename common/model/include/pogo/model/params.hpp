@@ -23,6 +23,7 @@ struct PogoParams {
 struct NoiseParams {
   double rotor_sigma = 0.0;       ///< std. dev. of the relative rotor-force error [-]
   double ground_sigma_rad = 0.0;  ///< std. dev. of the ground-force direction error [rad]
+  double rotor_interval_s = 1e-3; ///< each rotor's error is drawn once per interval and held over it [s]
   void validate() const;
 };
 

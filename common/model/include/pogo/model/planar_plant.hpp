@@ -85,6 +85,7 @@ class PlanarPlant {
   PlanarParams p_;
   Integrator integrator_;
   GaussianSource rng_;
+  HeldRotorNoise<2> rotor_noise_;
   bool in_contact_ = false;
   bool crashed_ = false;
   Flight flight_ = Flight::Zero();

@@ -83,6 +83,7 @@ class QuadPlant {
   QuadParams p_;
   Integrator integrator_;
   GaussianSource rng_;
+  HeldRotorNoise<4> rotor_noise_;
   Eigen::Matrix3d inertia_;
   Eigen::Matrix3d inertia_inv_;
   Eigen::Matrix4d mix_;  // body wrench from rotor forces

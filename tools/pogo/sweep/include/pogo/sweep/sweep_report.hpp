@@ -36,8 +36,9 @@ void write_runs_csv(const std::filesystem::path& path, const std::vector<sim::Sw
 void write_factor_table(const std::filesystem::path& path, const std::vector<ValueSummary>& values);
 
 /// One value of a factor in the sweep at dt and in the same sweep at dt/2 (`--check-convergence`): the relative
-/// change of each mode's mean energies. The rotor and ground noise are drawn per step, so with noise on the two
-/// sweeps also see different noise: the change holds the sampling spread of the means as well as the step's error.
+/// change of each mode's mean energies. The two sweeps see the same noise (each rotor's factor is held over
+/// noise.rotor_interval_s, the ground's drawn per touchdown), so the change is the step's own error, including
+/// discrete events it moves (a drop a step earlier, a bounce more or less in the run).
 struct ValueConvergence {
   double value = 0.0;
   double hover_sum = 0.0, hover_norm = 0.0, bounce_sum = 0.0, bounce_norm = 0.0;
