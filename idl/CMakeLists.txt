@@ -43,13 +43,18 @@ set(codegen_outputs ${CMAKE_BINARY_DIR}/idl_plain/pogo/graph/samples.hpp ${gen_r
 # generate.py rewrites only the files whose text changed, so that an IDL edit recompiles only what it changes; the
 # stamp records that it ran, so an edit that changes no output (a comment) does not rerun it on every build.
 set(codegen_stamp ${CMAKE_CURRENT_BINARY_DIR}/generate.stamp)
+# The set of IDL files, rewritten only when it changes: a removed .idl reruns the generator too (DEPENDS sees only
+# the files that exist, so without this the generated code would keep the removed type).
+string(REPLACE ";" "\n" idl_list "${POGO_IDL_FILES}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/idl_files.txt CONTENT "${idl_list}\n")
 add_custom_command(
   OUTPUT ${codegen_stamp}
   BYPRODUCTS ${codegen_outputs}
   COMMAND ${Python3_EXECUTABLE} ${codegen_dir}/generate.py --idl ${CMAKE_CURRENT_SOURCE_DIR}
           --topics ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt --plain-out ${CMAKE_BINARY_DIR}/idl_plain --out ${gen_root}
   COMMAND ${CMAKE_COMMAND} -E touch ${codegen_stamp}
-  DEPENDS ${idl_paths} ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt ${codegen_dir}/generate.py ${codegen_dir}/idl_model.py ${codegen_dir}/emit_examples.py
+  DEPENDS ${idl_paths} ${CMAKE_CURRENT_BINARY_DIR}/idl_files.txt ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt ${codegen_dir}/generate.py
+          ${codegen_dir}/idl_model.py ${codegen_dir}/emit_examples.py
   COMMENT "generate.py: the plain samples, converters, JSON and topic table from idl/"
   VERBATIM)
 add_custom_target(pogo_idl_generated DEPENDS ${codegen_stamp})

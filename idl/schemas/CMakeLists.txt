@@ -1,5 +1,5 @@
 # pogo_schemas: the self-contained IDL text of every topic type (MCAP "omgidl" schemas), generated from the
-# same POGO_IDL_FILES as pogo_msgs, so a change in idl/ regenerates it. Links no DDS.
+# same POGO_IDL_FILES as pogo_msgs, so a change in idl/ (an edit, a new or removed file) regenerates it. Links no DDS.
 set(schemas_source ${CMAKE_CURRENT_BINARY_DIR}/pogo_schemas_generated.cpp)
 set(generator ${CMAKE_CURRENT_SOURCE_DIR}/generate_schemas.cmake)
 get_filename_component(idl_dir ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
@@ -8,7 +8,7 @@ add_custom_command(
   OUTPUT ${schemas_source}
   COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${idl_dir} -DIDL_NAMES=${idl_names}
           -DOUTPUT=${schemas_source} -P ${generator}
-  DEPENDS ${idl_paths} ${generator}
+  DEPENDS ${idl_paths} ${CMAKE_BINARY_DIR}/idl/idl_files.txt ${generator}
   COMMENT "generate_schemas: embedding the IDL schemas of idl/"
   VERBATIM)
 

@@ -21,17 +21,21 @@ struct Frame {
 
 /// One drop, sampled at 60 Hz until the vehicle tips over and crashes (a few bounces, rotors off).
 std::vector<Frame> drop(std::uint64_t seed) {
-  const auto study = sim::load_quad_study(config::ParamFile::load(sim::params_dir() / "crazyflie21_pogo.yaml"));
+  constexpr int kStepsPerFrame = 20;
+  constexpr double kStepS = 1.0 / (60.0 * kStepsPerFrame);
+  auto study = sim::load_quad_study(config::ParamFile::load(sim::params_dir() / "crazyflie21_pogo.yaml"));
+  // A noise draw every step, as the drops these bounds were set on had: the rotors are off, but the draws share
+  // the generator with the touchdowns' ground angles, so holding them over 1 ms would give other drops.
+  study.vehicle.noise.rotor_interval_s = kStepS;
   model::QuadPlant plant(study.vehicle, model::Integrator::kRk4, seed);
   model::RigidState start;
   start.position_m = {0.2, -0.1, 0.3};
   plant.reset(start);
-  constexpr int kStepsPerFrame = 20;
   std::vector<Frame> frames;
   for (int k = 0; k < 120 && !plant.crashed(); ++k) {
     const auto s = plant.state();
     frames.push_back({{s.position_m, s.velocity_mps, s.attitude, s.angular_velocity_radps}, plant.contact().in_contact});
-    for (int i = 0; i < kStepsPerFrame; ++i) plant.step(Eigen::Vector4d::Zero(), 1.0 / (60.0 * kStepsPerFrame));
+    for (int i = 0; i < kStepsPerFrame; ++i) plant.step(Eigen::Vector4d::Zero(), kStepS);
   }
   return frames;
 }
