@@ -1,5 +1,7 @@
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <utility>
 #include <sstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -35,6 +37,9 @@ std::string exact(double v) {
   return s.str();
 }
 
+sim::RunResult run_study(const sim::PlanarStudy& s, const sim::RunOptions& o) { return sim::run_planar(s, o); }
+sim::RunResult run_study(const sim::QuadStudy& s, const sim::RunOptions& o) { return sim::run_quad(s, o); }
+
 }  // namespace
 
 Runner add_sim_command(CLI::App& app) {
@@ -61,26 +66,30 @@ Runner add_sim_command(CLI::App& app) {
     const std::filesystem::path file = args->params_file.empty()
         ? sim::params_dir() / (planar ? "planar_study.yaml" : "crazyflie21_pogo.yaml")
         : std::filesystem::path(args->params_file);
-    // The file with the command line's changes; `dt_s` > 0 also sets the step (the half-step rerun).
-    const auto load = [&](double dt_s) {
-      config::ParamFile p = config::ParamFile::load(file);
-      p.set_all(args->overrides);
-      if (args->t_final_s > 0.0) p.set("scenario.t_final_s=" + exact(args->t_final_s));
-      if (!args->integrator.empty()) p.set("scenario.integrator=" + args->integrator);
-      if (dt_s > 0.0) p.set("scenario.dt_s=" + exact(dt_s));
-      return p;
-    };
-    const config::ParamFile params = load(0.0);
+    config::ParamFile params = config::ParamFile::load(file);
+    params.set_all(args->overrides);
+    if (args->t_final_s > 0.0) params.set("scenario.t_final_s=" + exact(args->t_final_s));
+    if (!args->integrator.empty()) params.set("scenario.integrator=" + args->integrator);
 
     sim::RunOptions o;
     o.mode = args->mode == "hover" ? sim::Mode::kHover : sim::Mode::kBounce;
     o.contact = args->contact == "notebook" ? control::Variant::kNotebook : control::Variant::kPaper;
     o.seed = args->seed;
     o.record = !args->csv.empty();
-    const auto run = [&](const config::ParamFile& p) {
-      return planar ? sim::run_planar(sim::load_planar_study(p), o) : sim::run_quad(sim::load_quad_study(p), o);
+    // The run, and with --check-convergence the same study at half its step.
+    const auto simulate = [&](auto study) {
+      const sim::RunResult at_dt = run_study(study, o);
+      std::optional<sim::Convergence> c;
+      if (args->check_convergence) {
+        sim::RunOptions quiet = o;
+        quiet.record = false;
+        auto half = study;
+        half.scenario.dt_s = study.scenario.dt_s / 2.0;
+        c = sim::compare_runs(study.scenario.dt_s, at_dt, run_study(half, quiet));
+      }
+      return std::make_pair(at_dt, c);
     };
-    const sim::RunResult r = run(params);
+    const auto [r, convergence] = planar ? simulate(sim::load_planar_study(params)) : simulate(sim::load_quad_study(params));
     if (o.record) write_series_csv(args->csv, r);
 
     nlohmann::ordered_json j;
@@ -97,17 +106,17 @@ Runner add_sim_command(CLI::App& app) {
     j["max_compression_m"] = r.max_compression_m;
     j["position_error_m"] = r.position_error_m;
     j["crashed"] = r.crashed;
-    if (args->check_convergence) {
-      const double dt_s = planar ? sim::load_planar_study(params).scenario.dt_s : sim::load_quad_study(params).scenario.dt_s;
-      o.record = false;
-      const sim::Convergence c = sim::compare_runs(dt_s, r, run(load(dt_s / 2.0)));
+    if (convergence) {
+      const sim::Convergence& c = *convergence;
       nlohmann::ordered_json cj;
       cj["dt_s"] = c.dt_s;
       for (const sim::EnergyChange& e : c.energies) {
         cj[e.name] = {{"at_dt", e.at_dt}, {"at_half_dt", e.at_half_dt}, {"relative_change", e.relative_change}};
       }
       cj["bounces"] = {c.bounces_at_dt, c.bounces_at_half_dt};
-      cj["criterion"] = "every energy within 0.1 % on halving dt";
+      std::ostringstream criterion;
+      criterion << "every energy within " << 100.0 * sim::kConvergedRelativeChange << " % on halving dt";
+      cj["criterion"] = criterion.str();
       cj["converged"] = c.converged();
       j["convergence"] = cj;
     }

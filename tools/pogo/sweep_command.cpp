@@ -1,12 +1,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <mutex>
-#include <optional>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -105,17 +102,9 @@ Runner add_sweep_command(CLI::App& app) {
     const SweepArgs& a = *args;
     const std::filesystem::path file =
         a.params_file.empty() ? sim::params_dir() / "planar_study.yaml" : std::filesystem::path(a.params_file);
-    const auto load = [&](std::optional<double> dt_s) {
-      config::ParamFile p = config::ParamFile::load(file);
-      p.set_all(a.overrides);
-      if (dt_s) {
-        std::ostringstream v;
-        v << std::setprecision(17) << *dt_s;
-        p.set("scenario.dt_s=" + v.str());
-      }
-      return sim::load_planar_study(p);
-    };
-    const sim::PlanarStudy base = load(std::nullopt);
+    config::ParamFile params = config::ParamFile::load(file);
+    params.set_all(a.overrides);
+    const sim::PlanarStudy base = sim::load_planar_study(params);
     const std::filesystem::path out(a.out);
     std::filesystem::create_directories(out);
 
@@ -172,7 +161,9 @@ Runner add_sweep_command(CLI::App& app) {
     write_series_csv(out / "reference_series.csv", sim::run_planar(base, ref));
     if (a.check_convergence) {
       const auto t1 = std::chrono::steady_clock::now();
-      const std::vector<sim::SweepRow> half = sim::run_sweep(load(base.scenario.dt_s / 2.0), req, progress);
+      sim::PlanarStudy at_half_dt = base;
+      at_half_dt.scenario.dt_s = base.scenario.dt_s / 2.0;
+      const std::vector<sim::SweepRow> half = sim::run_sweep(at_half_dt, req, progress);
       std::fprintf(stderr, "sweep: the same %zu runs at dt/2 in %.2f s\n", half.size(),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
       summary.dt_s = base.scenario.dt_s;

@@ -209,9 +209,10 @@ void Section::finish() const {
   }
 }
 
-ParamFile ParamFile::load(const std::filesystem::path& path) {
+ParamFile ParamFile::load(const std::filesystem::path& path, std::string_view what_sv) {
+  const std::string what(what_sv);
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ParamError(path.string() + ": is a folder, not a parameter file");
+  if (std::filesystem::is_directory(path, ec)) throw ParamError(path.string() + ": is a folder, not a " + what);
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
     throw ParamError(path.string() + ": not a regular file");
   }
@@ -219,11 +220,11 @@ ParamFile ParamFile::load(const std::filesystem::path& path) {
   try {
     root = YAML::LoadFile(path.string());
   } catch (const YAML::BadFile&) {
-    throw ParamError(path.string() + ": cannot open the parameter file");
+    throw ParamError(path.string() + ": cannot open the " + what);
   } catch (const YAML::Exception& e) {
     throw ParamError(path.string() + ": not valid YAML: " + e.what());
   } catch (const std::exception& e) {  // the stream itself failed (yaml-cpp lets std::ios errors through)
-    throw ParamError(path.string() + ": cannot read the parameter file: " + e.what());
+    throw ParamError(path.string() + ": cannot read the " + what + ": " + e.what());
   }
   return ParamFile(root, path.string());
 }

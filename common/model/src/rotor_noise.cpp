@@ -29,7 +29,7 @@ double GaussianSource::standard_normal() {
 }
 
 double noisy_rotor_force(double command_n, double sigma, double max_n, GaussianSource& rng) {
-  const double f = sigma > 0.0 ? command_n * (1.0 + sigma * rng.standard_normal()) : command_n;
+  const double f = sigma > 0.0 ? command_n * rotor_error_factor(sigma, rng) : command_n;
   return std::clamp(f, 0.0, max_n);
 }
 

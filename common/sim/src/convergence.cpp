@@ -8,12 +8,16 @@ namespace pogo::sim {
 namespace {
 
 EnergyChange change(std::string name, double at_dt, double at_half_dt) {
-  const double scale = std::abs(at_half_dt);
-  const double diff = std::abs(at_half_dt - at_dt);
-  return EnergyChange{std::move(name), at_dt, at_half_dt, scale > 0.0 ? diff / scale : (diff > 0.0 ? INFINITY : 0.0)};
+  return EnergyChange{std::move(name), at_dt, at_half_dt, relative_change(at_dt, at_half_dt)};
 }
 
 }  // namespace
+
+double relative_change(double at_dt, double at_half_dt) {
+  const double scale = std::abs(at_half_dt);
+  const double diff = std::abs(at_half_dt - at_dt);
+  return scale > 0.0 ? diff / scale : (diff > 0.0 ? INFINITY : 0.0);
+}
 
 double Convergence::worst() const {
   double w = 0.0;

@@ -194,15 +194,7 @@ namespace {
 
 constexpr int kMaxIncludeDepth = 8;
 
-YAML::Node load_yaml(const std::filesystem::path& path) {
-  try {
-    return YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw ParamError(path.string() + ": cannot open the launch file");
-  } catch (const YAML::Exception& e) {
-    throw ParamError(path.string() + ": not valid YAML: " + e.what());
-  }
-}
+YAML::Node load_yaml(const std::filesystem::path& path) { return config::ParamFile::load(path, "launch file").node(); }
 
 std::filesystem::path folder_of(const std::filesystem::path& path) {
   return path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");

@@ -106,6 +106,8 @@ TEST(LaunchInclude, MistakesNameTheFileTheyAreIn) {
   EXPECT_NE(with("a.yaml", "include: ./bad_base.yaml\n").find("bad_base.yaml: key 'processes[a].restart': must be one of"),
             std::string::npos);
   EXPECT_NE(with("b.yaml", "include: ./nowhere.yaml\n").find("nowhere.yaml: cannot open the launch file"), std::string::npos);
+  EXPECT_NE(with("j.yaml", "include: ./\n").find(": is a folder, not a launch file"), std::string::npos);
+  EXPECT_NE(error_of(d.path).find(": is a folder, not a launch file"), std::string::npos);
   EXPECT_NE(with("c.yaml", "include: ./g.yaml\nremove: [nope]\n").find("c.yaml: key 'remove': no process named 'nope'"),
             std::string::npos);
   EXPECT_NE(with("d.yaml", "include: ./g.yaml\nprocesess: []\n").find("d.yaml: key 'procesess': unknown key"),

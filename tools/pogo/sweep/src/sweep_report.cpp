@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pogo/sim/convergence.hpp"
+
 namespace pogo::cli {
 namespace {
 
@@ -190,7 +192,7 @@ void write_summary(const std::filesystem::path& path, const SummaryInput& in) {
           worst = v.worst();
           at = v.value;
         }
-        if (v.worst() <= 1e-3) ++within;
+        if (v.worst() <= sim::kConvergedRelativeChange) ++within;
       }
       out << "| " << sim::factor_name(factor) << " | " << num(100.0 * worst, 2) << " % | " << at << " | " << within << " of "
           << values.size() << " |\n";
@@ -204,7 +206,7 @@ double ValueConvergence::worst() const { return std::max({hover_sum, hover_norm,
 
 std::vector<ValueConvergence> compare_sweeps(const std::vector<ValueSummary>& at_dt, const std::vector<ValueSummary>& at_half_dt) {
   if (at_dt.size() != at_half_dt.size()) throw std::invalid_argument("compare_sweeps: the two sweeps have different values");
-  const auto rel = [](double a, double b) { return b != 0.0 ? std::abs(b - a) / std::abs(b) : (a != b ? INFINITY : 0.0); };
+  const auto rel = sim::relative_change;
   std::vector<ValueConvergence> out;
   for (std::size_t i = 0; i < at_dt.size(); ++i) {
     const ValueSummary& a = at_dt[i];

@@ -79,7 +79,8 @@ class Section {
 /// A parameter file loaded into memory, with command-line overrides applied before validation.
 class ParamFile {
  public:
-  static ParamFile load(const std::filesystem::path& path);
+  /// `what` names the kind of file in the errors (a launch file reads its YAML here too).
+  static ParamFile load(const std::filesystem::path& path, std::string_view what = "parameter file");
   static ParamFile from_string(std::string_view yaml, std::string name);
 
   /// Applies "a.b.c=VALUE". The key must already exist in the file; VALUE is parsed as YAML.

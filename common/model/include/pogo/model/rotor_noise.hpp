@@ -23,6 +23,9 @@ class GaussianSource {
   bool has_spare_ = false;
 };
 
+/// One relative rotor-force error factor, 1 + sigma N(0,1).
+inline double rotor_error_factor(double sigma, GaussianSource& rng) { return 1.0 + sigma * rng.standard_normal(); }
+
 /// Applies the relative rotor-force error and the [0, max] limits to one commanded force.
 double noisy_rotor_force(double command_n, double sigma, double max_n, GaussianSource& rng);
 
@@ -48,7 +51,7 @@ class HeldRotorNoise {
                GaussianSource& rng) {
     // Within a billionth of the interval counts as reached, so sums of dt that round short still draw.
     if (sigma_ > 0.0 && held_s_ >= interval_s_ * (1.0 - 1e-9)) {
-      for (int i = 0; i < N; ++i) factor_[i] = 1.0 + sigma_ * rng.standard_normal();
+      for (int i = 0; i < N; ++i) factor_[i] = rotor_error_factor(sigma_, rng);
       held_s_ = 0.0;
     }
     for (int i = 0; i < N; ++i) {

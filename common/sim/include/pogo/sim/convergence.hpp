@@ -13,6 +13,9 @@ namespace pogo::sim {
 /// The criterion the study's published numbers are held to: every energy within 0.1 % on halving dt.
 inline constexpr double kConvergedRelativeChange = 1e-3;
 
+/// |at_half_dt - at_dt| / |at_half_dt|; 0 when both are 0, infinite when only at_half_dt is.
+double relative_change(double at_dt, double at_half_dt);
+
 struct EnergyChange {
   std::string name;           ///< as in pogo sim's JSON: energy_sum, energy_norm
   double at_dt = 0.0;         ///< N s

@@ -5,8 +5,7 @@
 //
 // The vertical motion is integrated in closed form in two stretches: from the last measured state flown on,
 // under the newest thrust the firmware was given (it holds a setpoint until the next one), along the body axis
-// of that state; then, from
-// the safe level's first setpoint, level at the safe thrust. Drag, rotor lag and the attitude's settling are
+// of that state; then, from the safe level's first setpoint, level at the safe thrust. Drag, rotor lag and the attitude's settling are
 // neglected: over the second or so of a descent from the goal box they move the touchdown by a few
 // milliseconds on the plant (services/controller/core/test/test_safe_descent.cpp measures it).
 
@@ -22,7 +21,7 @@ struct LastFlight {
   double z_m = 0.0;          ///< height of the centre of mass
   double vz_mps = 0.0;       ///< vertical velocity, up positive
   double b3_z = 1.0;         ///< the body axis's vertical component (cosine of the tilt)
-  double thrust_n = 0.0;     ///< commanded for that state
+  double thrust_n = 0.0;     ///< the newest commanded, which the firmware holds
 };
 
 struct SinkModel {
