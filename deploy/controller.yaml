@@ -39,3 +39,11 @@ safety:
   safe_level_s: 3.0             # motors off after this long wherever the vehicle is (from the goal box's 2.5 m the
                                 # predicted touchdown comes at about 2.2 s); at most 10 s
   estop_hold_s: 2.0             # an e-stop ignores goals stamped sooner after it; at most 60 s
+battery:                        # from the vehicle's telemetry (pm.vbat, pm.state; battery_guard.hpp)
+  enabled: true                 # false only for a graph without the radio bridge's telemetry
+  require_telemetry: true       # no take-off without a battery reading no older than max_age_s
+  max_age_s: 1.0                # the power block comes at 10 Hz
+  filter_s: 1.0                 # low-pass of the voltage: the sag of a bounce's pulses averaged, not one dip
+  takeoff_min_v: 3.8            # at rest: ~10 % left by the firmware's discharge table (3.78 V at 10 %)
+  land_below_v: 3.3             # under load: the controller lands the vehicle itself (hover sags ~0.3 V)
+  stop_below_v: 3.1             # under load: motors off (the firmware's own low/critical: 3.2 V / 3.0 V for 5 s)

@@ -4,7 +4,9 @@
 // goal in force, published latched on pogo/goal and kept in the goal store, so it outlives the tool that
 // asked and a restart of this service; refused, the reason goes to the requester and the log. The watchdog
 // timeout makes the core stand in with its safe action when states stop coming. Every change of a
-// vehicle's regime (flying, safe level, stopped, e-stop) is logged once with its reason.
+// vehicle's regime (flying, safe level, stopped, e-stop) is logged once with its reason. The vehicles' telemetry
+// (pogo/radio/telemetry) is read at every wake for the battery rules; a landing the controller decides itself (battery
+// low) becomes the goal in force like a requested one, and goes to the status as an error with its reason.
 #include <map>
 
 #include "goal_store.hpp"
@@ -133,8 +135,28 @@ class Controllers {
     publish(it->second.on_state(*s, now_ns), now_ns);
   }
 
+  void on_telemetry(const pogo::msg::RadioTelemetry& m) {
+    auto it = controllers_.find(m.vehicle_id());
+    if (it == controllers_.end()) return;  // another controller's vehicle
+    const auto t = pogo::msg::from_msg(m);
+    if (!t) {
+      ++ctx_.status.rejected;
+      return;
+    }
+    it->second.on_telemetry(*t);
+  }
+
   void tick(std::int64_t now_ns) {
     for (auto& [id, c] : controllers_) publish(c.tick(now_ns), now_ns);
+    bool own = false;
+    for (auto& [id, c] : controllers_) {
+      if (const auto g = c.take_own_goal()) {
+        publish_in_force(*g);
+        ctx_.status.error("vehicle " + std::to_string(id) + ": landing: " + g->requester);
+        own = true;
+      }
+    }
+    if (own) persist(now_ns);
     log_transitions();
     if (now_ns - last_persist_ns_ >= kStoreRefreshNs) persist(now_ns);
     ctx_.status.write_failures = commands_.failures() + in_force_.failures() + replies_.failures();
@@ -195,6 +217,7 @@ int run(pogo::service::ServiceContext& ctx) {
   const fc::Params params = fc::load_params(ctx.params);
   dds::Reader<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
   dds::Reader<pogo::msg::GoalPubSubType> requests(ctx.participant, dds::kGoalRequestTopic);
+  dds::Reader<pogo::msg::RadioTelemetryPubSubType> telemetry(ctx.participant, dds::kRadioTelemetryTopic);
   Controllers controllers(ctx, params);
   controllers.restore(dds::graph_now_ns());
 
@@ -202,6 +225,7 @@ int run(pogo::service::ServiceContext& ctx) {
   trigger.attach(states.data_condition());
   while (trigger.wait(kWatchdogS) != dds::Trigger::Wake::kShutdown) {
     const auto now = dds::graph_now_ns();
+    for (const auto& m : telemetry.take_all()) controllers.on_telemetry(m);
     for (const auto& m : requests.take_all()) controllers.on_request(m, now);
     for (const auto& m : states.take_all()) {
       ++ctx.status.samples_in;

@@ -72,13 +72,15 @@ FlightController::FlightController(const Params& params, graph::VehicleId vehicl
       logic_(p_.bhc),
       max_state_age_ns_(to_ns(p_.safety.max_state_age_s)),
       safe_level_ns_(to_ns(p_.safety.safe_level_s)),
-      estop_hold_ns_(to_ns(p_.safety.estop_hold_s)) {}
+      estop_hold_ns_(to_ns(p_.safety.estop_hold_s)),
+      battery_(p_.battery) {}
 
 const char* regime_name(Regime r) {
   switch (r) {
     case Regime::kIdle: return "idle";
     case Regime::kFlying: return "flying";
     case Regime::kSafeLevel: return "safe-level";
+    case Regime::kSafetyLanding: return "safety-landing";
     case Regime::kStopped: return "stopped";
     case Regime::kEmergencyStop: return "emergency-stop";
   }
@@ -110,6 +112,16 @@ std::string FlightController::goal_refusal(const graph::Goal& g) const {
   return {};
 }
 
+std::string FlightController::battery_refusal(const graph::Goal& g) const {
+  if (g.mode != GoalMode::kHover && g.mode != GoalMode::kBounce) return {};
+  if (own_goal_ && hold_ == Hold::kNone) return "the controller is landing the vehicle: " + goal_->requester;
+  // A restored goal is not a take-off: its vehicle may be in the air (the first state decides), and a controller
+  // that has just started has no battery reading yet.
+  if (airborne_ || g.origin == graph::GoalOrigin::kRestored) return {};
+  if (std::string why = battery_.takeoff_refusal(g.stamp_ns); !why.empty()) return "take-off refused: " + why;
+  return {};
+}
+
 GoalDecision FlightController::on_goal(const graph::Goal& g) {
   if (g.vehicle_id != vehicle_) {
     ++stats_.foreign_samples;
@@ -117,6 +129,10 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
   }
   if (std::string why = goal_refusal(g); !why.empty()) {
     ++stats_.rejected_goals;
+    return {false, std::move(why)};
+  }
+  if (std::string why = battery_refusal(g); !why.empty() && hold_ != Hold::kEmergencyStop) {
+    ++stats_.battery_refusals;
     return {false, std::move(why)};
   }
   if (g.mode == GoalMode::kEmergencyStop) {
@@ -148,9 +164,50 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
     if (g.mode != GoalMode::kLand) ramp_.reset();
   }
   goal_ = g;
+  own_goal_ = g.origin == graph::GoalOrigin::kSafety;
+  own_goal_unread_ = false;
   resume_check_ = g.origin == graph::GoalOrigin::kRestored;
   ++stats_.goals;
   return {true, {}};
+}
+
+void FlightController::on_telemetry(const graph::RadioTelemetry& t) {
+  if (t.vehicle_id != vehicle_) {
+    ++stats_.foreign_samples;
+    return;
+  }
+  battery_.on_telemetry(t);
+}
+
+std::optional<graph::Goal> FlightController::take_own_goal() {
+  if (!own_goal_unread_) return std::nullopt;
+  own_goal_unread_ = false;
+  return goal_;
+}
+
+std::optional<ControlCommand> FlightController::battery_action(const graph::VehicleState& s, StampNs now_ns) {
+  if (!airborne_) return std::nullopt;
+  const BatteryVerdict v = battery_.in_flight(now_ns);
+  if (v.action == BatteryVerdict::Action::kStop) {
+    ++stats_.battery_stops;
+    return stop_and_latch(now_ns, s.time, v.reason);
+  }
+  if (v.action == BatteryVerdict::Action::kLand && !own_goal_ && goal_->mode != GoalMode::kLand) {
+    ++stats_.battery_landings;
+    graph::Goal land = *goal_;
+    land.stamp_ns = now_ns;
+    land.position_m = s.position_m;
+    land.mode = GoalMode::kLand;
+    land.request_id = 0;
+    land.requester = v.reason.substr(0, 63);
+    land.origin = graph::GoalOrigin::kSafety;
+    goal_ = land;
+    own_goal_ = true;
+    own_goal_unread_ = true;
+    ramp_.reset();
+    enter(Regime::kSafetyLanding, v.reason);
+  }
+  return std::nullopt;
 }
 
 const char* FlightController::state_problem(const graph::VehicleState& s, StampNs now_ns) {
@@ -202,6 +259,7 @@ std::optional<ControlCommand> FlightController::on_state(const graph::VehicleSta
     }
     airborne_ = true;  // still flying after the restart: a loss from here on gets the safe level
   }
+  if (auto c = battery_action(s, now_ns)) return c;
   return fly(s, now_ns);
 }
 
@@ -331,7 +389,8 @@ ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_n
     last_flight_ = LastFlight{s.time.stamp_ns, s.position_m.z(), s.velocity_mps.z(), r(2, 2), limited};
   }
   last_flight_->thrust_n = limited;
-  if (regime_ != Regime::kFlying) enter(Regime::kFlying, flying_reason(g));
+  const Regime flying = own_goal_ ? Regime::kSafetyLanding : Regime::kFlying;
+  if (regime_ != flying) enter(flying, flying_reason(g));
   ControlCommand c = make(CommandKind::kFly, now_ns, s.time);
   c.thrust_n = limited;
   c.roll_rad = rp.roll_rad;

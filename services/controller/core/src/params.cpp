@@ -51,6 +51,7 @@ void Params::validate() const {
   require(nonneg(safety.touchdown_delay_s) && safety.touchdown_delay_s <= 0.1, "safety.touchdown_delay_s must be in [0, 0.1] s");
   require(nonneg(safety.safe_level_s) && safety.safe_level_s <= 10.0, "safety.safe_level_s must be in [0, 10] s");
   require(nonneg(safety.estop_hold_s) && safety.estop_hold_s <= 60.0, "safety.estop_hold_s must be in [0, 60] s");
+  battery.validate();
 }
 
 Params load_params(const config::ParamFile& file) {
@@ -110,6 +111,17 @@ Params load_params(const config::ParamFile& file) {
       p.safety.safe_level_s = s.in_range("safe_level_s", 0.0, 10.0);
       p.safety.estop_hold_s = s.in_range("estop_hold_s", 0.0, 60.0);
       s.finish();
+    }
+    {
+      Section b = root.section("battery");
+      p.battery.enabled = b.boolean("enabled");
+      p.battery.require_telemetry = b.boolean("require_telemetry");
+      p.battery.max_age_s = b.in_range("max_age_s", 1e-3, 10.0);
+      p.battery.filter_s = b.in_range("filter_s", 1e-3, 30.0);
+      p.battery.takeoff_min_v = b.in_range("takeoff_min_v", 2.5, 4.35);
+      p.battery.land_below_v = b.in_range("land_below_v", 2.5, 4.35);
+      p.battery.stop_below_v = b.in_range("stop_below_v", 2.5, 4.35);
+      b.finish();
     }
     {
       Section v = root.section("vehicles");

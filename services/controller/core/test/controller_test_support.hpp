@@ -15,7 +15,25 @@ inline constexpr std::int64_t kS = 1'000'000'000;
 /// An arbitrary epoch, so that nothing passes only because stamps start at zero.
 inline constexpr std::int64_t kT0 = 1'700'000'000LL * kS;
 
-inline Params shipped() { return load_params(config::ParamFile::load(POGO_DEPLOY_DIR "/controller.yaml")); }
+inline Params shipped_with_battery() { return load_params(config::ParamFile::load(POGO_DEPLOY_DIR "/controller.yaml")); }
+
+/// The shipped parameters without the battery rules, for the tests of everything else (which feed no telemetry;
+/// test_battery.cpp holds the rules themselves).
+inline Params shipped() {
+  Params p = shipped_with_battery();
+  p.battery.enabled = false;
+  return p;
+}
+
+inline graph::RadioTelemetry battery_at(double vbat_v, std::int64_t stamp_ns,
+                                        graph::PowerState state = graph::PowerState::kBattery) {
+  graph::RadioTelemetry t;
+  t.vehicle_id = kVehicle;
+  t.stamp_ns = stamp_ns;
+  t.vbat_v = vbat_v;
+  t.power_state = state;
+  return t;
+}
 
 inline graph::VehicleState state_at(const Eigen::Vector3d& position_m, std::int64_t stamp_ns, double yaw_rad = 0.0) {
   graph::VehicleState s;

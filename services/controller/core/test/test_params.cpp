@@ -21,6 +21,8 @@ land: {speed_mps: 0.2, landed_height_m: 0.03}
 safety: {max_state_age_s: 0.05, safe_thrust_n: 0.29, touchdown_delay_s: 0.01, safe_level_s: 3.0, estop_hold_s: 2.0}
 vehicles: {ids: [1, 2]}
 goal_store: {path: auto, resume_within_s: 10}
+battery: {enabled: true, require_telemetry: true, max_age_s: 1.0, filter_s: 1.0, takeoff_min_v: 3.8, land_below_v: 3.3,
+          stop_below_v: 3.1}
 )";
 }
 
@@ -77,6 +79,10 @@ TEST(FlightControlParams, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(load_error("vehicles.ids=[]").find("key 'vehicles.ids': must be a non-empty list"), std::string::npos);
   EXPECT_NE(load_error("vehicles.ids=[1, 1]").find("got 1 twice"), std::string::npos);
   EXPECT_NE(load_error("vehicles.ids=[70000]").find("key 'vehicles.ids'"), std::string::npos);
+  EXPECT_EQ(load_error("battery.land_below_v=3.9"),
+            "controller.yaml: battery: need takeoff_min_v > land_below_v > stop_below_v (the sag under load lies between the "
+            "first two)");
+  EXPECT_NE(load_error("battery.filter_s=0").find("key 'battery.filter_s'"), std::string::npos);
   EXPECT_NE(load_error("goal_store.resume_within_s=-1").find("key 'goal_store.resume_within_s'"), std::string::npos);
 }
 

@@ -59,7 +59,9 @@ class RunOf {
 /// each one it accepted, so offering them again in order rebuilds its state.
 class GoalFeed {
  public:
-  void add(const graph::Goal* g) { goals_.push_back(g); }
+  void add(const graph::Goal* g) {
+    if (g->origin != graph::GoalOrigin::kSafety) goals_.push_back(g);  // the controller makes its own again
+  }
   /// A fresh controller (a restarted service) joins at `run_start`: it first took the goal it restored from
   /// its goal store (recorded as a goal in force of origin kRestored after the restart), or, when it restored
   /// none, the goals accepted from then on.
@@ -136,11 +138,16 @@ Comparison replay_estimator(const estimator::EstimatorParams& params, const std:
 
 Comparison replay_controller(const controller::Params& params, const std::vector<graph::VehicleState>& states,
                              const std::vector<graph::Goal>& goals, const std::vector<graph::ControlCommand>& commands,
-                             const std::vector<graph::StampNs>& run_starts) {
+                             const std::vector<graph::StampNs>& run_starts,
+                             const std::vector<graph::RadioTelemetry>& telemetry) {
   Comparison cmp;
   const auto state_of = by_vehicle_and_stamp(states);
   std::map<graph::VehicleId, GoalFeed> feeds;
   for (const auto& g : goals) feeds[g.vehicle_id].add(&g);
+  std::vector<const graph::RadioTelemetry*> readings;
+  for (const auto& t : telemetry) readings.push_back(&t);
+  std::stable_sort(readings.begin(), readings.end(), [](const auto* a, const auto* b) { return a->stamp_ns < b->stamp_ns; });
+  std::size_t next_reading = 0;
   std::map<graph::VehicleId, controller::FlightController> controllers;
   RunOf run(run_starts);
   for (const graph::ControlCommand* rec : in_making_order(commands)) {
@@ -152,6 +159,10 @@ Comparison replay_controller(const controller::Params& params, const std::vector
     }
     const graph::VehicleId id = rec->vehicle_id;
     auto c = controllers.try_emplace(id, params, id).first;
+    for (; next_reading < readings.size() && readings[next_reading]->stamp_ns <= now; ++next_reading) {
+      const graph::RadioTelemetry& t = *readings[next_reading];
+      controllers.try_emplace(t.vehicle_id, params, t.vehicle_id).first->second.on_telemetry(t);
+    }
     feeds[id].offer_until(rec->goal_stamp_ns, c->second);
     std::optional<graph::ControlCommand> made;
     if (rec->time.trigger_stamp_ns != 0) {

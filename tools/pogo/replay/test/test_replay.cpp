@@ -32,14 +32,19 @@ struct Recorded {
   std::vector<graph::VehicleState> states;
   std::vector<graph::Goal> goals;
   std::vector<graph::ControlCommand> commands;
+  std::vector<graph::RadioTelemetry> telemetry;
 };
+
+constexpr int kDrainedAt = 170;  ///< vehicle 2's battery reads 2.5 V from this frame: the controller lands it, then stops it
 
 constexpr StampNs kT0 = 1'700'000'000'000'000'000;
 constexpr StampNs kPeriodNs = 16'666'667;
 
 /// With `restart_at` the estimator and the controller services are restarted just before that frame:
 /// fresh cores, and each new controller resuming the latest goal of its vehicle from its goal store (and
-/// publishing it as a goal in force of origin kRestored, as the service does).
+/// publishing it as a goal in force of origin kRestored, as the service does). Every frame brings each vehicle's
+/// battery reading first; vehicle 2's cell is drained from kDrainedAt on, and the controller's own land goal is
+/// published as the goal in force (origin kSafety), as the service does.
 Recorded make_run(const controller::Params& fc_params, std::optional<int> restart_at = std::nullopt) {
   Recorded run;
   std::optional<estimator::Estimator> est(std::in_place, estimator_params());
@@ -62,7 +67,17 @@ Recorded make_run(const controller::Params& fc_params, std::optional<int> restar
   const auto answer = [&](const graph::VehicleState& s, StampNs now) {
     run.states.push_back(s);
     if (auto c = ctl.at(s.vehicle_id).on_state(s, now)) run.commands.push_back(*c);
+    if (auto own = ctl.at(s.vehicle_id).take_own_goal()) run.goals.push_back(*own);
   };
+  const auto battery = [&](graph::VehicleId v, StampNs t, double vbat_v) {
+    graph::RadioTelemetry r;
+    r.vehicle_id = v;
+    r.stamp_ns = t;
+    r.vbat_v = vbat_v;
+    run.telemetry.push_back(r);
+    ctl.at(v).on_telemetry(r);
+  };
+  for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) battery(v, t0 - 10'000'000, 4.0);
   goal(1, t0, graph::GoalMode::kHover);
   goal(2, t0 + 1000, graph::GoalMode::kHover);
   for (int k = 0; k < 240; ++k) {
@@ -80,6 +95,7 @@ Recorded make_run(const controller::Params& fc_params, std::optional<int> restar
         run.goals.push_back(restored);
       }
     }
+    for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) battery(v, t, v == 2 && k >= kDrainedAt ? 2.5 : 4.0);
     if (k >= 150 && k < 160) {  // mocap gap: the estimator's watchdog predicts, the controller's stands in
       for (const auto& s : est->tick(t + 200'000)) answer(s, t + 300'000);
       for (auto& [v, c] : ctl) {
@@ -112,16 +128,30 @@ TEST(Replay, UnchangedCoresReproduceEveryOutputBitForBit) {
   EXPECT_EQ(est.compared(), run.states.size());
   EXPECT_TRUE(est.bit_identical());
 
-  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands);
+  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, {}, run.telemetry);
   EXPECT_EQ(ctl.compared(), run.commands.size());
   EXPECT_TRUE(ctl.bit_identical());
   for (const auto& [name, d] : ctl.fields()) EXPECT_EQ(d.differing, 0u) << name;
 }
 
+TEST(Replay, TheBatteryDecisionsAreMadeAgainFromTheRecordedTelemetry) {
+  const auto params = controller_params();
+  const Recorded run = make_run(params);
+  const auto own = std::find_if(run.goals.begin(), run.goals.end(), [](const graph::Goal& g) { return g.origin == graph::GoalOrigin::kSafety; });
+  ASSERT_NE(own, run.goals.end()) << "vehicle 2 was landed by its controller";
+  EXPECT_EQ(own->vehicle_id, 2);
+  EXPECT_EQ(run.commands.back().kind, graph::CommandKind::kStop) << "and stopped at the critical voltage";
+  EXPECT_TRUE(replay_controller(params, run.states, run.goals, run.commands, {}, run.telemetry).bit_identical());
+  // Without the telemetry the replayed controller has no battery reading: it refuses the take-offs the recorded one flew.
+  const Comparison blind = replay_controller(params, run.states, run.goals, run.commands);
+  EXPECT_FALSE(blind.bit_identical());
+  EXPECT_GT(blind.fields().at("kind").differing, 0u);
+}
+
 TEST(Replay, AChangedGainShowsWhereAndByHowMuchTheCommandsDiffer) {
   const Recorded run = make_run(controller_params());
   const Comparison ctl = replay_controller(controller_params({"position_gains.kp_pos_1ps2=[9.0, 9.0, 9.0]"}), run.states,
-                                           run.goals, run.commands);
+                                           run.goals, run.commands, {}, run.telemetry);
   EXPECT_FALSE(ctl.bit_identical());
   EXPECT_EQ(ctl.inputs_missing(), 0u);
   EXPECT_GT(ctl.fields().at("thrust_n").differing, 0u);
@@ -139,7 +169,7 @@ TEST(Replay, AnInputTheRecordingLostIsCountedAndTheRunDiverges) {
 
   Recorded run2 = make_run(controller_params());
   run2.goals.erase(run2.goals.begin() + 2);  // the bounce goal
-  const Comparison ctl = replay_controller(controller_params(), run2.states, run2.goals, run2.commands);
+  const Comparison ctl = replay_controller(controller_params(), run2.states, run2.goals, run2.commands, {}, run2.telemetry);
   EXPECT_FALSE(ctl.bit_identical());
   EXPECT_GT(ctl.fields().at("goal_stamp_ns").differing, 0u);
 }
@@ -148,7 +178,7 @@ TEST(Replay, ARecorderThatSubscribedLateSkipsTheFirstOutputsApartFromGaps) {
   Recorded run = make_run(controller_params());
   // The controller answered these states before the recorder's subscription to pogo/state matched.
   run.states.erase(run.states.begin(), run.states.begin() + 4);
-  const Comparison ctl = replay_controller(controller_params(), run.states, run.goals, run.commands);
+  const Comparison ctl = replay_controller(controller_params(), run.states, run.goals, run.commands, {}, run.telemetry);
   EXPECT_EQ(ctl.late_start_skipped(), 4u);
   EXPECT_EQ(ctl.inputs_missing(), 0u);
   EXPECT_EQ(ctl.compared(), run.commands.size() - 4);
@@ -169,7 +199,7 @@ TEST(Replay, ARestartedServiceIsReplayedAsAFreshCoreFromItsStart) {
     EXPECT_EQ(est.compared(), run.states.size());
     ASSERT_EQ(est.restarts().size(), 1u);
     EXPECT_EQ(est.restarts()[0], runs[1]);
-    const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs);
+    const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs, run.telemetry);
     EXPECT_TRUE(ctl.bit_identical()) << restart_at;
     EXPECT_EQ(ctl.compared(), run.commands.size());
     EXPECT_EQ(ctl.restarts().size(), 1u);
@@ -184,7 +214,7 @@ TEST(Replay, ARestartedControllerStartsFromTheGoalItRestored) {
   const auto params = controller_params();
   const Recorded run = make_run(params, 130);
   const std::vector<StampNs> runs{kT0 + 130 * kPeriodNs - 1'000'000};
-  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs);
+  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs, run.telemetry);
   EXPECT_TRUE(ctl.bit_identical());
   for (const auto& [name, d] : ctl.fields()) EXPECT_EQ(d.differing, 0u) << name;
 }

@@ -19,6 +19,11 @@
 //              airborne gets kStop at once, so motors do not spin up on the ground at start-up. A good
 //              sample inside the safe level resumes flight, with the BHC restarted in HOVER, unless it
 //              shows the vehicle down (at or below land.landed_height_m): then kStop, latched.
+//   battery    (battery_guard.hpp, from pogo/radio/telemetry) an airborne vehicle whose battery is critical is
+//              stopped, latched; one whose battery is low gets the controller's own land goal (GoalOrigin::kSafety,
+//              at its x and y, readable once through take_own_goal() so the service publishes it as the goal in
+//              force), and hover and bounce goals are refused until it is down. A take-off (a hover or bounce goal
+//              for a vehicle not flying) is refused when the battery may not fly; a restored goal is not a take-off.
 //   land       the height setpoint falls at land.speed_mps from where the vehicle was when the landing
 //              began, at the goal's x and y; at or below landed_height_m: kStop (latched). A vehicle not
 //              flown since the last stop (on the ground or a stand, after an e-stop) is stopped at once.
@@ -62,6 +67,9 @@ struct Stats {
   std::uint64_t watchdog_commands = 0;  ///< from tick()
   std::uint64_t drops = 0;              ///< bounces the BHC started
   std::uint64_t transitions = 0;        ///< regime changes (see regime())
+  std::uint64_t battery_refusals = 0;   ///< goals refused by the battery rules
+  std::uint64_t battery_landings = 0;
+  std::uint64_t battery_stops = 0;
 };
 
 /// The answer to a goal: accepted as the goal in force, or refused with the reason (which limit was
@@ -77,7 +85,8 @@ enum class Regime : std::uint8_t {
   kIdle,           ///< motors off, not latched: no goal yet, or on the ground without a usable state
   kFlying,         ///< kFly from the goal in force
   kSafeLevel,      ///< bad input while airborne: level, low thrust
-  kStopped,        ///< motors off, latched (landed, safe level ran out, restored goal on the ground)
+  kSafetyLanding,  ///< landing on the controller's own goal (battery low)
+  kStopped,        ///< motors off, latched (landed, safe level ran out, restored goal on the ground, battery critical)
   kEmergencyStop,  ///< latched e-stop
 };
 
@@ -89,6 +98,12 @@ class FlightController {
 
   /// Takes the goal as the latest one, or refuses it with the reason (and counts it).
   GoalDecision on_goal(const graph::Goal& goal);
+
+  /// The vehicle's own telemetry (battery), read as the latest value.
+  void on_telemetry(const graph::RadioTelemetry& t);
+
+  /// The goal the controller set itself since the last call (a battery landing), to publish as the goal in force.
+  std::optional<graph::Goal> take_own_goal();
 
   /// The command for this state, stamped now_ns.
   std::optional<graph::ControlCommand> on_state(const graph::VehicleState& state, graph::StampNs now_ns);
@@ -104,6 +119,7 @@ class FlightController {
   const std::optional<graph::Goal>& goal() const { return goal_; }
   control::Phase phase() const { return logic_.phase(); }
   const Params& params() const { return p_; }
+  const BatteryGuard& battery() const { return battery_; }
 
  private:
   enum class Hold : std::uint8_t { kNone, kStopped, kEmergencyStop };
@@ -113,6 +129,9 @@ class FlightController {
   };
 
   std::string goal_refusal(const graph::Goal& goal) const;
+  std::string battery_refusal(const graph::Goal& goal) const;
+  /// The battery's verdict acted on: a stop, or the own land goal; nullopt when the flight goes on.
+  std::optional<graph::ControlCommand> battery_action(const graph::VehicleState& state, graph::StampNs now_ns);
   void enter(Regime r, std::string reason);
   /// Why the state cannot be flown on (counted), or nullptr when it can.
   const char* state_problem(const graph::VehicleState& state, graph::StampNs now_ns);
@@ -140,6 +159,9 @@ class FlightController {
   std::optional<graph::StampNs> last_state_stamp_ns_;
   std::optional<graph::StampNs> last_answer_ns_;
   std::optional<LandRamp> ramp_;
+  BatteryGuard battery_;
+  bool own_goal_ = false;          ///< the goal in force is the controller's own (a battery landing)
+  bool own_goal_unread_ = false;   ///< not yet taken by take_own_goal()
   bool resume_check_ = false;  ///< a restored goal waits for the first usable state to see if it may resume
   Regime regime_ = Regime::kIdle;
   std::string regime_reason_ = "no goal yet";

@@ -10,6 +10,7 @@
 
 #include "pogo/config/param_file.hpp"
 #include "pogo/control/bounce_hover_logic.hpp"
+#include "pogo/controller/battery_guard.hpp"
 
 namespace pogo::controller {
 
@@ -64,6 +65,7 @@ struct Params {
   LimitParams limits;
   LandParams land;
   SafetyParams safety;
+  BatteryParams battery;
   void validate() const;
 };
 

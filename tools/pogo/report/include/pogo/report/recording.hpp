@@ -41,6 +41,7 @@ struct Recording {
   std::vector<graph::Goal> goals;
   std::vector<graph::EmulatorTruth> truth;
   std::vector<graph::RadioLinkStatus> radio;
+  std::vector<graph::RadioTelemetry> telemetry;
   /// Per service name (pogo/status), when each of its runs began, ascending: more than one means it was
   /// restarted during the recording.
   std::map<std::string, std::vector<StampNs>> service_runs;
