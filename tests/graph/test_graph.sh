@@ -51,6 +51,11 @@ wait_for "the restarted controller's commands" 20 logged pogo-radio-bridge "took
 summary="$(tail -1 "$work/mission.out")"
 py "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0.05, d; assert d['bounce_time_s'] < 20.0, d; print('hover RMS %.1f mm, 3 bounces in %.1f s, saving %.1f %%' % (1000*d['hover_rms_error_m'], d['bounce_time_s'], 100*d['saving_sum']))" \
   || fail "mission figures out of bounds: $summary"
+# The energy seen from the vehicle's own motor PWM agrees with the truth's over the same bounces: within 2 % (the
+# core's test holds a hover to 1 %; a bounce steps its thrust, which the 100 Hz motor block samples and holds, while
+# the firmware moves the motors at 500 Hz: +1.5 % measured). The battery was read, and sagged in flight.
+py "import json; d=json.loads('''$summary'''); assert d['energy_source'] == 'truth', d; assert abs(d['telemetry_vs_truth_j']) < 0.02, d; assert 3.5 < d['battery_min_loaded_v'] < d['battery_rest_v'] <= 4.2, d; assert d['battery_end_v'] > d['battery_min_loaded_v'], d; print('telemetry vs truth %+.2f %%; battery %.2f V at rest, %.2f V under load' % (100*d['telemetry_vs_truth_j'], d['battery_rest_v'], d['battery_min_loaded_v']))" \
+  || fail "mission's telemetry or battery out of bounds: $summary"
 
 # The live graph as discovery shows it (pogo topic list): who writes and reads the data path.
 "$bin/pogo" topic list --domain "$domain" >"$work/topics.out" || fail "pogo topic list failed"
@@ -70,6 +75,16 @@ logged pogo-radio-bridge "vehicle 1: telemetry streaming" || fail "the radio bri
   || fail "no telemetry sample: $(cat "$work/telemetry.out")"
 py "import json; d=json.loads(open('$work/telemetry.out').read().splitlines()[-1]); assert 3.5 < d['vbat_v'] < 4.2, d; assert d['power_state'] == 0, d; assert d['blocks'] > 1000, d; print('telemetry: %.3f V, %d blocks' % (d['vbat_v'], d['blocks']))" \
   || fail "telemetry out of bounds: $(cat "$work/telemetry.out")"
+
+# 1b. The same mission as a lab flies it: the vehicle seen through its estimated state, its energy from its own motor
+# PWM (no truth used), from upright on the ground (the landed stick tipped over).
+"$bin/pogo" emulator reset --domain "$domain" --wait 15 >/dev/null || fail "emulator reset not taken"
+"$bin/pogo" mission --domain "$domain" --source vehicle --bounces 3 --hover-s 3 --timeout 90 --stall 10 >"$work/mission_vehicle.out" \
+  2>"$work/mission_vehicle.log" || fail "the mission on the vehicle's own data did not complete: $(tail -3 "$work/mission_vehicle.log")"
+summary="$(tail -1 "$work/mission_vehicle.out")"
+py "import json; d=json.loads('''$summary'''); assert d['energy_source'] == 'telemetry', d; assert d['touchdowns'] == -1, d; assert 0.0 < d['saving_j'] < 0.6, d; assert d['hover_rms_error_m'] < 0.05, d; print('from the vehicle: saving %.1f %% (J), hover %.2f W' % (100*d['saving_j'], d['hover_power_w']))" \
+  || fail "mission figures from the vehicle out of bounds: $summary"
+grep -q "flight (energy from the vehicle's motor PWM)" "$work/mission_vehicle.out" || fail "the summary does not say where its energy came from"
 
 # 2. The recording of that flight: intact, and bit-identical through the cores built now.
 kill -INT "$pid_pogo_recorder"

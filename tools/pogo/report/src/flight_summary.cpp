@@ -57,7 +57,8 @@ std::string format_flight_summary(const FlightSummary& s) {
   char buf[1024];
   std::string out;
   const auto line = [&](int n) { out.append(buf, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1))); };
-  line(std::snprintf(buf, sizeof buf, "PogoDrone emulated flight: %d bounces from %.2f m in %.1f s\n", s.bounces, s.height_m,
+  line(std::snprintf(buf, sizeof buf, "PogoDrone %s: %d bounces from %.2f m in %.1f s\n",
+                     s.emulated ? "emulated flight" : "flight (energy from the vehicle's motor PWM)", s.bounces, s.height_m,
                      e.bounce_time_s));
   line(std::snprintf(buf, sizeof buf,
                      "  energy, eq. 7 (integral of sum f_i): bounce %.3f N s, hover for the same time %.3f N s: saving %.1f %%\n",
@@ -68,6 +69,10 @@ std::string format_flight_summary(const FlightSummary& s) {
   line(std::snprintf(buf, sizeof buf,
                      "  energy, rotor power model:           bounce %.2f J, hover for the same time %.2f J: saving %.1f %%\n",
                      e.bounce_j, e.hover_same_time_j(), 100.0 * e.saving_j()));
+  if (s.telemetry_vs_truth_j) {
+    line(std::snprintf(buf, sizeof buf, "  the same from the vehicle's motor PWM (telemetry): bounce joules %+.2f %% of the truth's\n",
+                       100.0 * *s.telemetry_vs_truth_j));
+  }
   if (s.touchdowns >= 0 && s.hard_stops >= 0) {
     line(std::snprintf(buf, sizeof buf, "  impacts: %d touchdowns, %d of them onto the stick's stop (bottomed out)\n",
                        s.touchdowns, s.hard_stops));
@@ -78,6 +83,10 @@ std::string format_flight_summary(const FlightSummary& s) {
                      "  end-to-end latency (mocap frame at the bridge to CRTP packet out), %zu commands: p50 %.0f us, p99 "
                      "%.0f us, max %.0f us\n",
                      l.samples, l.p50_us, l.p99_us, l.max_us));
+  if (s.battery_rest_v && s.battery_min_loaded_v && s.battery_end_v) {
+    line(std::snprintf(buf, sizeof buf, "  battery: %.2f V at rest before take-off, %.2f V lowest under load, %.2f V at the end\n",
+                       *s.battery_rest_v, *s.battery_min_loaded_v, *s.battery_end_v));
+  }
   return out;
 }
 

@@ -49,11 +49,11 @@ GoalRequester::GoalRequester(dds::Participant& participant, std::string tool)
       writer_(participant, dds::kGoalRequestTopic),
       client_(participant) {}
 
-RequestOutcome GoalRequester::ask(graph::Goal goal, double timeout_s) {
+RequestOutcome GoalRequester::ask(graph::Goal goal, double timeout_s, bool during_shutdown) {
   goal.request_id = new_request_id();
   goal.requester = requester_;
   goal.origin = graph::GoalOrigin::kRequested;
-  return client_.request(writer_, msg::to_msg(goal), goal.request_id, timeout_s);
+  return client_.request(writer_, msg::to_msg(goal), goal.request_id, timeout_s, during_shutdown);
 }
 
 EmulatorRequester::EmulatorRequester(dds::Participant& participant, std::string tool)
@@ -73,7 +73,7 @@ std::optional<RequestOutcome> RequestClient::take_answer(std::uint64_t request_i
   for (const auto& r : replies_.take_all()) {
     if (r.request_id() != request_id || found) continue;
     found = RequestOutcome{r.outcome() == msg::REPLY_ACCEPTED ? RequestOutcome::Kind::kAccepted : RequestOutcome::Kind::kRefused,
-                           r.service().to_string(), r.reason().to_string()};
+                           r.service().to_string(), r.reason().to_string(), request_id};
   }
   return found;
 }

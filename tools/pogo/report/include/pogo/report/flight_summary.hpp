@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,13 @@ struct FlightSummary {
   double hover_rms_error_m = 0.0;
   double hover_time_s = 0.0;
   LatencySummary latency;
+  bool emulated = true;              ///< energy from the emulator's truth; false: from the vehicle's telemetry
+  /// On the emulator with telemetry: the telemetry's joules over the same bounce window, relative to the truth's.
+  std::optional<double> telemetry_vs_truth_j;
+  /// The battery (pm.vbat) when the vehicle reports it: at rest before take-off, lowest under load, at the end.
+  std::optional<double> battery_rest_v;
+  std::optional<double> battery_min_loaded_v;
+  std::optional<double> battery_end_v;
 };
 
 /// The lines `pogo mission` prints ("PogoDrone emulated flight: ..."), each ending in a newline.

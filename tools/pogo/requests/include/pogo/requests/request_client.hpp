@@ -22,6 +22,7 @@ struct RequestOutcome {
   Kind kind = Kind::kNoAnswer;
   std::string service;  ///< who answered
   std::string reason;   ///< the refusal's reason, or what went wrong
+  std::uint64_t request_id = 0;  ///< the request answered (0 when none was)
   /// The tools' exit codes: 0 accepted, 1 refused, 3 no answer, 130 interrupted.
   int exit_code() const;
   /// One line for the terminal, e.g. "refused by pogo-controller: goal z 100 m is above ...".
@@ -41,16 +42,17 @@ class RequestClient {
     trigger_.attach(replies_.data_condition());
   }
 
-  /// Writes `request` (whose id is `request_id`) until its answer comes or timeout_s passes.
+  /// Writes `request` (whose id is `request_id`) until its answer comes or timeout_s passes. A shutdown (a
+  /// signal) ends the wait unless `during_shutdown`: the request that makes a vehicle safe on the way out.
   template <class Writer, class Sample>
   RequestOutcome request(Writer& writer, const Sample& request, std::uint64_t request_id, double timeout_s,
-                         double repeat_s = 0.25) {
+                         bool during_shutdown = false, double repeat_s = 0.25) {
     using clock = std::chrono::steady_clock;
     const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(repeat_s));
     const auto end = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(timeout_s));
     auto next_write = clock::now();
     while (true) {
-      if (dds::Shutdown::requested()) return {RequestOutcome::Kind::kInterrupted, "", "interrupted"};
+      if (!during_shutdown && dds::Shutdown::requested()) return {RequestOutcome::Kind::kInterrupted, "", "interrupted"};
       const auto now = clock::now();
       if (now >= end) break;
       if (now >= next_write) {
@@ -77,7 +79,7 @@ class RequestClient {
 class GoalRequester {
  public:
   GoalRequester(dds::Participant& participant, std::string tool);
-  RequestOutcome ask(graph::Goal goal, double timeout_s);
+  RequestOutcome ask(graph::Goal goal, double timeout_s, bool during_shutdown = false);
 
  private:
   std::string requester_;

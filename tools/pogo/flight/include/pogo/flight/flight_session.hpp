@@ -1,0 +1,103 @@
+#pragma once
+// One vehicle's flight through a running graph, for the tools that fly (pogo mission, pogo experiment): goals asked
+// for and acknowledged, the vehicle's samples from the emulator's truth or from the vehicle itself (vehicle_feed.hpp),
+// the drops the controller starts, the radio's latencies, and the graph watched: a service whose heartbeat stops,
+// a source that stalls, a goal in force that is not ours (an e-stop, the controller's own battery landing) end the
+// flight at once with the reason (FlightEnded), so the tool can report what it measured.
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pogo/dds/endpoints.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/flight/vehicle_feed.hpp"
+#include "pogo/report/flight_summary.hpp"
+#include "pogo/requests/request_client.hpp"
+
+namespace pogo::flight {
+
+/// The flight cannot go on: the graph, the controller or an operator ended it. what() says why.
+class FlightEnded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SessionOptions {
+  int vehicle = 1;
+  std::optional<Source> source;  ///< nullopt: the truth when the emulator's comes within kChooseSourceS, else the vehicle
+  double timeout_s = 120.0;      ///< the whole session
+  double stall_s = 1.0;          ///< the source silent this long: the graph died or stalled (heartbeats: + 1.5 s)
+  crazyflie::ThrustCurve curve;
+  model::RotorPowerParams power;
+  std::string tool = "pogo";
+};
+
+class FlightSession {
+ public:
+  static constexpr double kChooseSourceS = 3.0;
+  static constexpr double kTelemetryWaitS = 10.0;
+
+  FlightSession(dds::Participant& p, const SessionOptions& o);
+
+  /// Waits for the first sample (choosing the source) and, when the vehicle reports a battery, for its first
+  /// reading; the vehicle source needs its telemetry (its energy comes from it). Returns the first sample.
+  const FlightSample& start();
+  /// The vehicle must be upright to take off; on the emulator one on its side (a landed pogo stick tips over once its
+  /// motors stop) is reset, acknowledged. On the vehicle source a tipped vehicle is an error for the operator.
+  void make_ready();
+  /// Asks for the goal at `at_m` and waits for the controller to take it; FlightEnded with its reason when not.
+  void goal(graph::GoalMode mode, const Eigen::Vector3d& at_m);
+  /// The next sample of the vehicle; FlightEnded on shutdown, timeout, a dead graph or a goal not ours.
+  const FlightSample& next();
+  /// Samples until the vehicle is down with its motors off (after a land goal).
+  void wait_landed(double within_s);
+  /// On the way out of a flight that ended early (a failure, a signal): asks for a landing at the last x, y, even
+  /// during shutdown, unless an e-stop or the controller's own landing already holds the vehicle. Never throws;
+  /// returns what happened, for the operator.
+  std::string land_after_failure();
+
+  Source source() const { return feed_->source(); }
+  const VehicleFeed& feed() const { return *feed_; }
+  int drops() const { return drops_.drops(); }
+  const std::vector<std::uint32_t>& latencies() const { return latency_us_; }
+  void clear_latencies() { latency_us_.clear(); }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  bool poll(double wait_s);
+  void drain_side_topics();
+  void check_graph_alive();
+
+  SessionOptions o_;
+  dds::Participant& participant_;
+  dds::Reader<msg::EmulatorTruthPubSubType> truth_;
+  dds::Reader<msg::VehicleStatePubSubType> states_;
+  dds::Reader<msg::RadioTelemetryPubSubType> telemetry_;
+  dds::Reader<msg::ControlCommandPubSubType> commands_;
+  dds::Reader<msg::RadioLinkStatusPubSubType> radio_;
+  dds::Reader<msg::ServiceStatusPubSubType> status_;
+  dds::Reader<msg::GoalPubSubType> in_force_;
+  cli::GoalRequester goals_;
+  dds::Trigger trigger_;
+  std::optional<VehicleFeed> feed_;
+  bool taken_over_ = false;                    ///< an e-stop or the controller's own landing holds the vehicle
+  std::set<std::uint64_t> ours_;               ///< the goals we asked for (their goals in force are expected)
+  std::map<std::string, double> heartbeats_;   ///< when each service's last status came (elapsed s)
+  std::optional<double> last_sample_s_;
+  FlightSample last_{};
+  bool have_ = false;
+  report::DropCounter drops_;
+  std::vector<std::uint32_t> latency_us_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+/// The x, y, z goal of a flight at `height_m` above the spot `at_m`.
+inline Eigen::Vector3d goal_point(const std::vector<double>& at_m, double height_m) { return {at_m.at(0), at_m.at(1), height_m}; }
+
+}  // namespace pogo::flight

@@ -1,0 +1,214 @@
+#include "pogo/flight/flight_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "pogo/dds/graph_clock.hpp"
+#include "pogo/graph/goal_modes.hpp"
+#include "pogo/graph/service_names.hpp"
+#include "pogo/msg/convert.hpp"
+
+namespace pogo::flight {
+namespace {
+
+constexpr double kGoalAnswerS = 5.0;
+// Heartbeats come once a second: a service silent this much longer than the stall limit is dead or stalled.
+constexpr double kHeartbeatMarginS = 1.5;
+// Upright enough to take off: the body axis within 30 degrees of up.
+constexpr double kMinUprightCos = 0.866;
+
+std::string seconds(double s) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.1f", s);
+  return b;
+}
+
+}  // namespace
+
+FlightSession::FlightSession(dds::Participant& p, const SessionOptions& o)
+    : o_(o),
+      participant_(p),
+      truth_(p, dds::kTruthTopic),
+      states_(p, dds::kStateTopic),
+      telemetry_(p, dds::kRadioTelemetryTopic),
+      commands_(p, dds::kCommandTopic),
+      radio_(p, dds::kRadioStatusTopic),
+      status_(p, dds::kStatusTopic),
+      in_force_(p, dds::kGoalTopic),
+      goals_(p, o.tool) {
+  trigger_.attach(truth_.data_condition());
+  trigger_.attach(states_.data_condition());
+}
+
+const FlightSample& FlightSession::start() {
+  if (o_.source) {
+    feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), *o_.source, o_.curve, o_.power);
+  } else {
+    // Auto: the emulator's truth when it comes, else what the vehicle reports.
+    bool saw_state = false;
+    while (!feed_) {
+      if (dds::Shutdown::requested()) throw FlightEnded("interrupted");
+      if (elapsed() > o_.timeout_s) throw FlightEnded("no sample of vehicle " + std::to_string(o_.vehicle) + " within the timeout");
+      trigger_.wait(0.2);
+      for (const auto& m : truth_.take_all()) {
+        if (m.vehicle_id() == o_.vehicle) feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), Source::kTruth, o_.curve, o_.power);
+      }
+      for (const auto& m : states_.take_all()) saw_state = saw_state || m.vehicle_id() == o_.vehicle;
+      if (!feed_ && saw_state && elapsed() > kChooseSourceS) {
+        feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), Source::kVehicle, o_.curve, o_.power);
+      }
+    }
+  }
+  std::cerr << o_.tool << ": vehicle " << o_.vehicle << " seen through " << source_name(feed_->source()) << "\n";
+  const FlightSample& first = next();
+  const double until = elapsed() + kTelemetryWaitS;
+  while (!feed_->has_telemetry()) {
+    if (elapsed() > until) {
+      if (feed_->source() == Source::kVehicle) {
+        throw FlightEnded("no telemetry of vehicle " + std::to_string(o_.vehicle) + " in " + seconds(kTelemetryWaitS) +
+                          " s (pogo/radio/telemetry): its energy cannot be measured; is the radio bridge's telemetry on?");
+      }
+      std::cerr << o_.tool << ": no telemetry of the vehicle: no battery readings, no energy from the motors\n";
+      break;
+    }
+    next();
+  }
+  return first;
+}
+
+void FlightSession::make_ready() {
+  const FlightSample s = next();
+  if (s.body_up >= kMinUprightCos) return;
+  const double tilt_deg = std::acos(std::clamp(s.body_up, -1.0, 1.0)) * 180.0 / M_PI;
+  if (feed_->source() != Source::kTruth) {
+    throw FlightEnded("the vehicle is on its side (body axis " + seconds(tilt_deg) + " deg from up): set it upright");
+  }
+  std::cerr << o_.tool << ": the vehicle is on its side (body axis " << tilt_deg << " deg from up): resetting the emulator\n";
+  msg::EmulatorControl c;
+  c.vehicle_id(static_cast<std::uint16_t>(o_.vehicle));
+  c.action(msg::EMULATOR_RESET);
+  cli::EmulatorRequester emulator(participant_, o_.tool);
+  const cli::RequestOutcome r = emulator.ask(c, kGoalAnswerS);
+  if (r.kind != cli::RequestOutcome::Kind::kAccepted) {
+    throw FlightEnded("the vehicle cannot fly (on its side) and " + r.describe("the emulator reset"));
+  }
+  const double until = elapsed() + 5.0;
+  while (next().body_up < kMinUprightCos) {
+    if (elapsed() > until) throw FlightEnded("the vehicle is still on its side 5 s after the emulator reset");
+  }
+}
+
+void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
+  graph::Goal g;
+  g.vehicle_id = static_cast<graph::VehicleId>(o_.vehicle);
+  g.stamp_ns = dds::graph_now_ns();
+  g.position_m = at_m;
+  g.mode = mode;
+  const cli::RequestOutcome r = goals_.ask(g, kGoalAnswerS);
+  if (r.kind != cli::RequestOutcome::Kind::kAccepted) {
+    throw FlightEnded(r.describe(std::string(graph::goal_mode_name(mode)) + " goal for vehicle " + std::to_string(o_.vehicle)));
+  }
+  ours_.insert(r.request_id);
+}
+
+bool FlightSession::poll(double wait_s) {
+  trigger_.wait(wait_s);
+  drain_side_topics();
+  check_graph_alive();
+  for (const auto& m : truth_.take_all()) {
+    const auto t = msg::from_msg(m);
+    if (!t) continue;
+    if (auto s = feed_->on_truth(*t)) {
+      last_ = *s;
+      have_ = true;
+    }
+  }
+  for (const auto& m : states_.take_all()) {
+    const auto st = msg::from_msg(m);
+    if (!st) continue;
+    if (auto s = feed_->on_state(*st)) {
+      last_ = *s;
+      have_ = true;
+    }
+  }
+  if (have_) last_sample_s_ = elapsed();
+  return have_;
+}
+
+const FlightSample& FlightSession::next() {
+  while (true) {
+    if (dds::Shutdown::requested()) throw FlightEnded("interrupted");
+    if (elapsed() > o_.timeout_s) throw FlightEnded("the flight took longer than " + seconds(o_.timeout_s) + " s");
+    if (poll(0.2)) {
+      have_ = false;
+      return last_;
+    }
+  }
+}
+
+void FlightSession::wait_landed(double within_s) {
+  const double until = elapsed() + within_s;
+  for (FlightSample s = next(); !(s.motors_off && s.r_m.z() < 0.05); s = next()) {
+    if (elapsed() > until) throw FlightEnded("the vehicle did not land within " + seconds(within_s) + " s");
+  }
+}
+
+std::string FlightSession::land_after_failure() {
+  if (taken_over_) return "the vehicle is left to the goal that took it over";
+  if (ours_.empty()) return "no goal was asked for: nothing to land";
+  graph::Goal g;
+  g.vehicle_id = static_cast<graph::VehicleId>(o_.vehicle);
+  g.stamp_ns = dds::graph_now_ns();
+  g.position_m = last_.r_m;
+  g.mode = graph::GoalMode::kLand;
+  try {
+    const cli::RequestOutcome r = goals_.ask(g, kGoalAnswerS, true);
+    return r.kind == cli::RequestOutcome::Kind::kAccepted ? "landing the vehicle (accepted by " + r.service + ")"
+                                                        : r.describe("the landing after the failure");
+  } catch (const std::exception& e) {
+    return std::string("the landing after the failure could not be asked for: ") + e.what();
+  }
+}
+
+void FlightSession::drain_side_topics() {
+  for (const auto& m : telemetry_.take_all()) {
+    if (const auto t = msg::from_msg(m); t && feed_) feed_->on_telemetry(*t);
+  }
+  for (const auto& c : commands_.take_all()) {
+    if (c.vehicle_id() == o_.vehicle) drops_.update(static_cast<control::Phase>(c.phase()));
+  }
+  for (const auto& s : radio_.take_all()) {
+    if (s.vehicle_id() == o_.vehicle) latency_us_.insert(latency_us_.end(), s.latency_us().begin(), s.latency_us().end());
+  }
+  for (const auto& m : in_force_.take_all()) {
+    if (m.vehicle_id() != o_.vehicle || ours_.empty() || ours_.count(m.request_id()) > 0) continue;
+    const auto g = msg::from_msg(m);
+    if (!g) continue;
+    // A goal in force that is not the one we asked for: someone (or the controller itself) took the vehicle over.
+    taken_over_ = true;
+    if (g->origin == graph::GoalOrigin::kSafety) throw FlightEnded("the controller is landing the vehicle: " + g->requester);
+    if (g->mode == graph::GoalMode::kEmergencyStop) throw FlightEnded("emergency stop by " + g->requester);
+    if (g->origin == graph::GoalOrigin::kRequested) throw FlightEnded("another goal took the vehicle over: " + std::string(graph::goal_mode_name(g->mode)) + " from " + g->requester);
+  }
+}
+
+void FlightSession::check_graph_alive() {
+  const double now = elapsed();
+  for (const auto& m : status_.take_all()) {
+    const std::string service = m.service().to_string();
+    // The recorder is not required: a full disk ends the recording, not the flight.
+    if (service != graph::kRecorderService) heartbeats_[service] = now;
+  }
+  for (const auto& [service, at] : heartbeats_) {
+    if (now - at > o_.stall_s + kHeartbeatMarginS) {
+      throw FlightEnded(service + " has sent no status for " + seconds(now - at) + " s: it died or stalled (see the graph's log)");
+    }
+  }
+  if (last_sample_s_ && now - *last_sample_s_ > o_.stall_s) {
+    throw FlightEnded("no sample from " + std::string(source_name(feed_->source())) + " for " + seconds(now - *last_sample_s_) +
+                      " s: the graph died or stalled");
+  }
+}
+
+}  // namespace pogo::flight
