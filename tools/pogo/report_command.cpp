@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "pogo/flight/vehicle_params.hpp"
 #include "pogo/report/flight_recording.hpp"
 #include "pogo/report/flight_report.hpp"
 #include "pogo/report/summary_markdown.hpp"
@@ -19,11 +20,12 @@ namespace {
 struct ReportArgs {
   std::string file;
   std::string out;
+  std::string vehicle_params;
 };
 
 int report_run(const ReportArgs& a) {
   const report::Recording rec = read_flight_recording(a.file);
-  const report::FlightReport rep = report::analyze(rec);
+  const report::FlightReport rep = report::analyze(rec, report::TelemetryModel{crazyflie::ThrustCurve(), flight::load_power(a.vehicle_params)});
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
   if (ec) throw std::runtime_error("cannot create " + a.out + ": " + ec.message());
@@ -58,6 +60,10 @@ Runner add_report_command(CLI::App& app) {
                 "forces, energy of bouncing against hovering, latency");
   sub->add_option("file", a->file, "recording (MCAP)")->required()->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "folder for summary.md, the PNGs and their CSV data")->required();
+  sub->add_option("--vehicle-params", a->vehicle_params,
+                  "vehicle parameters whose power: section gives the joules of the motor PWM when the recording has no emulator "
+                  "truth (default: deploy/params/crazyflie21_pogo.yaml)")
+      ->check(CLI::ExistingFile);
   return [a] { return report_run(*a); };
 }
 

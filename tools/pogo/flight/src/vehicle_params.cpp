@@ -17,10 +17,14 @@ void add_source_options(CLI::App& app, std::string& source, std::string& vehicle
       ->check(CLI::ExistingFile);
 }
 
-SessionOptions session_options(const std::string& vehicle_params, const std::string& source) {
+model::RotorPowerParams load_power(const std::string& vehicle_params) {
   const auto path = vehicle_params.empty() ? sim::params_dir() / "crazyflie21_pogo.yaml" : std::filesystem::path(vehicle_params);
+  return sim::load_quad_study(config::ParamFile::load(path)).vehicle.power;
+}
+
+SessionOptions session_options(const std::string& vehicle_params, const std::string& source) {
   SessionOptions o;
-  o.power = sim::load_quad_study(config::ParamFile::load(path)).vehicle.power;
+  o.power = load_power(vehicle_params);
   if (source == "truth") o.source = Source::kTruth;
   if (source == "vehicle") o.source = Source::kVehicle;
   return o;

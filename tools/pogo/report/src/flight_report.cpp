@@ -55,6 +55,20 @@ std::vector<Meter> continuous_meters(const std::vector<graph::EmulatorTruth>& tr
   return out;
 }
 
+/// The meters of the vehicle's own motor PWM, one reading per telemetry sample (in stamp order).
+std::vector<Meter> telemetry_meters(std::vector<graph::RadioTelemetry> telemetry, const TelemetryModel& model) {
+  std::stable_sort(telemetry.begin(), telemetry.end(), [](const auto& a, const auto& b) { return a.stamp_ns < b.stamp_ns; });
+  TelemetryEnergy energy(model.curve, model.power);
+  std::vector<Meter> out;
+  out.reserve(telemetry.size());
+  for (const graph::RadioTelemetry& t : telemetry) {
+    energy.add(t);
+    const EnergyReading r = energy.reading();
+    if (out.empty() || t.stamp_ns > out.back().stamp_ns) out.push_back({t.stamp_ns, r.energy_sum_newton_s, r.energy_norm_newton_s, r.energy_j});
+  }
+  return out;
+}
+
 /// How often the truth's hard-stop counter went up within [from, to); an emulator reset (the counter going down)
 /// starts it again from zero.
 int increments_in(const std::vector<graph::EmulatorTruth>& truth, StampNs from_ns, StampNs to_ns) {
@@ -192,6 +206,7 @@ void compare_with_hover(VehicleReport& v) {
     s.hover_rms_error_m = h.rms_error_m;
     s.hover_time_s = h.window_s();
     s.latency = v.latency;
+    s.emulated = v.energy_source == EnergySource::kTruth;
     v.headline = s;
     break;
   }
@@ -249,7 +264,8 @@ std::vector<EnergyPoint> energy_table(const std::vector<Meter>& meters, const st
   return out;
 }
 
-VehicleReport analyze_vehicle(VehicleId id, const Recording& rec, const FlightReport& rep) {
+VehicleReport analyze_vehicle(VehicleId id, const Recording& rec, const FlightReport& rep,
+                             const std::optional<TelemetryModel>& telemetry_model) {
   VehicleReport v;
   v.vehicle_id = id;
   const auto truth = of_vehicle(rec.truth, id);
@@ -297,7 +313,13 @@ VehicleReport analyze_vehicle(VehicleId id, const Recording& rec, const FlightRe
   }
   v.touchdowns = static_cast<int>(contacts.size());
 
-  const std::vector<Meter> meters = continuous_meters(truth);
+  std::vector<Meter> meters = continuous_meters(truth);
+  if (!meters.empty()) {
+    v.energy_source = EnergySource::kTruth;
+  } else if (const auto telemetry = of_vehicle(rec.telemetry, id); telemetry_model && !telemetry.empty()) {
+    meters = telemetry_meters(telemetry, *telemetry_model);
+    v.energy_source = EnergySource::kTelemetry;
+  }
   v.segments = segments_of(of_vehicle(rec.goals, id), rec.start_ns, last_ns);
   for (const Segment& s : v.segments) {
     if (s.mode == graph::GoalMode::kHover) v.hovers.push_back(analyze_hover(s, kin, meters, rep));
@@ -350,7 +372,7 @@ Histogram histogram(const std::vector<std::uint32_t>& values_us, int max_bins) {
   }
 }
 
-FlightReport analyze(const Recording& rec) {
+FlightReport analyze(const Recording& rec, const std::optional<TelemetryModel>& telemetry) {
   FlightReport rep;
   rep.start_ns = rec.start_ns;
   rep.end_ns = rec.end_ns;
@@ -369,7 +391,8 @@ FlightReport analyze(const Recording& rec) {
   for (const auto& x : rec.goals) ids.insert(x.vehicle_id);
   for (const auto& x : rec.truth) ids.insert(x.vehicle_id);
   for (const auto& x : rec.radio) ids.insert(x.vehicle_id);
-  for (const VehicleId id : ids) rep.vehicles.push_back(analyze_vehicle(id, rec, rep));
+  for (const auto& x : rec.telemetry) ids.insert(x.vehicle_id);
+  for (const VehicleId id : ids) rep.vehicles.push_back(analyze_vehicle(id, rec, rep, telemetry));
   return rep;
 }
 

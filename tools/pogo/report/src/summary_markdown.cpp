@@ -60,16 +60,26 @@ std::string bounce_result(const BounceSegment& b, const FlightReport& rep) {
   return s;
 }
 
+const char* energy_source_text(EnergySource s) {
+  switch (s) {
+    case EnergySource::kTruth: return "the emulator's truth (its rotor forces)";
+    case EnergySource::kTelemetry: return "the vehicle's motor PWM (pogo/radio/telemetry) through the thrust curve";
+    case EnergySource::kNone: break;
+  }
+  return "no truth or telemetry recorded";
+}
+
 void vehicle_section(std::ostringstream& o, const VehicleReport& v, const FlightReport& rep) {
   o << "\n## Vehicle " << v.vehicle_id << "\n\n";
   if (v.headline) {
     o << "```\n" << format_flight_summary(*v.headline) << "```\n\n";
   } else {
     o << "No bounce-against-hover comparison: it needs a bounce segment with at least one drop and a steady hover, "
-         "both covered by the emulator's energy meters.\n\n";
+         "both covered by energy meters (the emulator's truth, or the vehicle's telemetry).\n\n";
   }
   o << "| | |\n|---|---|\n"
     << "| position from | " << track_source_text(v.track_source) << " |\n"
+    << "| energy from | " << energy_source_text(v.energy_source) << " |\n"
     << "| contact from | " << contact_source_text(v.contact_source) << " |\n"
     << "| drops the controller started | " << v.drops << " |\n"
     << "| contact events | " << v.touchdowns << " |\n"

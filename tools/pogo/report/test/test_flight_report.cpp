@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "pogo/model/rotor_power.hpp"
 #include "pogo/report/flight_report.hpp"
 #include "pogo/report/summary_markdown.hpp"
 #include "synthetic_flight.hpp"
@@ -10,6 +11,7 @@ namespace pogo::report {
 namespace {
 
 using test::at;
+using test::kSteps;
 using test::synthetic_flight;
 
 TEST(FlightReport, SyntheticFlightPhasesAndHover) {
@@ -135,6 +137,37 @@ TEST(FlightReport, WithoutTruthUsesTheStateAndTheCompressionPhase) {
   EXPECT_FALSE(v.headline);
   EXPECT_NEAR(v.hovers.at(0).rms_error_m, 0.005, 1e-12);
   EXPECT_TRUE(v.energy.empty());
+}
+
+TEST(FlightReport, WithoutTruthTheVehiclesMotorPwmGivesTheEnergy) {
+  Recording rec = synthetic_flight(false);
+  const std::uint16_t hover_pwm = 40000, bounce_pwm = 30000;
+  for (int i = 0; i < kSteps; ++i) {
+    graph::RadioTelemetry t;
+    t.vehicle_id = 1;
+    t.stamp_ns = at(0.01 * i);
+    const std::uint16_t pwm = i < 1000 ? hover_pwm : i < 1710 ? bounce_pwm : 0;
+    t.motor_pwm = {pwm, pwm, pwm, pwm};
+    rec.telemetry.push_back(t);
+  }
+  EXPECT_FALSE(analyze(rec).vehicles.at(0).headline) << "no telemetry model: no energy";
+  const crazyflie::ThrustCurve curve;
+  model::RotorPowerParams power;
+  power.figure_of_merit = 0.17;
+  const VehicleReport v = analyze(rec, TelemetryModel{curve, power}).vehicles.at(0);
+  EXPECT_EQ(v.energy_source, EnergySource::kTelemetry);
+  ASSERT_TRUE(v.headline);
+  EXPECT_FALSE(v.headline->emulated);
+  EXPECT_EQ(v.headline->touchdowns, -1);
+  const double fh = curve.motor_thrust_n(hover_pwm), fb = curve.motor_thrust_n(bounce_pwm);
+  EXPECT_NEAR(v.headline->energy.saving_sum(), 1.0 - fb / fh, 1e-9);
+  EXPECT_NEAR(v.headline->energy.hover_rate_sum_n, 4.0 * fh, 1e-9);
+  EXPECT_NEAR(v.headline->energy.saving_j(), 1.0 - model::vehicle_power_w(power, Eigen::Vector4d::Constant(fb)) /
+                                                      model::vehicle_power_w(power, Eigen::Vector4d::Constant(fh)), 1e-9);
+  EXPECT_FALSE(v.energy.empty());
+  const std::string md = render_summary(analyze(rec, TelemetryModel{curve, power}), {"flight.mcap", {}});
+  EXPECT_NE(md.find("| energy from | the vehicle's motor PWM"), std::string::npos) << md;
+  EXPECT_NE(md.find("PogoDrone flight (energy from the vehicle's motor PWM)"), std::string::npos) << md;
 }
 
 TEST(FlightReport, ASingleDropMeasuresToTheSegmentEnd) {

@@ -11,6 +11,9 @@ namespace pogo::flight {
 
 void add_source_options(CLI::App& app, std::string& source, std::string& vehicle_params);
 
+/// The rotor power model of a vehicle parameter file (empty: the shipped deploy/params/crazyflie21_pogo.yaml).
+model::RotorPowerParams load_power(const std::string& vehicle_params);
+
 /// Session options from those two: `source` auto|truth|vehicle, `vehicle_params` a file or empty for the shipped
 /// deploy/params/crazyflie21_pogo.yaml. Throws config::ParamError naming the file and key.
 SessionOptions session_options(const std::string& vehicle_params, const std::string& source);

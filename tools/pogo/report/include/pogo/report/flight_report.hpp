@@ -12,6 +12,7 @@
 
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/report/recording.hpp"
+#include "pogo/report/telemetry_energy.hpp"
 
 namespace pogo::report {
 
@@ -57,6 +58,7 @@ struct BounceSegment {
 };
 
 enum class TrackSource { kNone, kTruth, kState };      ///< emulator truth, else the estimator's state
+enum class EnergySource { kNone, kTruth, kTelemetry }; ///< the truth's meters, else the vehicle's motor PWM
 enum class ContactSource { kNone, kTruth, kPhase };    ///< the truth's contact flag, else COMPRESSION entries
 
 /// Latency histogram: counts[i] holds values in [i w, (i + 1) w).
@@ -92,6 +94,7 @@ struct EnergyPoint {
 struct VehicleReport {
   VehicleId vehicle_id = 0;
   TrackSource track_source = TrackSource::kNone;
+  EnergySource energy_source = EnergySource::kNone;
   ContactSource contact_source = ContactSource::kNone;
   std::vector<Segment> segments;
   std::vector<HoverSegment> hovers;
@@ -133,7 +136,15 @@ struct FlightReport {
   double t_s(StampNs stamp_ns) const { return 1e-9 * static_cast<double>(stamp_ns - start_ns); }
 };
 
-FlightReport analyze(const Recording& rec);
+/// How a vehicle's energy is metered when the recording has no emulator truth for it: its motor PWM
+/// (pogo/radio/telemetry) through the thrust curve and the rotor power model (TelemetryEnergy).
+struct TelemetryModel {
+  crazyflie::ThrustCurve curve;
+  model::RotorPowerParams power;
+};
+
+/// Without a telemetry model, only the truth's meters give energy.
+FlightReport analyze(const Recording& rec, const std::optional<TelemetryModel>& telemetry = std::nullopt);
 
 const char* command_kind_name(graph::CommandKind k);
 
