@@ -24,6 +24,15 @@ else()
 endif()
 set_tests_properties(graph_two_vehicles PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 
+# The battery rules on the emulated battery (a nearly empty cell), under the guard too.
+set(battery_test bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/test_battery.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
+if(POGO_LOOPBACK_GUARD)
+  add_test(NAME graph_battery COMMAND ${POGO_LOOPBACK_GUARD} -- ${battery_test})
+else()
+  add_test(NAME graph_battery COMMAND ${battery_test})
+endif()
+set_tests_properties(graph_battery PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+
 # The Debian package, unpacked and used with the checkout and the build tree hidden (tests/install).
 add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(install_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
