@@ -3,7 +3,9 @@ add_library(pogo_sim
   src/run.cpp
   src/sweep.cpp
   src/convergence.cpp
-  src/statistics.cpp)
+  src/statistics.cpp
+  src/stat_format.cpp
+  src/robot_findings.cpp)
 target_include_directories(pogo_sim PUBLIC include)
 target_link_libraries(pogo_sim PUBLIC pogo_control pogo_model pogo_config Threads::Threads)
 

@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "pogo/sim/convergence.hpp"
+#include "pogo/sim/robot_findings.hpp"
+#include "pogo/sim/stat_format.hpp"
 
 namespace pogo::cli {
 namespace {
@@ -26,26 +28,10 @@ void close_out(std::ofstream& out, const std::filesystem::path& path) {
   if (!out) throw std::runtime_error("error writing " + path.string());
 }
 
-std::string num(double x, int digits = 3) {
-  if (!std::isfinite(x)) return "n/a";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
-}
-
-std::string pct(double x) { return std::isfinite(x) ? num(100.0 * x, 1) + " %" : "n/a"; }
-
-// "12.3 ± 0.4 %": a saving with its 95 % interval.
-std::string saving(const Saving& s) {
-  if (!std::isfinite(s.value)) return "n/a";
-  return std::isfinite(s.ci95) ? num(100.0 * s.value, 1) + " ± " + num(100.0 * s.ci95, 1) + " %" : pct(s.value);
-}
-
-// "2.7 ± 0.3": a mean with its 95 % interval.
-std::string mean_ci(const Stats& s, int digits) {
-  if (!std::isfinite(s.mean)) return "n/a";
-  return std::isfinite(s.ci95) ? num(s.mean, digits) + " ± " + num(s.ci95, digits) : num(s.mean, digits);
-}
+using sim::mean_ci;
+using sim::num;
+using sim::pct;
+std::string saving(const Saving& s) { return sim::saving_text(s); }
 
 // One value's runs, sorted by what the statistics need.
 struct Bucket {
@@ -189,29 +175,6 @@ void write_factor_table(const std::filesystem::path& path, const std::vector<Val
 
 namespace {
 
-// The paper's section VI-B, height by height, and what each statement means for the measured saving.
-struct RobotFinding {
-  double height_m;
-  const char* paper;
-  const char* expects;  // the rule the measured numbers are held to
-  bool (*agrees)(const ValueSummary&);
-};
-
-bool about_equal(const Saving& s) { return std::isfinite(s.value) && std::abs(s.value) <= 0.05; }
-
-const RobotFinding kRobotFindings[] = {
-    {0.3, "the optimal height: no energy lost to over-compression, minimal recovery", "the best saving of the five, no bottoming out",
-     nullptr},
-    {0.4, "the inflection point: only a slight advantage while bouncing", "a small positive saving (0 to 10 %)",
-     [](const ValueSummary& v) { return v.saving_j.value > 0.0 && v.saving_j.value <= 0.10; }},
-    {0.5, "bouncing performs worse than hovering (over-compression, imperfect bounces, recovery)", "a negative saving",
-     [](const ValueSummary& v) { return v.saving_j.value < 0.0; }},
-    {0.6, "hovering and bouncing about equal (long recovery between bounces)", "a saving within +-5 %",
-     [](const ValueSummary& v) { return about_equal(v.saving_j); }},
-    {0.7, "hovering and bouncing about equal (long recovery between bounces)", "a saving within +-5 %",
-     [](const ValueSummary& v) { return about_equal(v.saving_j); }},
-};
-
 void write_robot_comparison(std::ostream& out, const std::vector<ValueSummary>& values, const StickEnergy& stick) {
   out << "### Against the paper's real robot (section VI-B)\n\n"
       << "The paper gives no numbers for these flights, only the statements below (its Fig. 10 is a plot); each is read as "
@@ -220,10 +183,10 @@ void write_robot_comparison(std::ostream& out, const std::vector<ValueSummary>& 
   const auto best = std::max_element(values.begin(), values.end(), [](const ValueSummary& a, const ValueSummary& b) {
     return !(b.saving_j.value <= a.saving_j.value);  // NaN sorts low
   });
-  for (const RobotFinding& f : kRobotFindings) {
+  for (const sim::RobotFinding& f : sim::robot_findings()) {
     const auto it = std::find_if(values.begin(), values.end(), [&](const ValueSummary& v) { return std::abs(v.value - f.height_m) < 1e-9; });
     if (it == values.end()) continue;
-    const bool ok = f.agrees != nullptr ? f.agrees(*it) : (it == best && it->bottomed_runs == 0);
+    const bool ok = sim::finding_agrees(f, it->saving_j.value, it == best, it->bottomed_runs > 0);
     out << "| " << num(f.height_m, 1) << " | " << f.paper << " | " << f.expects << " | " << saving(it->saving_j) << " | "
         << it->bottomed_runs << " of " << it->bounce_runs << " | " << (ok ? "yes" : "**no**") << " |\n";
   }
