@@ -9,6 +9,7 @@ add_subdirectory(sweep)
 add_subdirectory(topic)
 add_subdirectory(requests)
 add_subdirectory(flight)
+add_subdirectory(experiment)
 
 # One file per verb: each wires its options to the libraries above.
 add_library(pogo_cli STATIC
@@ -24,7 +25,7 @@ add_library(pogo_cli STATIC
   report_command.cpp
   replay_command.cpp)
 target_include_directories(pogo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pogo_cli PUBLIC pogo_request_client pogo_flight pogo_info_report pogo_player pogo_replay pogo_mcap pogo_report
+target_link_libraries(pogo_cli PUBLIC pogo_request_client pogo_flight pogo_experiment pogo_info_report pogo_player pogo_replay pogo_mcap pogo_report
                       pogo_report_io pogo_figures pogo_sweep_report pogo_topic_census pogo_sim pogo_launch pogo_service
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 
