@@ -33,6 +33,15 @@ else()
 endif()
 set_tests_properties(graph_battery PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 
+# pogo experiment heights at reduced size (the graph it launches itself), under the guard too.
+set(experiment_test bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/test_experiment.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
+if(POGO_LOOPBACK_GUARD)
+  add_test(NAME graph_experiment COMMAND ${POGO_LOOPBACK_GUARD} -- ${experiment_test})
+else()
+  add_test(NAME graph_experiment COMMAND ${experiment_test})
+endif()
+set_tests_properties(graph_experiment PROPERTIES RUN_SERIAL TRUE TIMEOUT 400)
+
 # The Debian package, unpacked and used with the checkout and the build tree hidden (tests/install).
 add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(install_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

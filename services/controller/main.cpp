@@ -181,7 +181,10 @@ class Controllers {
     pogo::controller::StoredGoals s;
     s.written_ns = now_ns;
     for (const auto& [id, c] : controllers_) {
-      if (c.goal()) s.goals[id] = *c.goal();
+      // Only what a restart must carry on: a flight (resumed if its vehicle is still in the air) or an e-stop's hold.
+      // A landed or idle vehicle's goal is spent: a new graph started soon after must not take it up again (a restored
+      // land goal would spin the motors of a vehicle waiting on its stand).
+      if (c.goal() && fc::holds_a_flight(c.regime())) s.goals[id] = *c.goal();
     }
     last_persist_ns_ = now_ns;
     if (auto saved = pogo::controller::save_goals(store_path_, s); !saved) {

@@ -17,6 +17,7 @@ add_library(pogo_cli STATIC
   goal_command.cpp
   topic_command.cpp
   mission_command.cpp
+  experiment_command.cpp
   emulator_command.cpp
   sim_command.cpp
   info_command.cpp

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(pogo::cli::add_goal_command);
   add(pogo::cli::add_topic_command);
   add(pogo::cli::add_mission_command);
+  add(pogo::cli::add_experiment_command);
   add(pogo::cli::add_emulator_command);
   add(pogo::cli::add_info_command);
   add(pogo::cli::add_play_command);

@@ -87,6 +87,10 @@ const char* regime_name(Regime r) {
   return "unknown";
 }
 
+bool holds_a_flight(Regime r) {
+  return r == Regime::kFlying || r == Regime::kSafeLevel || r == Regime::kSafetyLanding || r == Regime::kEmergencyStop;
+}
+
 void FlightController::enter(Regime r, std::string reason) {
   if (r == regime_) return;
   regime_ = r;

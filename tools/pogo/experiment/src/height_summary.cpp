@@ -73,7 +73,7 @@ std::string render_markdown(const std::vector<HeightSummary>& heights, const Exp
   for (const HeightSummary& h : heights) {
     o << "| " << num(h.height_m, 2) << " | " << h.flights << " | " << mean_ci(h.hover_j, 2) << " | " << mean_ci(h.bounce_j, 2)
       << " | " << sim::saving_text(h.saving_j) << " | " << sim::saving_text(h.saving_sum) << " | " << mean_ci(h.bounces, 1) << " | "
-      << (h.hard_stops >= 0 ? std::to_string(h.hard_stops) + " (" + std::to_string(h.bottomed_flights) + " flights)" : "n/a") << " | "
+      << (h.hard_stops >= 0 ? std::to_string(h.hard_stops) + " (in " + std::to_string(h.bottomed_flights) + " of " + std::to_string(h.flights) + " flights)" : "n/a") << " | "
       << num(1000.0 * h.hover_rms_error_m.mean, 1) << " |\n";
   }
   o << "\n## Against the paper (section VI-B)\n\n"

@@ -34,7 +34,7 @@ void plot_motor_power(const std::filesystem::path& dir, const std::vector<Flight
   std::ostringstream g;
   const int n = static_cast<int>(flights.size());
   g << "set terminal pngcairo size 1000," << 220 * n + 80 << " font ',10'\nset output '" << (dir / "motor_power.png").string() << "'\n"
-    << "set datafile separator ','\nset datafile missing 'NaN'\nset key outside right top\nset grid\n"
+    << "set termoption noenhanced\nset datafile separator ','\nset datafile missing 'NaN'\nset key outside right top\nset grid\n"
     << "set multiplot layout " << n << ",1 title '" << caption << "'\n";
   for (int i = 0; i < n; ++i) {
     const auto& f = flights[static_cast<std::size_t>(i)];

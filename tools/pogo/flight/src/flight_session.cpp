@@ -45,8 +45,9 @@ const FlightSample& FlightSession::start() {
   if (o_.source) {
     feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), *o_.source, o_.curve, o_.power);
   } else {
-    // Auto: the emulator's truth when it comes, else what the vehicle reports.
-    bool saw_state = false;
+    // Auto: the emulator's truth when it comes, else what the vehicle reports. The truth comes from the emulator that
+    // makes the poses, so once the vehicle's states flow, an emulator's truth follows within kChooseSourceS.
+    std::optional<double> first_state_s;
     while (!feed_) {
       if (dds::Shutdown::requested()) throw FlightEnded("interrupted");
       if (elapsed() > o_.timeout_s) throw FlightEnded("no sample of vehicle " + std::to_string(o_.vehicle) + " within the timeout");
@@ -54,8 +55,10 @@ const FlightSample& FlightSession::start() {
       for (const auto& m : truth_.take_all()) {
         if (m.vehicle_id() == o_.vehicle) feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), Source::kTruth, o_.curve, o_.power);
       }
-      for (const auto& m : states_.take_all()) saw_state = saw_state || m.vehicle_id() == o_.vehicle;
-      if (!feed_ && saw_state && elapsed() > kChooseSourceS) {
+      for (const auto& m : states_.take_all()) {
+        if (m.vehicle_id() == o_.vehicle && !first_state_s) first_state_s = elapsed();
+      }
+      if (!feed_ && first_state_s && elapsed() - *first_state_s > kChooseSourceS) {
         feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), Source::kVehicle, o_.curve, o_.power);
       }
     }
@@ -77,25 +80,30 @@ const FlightSample& FlightSession::start() {
   return first;
 }
 
-void FlightSession::make_ready() {
+void FlightSession::make_ready(double wait_upright_s) {
   const FlightSample s = next();
   if (s.body_up >= kMinUprightCos) return;
   const double tilt_deg = std::acos(std::clamp(s.body_up, -1.0, 1.0)) * 180.0 / M_PI;
-  if (feed_->source() != Source::kTruth) {
-    throw FlightEnded("the vehicle is on its side (body axis " + seconds(tilt_deg) + " deg from up): set it upright");
-  }
-  std::cerr << o_.tool << ": the vehicle is on its side (body axis " << tilt_deg << " deg from up): resetting the emulator\n";
+  // An emulator sets its vehicle upright when asked; in a lab none answers, and the operator must.
   msg::EmulatorControl c;
   c.vehicle_id(static_cast<std::uint16_t>(o_.vehicle));
   c.action(msg::EMULATOR_RESET);
   cli::EmulatorRequester emulator(participant_, o_.tool);
-  const cli::RequestOutcome r = emulator.ask(c, kGoalAnswerS);
-  if (r.kind != cli::RequestOutcome::Kind::kAccepted) {
-    throw FlightEnded("the vehicle cannot fly (on its side) and " + r.describe("the emulator reset"));
+  const cli::RequestOutcome r = emulator.ask(c, feed_->source() == Source::kTruth ? kGoalAnswerS : 1.5);
+  double until = elapsed() + 5.0;
+  if (r.kind == cli::RequestOutcome::Kind::kAccepted) {
+    std::cerr << o_.tool << ": the vehicle was on its side (body axis " << seconds(tilt_deg) << " deg from up): the emulator reset it\n";
+  } else if (r.kind == cli::RequestOutcome::Kind::kNoAnswer && wait_upright_s > 0.0) {
+    std::cerr << o_.tool << ": the vehicle is on its side (body axis " << seconds(tilt_deg) << " deg from up): set it upright on its "
+              << "stick (waiting up to " << seconds(wait_upright_s) << " s)\n";
+    until = elapsed() + wait_upright_s;
+  } else {
+    throw FlightEnded("the vehicle is on its side (body axis " + seconds(tilt_deg) + " deg from up) and " +
+                      (r.kind == cli::RequestOutcome::Kind::kNoAnswer ? std::string("no emulator answered: set it upright")
+                                                                      : r.describe("the emulator reset")));
   }
-  const double until = elapsed() + 5.0;
   while (next().body_up < kMinUprightCos) {
-    if (elapsed() > until) throw FlightEnded("the vehicle is still on its side 5 s after the emulator reset");
+    if (elapsed() > until) throw FlightEnded("the vehicle is still on its side");
   }
 }
 

@@ -91,6 +91,8 @@ enum class Regime : std::uint8_t {
 };
 
 const char* regime_name(Regime r);
+/// Whether a restart of the controller must carry the regime on: a vehicle in the air, or an e-stop's hold.
+bool holds_a_flight(Regime r);
 
 class FlightController {
  public:

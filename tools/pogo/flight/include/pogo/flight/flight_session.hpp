@@ -48,9 +48,10 @@ class FlightSession {
   /// Waits for the first sample (choosing the source) and, when the vehicle reports a battery, for its first
   /// reading; the vehicle source needs its telemetry (its energy comes from it). Returns the first sample.
   const FlightSample& start();
-  /// The vehicle must be upright to take off; on the emulator one on its side (a landed pogo stick tips over once its
-  /// motors stop) is reset, acknowledged. On the vehicle source a tipped vehicle is an error for the operator.
-  void make_ready();
+  /// The vehicle must be upright to take off. One on its side (a landed pogo stick tips over once its motors stop) is
+  /// reset by the emulator when one answers; in a lab the operator is asked to set it upright, and waited for up to
+  /// wait_upright_s (0: an error at once).
+  void make_ready(double wait_upright_s = 0.0);
   /// Asks for the goal at `at_m` and waits for the controller to take it; FlightEnded with its reason when not.
   void goal(graph::GoalMode mode, const Eigen::Vector3d& at_m);
   /// The next sample of the vehicle; FlightEnded on shutdown, timeout, a dead graph or a goal not ours.
@@ -64,6 +65,7 @@ class FlightSession {
 
   Source source() const { return feed_->source(); }
   const VehicleFeed& feed() const { return *feed_; }
+  void restart_battery_min() { feed_->restart_battery_min(); }
   int drops() const { return drops_.drops(); }
   const std::vector<std::uint32_t>& latencies() const { return latency_us_; }
   void clear_latencies() { latency_us_.clear(); }

@@ -54,6 +54,8 @@ class VehicleFeed {
 
   Source source() const { return source_; }
   const BatteryRecord& battery() const { return battery_; }
+  /// The lowest reading under load starts again (a new flight).
+  void restart_battery_min() { battery_.min_loaded_v = std::numeric_limits<double>::infinity(); }
   bool has_telemetry() const { return telemetry_.has_value(); }
   const report::TelemetryEnergy& telemetry_energy() const { return energy_; }
 
