@@ -174,6 +174,11 @@ def emit_convert_header(model):
     return "".join(out)
 
 
+def is_plain_struct(model, t):
+    """A project struct that has its own plain sample (not Vector3 or Quaternion, not an enum)."""
+    return t.kind == "named" and t.name in model.structs and t.name not in MAPPED_STRUCTS
+
+
 def is_float(t):
     return t.kind == "primitive" and t.name in ("float", "double")
 
@@ -195,6 +200,10 @@ def to_msg_expr(model, t, expr):
 def emit_from_field(model, f, out):
     """Lines that check m.f() and set s.f, returning nullopt on a refusal."""
     t, name = f.type, f.name
+    if t.kind == "sequence" and is_plain_struct(model, t.element):
+        out.append(f"  for (const auto& e : m.{name}()) {{\n    const auto x = from_msg(e);\n    if (!x) return std::nullopt;\n"
+                   f"    s.{name}.push_back(*x);\n  }}\n")
+        return
     if f.array or t.kind == "sequence":
         element = f.element
         if element.kind not in ("primitive",):
@@ -248,6 +257,9 @@ def emit_convert_source(model):
                 if t.kind != "primitive":
                     raise idl_model.IdlError(f"{f.where}: {f.name}: arrays of {t.kind} types are not generated yet")
                 out.append(f"  m.{f.name}(s.{f.name});\n")
+            elif t.kind == "sequence" and is_plain_struct(model, t.element):
+                out.append(f"  {{\n    std::vector<{short(t.element.name)}> v;\n    for (const auto& e : s.{f.name}) v.push_back(to_msg(e));\n"
+                           f"    m.{f.name}({'bounded(v, ' + str(t.bound) + ')' if t.bound else 'v'});\n  }}\n")
             elif t.kind == "sequence":
                 if t.element.kind != "primitive":
                     raise idl_model.IdlError(f"{f.where}: {f.name}: sequences of {t.element.kind} are not generated yet")

@@ -46,6 +46,7 @@ constexpr double kPowerBinS = 0.1;
 // Between flights in a lab the operator sets the landed vehicle upright.
 constexpr double kWaitUprightS = 120.0;
 constexpr double kRecorderReadyS = 15.0;
+constexpr double kRestReadingS = 0.5;
 // The recorder says when it has subscribed, not when its readers have matched the graph's writers.
 constexpr double kRecorderMatchS = 2.0;
 
@@ -67,7 +68,7 @@ FlightResult fly_one(flight::FlightSession& f, const FlightId& id, const Experim
   r.id = id;
   r.energy_source = f.source() == flight::Source::kTruth ? "truth" : "telemetry";
   r.power_bin_s = kPowerBinS;
-  r.battery_start_v = f.feed().battery().last_v;
+  r.battery_start_v = f.feed().battery().rest_v;
   f.restart_battery_min();
 
   f.goal(graph::GoalMode::kHover, goal);
@@ -215,7 +216,9 @@ int run_experiment(const ExperimentArgs& a) {
       if (f.source() != flight::Source::kTruth && !confirmed(a, context.graph, todo.size())) return 1;
     }
     for (const FlightId& id : todo) {
-      const auto v = f.feed().battery().last_v;
+      // A reading at rest, after the landing's: the power block comes at 10 Hz and the cell's sag goes with its load.
+      for (const double until = f.elapsed() + kRestReadingS; f.elapsed() < until;) f.next();
+      const auto v = f.feed().battery().rest_v;
       if (!v) throw flight::FlightEnded("no battery reading of vehicle " + std::to_string(a.vehicle) + " (pogo/radio/telemetry)");
       if (*v < a.min_battery_v) {
         throw flight::FlightEnded("battery " + sim::num(*v, 2) + " V at rest is below --min-battery-v " + sim::num(a.min_battery_v, 2) +

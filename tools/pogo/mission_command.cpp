@@ -33,7 +33,7 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
   const Eigen::Vector3d goal = flight::goal_point(a.at_m, a.height_m);
   report::FlightSummary summary;
   summary.emulated = f.source() == flight::Source::kTruth;
-  summary.battery_rest_v = f.feed().battery().last_v;
+  summary.battery_rest_v = f.feed().battery().rest_v;
 
   std::cerr << "mission: take-off to " << a.height_m << " m and hover\n";
   f.goal(graph::GoalMode::kHover, goal);
@@ -70,11 +70,12 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
   std::cerr << "mission: land\n";
   f.goal(graph::GoalMode::kLand, goal);
   f.wait_landed(30.0);
-  f.next();  // one more status window of latencies
+  // A second on the ground: the radio's next status window of latencies, and a battery reading at rest.
+  for (const double until = f.elapsed() + 1.0; f.elapsed() < until;) f.next();
   summary.latency = report::summarize_latency(f.latencies());
   const flight::BatteryRecord& b = f.feed().battery();
   if (std::isfinite(b.min_loaded_v)) summary.battery_min_loaded_v = b.min_loaded_v;
-  summary.battery_end_v = b.last_v;
+  summary.battery_end_v = b.rest_v;
   return summary;
 }
 

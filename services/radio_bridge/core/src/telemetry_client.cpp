@@ -1,6 +1,8 @@
 #include "pogo/radio_bridge/telemetry_client.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "pogo/crtp/param.hpp"
@@ -56,6 +58,7 @@ std::vector<crtp::Packet> TelemetryClient::ask(crtp::Packet p, graph::StampNs no
 }
 
 std::vector<crtp::Packet> TelemetryClient::fail(std::string why) {
+  if (op_) answer_op(false, "the link to the vehicle failed: " + why);
   phase_ = Phase::kFailed;
   failed_ns_ = pending_ ? pending_->sent_ns : last_data_ns_;
   failure_ = std::move(why);
@@ -64,10 +67,18 @@ std::vector<crtp::Packet> TelemetryClient::fail(std::string why) {
 }
 
 std::vector<crtp::Packet> TelemetryClient::start(graph::StampNs now_ns) {
+  if (op_) answer_op(false, "the link to the vehicle was connected again before the answer came");
+  while (!ops_.empty()) {
+    op_ = ops_.front();
+    ops_.pop_front();
+    answer_op(false, "the link to the vehicle was connected again before the request went out");
+  }
   phase_ = Phase::kResetting;
   failure_.clear();
   log_toc_.items.clear();
   param_toc_.items.clear();
+  values_.clear();
+  table_changed_ = true;
   have_power_ = false;
   ready_.reset();
   return ask(packet_of(crtp::LogReset{}), now_ns);
@@ -85,6 +96,11 @@ std::vector<crtp::Packet> TelemetryClient::tick(graph::StampNs now_ns) {
   if (!pending_) return {};
   const auto timeout_ns = static_cast<graph::StampNs>(p_.request_timeout_s * 1e9);
   if (now_ns - pending_->sent_ns < timeout_ns) return {};
+  if (pending_->retries >= p_.max_retries && phase_ == Phase::kStreaming && op_) {
+    pending_.reset();
+    answer_op(false, "no answer from the vehicle after " + std::to_string(p_.max_retries + 1) + " tries");
+    return next_op(now_ns);
+  }
   if (pending_->retries >= p_.max_retries) {
     return fail(std::string("no answer from the vehicle to a ") + (pending_->packet.port == 5 ? "log" : "param") +
                 " request (port " + std::to_string(pending_->packet.port) + ") after " + std::to_string(p_.max_retries + 1) +
@@ -148,33 +164,44 @@ std::vector<crtp::Packet> TelemetryClient::toc_done(crtp::TocKind kind, graph::S
   return next_param(now_ns);
 }
 
+std::vector<crtp::Packet> TelemetryClient::next_read(graph::StampNs now_ns) {
+  if (next_read_ < param_toc_.items.size()) {
+    return ask(packet_of(crtp::ParamReadRequest{param_toc_.items[next_read_].id}), now_ns);
+  }
+  table_changed_ = true;
+  // The blocks, now that the log TOC is known.
+  block_commands_.clear();
+  next_block_command_ = 0;
+  motors_types_.clear();
+  power_types_.clear();
+  std::vector<crtp::LogVariable> motors, power;
+  const auto add = [&](const BlockVariable& v, std::vector<crtp::LogVariable>& block, std::vector<crtp::VarType>& types) {
+    const crtp::TocItem* item = log_toc_.find(v.name);
+    if (item == nullptr) return false;
+    block.push_back(crtp::LogVariable{v.fetch_as, 0, item->id});
+    types.push_back(v.fetch_as);
+    return true;
+  };
+  for (const BlockVariable& v : kMotorVariables) {
+    if (!add(v, motors, motors_types_)) return fail(std::string("the vehicle has no log variable ") + v.name);
+  }
+  for (const BlockVariable& v : kPowerVariables) {
+    if (!add(v, power, power_types_)) return fail(std::string("the vehicle has no log variable ") + v.name);
+  }
+  block_commands_.push_back(packet_of(crtp::LogCreateBlock{kMotorsBlock, motors}));
+  block_commands_.push_back(packet_of(crtp::LogCreateBlock{kPowerBlock, power}));
+  block_commands_.push_back(packet_of(crtp::LogStartBlockV2{kMotorsBlock, static_cast<std::uint16_t>(p_.motors_period_ms)}));
+  block_commands_.push_back(packet_of(crtp::LogStartBlockV2{kPowerBlock, static_cast<std::uint16_t>(p_.power_period_ms)}));
+  phase_ = Phase::kCreatingBlocks;
+  return next_block_command(now_ns);
+}
+
 std::vector<crtp::Packet> TelemetryClient::next_param(graph::StampNs now_ns) {
   if (next_param_ >= p_.params.size()) {
-    // The blocks, now that the log TOC is known.
-    block_commands_.clear();
-    next_block_command_ = 0;
-    motors_types_.clear();
-    power_types_.clear();
-    std::vector<crtp::LogVariable> motors, power;
-    const auto add = [&](const BlockVariable& v, std::vector<crtp::LogVariable>& block, std::vector<crtp::VarType>& types) {
-      const crtp::TocItem* item = log_toc_.find(v.name);
-      if (item == nullptr) return false;
-      block.push_back(crtp::LogVariable{v.fetch_as, 0, item->id});
-      types.push_back(v.fetch_as);
-      return true;
-    };
-    for (const BlockVariable& v : kMotorVariables) {
-      if (!add(v, motors, motors_types_)) return fail(std::string("the vehicle has no log variable ") + v.name);
-    }
-    for (const BlockVariable& v : kPowerVariables) {
-      if (!add(v, power, power_types_)) return fail(std::string("the vehicle has no log variable ") + v.name);
-    }
-    block_commands_.push_back(packet_of(crtp::LogCreateBlock{kMotorsBlock, motors}));
-    block_commands_.push_back(packet_of(crtp::LogCreateBlock{kPowerBlock, power}));
-    block_commands_.push_back(packet_of(crtp::LogStartBlockV2{kMotorsBlock, static_cast<std::uint16_t>(p_.motors_period_ms)}));
-    block_commands_.push_back(packet_of(crtp::LogStartBlockV2{kPowerBlock, static_cast<std::uint16_t>(p_.power_period_ms)}));
-    phase_ = Phase::kCreatingBlocks;
-    return next_block_command(now_ns);
+    phase_ = Phase::kReadingParams;
+    values_.assign(param_toc_.items.size(), std::numeric_limits<double>::quiet_NaN());
+    next_read_ = 0;
+    return next_read(now_ns);
   }
   const auto& [name, value] = p_.params[next_param_];
   const crtp::TocItem* item = param_toc_.find(name);
@@ -204,7 +231,22 @@ std::vector<crtp::Packet> TelemetryClient::on_packet(const crtp::Packet& packet,
     on_data(*d, now_ns);
     return {};
   }
+  if (const auto* u = std::get_if<crtp::ParamValueUpdated>(&*down); u != nullptr && !values_.empty()) {
+    (void)store_value(u->id, u->value);  // the vehicle's own code changed it
+    return {};
+  }
   switch (phase_) {
+    case Phase::kReadingParams:
+      if (const auto* r = std::get_if<crtp::ParamReadReply>(&*down);
+          r != nullptr && pending_ && next_read_ < param_toc_.items.size() && r->id == param_toc_.items[next_read_].id) {
+        pending_.reset();
+        if (r->status == crtp::errc::kOk) (void)store_value(r->id, r->value);
+        ++next_read_;
+        return next_read(now_ns);
+      }
+      break;
+    case Phase::kStreaming:
+      return on_param_answer(*down, now_ns);
     case Phase::kResetting:
       if (const auto* r = std::get_if<crtp::LogControlReply>(&*down); r != nullptr && r->command == crtp::LogReset::kRoute.type) {
         phase_ = Phase::kLogToc;
@@ -287,6 +329,115 @@ void TelemetryClient::on_data(const crtp::LogData& d, graph::StampNs now_ns) {
   sample_.log_timestamp_ms = d.timestamp_ms;
   sample_.blocks = blocks_;
   if (have_power_) ready_ = sample_;
+}
+
+std::string TelemetryClient::describe(std::uint16_t id) const {
+  const crtp::TocItem* item = param_toc_.by_id(id);
+  const double v = id < values_.size() ? values_[id] : std::numeric_limits<double>::quiet_NaN();
+  char b[48];
+  std::snprintf(b, sizeof(b), "%.9g", v);
+  return (item != nullptr ? item->full_name() : "param " + std::to_string(id)) + " = " + b;
+}
+
+std::optional<double> TelemetryClient::store_value(std::uint16_t id, std::span<const std::uint8_t> bytes) {
+  const crtp::TocItem* item = param_toc_.by_id(id);
+  if (item == nullptr || id >= values_.size()) return std::nullopt;
+  const auto type = crtp::param_var_type(item->type);
+  if (!type) return std::nullopt;
+  const auto v = crtp::decode_var(*type, bytes);
+  if (!v) return std::nullopt;
+  if (!(values_[id] == *v)) table_changed_ = true;  // NaN compares unequal: a first value changes the table
+  values_[id] = *v;
+  return *v;
+}
+
+void TelemetryClient::answer_op(bool accepted, std::string reason) {
+  if (!op_) return;
+  answers_.push_back({op_->request_id, accepted, std::move(reason)});
+  op_.reset();
+}
+
+std::vector<crtp::Packet> TelemetryClient::request_param(ParamOp op, graph::StampNs now_ns) {
+  if (phase_ != Phase::kStreaming) {
+    answers_.push_back({op.request_id, false,
+                        phase_ == Phase::kFailed ? "the vehicle is not connected: " + failure_
+                                                 : std::string("the vehicle is still connecting (its TOCs and params are being read)")});
+    return {};
+  }
+  ops_.push_back(std::move(op));
+  return next_op(now_ns);
+}
+
+std::vector<crtp::Packet> TelemetryClient::next_op(graph::StampNs now_ns) {
+  while (!op_ && !pending_ && !ops_.empty()) {
+    op_ = ops_.front();
+    ops_.pop_front();
+    const crtp::TocItem* item = param_toc_.find(op_->name);
+    if (item == nullptr) {
+      answer_op(false, "the vehicle has no param " + op_->name + " (pogo param list shows what it has)");
+      continue;
+    }
+    if (!op_->write) return ask(packet_of(crtp::ParamReadRequest{item->id}), now_ns);
+    if ((item->type & crtp::param_type::kReadOnly) != 0) {
+      answer_op(false, op_->name + " is read-only on the vehicle");
+      continue;
+    }
+    const auto type = crtp::param_var_type(item->type);
+    if (!type) {
+      answer_op(false, op_->name + " has a type byte this client does not know");
+      continue;
+    }
+    auto bytes = crtp::encode_var(*type, op_->value, op_->name);
+    if (!bytes) {
+      answer_op(false, bytes.error().message + " (" + op_->name + " is " + crtp::var_type_name(*type) + ")");
+      continue;
+    }
+    return ask(packet_of(crtp::ParamWriteRequest{item->id, *bytes}), now_ns);
+  }
+  return {};
+}
+
+std::vector<crtp::Packet> TelemetryClient::on_param_answer(const crtp::Downlink& down, graph::StampNs now_ns) {
+  if (!op_ || !pending_) return {};
+  if (const auto* r = std::get_if<crtp::ParamReadReply>(&down); r != nullptr && !op_->write) {
+    const auto asked = crtp::decode<crtp::ParamReadRequest>(pending_->packet);
+    if (!asked || asked->id != r->id) return {};
+    pending_.reset();
+    if (r->status != crtp::errc::kOk || !store_value(r->id, r->value)) {
+      answer_op(false, "the vehicle has no value for " + op_->name + " (errno " + std::to_string(r->status) + ")");
+    } else {
+      answer_op(true, describe(r->id));
+    }
+    return next_op(now_ns);
+  }
+  if (const auto* w = std::get_if<crtp::ParamWriteReply>(&down); w != nullptr && op_->write) {
+    const auto request = crtp::decode<crtp::ParamWriteRequest>(pending_->packet);
+    if (!request || w->id != request->id) return {};
+    pending_.reset();
+    if (crtp::write_accepted(*request, *w)) {
+      (void)store_value(w->id, w->bytes);
+      answer_op(true, describe(w->id));
+    } else if (w->bytes.size() == request->value.size() && store_value(w->id, w->bytes)) {
+      // The firmware echoes the value it kept when it did not take the one asked for (a limit of the param).
+      answer_op(false, "the vehicle kept " + describe(w->id));
+    } else {
+      answer_op(false, "the vehicle did not take " + op_->name);
+    }
+    return next_op(now_ns);
+  }
+  return {};
+}
+
+std::vector<TelemetryClient::ParamAnswer> TelemetryClient::take_param_answers() {
+  std::vector<ParamAnswer> out;
+  out.swap(answers_);
+  return out;
+}
+
+bool TelemetryClient::take_table_changed() {
+  const bool changed = table_changed_;
+  table_changed_ = false;
+  return changed;
 }
 
 std::optional<graph::RadioTelemetry> TelemetryClient::take_sample() {

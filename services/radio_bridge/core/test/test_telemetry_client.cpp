@@ -2,6 +2,7 @@
 // cache, params written at connect, the two blocks and their samples, and the failures a lab would meet.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <unistd.h>
 
@@ -118,9 +119,82 @@ TEST(TelemetryClient, ASecondConnectTakesTheTocsFromTheCache) {
   ASSERT_EQ(second.client.phase(), TelemetryClient::Phase::kStreaming) << second.client.failure();
   EXPECT_TRUE(second.client.log_toc_from_cache());
   EXPECT_TRUE(second.client.param_toc_from_cache());
-  // reset + 2 infos + 2 params + 4 block commands, no item requests.
-  EXPECT_EQ(second.sent, 9u) << "sent " << second.sent << " (" << before << " at start)";
+  // reset + 2 infos + 2 params written + every param read (the TOC's 6) + 4 block commands, no item requests.
+  EXPECT_EQ(second.sent, 15u) << "sent " << second.sent << " (" << before << " at start)";
   std::filesystem::remove_all(dir);
+}
+
+TEST(TelemetryClient, EveryParamsValueIsReadAtConnect) {
+  Bench b(params_with());
+  b.deliver(b.client.start(b.now));
+  b.run(0.2);
+  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  EXPECT_TRUE(b.client.take_table_changed());
+  EXPECT_FALSE(b.client.take_table_changed()) << "once";
+  const crtp::Toc& toc = b.client.param_toc();
+  ASSERT_EQ(b.client.param_values().size(), toc.items.size());
+  for (const crtp::TocItem& item : toc.items) {
+    EXPECT_EQ(b.client.param_values()[item.id], b.cf.params().value(item.full_name())) << item.full_name();
+  }
+  EXPECT_EQ(b.client.param_values()[toc.find("powerDist.idleThrust")->id], 1000.0) << "as written at connect";
+}
+
+TEST(TelemetryClient, ToolsReadAndWriteSingleParamsWhileStreaming) {
+  Bench b(params_with());
+  const auto refused_early = (b.deliver(b.client.request_param({7, true, "stabilizer.stop", 1.0}, b.now)), b.client.take_param_answers());
+  ASSERT_EQ(refused_early.size(), 1u);
+  EXPECT_FALSE(refused_early[0].accepted);
+  b.deliver(b.client.start(b.now));
+  b.run(0.2);
+  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  (void)b.client.take_table_changed();
+
+  b.deliver(b.client.request_param({1, true, "stabilizer.stop", 1.0}, b.now));
+  b.deliver(b.client.request_param({2, false, "powerDist.idleThrust", 0.0}, b.now));
+  b.deliver(b.client.request_param({3, true, "firmware.revision0", 5.0}, b.now));      // read-only
+  b.deliver(b.client.request_param({4, false, "no.such", 0.0}, b.now));
+  b.deliver(b.client.request_param({5, true, "stabilizer.stop", 300.0}, b.now));      // beyond uint8
+  b.deliver(b.client.request_param({6, true, "stabilizer.stop", 0.0}, b.now));
+  b.run(0.1);
+  auto answers = b.client.take_param_answers();
+  ASSERT_EQ(answers.size(), 6u);
+  std::sort(answers.begin(), answers.end(), [](const auto& x, const auto& y) { return x.request_id < y.request_id; });
+  EXPECT_TRUE(answers[0].accepted);
+  EXPECT_EQ(answers[0].reason, "stabilizer.stop = 1");
+  EXPECT_TRUE(answers[1].accepted);
+  EXPECT_EQ(answers[1].reason, "powerDist.idleThrust = 1000");
+  EXPECT_FALSE(answers[2].accepted);
+  EXPECT_EQ(answers[2].reason, "firmware.revision0 is read-only on the vehicle");
+  EXPECT_FALSE(answers[3].accepted);
+  EXPECT_EQ(answers[3].reason.rfind("the vehicle has no param no.such", 0), 0u) << answers[3].reason;
+  EXPECT_FALSE(answers[4].accepted);
+  EXPECT_NE(answers[4].reason.find("stabilizer.stop"), std::string::npos) << answers[4].reason;
+  EXPECT_TRUE(answers[5].accepted);
+  EXPECT_EQ(b.cf.params().value("stabilizer.stop"), 0.0);
+  EXPECT_TRUE(b.client.take_table_changed()) << "the writes changed the table";
+  EXPECT_EQ(b.client.param_values()[b.client.param_toc().find("stabilizer.stop")->id], 0.0);
+}
+
+TEST(TelemetryClient, AParamRequestWithNoAnswerIsRefusedAndTheLinkGoesOn) {
+  Bench b(params_with());
+  b.deliver(b.client.start(b.now));
+  b.run(0.2);
+  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  // The vehicle hears nothing from here on (its downlink still flows): every try is lost.
+  const std::size_t before = b.sent;
+  b.drop_at = b.sent + 1;
+  b.deliver(b.client.request_param({9, false, "stabilizer.stop", 0.0}, b.now));
+  std::vector<TelemetryClient::ParamAnswer> answers;
+  for (int k = 0; k < 40 && answers.empty(); ++k) {
+    b.drop_at = b.sent + 1;
+    b.run(0.1);
+    answers = b.client.take_param_answers();
+  }
+  ASSERT_EQ(answers.size(), 1u);
+  EXPECT_FALSE(answers[0].accepted);
+  EXPECT_EQ(answers[0].reason, "no answer from the vehicle after 11 tries");
+  EXPECT_EQ(b.sent, before + 11) << "the request and its 10 repeats";
+  EXPECT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << "a tool's lost request does not drop the link";
 }
 
 TEST(TelemetryClient, ALostRequestIsSentAgain) {

@@ -54,6 +54,8 @@ void VehicleFeed::on_telemetry(const graph::RadioTelemetry& t) {
   ++battery_.readings;
   if (std::any_of(t.motor_pwm.begin(), t.motor_pwm.end(), [](auto p) { return p > 0; })) {
     battery_.min_loaded_v = std::min(battery_.min_loaded_v, t.vbat_v);
+  } else {
+    battery_.rest_v = t.vbat_v;
   }
 }
 

@@ -45,6 +45,7 @@ TEST(VehicleFeed, TheVehicleSourceTakesPositionFromTheStateAndEnergyFromTheMotor
   ASSERT_TRUE(s->telemetry_energy);
   EXPECT_EQ(f.battery().min_loaded_v, 3.8);
   EXPECT_EQ(f.battery().last_v, 3.8);
+  EXPECT_EQ(f.battery().rest_v, 4.1) << "the last reading with the motors off";
   EXPECT_EQ(f.battery().readings, 101u);
   // Another vehicle, an invalid state, the other source's samples: nothing.
   f.on_telemetry(telemetry(kT0 + 2000 * kMs, 0, 3.0, 4));

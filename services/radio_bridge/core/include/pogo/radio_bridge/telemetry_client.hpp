@@ -5,7 +5,11 @@
 //   motors: motor.m1..m4 (as uint16), stabilizer.roll/pitch/yaw/thrust (float)   every motors_period_ms (>= 100 Hz)
 //   power:  pm.vbat (float), pm.state (int8), pm.batteryLevel, sys.canfly/isFlying/isTumbled (uint8)
 //           every power_period_ms (>= 10 Hz)
-// and turns their data into RadioTelemetry samples, one per motors block. Pure: time is the now_ns argument, the
+// and turns their data into RadioTelemetry samples, one per motors block. Between the writes and the blocks it reads
+// every param's value (as cflib does at connect), so the table of params (param_values()) is the vehicle's; while
+// streaming it reads and writes single params for the tools (request_param()), one at a time, each answered
+// (take_param_answers()) with the value the vehicle reports, and keeps the table up to date, also with the values the
+// vehicle reports changed on its own (the misc channel's value-updated). Pure: time is the now_ns argument, the
 // caller owns the link and sends what every call returns. One request is outstanding at a time; a request with no
 // answer within request_timeout_s is sent again, up to max_retries times, and then the client fails with the
 // reason (failure()), as it does for a param the vehicle does not have or refuses. Streaming with no log data for
@@ -13,6 +17,8 @@
 // kRetryAfterS, so a vehicle switched on late is picked up.
 
 #include <cstdint>
+#include <deque>
+#include <span>
 #include <optional>
 #include <string>
 #include <utility>
@@ -37,7 +43,20 @@ struct TelemetryParams {
 
 class TelemetryClient {
  public:
-  enum class Phase { kIdle, kResetting, kLogToc, kParamToc, kWritingParams, kCreatingBlocks, kStreaming, kFailed };
+  enum class Phase { kIdle, kResetting, kLogToc, kParamToc, kWritingParams, kReadingParams, kCreatingBlocks, kStreaming, kFailed };
+
+  /// A tool's read or write of one param.
+  struct ParamOp {
+    std::uint64_t request_id = 0;
+    bool write = false;
+    std::string name;   ///< group.name
+    double value = 0.0; ///< for a write
+  };
+  struct ParamAnswer {
+    std::uint64_t request_id = 0;
+    bool accepted = false;
+    std::string reason;  ///< accepted: "name = value"; refused: why
+  };
 
   TelemetryClient(const TelemetryParams& params, graph::VehicleId vehicle);
 
@@ -49,6 +68,15 @@ class TelemetryClient {
   std::vector<crtp::Packet> tick(graph::StampNs now_ns);
   /// The newest sample not yet taken (one per motors block).
   std::optional<graph::RadioTelemetry> take_sample();
+
+  /// Queues a read or write of one param; done in order while streaming. One that cannot be done (not streaming, no
+  /// such param, read-only, a value the type cannot hold) is answered at once, refused.
+  std::vector<crtp::Packet> request_param(ParamOp op, graph::StampNs now_ns);
+  std::vector<ParamAnswer> take_param_answers();
+  /// Every param's value by TOC id (NaN: not read yet, or the vehicle has none), as the vehicle reported it.
+  const std::vector<double>& param_values() const { return values_; }
+  /// True once after the table changed (a connect, a value read, written or reported).
+  bool take_table_changed();
 
   Phase phase() const { return phase_; }
   const std::string& failure() const { return failure_; }
@@ -78,6 +106,13 @@ class TelemetryClient {
   std::vector<crtp::Packet> toc_done(crtp::TocKind kind, graph::StampNs now_ns);
   std::vector<crtp::Packet> next_param(graph::StampNs now_ns);
   std::vector<crtp::Packet> next_block_command(graph::StampNs now_ns);
+  std::vector<crtp::Packet> next_read(graph::StampNs now_ns);
+  std::vector<crtp::Packet> next_op(graph::StampNs now_ns);
+  std::vector<crtp::Packet> on_param_answer(const crtp::Downlink& down, graph::StampNs now_ns);
+  void answer_op(bool accepted, std::string reason);
+  /// Stores a value the vehicle reported for param `id` (raw bytes in the TOC's type); the value, if it decodes.
+  std::optional<double> store_value(std::uint16_t id, std::span<const std::uint8_t> bytes);
+  std::string describe(std::uint16_t id) const;
   std::vector<crtp::Packet> on_toc_info(crtp::TocKind kind, std::uint16_t count, std::uint32_t crc, graph::StampNs now_ns);
   std::vector<crtp::Packet> on_toc_item(crtp::TocKind kind, const std::optional<crtp::TocItem>& item, graph::StampNs now_ns);
   void on_data(const crtp::LogData& d, graph::StampNs now_ns);
@@ -102,6 +137,12 @@ class TelemetryClient {
   std::uint64_t reconnects_ = 0;
   graph::StampNs last_data_ns_ = 0;
   graph::StampNs failed_ns_ = 0;
+  std::vector<double> values_;
+  std::size_t next_read_ = 0;
+  bool table_changed_ = false;
+  std::deque<ParamOp> ops_;
+  std::optional<ParamOp> op_;  ///< the one outstanding
+  std::vector<ParamAnswer> answers_;
 };
 
 }  // namespace pogo::radio_bridge

@@ -36,6 +36,7 @@ struct FlightSample {
 /// The battery as the vehicle reported it (pm.vbat, pm.state).
 struct BatteryRecord {
   std::optional<double> last_v;                           ///< the newest reading
+  std::optional<double> rest_v;                           ///< the newest reading with every motor off (no sag)
   double min_loaded_v = std::numeric_limits<double>::infinity();  ///< lowest reading with a motor running
   graph::PowerState state = graph::PowerState::kBattery;
   std::uint64_t readings = 0;
