@@ -1,6 +1,7 @@
 // pogo-radio-bridge: pogo/command to CRTP over each vehicle's link (udp:// or radio://), mocap poses
 // forwarded as external poses, stop setpoints when commands go stale, link status on pogo/radio/status, and the
-// vehicle's own log blocks on pogo/radio/telemetry (telemetry_client.hpp: TOCs, params, blocks at connect).
+// vehicle's own log blocks on pogo/radio/telemetry (telemetry_client.hpp: TOCs, params, blocks at connect), and
+// its param table and the tools' param reads and writes (param_service.hpp).
 // Trigger: pogo/command; the poses are read as latest values; the 10 ms watchdog drives staleness and
 // the radio's idle polling.
 #include <map>
@@ -17,6 +18,7 @@
 #include "pogo/radio_bridge/params.hpp"
 #include "pogo/radio_bridge/radio_bridge.hpp"
 #include "pogo/radio_bridge/telemetry_client.hpp"
+#include "param_service.hpp"
 #include "pogo/msg/convert.hpp"
 #include "pogo/service/hop_trace.hpp"
 #include "pogo/service/rate_limiter.hpp"
@@ -128,6 +130,12 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
   if (params.telemetry.enabled) {
     for (auto& [id, v] : vehicles) send(v, v.telemetry.start(dds::graph_now_ns()));
   }
+  rb::ParamService param_service(ctx);
+  const auto client_of = [&](VehicleId id) -> rb::TelemetryClient* {
+    const auto it = vehicles.find(id);
+    return it == vehicles.end() || !params.telemetry.enabled ? nullptr : &it->second.telemetry;
+  };
+  const auto send_to = [&](VehicleId id, const std::vector<pogo::crtp::Packet>& packets) { send(vehicles.at(id), packets); };
 
   dds::Trigger trigger;
   trigger.attach(commands.data_condition());
@@ -157,6 +165,7 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
     }
     const auto now = dds::graph_now_ns();
     wait_s = kWatchdogS;
+    param_service.take_requests(now, client_of, send_to);
     for (auto& [id, v] : vehicles) {
       const auto before = v.core.stale();
       send(v, v.core.tick(now));
@@ -203,6 +212,7 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       }
       if (params.telemetry.enabled) {
         send(v, v.telemetry.tick(now));
+        param_service.after(id, v.telemetry, now);
         while (const auto sample = v.telemetry.take_sample()) {
           if (telemetry.write(pogo::msg::to_msg(*sample))) {
             ++ctx.status.samples_out;

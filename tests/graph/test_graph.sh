@@ -86,6 +86,21 @@ py "import json; d=json.loads('''$summary'''); assert d['energy_source'] == 'tel
   || fail "mission figures from the vehicle out of bounds: $summary"
 grep -q "flight (energy from the vehicle's motor PWM)" "$work/mission_vehicle.out" || fail "the summary does not say where its energy came from"
 
+# The vehicle's params and log variables through its radio bridge, as cfclient shows them: read, written (answered with
+# the value the vehicle holds), a read-only one refused with the reason.
+"$bin/pogo" param list --domain "$domain" --wait 15 >"$work/params.out" 2>&1 || fail "pogo param list: $(cat "$work/params.out")"
+grep -Eq "^pm.lowVoltage +float +3.2" "$work/params.out" || fail "pogo param list lacks pm.lowVoltage: $(cat "$work/params.out")"
+[ "$("$bin/pogo" param set stabilizer.stop 0 --domain "$domain" --wait 15)" = "stabilizer.stop = 0" ] || fail "pogo param set did not answer"
+[ "$("$bin/pogo" param get pm.criticalLowVoltage --domain "$domain" --wait 15)" = "pm.criticalLowVoltage = 3" ] || fail "pogo param get did not answer"
+set +e
+"$bin/pogo" param set firmware.revision0 7 --domain "$domain" --wait 15 >"$work/param_ro.out" 2>&1
+code=$?
+set -e
+[ "$code" -eq 1 ] && grep -q "firmware.revision0 is read-only on the vehicle" "$work/param_ro.out" \
+  || fail "a read-only param was not refused with its reason (exit $code): $(cat "$work/param_ro.out")"
+"$bin/pogo" log list --domain "$domain" --wait 15 >"$work/log_list.out" 2>&1 || fail "pogo log list: $(cat "$work/log_list.out")"
+grep -Eq "^motor.m1 +uint32_t" "$work/log_list.out" || fail "pogo log list lacks motor.m1: $(cat "$work/log_list.out")"
+
 # 2. The recording of that flight: intact, and bit-identical through the cores built now.
 kill -INT "$pid_pogo_recorder"
 wait "$pid_pogo_recorder" || fail "the recorder did not close its file cleanly"

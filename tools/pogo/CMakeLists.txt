@@ -18,6 +18,7 @@ add_library(pogo_cli STATIC
   topic_command.cpp
   mission_command.cpp
   experiment_command.cpp
+  param_command.cpp
   emulator_command.cpp
   sim_command.cpp
   info_command.cpp

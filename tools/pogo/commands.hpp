@@ -16,6 +16,8 @@ Runner add_goal_command(CLI::App& app);
 Runner add_topic_command(CLI::App& app);
 Runner add_mission_command(CLI::App& app);
 Runner add_experiment_command(CLI::App& app);
+Runner add_param_command(CLI::App& app);
+Runner add_log_command(CLI::App& app);
 Runner add_emulator_command(CLI::App& app);
 Runner add_info_command(CLI::App& app);
 Runner add_play_command(CLI::App& app);

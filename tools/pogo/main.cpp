@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   add(pogo::cli::add_topic_command);
   add(pogo::cli::add_mission_command);
   add(pogo::cli::add_experiment_command);
+  add(pogo::cli::add_param_command);
+  add(pogo::cli::add_log_command);
   add(pogo::cli::add_emulator_command);
   add(pogo::cli::add_info_command);
   add(pogo::cli::add_play_command);

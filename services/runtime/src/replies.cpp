@@ -16,6 +16,21 @@ Answer Replier::answer(const Request& r, std::int64_t now_ns, const std::functio
     return *known;
   }
   Answer a = act();
+  finish(r, a, now_ns);
+  return a;
+}
+
+bool Replier::begin(const Request& r, std::int64_t now_ns) {
+  if (r.request_id == 0) return true;
+  if (auto known = ledger_.find(r.request_id)) {
+    send(r, *known, now_ns);
+    return false;
+  }
+  return in_progress_.insert(r.request_id).second;
+}
+
+void Replier::finish(const Request& r, const Answer& a, std::int64_t now_ns) {
+  in_progress_.erase(r.request_id);
   if (a.accepted) {
     log_->info("vehicle {}: {} accepted (request {:016x} from {})", r.vehicle_id, r.what, r.request_id, r.requester);
   } else {
@@ -24,7 +39,6 @@ Answer Replier::answer(const Request& r, std::int64_t now_ns, const std::functio
   }
   if (r.request_id != 0) ledger_.record(r.request_id, a);
   send(r, a, now_ns);
-  return a;
 }
 
 void Replier::send(const Request& r, const Answer& a, std::int64_t now_ns) {

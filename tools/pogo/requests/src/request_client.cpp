@@ -68,6 +68,34 @@ RequestOutcome EmulatorRequester::ask(msg::EmulatorControl control, double timeo
   return client_.request(writer_, control, control.request_id(), timeout_s);
 }
 
+ParamRequester::ParamRequester(dds::Participant& participant, std::string tool)
+    : requester_(requester_name(tool)),
+      writer_(participant, dds::kParamRequestTopic),
+      client_(participant) {}
+
+RequestOutcome ParamRequester::read(std::uint16_t vehicle, const std::string& name, double timeout_s) {
+  msg::ParamRequest r;
+  r.vehicle_id(vehicle);
+  r.action(msg::PARAM_READ);
+  r.name(name.substr(0, 64));
+  return ask(r, timeout_s);
+}
+
+RequestOutcome ParamRequester::write(std::uint16_t vehicle, const std::string& name, double value, double timeout_s) {
+  msg::ParamRequest r;
+  r.vehicle_id(vehicle);
+  r.action(msg::PARAM_WRITE);
+  r.name(name.substr(0, 64));
+  r.value(value);
+  return ask(r, timeout_s);
+}
+
+RequestOutcome ParamRequester::ask(msg::ParamRequest request, double timeout_s) {
+  request.request_id(new_request_id());
+  request.requester(requester_);
+  return client_.request(writer_, request, request.request_id(), timeout_s);
+}
+
 std::optional<RequestOutcome> RequestClient::take_answer(std::uint64_t request_id) {
   std::optional<RequestOutcome> found;
   for (const auto& r : replies_.take_all()) {

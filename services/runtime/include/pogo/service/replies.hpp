@@ -8,6 +8,7 @@
 #include <memory>
 #include <spdlog/logger.h>
 #include <string>
+#include <unordered_set>
 
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/msg/CommandReplyPubSubTypes.h"
@@ -30,6 +31,13 @@ class Replier {
   /// sent (again, for a repeat). Returns that answer. now_ns stamps the reply.
   Answer answer(const Request& r, std::int64_t now_ns, const std::function<Answer()>& act);
 
+  /// For an answer that takes time (the service must ask a vehicle first): whether to act on the request now. False
+  /// for one already answered (the answer is sent again) and for one still being acted on (its client hears nothing
+  /// yet and repeats). A request begun must be finished.
+  bool begin(const Request& r, std::int64_t now_ns);
+  /// The answer to a request begin() let through: logged, kept for repeats, sent.
+  void finish(const Request& r, const Answer& a, std::int64_t now_ns);
+
   /// Replies that could not be written (the middleware refused them).
   std::uint64_t failures() const { return writer_.failures(); }
 
@@ -40,6 +48,7 @@ class Replier {
   std::string service_;
   std::shared_ptr<spdlog::logger> log_;
   RequestLedger ledger_;
+  std::unordered_set<std::uint64_t> in_progress_;
 };
 
 }  // namespace pogo::service

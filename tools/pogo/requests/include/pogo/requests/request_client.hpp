@@ -99,4 +99,19 @@ class EmulatorRequester {
   RequestClient client_;
 };
 
+/// Asks a radio bridge to read or write one param of a vehicle (pogo param get|set): the answer comes once the
+/// vehicle has answered, with the value it holds (RequestOutcome::reason, "group.name = value").
+class ParamRequester {
+ public:
+  ParamRequester(dds::Participant& participant, std::string tool);
+  RequestOutcome read(std::uint16_t vehicle, const std::string& name, double timeout_s);
+  RequestOutcome write(std::uint16_t vehicle, const std::string& name, double value, double timeout_s);
+
+ private:
+  RequestOutcome ask(msg::ParamRequest request, double timeout_s);
+  std::string requester_;
+  dds::Writer<msg::ParamRequestPubSubType> writer_;
+  RequestClient client_;
+};
+
 }  // namespace pogo::cli
