@@ -4,43 +4,28 @@ add_subdirectory(faults)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:pogo>)
 
-# The emulated graph as real processes, under the loopback guard when it is there.
-set(graph_test bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/test_graph.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
-if(POGO_LOOPBACK_GUARD)
-  add_test(NAME graph_integration COMMAND ${POGO_LOOPBACK_GUARD} -- ${graph_test})
-else()
-  add_test(NAME graph_integration COMMAND ${graph_test})
-endif()
-set_tests_properties(graph_integration PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
-                     ENVIRONMENT POGO_KEEP_RECORDING=${CMAKE_CURRENT_BINARY_DIR}/graph/flight.mcap)
+# The graph's integration tests: each a script run with the build's bin/ and deploy/, under the loopback guard when it
+# is there, alone on the machine (RUN_SERIAL: they fly real processes against each other's timing).
+function(pogo_graph_test name script timeout)
+  set(cmd bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/${script} ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
+  if(POGO_LOOPBACK_GUARD)
+    add_test(NAME ${name} COMMAND ${POGO_LOOPBACK_GUARD} -- ${cmd})
+  else()
+    add_test(NAME ${name} COMMAND ${cmd})
+  endif()
+  set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE TIMEOUT ${timeout})
+endfunction()
+
+# The emulated graph as real processes; its recording is kept for the interop test.
+pogo_graph_test(graph_integration test_graph.sh 300)
+set_tests_properties(graph_integration PROPERTIES ENVIRONMENT POGO_KEEP_RECORDING=${CMAKE_CURRENT_BINARY_DIR}/graph/flight.mcap)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/graph)
-
-# Two vehicles in one emulated graph (deploy/emulator_two_vehicles.yaml), under the guard too.
-set(two_vehicles_test bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/test_two_vehicles.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
-if(POGO_LOOPBACK_GUARD)
-  add_test(NAME graph_two_vehicles COMMAND ${POGO_LOOPBACK_GUARD} -- ${two_vehicles_test})
-else()
-  add_test(NAME graph_two_vehicles COMMAND ${two_vehicles_test})
-endif()
-set_tests_properties(graph_two_vehicles PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
-
-# The battery rules on the emulated battery (a nearly empty cell), under the guard too.
-set(battery_test bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/test_battery.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
-if(POGO_LOOPBACK_GUARD)
-  add_test(NAME graph_battery COMMAND ${POGO_LOOPBACK_GUARD} -- ${battery_test})
-else()
-  add_test(NAME graph_battery COMMAND ${battery_test})
-endif()
-set_tests_properties(graph_battery PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
-
-# pogo experiment heights at reduced size (the graph it launches itself), under the guard too.
-set(experiment_test bash ${CMAKE_CURRENT_SOURCE_DIR}/graph/test_experiment.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
-if(POGO_LOOPBACK_GUARD)
-  add_test(NAME graph_experiment COMMAND ${POGO_LOOPBACK_GUARD} -- ${experiment_test})
-else()
-  add_test(NAME graph_experiment COMMAND ${experiment_test})
-endif()
-set_tests_properties(graph_experiment PROPERTIES RUN_SERIAL TRUE TIMEOUT 400)
+# Two vehicles in one emulated graph (deploy/emulator_two_vehicles.yaml).
+pogo_graph_test(graph_two_vehicles test_two_vehicles.sh 300)
+# The battery rules on the emulated battery (a nearly empty cell).
+pogo_graph_test(graph_battery test_battery.sh 300)
+# pogo experiment heights at reduced size (the graph it launches itself).
+pogo_graph_test(graph_experiment test_experiment.sh 400)
 
 # The Debian package, unpacked and used with the checkout and the build tree hidden (tests/install).
 add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})

@@ -57,4 +57,13 @@ grep -q 'integrator `rk4`' "$tmp/sweep/summary.md" || fail "summary names the in
 "$pogo" sweep --model 3d --factor robot-height --runs 1 --no-plots --out "$tmp/sweep3d" 2>/dev/null >/dev/null
 [ "$(($(wc -l <"$tmp/sweep3d/robot-height.csv") - 1))" -eq 10 ] || fail "5 heights x 2 modes x 1 run"
 grep -q "Against the paper's real robot" "$tmp/sweep3d/summary.md" || fail "3-D robot heights compared with the paper"
+# The experiment on a lab graph asks before it flies; with no terminal to ask on (and no --yes) it starts nothing.
+set +e
+"$pogo" experiment heights --launch "$(dirname "$0")/../deploy/lab.yaml" --out "$tmp/lab" </dev/null >/dev/null 2>"$tmp/lab.err"
+code=$?
+set -e
+[ "$code" -eq 1 ] || fail "an unconfirmed lab experiment exited $code"
+grep -q "on the lab graph (not the emulator)" "$tmp/lab.err" && grep -q "give --yes to fly a lab graph unattended" "$tmp/lab.err" \
+  || fail "the lab experiment did not ask: $(cat "$tmp/lab.err")"
+[ ! -e "$tmp/lab/launch.log" ] || fail "the unconfirmed lab experiment started the graph"
 echo "cli: 1 passed, 0 failed"

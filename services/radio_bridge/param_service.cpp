@@ -64,7 +64,7 @@ void ParamService::take_requests(std::int64_t now_ns, const ClientOf& client_of,
       continue;
     }
     // A client that does not number its requests (id 0) gets an id of ours for the answer to find its way back.
-    const std::uint64_t key = r.request_id != 0 ? r.request_id : (0x8000000000000000ULL | static_cast<std::uint64_t>(in_progress_.size() + 1));
+    const std::uint64_t key = r.request_id != 0 ? r.request_id : (0x8000000000000000ULL | ++unnumbered_);
     in_progress_[key] = r;
     send(m.vehicle_id(), client->request_param({key, m.action() == msg::PARAM_WRITE, m.name().to_string(), m.value()}, now_ns));
   }

@@ -36,6 +36,7 @@ class ParamService {
   dds::Writer<msg::VehicleParamsPubSubType> tables_;
   service::Replier replies_;
   std::map<std::uint64_t, service::Request> in_progress_;
+  std::uint64_t unnumbered_ = 0;  ///< keys for requests without an id
 };
 
 }  // namespace pogo::radio_bridge

@@ -6,7 +6,7 @@ add_library(pogo_report STATIC
   src/summary_markdown.cpp
   src/telemetry_energy.cpp)
 target_include_directories(pogo_report PUBLIC include)
-target_link_libraries(pogo_report PUBLIC pogo_graph_types pogo_control pogo_crazyflie)
+target_link_libraries(pogo_report PUBLIC pogo_graph_types pogo_control pogo_crazyflie pogo_sim)
 
 # Reading a recording into the report's samples, and drawing the report's figures: for `pogo report` and
 # `pogo replay` (decodes CDR with the generated types; writes files).

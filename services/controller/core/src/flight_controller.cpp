@@ -135,10 +135,6 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
     ++stats_.rejected_goals;
     return {false, std::move(why)};
   }
-  if (std::string why = battery_refusal(g); !why.empty() && hold_ != Hold::kEmergencyStop) {
-    ++stats_.battery_refusals;
-    return {false, std::move(why)};
-  }
   if (g.mode == GoalMode::kEmergencyStop) {
     // Every e-stop restarts the hold: a goal must come estop_hold_s after the last one, not the first.
     if (hold_ == Hold::kEmergencyStop) hold_since_ns_ = std::max(hold_since_ns_, g.stamp_ns);
@@ -154,14 +150,17 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
       enter(Regime::kEmergencyStop, "emergency stop goal");
     }
   } else {
-    if (hold_ == Hold::kEmergencyStop) {
-      if (diff_ns(g.stamp_ns, hold_since_ns_) < estop_hold_ns_) {
-        ++stats_.held_goals;
-        return {false, fmt("held by the emergency stop: a goal must be stamped at least safety.estop_hold_s %g s after it",
-                           p_.safety.estop_hold_s)};
-      }
-      hold_ = Hold::kNone;
+    if (hold_ == Hold::kEmergencyStop && diff_ns(g.stamp_ns, hold_since_ns_) < estop_hold_ns_) {
+      ++stats_.held_goals;
+      return {false, fmt("held by the emergency stop: a goal must be stamped at least safety.estop_hold_s %g s after it",
+                         p_.safety.estop_hold_s)};
     }
+    // After the e-stop's hold, before anything changes: a goal that would release a hold must pass the battery too.
+    if (std::string why = battery_refusal(g); !why.empty()) {
+      ++stats_.battery_refusals;
+      return {false, std::move(why)};
+    }
+    if (hold_ == Hold::kEmergencyStop) hold_ = Hold::kNone;
     if (hold_ == Hold::kStopped && g.mode != GoalMode::kLand && diff_ns(g.stamp_ns, hold_since_ns_) > 0) {
       hold_ = Hold::kNone;
     }

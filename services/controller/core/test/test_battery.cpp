@@ -166,6 +166,17 @@ TEST_F(Powered, LowUnderLoadLandsTheVehicleOnItsOwnGoal) {
   EXPECT_FALSE(fc.on_goal(goal_at(kAt, GoalMode::kHover, t + kMs)));
 }
 
+TEST_F(Powered, AGoalThatEndsAnEstopsHoldPassesTheBatteryToo) {
+  take_off();
+  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, t)));
+  fc.on_telemetry(battery_at(3.6, t + 3 * kS));  // a new reading at rest, after the hold: too low to fly
+  t += 3 * kS;
+  const auto d = fc.on_goal(goal_at(kAt, GoalMode::kHover, t));
+  EXPECT_FALSE(d);
+  EXPECT_TRUE(starts_with(d.reason, "take-off refused: battery 3.60 V")) << d.reason;
+  EXPECT_EQ(fc.regime(), Regime::kEmergencyStop) << "still held";
+}
+
 TEST_F(Powered, CriticalStopsTheMotors) {
   take_off();
   bool landing_first = false;

@@ -1,5 +1,6 @@
 #include "pogo/report/summary_markdown.hpp"
 #include "pogo/graph/goal_modes.hpp"
+#include "pogo/sim/stat_format.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -8,14 +9,8 @@
 namespace pogo::report {
 namespace {
 
-std::string num(double x, int digits) {
-  if (!std::isfinite(x)) return "n/a";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
-}
-
-std::string pct(double x) { return std::isfinite(x) ? num(100.0 * x, 1) + " %" : "n/a"; }
+using sim::num;
+using sim::pct;
 
 std::string vec(const Eigen::Vector3d& v) { return num(v.x(), 2) + ", " + num(v.y(), 2) + ", " + num(v.z(), 2); }
 
