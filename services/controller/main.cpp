@@ -156,8 +156,7 @@ class Controllers {
         own = true;
       }
     }
-    if (own) persist(now_ns);
-    log_transitions();
+    if (log_transitions() || own) persist(now_ns);
     if (now_ns - last_persist_ns_ >= kStoreRefreshNs) persist(now_ns);
     ctx_.status.write_failures = commands_.failures() + in_force_.failures() + replies_.failures();
   }
@@ -193,15 +192,20 @@ class Controllers {
     }
   }
 
-  void log_transitions() {
+  /// Logs every vehicle's regime change once; true when there was one (the goal store then follows at once: a landed
+  /// vehicle's goal must be gone from it before a graph started a moment later could resume it).
+  bool log_transitions() {
+    bool any = false;
     for (auto& [id, c] : controllers_) {
       auto& seen = transitions_[id];
       if (c.stats().transitions == seen) continue;
       seen = c.stats().transitions;
+      any = true;
       const bool safety = c.regime() != fc::Regime::kFlying && c.regime() != fc::Regime::kIdle;
       (safety ? ctx_.log->warn("vehicle {}: {}: {}", id, fc::regime_name(c.regime()), c.regime_reason())
               : ctx_.log->info("vehicle {}: {}: {}", id, fc::regime_name(c.regime()), c.regime_reason()));
     }
+    return any;
   }
 
   pogo::service::ServiceContext& ctx_;

@@ -219,7 +219,10 @@ int run_experiment(const ExperimentArgs& a) {
       // A reading at rest, after the landing's: the power block comes at 10 Hz and the cell's sag goes with its load.
       for (const double until = f.elapsed() + kRestReadingS; f.elapsed() < until;) f.next();
       const auto v = f.feed().battery().rest_v;
-      if (!v) throw flight::FlightEnded("no battery reading of vehicle " + std::to_string(a.vehicle) + " (pogo/radio/telemetry)");
+      if (!v) {
+        throw flight::FlightEnded("no battery reading of vehicle " + std::to_string(a.vehicle) +
+                                  " with its motors off (pogo/radio/telemetry): is it flying, or its telemetry off?");
+      }
       if (*v < a.min_battery_v) {
         throw flight::FlightEnded("battery " + sim::num(*v, 2) + " V at rest is below --min-battery-v " + sim::num(a.min_battery_v, 2) +
                                   " V: charge or change it and run the same command again (it resumes)");
