@@ -31,7 +31,7 @@ wait_for "telemetry" 20 logged pogo-radio-bridge "vehicle 1: telemetry streaming
 if "$bin/pogo" mission --domain "$domain" --hover-s 60 --timeout 90 --stall 10 >"$work/mission.out" 2>"$work/mission.log"; then
   fail "the mission completed on a drained battery: $(cat "$work/mission.out")"
 fi
-grep -q "mission: the controller is landing the vehicle: battery low" "$work/mission.log" \
+grep -q "pogo: error: the controller is landing the vehicle: battery low" "$work/mission.log" \
   || fail "the mission did not name the battery landing: $(tail -3 "$work/mission.log")"
 grep -q "mission: the vehicle is left to the goal that took it over" "$work/mission.log" \
   || fail "the mission overrode the controller's landing: $(tail -3 "$work/mission.log")"

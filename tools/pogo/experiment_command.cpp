@@ -247,7 +247,7 @@ int run_experiment(const ExperimentArgs& a) {
                 << " hard stops, hover RMS " << sim::num(1000.0 * r.hover_rms_error_m, 1) << " mm\n";
     }
   } catch (const flight::FlightEnded& e) {
-    std::cerr << "experiment: stopped: " << e.what() << "\nexperiment: " << f.land_after_failure() << "\n";
+    std::cerr << "experiment: stopped: " << e.what() << "\nexperiment: " << f.land_after_failure(e) << "\n";
     context.notes.push_back(std::string("the experiment stopped: ") + e.what());
     code = dds::Shutdown::requested() ? 130 : 1;
   }

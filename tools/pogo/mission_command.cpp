@@ -97,9 +97,8 @@ int fly(const MissionArgs& a) {
     std::printf("\n%s%s\n", report::format_flight_summary(summary).c_str(), flight::summary_json(summary).dump().c_str());
     return 0;
   } catch (const flight::FlightEnded& e) {
-    std::cerr << "mission: " << e.what() << "\n";
-    std::cerr << "mission: " << f.land_after_failure() << "\n";
-    return 1;
+    std::cerr << "mission: " << f.land_after_failure(e) << "\n";
+    throw std::runtime_error(e.what());  // the tool's error line, last: "pogo: error: <why>", exit 1
   }
 }
 

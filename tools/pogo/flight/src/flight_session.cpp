@@ -73,10 +73,11 @@ const FlightSample& FlightSession::start() {
                           " s (pogo/radio/telemetry): its energy cannot be measured; is the radio bridge's telemetry on?");
       }
       std::cerr << o_.tool << ": no telemetry of the vehicle: no battery readings, no energy from the motors\n";
-      break;
+      return first;
     }
     next();
   }
+  for (const double settle = elapsed() + kTelemetrySettleS; elapsed() < settle;) next();
   return first;
 }
 
@@ -162,8 +163,9 @@ void FlightSession::wait_landed(double within_s) {
   }
 }
 
-std::string FlightSession::land_after_failure() {
+std::string FlightSession::land_after_failure(const FlightEnded& why) {
   if (taken_over_) return "the vehicle is left to the goal that took it over";
+  if (why.graph() == FlightEnded::Graph::kDead) return "no landing asked for: the graph is not answering (its safety rules land the vehicle)";
   if (ours_.empty()) return "no goal was asked for: nothing to land";
   graph::Goal g;
   g.vehicle_id = static_cast<graph::VehicleId>(o_.vehicle);
@@ -210,12 +212,13 @@ void FlightSession::check_graph_alive() {
   }
   for (const auto& [service, at] : heartbeats_) {
     if (now - at > o_.stall_s + kHeartbeatMarginS) {
-      throw FlightEnded(service + " has sent no status for " + seconds(now - at) + " s: it died or stalled (see the graph's log)");
+      throw FlightEnded(service + " has sent no status for " + seconds(now - at) + " s: it died or stalled (see the graph's log)",
+                        FlightEnded::Graph::kDead);
     }
   }
   if (last_sample_s_ && now - *last_sample_s_ > o_.stall_s) {
     throw FlightEnded("no sample from " + std::string(source_name(feed_->source())) + " for " + seconds(now - *last_sample_s_) +
-                      " s: the graph died or stalled");
+                      " s: the graph died or stalled", FlightEnded::Graph::kDead);
   }
 }
 

@@ -25,7 +25,14 @@ namespace pogo::flight {
 /// The flight cannot go on: the graph, the controller or an operator ended it. what() says why.
 class FlightEnded : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  enum class Graph { kAlive, kDead };
+  explicit FlightEnded(const std::string& why, Graph graph = Graph::kAlive) : std::runtime_error(why), graph_(graph) {}
+  /// kDead: a service or the vehicle's samples fell silent; nobody would answer a landing (the graph's own safety
+  /// rules, and the firmware's watchdog, land the vehicle).
+  Graph graph() const { return graph_; }
+
+ private:
+  Graph graph_;
 };
 
 struct SessionOptions {
@@ -42,6 +49,9 @@ class FlightSession {
  public:
   static constexpr double kChooseSourceS = 3.0;
   static constexpr double kTelemetryWaitS = 10.0;
+  /// After the first telemetry sample, before the first goal: the controller reads the same stream, and its first
+  /// sample can arrive after a goal sent at once (its take-off check would find no battery reading yet).
+  static constexpr double kTelemetrySettleS = 1.0;
 
   FlightSession(dds::Participant& p, const SessionOptions& o);
 
@@ -59,9 +69,9 @@ class FlightSession {
   /// Samples until the vehicle is down with its motors off (after a land goal).
   void wait_landed(double within_s);
   /// On the way out of a flight that ended early (a failure, a signal): asks for a landing at the last x, y, even
-  /// during shutdown, unless an e-stop or the controller's own landing already holds the vehicle. Never throws;
-  /// returns what happened, for the operator.
-  std::string land_after_failure();
+  /// during shutdown, unless an e-stop or the controller's own landing already holds the vehicle or the graph is dead.
+  /// Never throws; returns what happened, for the operator.
+  std::string land_after_failure(const FlightEnded& why);
 
   Source source() const { return feed_->source(); }
   const VehicleFeed& feed() const { return *feed_; }
