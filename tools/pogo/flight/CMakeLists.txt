@@ -2,7 +2,7 @@
 # pure (truth or state + telemetry into the report's samples, tested alone); the session speaks DDS.
 add_library(pogo_flight STATIC src/vehicle_feed.cpp src/flight_session.cpp src/summary_json.cpp src/vehicle_params.cpp)
 target_include_directories(pogo_flight PUBLIC include)
-target_link_libraries(pogo_flight PUBLIC pogo_report pogo_request_client pogo_msgs_convert pogo_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pogo_flight PUBLIC pogo_report pogo_request_client pogo_msgs_convert pogo_sim pogo_controller_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(pogo_flight_tests test/test_vehicle_feed.cpp)
 target_link_libraries(pogo_flight_tests PRIVATE pogo_flight GTest::gtest_main)

@@ -72,7 +72,7 @@ std::string BatteryGuard::takeoff_refusal(graph::StampNs now_ns) const {
   if (!fresh(now_ns)) {
     if (!p_.require_telemetry) return {};
     return last_ns_ ? "no battery reading for more than battery.max_age_s (pogo/radio/telemetry stopped)"
-                    : "no battery reading yet (pogo/radio/telemetry: is the radio bridge's telemetry on?)";
+                    : std::string(kNoBatteryReadingYet) + " (pogo/radio/telemetry: is the radio bridge's telemetry on?)";
   }
   switch (state_) {
     case graph::PowerState::kLow: return "the vehicle reports low power: " + describe();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "pogo/controller/battery_guard.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/graph/goal_modes.hpp"
 #include "pogo/graph/service_names.hpp"
@@ -114,7 +115,19 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
   g.stamp_ns = dds::graph_now_ns();
   g.position_m = at_m;
   g.mode = mode;
-  const cli::RequestOutcome r = goals_.ask(g, kGoalAnswerS);
+  cli::RequestOutcome r = goals_.ask(g, kGoalAnswerS);
+  // The controller's telemetry may match a moment after ours: a take-off refused for want of its first battery
+  // reading is asked again (a new request) for as long as the session waits for telemetry.
+  const double until = elapsed() + kTelemetryWaitS;
+  bool said = false;
+  while (r.kind == cli::RequestOutcome::Kind::kRefused && r.reason.find(controller::kNoBatteryReadingYet) != std::string::npos &&
+         elapsed() < until) {
+    if (!said) std::cerr << o_.tool << ": the controller has no battery reading yet: asking again\n";
+    said = true;
+    for (const double again = elapsed() + 0.5; elapsed() < again;) next();
+    g.stamp_ns = dds::graph_now_ns();
+    r = goals_.ask(g, kGoalAnswerS);
+  }
   if (r.kind != cli::RequestOutcome::Kind::kAccepted) {
     throw FlightEnded(r.describe(std::string(graph::goal_mode_name(mode)) + " goal for vehicle " + std::to_string(o_.vehicle)));
   }

@@ -22,6 +22,10 @@
 
 namespace pogo::controller {
 
+/// How a take-off refusal for want of a first reading begins: a controller that has just started, or whose telemetry
+/// reader matched its radio bridge's writer a moment after the tool's did, refuses with it; a tool may ask again.
+inline constexpr const char* kNoBatteryReadingYet = "no battery reading yet";
+
 struct BatteryParams {
   bool enabled = true;            ///< false: no rule applies (a graph without the vehicle's telemetry)
   bool require_telemetry = true;  ///< no take-off without a battery reading
