@@ -71,11 +71,7 @@ FlightResult fly_one(flight::FlightSession& f, const FlightId& id, const Experim
   r.battery_start_v = f.feed().battery().rest_v;
   f.restart_battery_min();
 
-  f.goal(graph::GoalMode::kHover, goal);
-  report::SettleDetector settle;
-  for (flight::FlightSample s = f.next(); !settle.update(s.t_s, s.r_m, s.v_mps, goal); s = f.next()) {
-  }
-  const flight::FlightSample h0 = f.next();
+  const flight::FlightSample h0 = f.settle_in_hover(goal);
   experiment::PowerTrace hover_power(h0.energy.t_s, kPowerBinS);
   hover_power.add(h0.energy.t_s, h0.energy.energy_j);
   report::RmsError rms;
@@ -87,9 +83,7 @@ FlightResult fly_one(flight::FlightSession& f, const FlightId& id, const Experim
   }
 
   const int drops_before = f.drops();
-  f.goal(graph::GoalMode::kBounce, goal);
-  flight::FlightSample b0 = f.next();
-  while (f.drops() == drops_before) b0 = f.next();
+  const flight::FlightSample b0 = f.bounce_from_first_drop(goal);
   experiment::PowerTrace bounce_power(b0.energy.t_s, kPowerBinS);
   bounce_power.add(b0.energy.t_s, b0.energy.energy_j);
   flight::FlightSample b1 = b0;
@@ -112,8 +106,7 @@ FlightResult fly_one(flight::FlightSession& f, const FlightId& id, const Experim
   r.hover_power_w = hover_power.watts();
   r.bounce_power_w = bounce_power.watts();
 
-  f.goal(graph::GoalMode::kLand, Eigen::Vector3d(b1.r_m.x(), b1.r_m.y(), 0.0));
-  f.wait_landed(30.0);
+  f.land(b1.r_m, 30.0);
   const double min_v = f.feed().battery().min_loaded_v;
   if (std::isfinite(min_v)) r.battery_min_loaded_v = min_v;
   return r;
@@ -193,7 +186,8 @@ int run_experiment(const ExperimentArgs& a) {
     std::vector<std::string> argv{(self_dir() / "pogo").string(), "launch", a.launch};
     for (const auto& d : domain_args(a.domain)) argv.push_back(d);
     graph = std::make_unique<experiment::ChildProcess>(argv, out / "launch.log");
-    std::cerr << "experiment: started the " << context.graph << " graph (" << a.launch << "; its log: " << (out / "launch.log").string() << ")\n";
+    std::cerr << "experiment: launching the " << context.graph << " graph (" << a.launch << "; its log: " << (out / "launch.log").string()
+              << "); the flights begin once its vehicle is seen\n";
   }
 
   dds::DdsConfig cfg = dds::tool_config(a.domain);
@@ -217,7 +211,7 @@ int run_experiment(const ExperimentArgs& a) {
     }
     for (const FlightId& id : todo) {
       // A reading at rest, after the landing's: the power block comes at 10 Hz and the cell's sag goes with its load.
-      for (const double until = f.elapsed() + kRestReadingS; f.elapsed() < until;) f.next();
+      f.run_for(kRestReadingS);
       const auto v = f.feed().battery().rest_v;
       if (!v) {
         throw flight::FlightEnded("no battery reading of vehicle " + std::to_string(a.vehicle) +
@@ -233,7 +227,7 @@ int run_experiment(const ExperimentArgs& a) {
       for (const auto& d : domain_args(a.domain)) argv.push_back(d);
       experiment::ChildProcess rec(argv, rec_log);
       if (!rec.wait_for_log("recording ", kRecorderReadyS)) throw flight::FlightEnded("the flight's recorder did not start (see " + rec_log.string() + ")");
-      for (const double until = f.elapsed() + kRecorderMatchS; f.elapsed() < until;) f.next();
+      f.run_for(kRecorderMatchS);
       f.make_ready(kWaitUprightS);  // last before the take-off: a landed stick tips over a moment after its motors stop
       std::cerr << "[" << done + 1 << "/" << plan.size() << "] " << id.name() << ": flying at " << id.height_m << " m (battery "
                 << sim::num(*v, 2) << " V)\n";

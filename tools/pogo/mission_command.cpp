@@ -36,11 +36,7 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
   summary.battery_rest_v = f.feed().battery().rest_v;
 
   std::cerr << "mission: take-off to " << a.height_m << " m and hover\n";
-  f.goal(graph::GoalMode::kHover, goal);
-  report::SettleDetector settle;
-  for (flight::FlightSample s = f.next(); !settle.update(s.t_s, s.r_m, s.v_mps, goal); s = f.next()) {
-  }
-  const flight::FlightSample h0 = f.next();
+  const flight::FlightSample h0 = f.settle_in_hover(goal);
   report::RmsError hover_error;
   flight::FlightSample h1 = h0;
   while (h1.t_s - h0.t_s < a.hover_s) {
@@ -50,10 +46,8 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
 
   std::cerr << "mission: bounce " << a.bounces << " times\n";
   const int drops_before = f.drops();
-  f.goal(graph::GoalMode::kBounce, goal);
-  flight::FlightSample b0 = f.next();
   // From the first drop to the start of the drop after the last counted bounce: whole bounce cycles.
-  while (f.drops() == drops_before) b0 = f.next();
+  const flight::FlightSample b0 = f.bounce_from_first_drop(goal);
   flight::FlightSample b1 = b0;
   while (f.drops() - drops_before <= a.bounces) b1 = f.next();
   summary.bounces = a.bounces;
@@ -68,10 +62,9 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
   summary.hover_time_s = h1.t_s - h0.t_s;
 
   std::cerr << "mission: land\n";
-  f.goal(graph::GoalMode::kLand, goal);
-  f.wait_landed(30.0);
+  f.land(goal, 30.0);
   // A second on the ground: the radio's next status window of latencies, and a battery reading at rest.
-  for (const double until = f.elapsed() + 1.0; f.elapsed() < until;) f.next();
+  f.run_for(1.0);
   summary.latency = report::summarize_latency(f.latencies());
   const flight::BatteryRecord& b = f.feed().battery();
   if (std::isfinite(b.min_loaded_v)) summary.battery_min_loaded_v = b.min_loaded_v;

@@ -150,6 +150,18 @@ std::vector<crtp::Packet> TelemetryClient::on_toc_item(crtp::TocKind kind, const
   return next_toc_item(kind, now_ns);
 }
 
+template <class Info, class Item>
+std::vector<crtp::Packet> TelemetryClient::on_toc_answer(crtp::TocKind kind, const crtp::Downlink& down, graph::StampNs now_ns) {
+  const crtp::Toc& toc = kind == crtp::TocKind::kLog ? log_toc_ : param_toc_;
+  // The info answers the one-byte info request; an item while the download runs.
+  if (const auto* info = std::get_if<Info>(&down); info != nullptr && toc.items.empty() && pending_ && pending_->packet.payload.size() == 1) {
+    pending_.reset();
+    return on_toc_info(kind, info->count, info->crc, now_ns);
+  }
+  if (const auto* item = std::get_if<Item>(&down)) return on_toc_item(kind, item->item, now_ns);
+  return {};
+}
+
 std::vector<crtp::Packet> TelemetryClient::toc_done(crtp::TocKind kind, graph::StampNs now_ns) {
   crtp::Toc& toc = kind == crtp::TocKind::kLog ? log_toc_ : param_toc_;
   if (auto ok = crtp::check_toc(toc); !ok) return fail("the vehicle's " + std::string(kind == crtp::TocKind::kLog ? "log" : "param") + " TOC: " + ok.error().message);
@@ -253,22 +265,8 @@ std::vector<crtp::Packet> TelemetryClient::on_packet(const crtp::Packet& packet,
         return ask(packet_of(crtp::LogTocInfoRequest{}), now_ns);
       }
       break;
-    case Phase::kLogToc:
-      if (const auto* info = std::get_if<crtp::LogTocInfo>(&*down); info != nullptr && log_toc_.items.empty() && pending_ &&
-                                                                   pending_->packet.payload.size() == 1) {
-        pending_.reset();
-        return on_toc_info(crtp::TocKind::kLog, info->count, info->crc, now_ns);
-      }
-      if (const auto* item = std::get_if<crtp::LogTocItem>(&*down)) return on_toc_item(crtp::TocKind::kLog, item->item, now_ns);
-      break;
-    case Phase::kParamToc:
-      if (const auto* info = std::get_if<crtp::ParamTocInfo>(&*down); info != nullptr && param_toc_.items.empty() && pending_ &&
-                                                                     pending_->packet.payload.size() == 1) {
-        pending_.reset();
-        return on_toc_info(crtp::TocKind::kParam, info->count, info->crc, now_ns);
-      }
-      if (const auto* item = std::get_if<crtp::ParamTocItem>(&*down)) return on_toc_item(crtp::TocKind::kParam, item->item, now_ns);
-      break;
+    case Phase::kLogToc: return on_toc_answer<crtp::LogTocInfo, crtp::LogTocItem>(crtp::TocKind::kLog, *down, now_ns);
+    case Phase::kParamToc: return on_toc_answer<crtp::ParamTocInfo, crtp::ParamTocItem>(crtp::TocKind::kParam, *down, now_ns);
     case Phase::kWritingParams:
       if (const auto* w = std::get_if<crtp::ParamWriteReply>(&*down); w != nullptr && pending_) {
         const auto request = crtp::decode<crtp::ParamWriteRequest>(pending_->packet);

@@ -42,7 +42,7 @@ FlightSession::FlightSession(dds::Participant& p, const SessionOptions& o)
   trigger_.attach(states_.data_condition());
 }
 
-const FlightSample& FlightSession::start() {
+void FlightSession::start() {
   if (o_.source) {
     feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), *o_.source, o_.curve, o_.power);
   } else {
@@ -53,8 +53,9 @@ const FlightSample& FlightSession::start() {
       if (dds::Shutdown::requested()) throw FlightEnded("interrupted");
       if (elapsed() > o_.timeout_s) throw FlightEnded("no sample of vehicle " + std::to_string(o_.vehicle) + " within the timeout");
       trigger_.wait(0.2);
-      for (const auto& m : truth_.take_all()) {
-        if (m.vehicle_id() == o_.vehicle) feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), Source::kTruth, o_.curve, o_.power);
+      const auto truth = truth_.take_all();
+      if (std::any_of(truth.begin(), truth.end(), [&](const auto& m) { return m.vehicle_id() == o_.vehicle; })) {
+        feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), Source::kTruth, o_.curve, o_.power);
       }
       for (const auto& m : states_.take_all()) {
         if (m.vehicle_id() == o_.vehicle && !first_state_s) first_state_s = elapsed();
@@ -65,7 +66,7 @@ const FlightSample& FlightSession::start() {
     }
   }
   std::cerr << o_.tool << ": vehicle " << o_.vehicle << " seen through " << source_name(feed_->source()) << "\n";
-  const FlightSample& first = next();
+  next();
   const double until = elapsed() + kTelemetryWaitS;
   while (!feed_->has_telemetry()) {
     if (elapsed() > until) {
@@ -74,12 +75,40 @@ const FlightSample& FlightSession::start() {
                           " s (pogo/radio/telemetry): its energy cannot be measured; is the radio bridge's telemetry on?");
       }
       std::cerr << o_.tool << ": no telemetry of the vehicle: no battery readings, no energy from the motors\n";
-      return first;
+      return;
     }
     next();
   }
-  for (const double settle = elapsed() + kTelemetrySettleS; elapsed() < settle;) next();
-  return first;
+}
+
+FlightSample FlightSession::run_for(double duration_s) {
+  FlightSample s = next();
+  for (const double until = elapsed() + duration_s; elapsed() < until;) s = next();
+  return s;
+}
+
+FlightSample FlightSession::settle_in_hover(const Eigen::Vector3d& goal_m) {
+  goal(graph::GoalMode::kHover, goal_m);
+  report::SettleDetector settle;
+  for (FlightSample s = next(); !settle.update(s.t_s, s.r_m, s.v_mps, goal_m); s = next()) {
+  }
+  return next();
+}
+
+FlightSample FlightSession::bounce_from_first_drop(const Eigen::Vector3d& goal_m) {
+  const int before = drops();
+  goal(graph::GoalMode::kBounce, goal_m);
+  FlightSample s = next();
+  while (drops() == before) s = next();
+  return s;
+}
+
+void FlightSession::land(const Eigen::Vector3d& at_m, double within_s) {
+  goal(graph::GoalMode::kLand, at_m);
+  const double until = elapsed() + within_s;
+  for (FlightSample s = next(); !(s.motors_off && s.r_m.z() < 0.05); s = next()) {
+    if (elapsed() > until) throw FlightEnded("the vehicle did not land within " + seconds(within_s) + " s");
+  }
 }
 
 void FlightSession::make_ready(double wait_upright_s) {
@@ -124,7 +153,7 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
          elapsed() < until) {
     if (!said) std::cerr << o_.tool << ": the controller has no battery reading yet: asking again\n";
     said = true;
-    for (const double again = elapsed() + 0.5; elapsed() < again;) next();
+    run_for(0.5);
     g.stamp_ns = dds::graph_now_ns();
     r = goals_.ask(g, kGoalAnswerS);
   }
@@ -166,13 +195,6 @@ const FlightSample& FlightSession::next() {
       have_ = false;
       return last_;
     }
-  }
-}
-
-void FlightSession::wait_landed(double within_s) {
-  const double until = elapsed() + within_s;
-  for (FlightSample s = next(); !(s.motors_off && s.r_m.z() < 0.05); s = next()) {
-    if (elapsed() > until) throw FlightEnded("the vehicle did not land within " + seconds(within_s) + " s");
   }
 }
 

@@ -114,6 +114,9 @@ class TelemetryClient {
   std::optional<double> store_value(std::uint16_t id, std::span<const std::uint8_t> bytes);
   std::string describe(std::uint16_t id) const;
   std::vector<crtp::Packet> on_toc_info(crtp::TocKind kind, std::uint16_t count, std::uint32_t crc, graph::StampNs now_ns);
+  /// A downlink packet while a TOC of `kind` is fetched: its info, or one of its items.
+  template <class Info, class Item>
+  std::vector<crtp::Packet> on_toc_answer(crtp::TocKind kind, const crtp::Downlink& down, graph::StampNs now_ns);
   std::vector<crtp::Packet> on_toc_item(crtp::TocKind kind, const std::optional<crtp::TocItem>& item, graph::StampNs now_ns);
   void on_data(const crtp::LogData& d, graph::StampNs now_ns);
 

@@ -49,25 +49,32 @@ class FlightSession {
  public:
   static constexpr double kChooseSourceS = 3.0;
   static constexpr double kTelemetryWaitS = 10.0;
-  /// After the first telemetry sample, before the first goal: the controller reads the same stream, and its first
-  /// sample can arrive after a goal sent at once (its take-off check would find no battery reading yet).
-  static constexpr double kTelemetrySettleS = 1.0;
 
   FlightSession(dds::Participant& p, const SessionOptions& o);
 
   /// Waits for the first sample (choosing the source) and, when the vehicle reports a battery, for its first
-  /// reading; the vehicle source needs its telemetry (its energy comes from it). Returns the first sample.
-  const FlightSample& start();
+  /// reading; the vehicle source needs its telemetry (its energy comes from it).
+  void start();
   /// The vehicle must be upright to take off. One on its side (a landed pogo stick tips over once its motors stop) is
   /// reset by the emulator when one answers; in a lab the operator is asked to set it upright, and waited for up to
   /// wait_upright_s (0: an error at once).
   void make_ready(double wait_upright_s = 0.0);
-  /// Asks for the goal at `at_m` and waits for the controller to take it; FlightEnded with its reason when not.
+  /// Asks for the goal at `at_m` and waits for the controller to take it; FlightEnded with its reason when not. A
+  /// take-off refused for want of the controller's first battery reading (its telemetry can match a moment after
+  /// ours) is asked again for as long as start() waits for telemetry.
   void goal(graph::GoalMode mode, const Eigen::Vector3d& at_m);
   /// The next sample of the vehicle; FlightEnded on shutdown, timeout, a dead graph or a goal not ours.
   const FlightSample& next();
-  /// Samples until the vehicle is down with its motors off (after a land goal).
-  void wait_landed(double within_s);
+  /// Samples for duration_s (the side topics, battery readings among them, keep coming); the last one.
+  FlightSample run_for(double duration_s);
+  /// Takes off to (or hovers at) `goal_m` and samples until the hover has settled (flight_summary.hpp's rule); the
+  /// first sample after it.
+  FlightSample settle_in_hover(const Eigen::Vector3d& goal_m);
+  /// Asks for bouncing at `goal_m` and samples until the controller starts the first drop; that sample (a bounce
+  /// window of whole cycles starts there).
+  FlightSample bounce_from_first_drop(const Eigen::Vector3d& goal_m);
+  /// Lands at `at_m`'s x and y and samples until the vehicle is down with its motors off.
+  void land(const Eigen::Vector3d& at_m, double within_s);
   /// On the way out of a flight that ended early (a failure, a signal): asks for a landing at the last x, y, even
   /// during shutdown, unless an e-stop or the controller's own landing already holds the vehicle or the graph is dead.
   /// Never throws; returns what happened, for the operator.
