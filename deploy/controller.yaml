@@ -47,3 +47,7 @@ battery:                        # from the vehicle's telemetry (pm.vbat, pm.stat
   takeoff_min_v: 3.8            # at rest: ~10 % left by the firmware's discharge table (3.78 V at 10 %)
   land_below_v: 3.3             # under load: the controller lands the vehicle itself (hover sags ~0.3 V)
   stop_below_v: 3.1             # under load: motors off (the firmware's own low/critical: 3.2 V / 3.0 V for 5 s)
+clock:                          # the estimator's clock against this one's (pogo/clock/offset; README "Clocks")
+  require_offset: true          # no take-off before the offset is measured (a few hundred ms after discovery)
+  max_offset_s: 0.02            # no take-off beyond it: hosts more than 20 ms apart are not synchronised (chrony
+                                # on a LAN keeps them within 1 ms); a state's age on arrival is corrected by it

@@ -81,12 +81,12 @@ class Controllers {
                        id_list(params_.vehicle_ids));
         continue;
       }
-      const auto d = it->second.on_goal(g);
+      const auto d = it->second.on_goal(g, now_ns);
       if (!d) {
         ctx_.log->warn("vehicle {}: stored goal not resumed: {}", id, d.reason);
         continue;
       }
-      publish_in_force(g);
+      publish_in_force(*it->second.goal());
       ctx_.log->info("vehicle {}: resumed {} from {} (stored {:.1f} s ago)", id, describe(pogo::msg::to_msg(g)), g.requester, age_s);
     }
     persist(now_ns);
@@ -103,9 +103,9 @@ class Controllers {
       auto g = pogo::msg::from_msg(m);
       if (!g) return {false, "the goal has a non-finite number or an unknown mode or origin"};
       g->origin = pogo::graph::GoalOrigin::kRequested;
-      const auto d = it->second.on_goal(*g);
+      const auto d = it->second.on_goal(*g, now_ns);
       if (!d) return {false, d.reason};
-      publish_in_force(*g);
+      publish_in_force(*it->second.goal());
       persist(now_ns);
       log_transitions();
       return {true, "in force"};
@@ -135,7 +135,7 @@ class Controllers {
     publish(it->second.on_state(*s, now_ns), now_ns);
   }
 
-  void on_telemetry(const pogo::msg::RadioTelemetry& m) {
+  void on_telemetry(const pogo::msg::RadioTelemetry& m, std::int64_t now_ns) {
     auto it = controllers_.find(m.vehicle_id());
     if (it == controllers_.end()) return;  // another controller's vehicle
     const auto t = pogo::msg::from_msg(m);
@@ -143,7 +143,15 @@ class Controllers {
       ++ctx_.status.rejected;
       return;
     }
-    it->second.on_telemetry(*t);
+    it->second.on_telemetry(*t, now_ns);
+  }
+
+  /// The clock offsets measured since the last wake (as published, at this wake's time): every vehicle's core judges its
+  /// states' ages by the estimator's.
+  void on_clock(const std::vector<pogo::graph::ClockOffset>& offsets) {
+    for (const auto& o : offsets) {
+      for (auto& [id, c] : controllers_) c.on_clock(o);
+    }
   }
 
   void tick(std::int64_t now_ns) {
@@ -232,7 +240,8 @@ int run(pogo::service::ServiceContext& ctx) {
   trigger.attach(states.data_condition());
   while (trigger.wait(kWatchdogS) != dds::Trigger::Wake::kShutdown) {
     const auto now = dds::graph_now_ns();
-    for (const auto& m : telemetry.take_all()) controllers.on_telemetry(m);
+    controllers.on_clock(ctx.clock.take(now, ctx.status));
+    for (const auto& m : telemetry.take_all()) controllers.on_telemetry(m, now);
     for (const auto& m : requests.take_all()) controllers.on_request(m, now);
     for (const auto& m : states.take_all()) {
       ++ctx.status.samples_in;

@@ -145,6 +145,7 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
       if (!replies.answer(r, now, [&] { return apply(c, vehicles, mocap); }).accepted) ++ctx.status.rejected;
     }
     ctx.status.write_failures = truth.failures() + replies.failures();
+    ctx.clock.take(now, ctx.status);
     ctx.status.maybe_publish(now);
     // Sleep to the next millisecond of the simulation, waking early for a CRTP packet.
     const auto next = vehicles.empty() ? now + 1'000'000 : vehicles.front().sim.now_ns() + emu::VehicleSim::kStepNs;

@@ -72,7 +72,7 @@ int run(pogo::service::ServiceContext& ctx) {
   trigger.attach(poses.data_condition());
   std::int64_t last_silent_ns = dds::graph_now_ns();
   const auto until_next_look_s = [&] {
-    // Clamped: a step of the graph clock (CLOCK_REALTIME) never stretches the watchdog.
+    // Clamped: the wait is never longer than the report period, whatever the clock reads.
     const std::int64_t wait_ns = std::clamp(last_silent_ns + kSilentReportNs - dds::graph_now_ns(), kMinWaitNs, kSilentReportNs);
     return static_cast<double>(wait_ns) * 1e-9;
   };
@@ -93,6 +93,7 @@ int run(pogo::service::ServiceContext& ctx) {
     }
     account(now);
     ctx.status.deadline_misses = poses.deadline_misses();
+    ctx.clock.take(now, ctx.status);
     ctx.status.maybe_publish(now);
   }
   return 0;

@@ -90,6 +90,7 @@ int run_natnet(service::ServiceContext& ctx, natnet::ClientConfig cfg, mocap_bri
       ++ctx.status.samples_in;
       out.publish(mapper.map(event->frame, arrival));
     }
+    ctx.clock.take(pogo::dds::graph_now_ns(), ctx.status);
     ctx.status.maybe_publish(pogo::dds::graph_now_ns());
   }
   if (auto s = client->disconnect(); !s) ctx.log->debug("NatNet DISCONNECT: {}", s.error().message);
@@ -131,6 +132,7 @@ int run_vrpn(service::ServiceContext& ctx, const proto::Endpoint& server, mocap_
         ++ctx.status.samples_in;
         out.publish(mapper.map(*poses, ++frame, pogo::dds::graph_now_ns()));
       }
+      ctx.clock.take(pogo::dds::graph_now_ns(), ctx.status);
       ctx.status.maybe_publish(pogo::dds::graph_now_ns());
     }
   }

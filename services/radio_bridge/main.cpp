@@ -141,6 +141,9 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
   trigger.attach(commands.data_condition());
   double wait_s = kWatchdogS;
   while (trigger.wait(wait_s) != dds::Trigger::Wake::kShutdown) {
+    for (const auto& o : ctx.clock.take(dds::graph_now_ns(), ctx.status)) {
+      for (auto& [id, v] : vehicles) v.core.on_clock(o);
+    }
     for (const auto& [m, writer] : commands.take_all_with_writers()) {
       const auto now = dds::graph_now_ns();
       ++ctx.status.samples_in;

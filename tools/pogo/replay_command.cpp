@@ -73,7 +73,7 @@ replay::Comparison run_replay(const ReplayArgs& a, const config::ParamFile& para
     root.finish();
     return replay::replay_estimator(p, run.poses, run.states, runs);
   }
-  return replay::replay_controller(controller::load_params(params), run.states, run.goals, run.commands, runs, run.telemetry);
+  return replay::replay_controller(controller::load_params(params), run.states, run.goals, run.commands, runs, run.telemetry, run.clock);
 }
 
 void print(const ReplayArgs& a, const std::string& source, const report::Recording& run, const replay::Comparison& c) {

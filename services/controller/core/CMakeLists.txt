@@ -12,7 +12,8 @@ add_executable(pogo_controller_core_tests
   test/test_bounce_closed_loop.cpp
   test/test_touchdown.cpp
   test/test_safe_descent.cpp
-  test/test_battery.cpp)
+  test/test_battery.cpp
+  test/test_clock.cpp)
 target_link_libraries(pogo_controller_core_tests PRIVATE pogo_controller_core pogo_sim GTest::gtest_main)
 target_compile_definitions(pogo_controller_core_tests PRIVATE POGO_DEPLOY_DIR="${CMAKE_SOURCE_DIR}/deploy")
 gtest_discover_tests(pogo_controller_core_tests DISCOVERY_TIMEOUT 60)

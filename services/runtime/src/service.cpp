@@ -78,12 +78,17 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
   std::vector<std::string> overrides;
   dds::DdsConfig dds_config;
   std::string level = "info";
+  double clock_warn_s = 0.005;
   app.add_option("--config", config_file, "parameter file")->capture_default_str();
   app.add_option("--set", overrides, "override a parameter: KEY=VALUE (repeatable)");
   app.add_option("--domain", dds_config.domain_id, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   app.add_option("--dds-profiles", dds_config.profiles_file, "Fast DDS XML profiles (default: deploy/dds/profiles.xml)");
   app.add_option("--log-level", level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  app.add_option("--clock-warn-s", clock_warn_s,
+                 "another service's clock this far from this one's (s) is reported as an error (pogo/clock/offset)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 60.0));
   if (spec.add_options) spec.add_options(app);
   try {
     app.parse(argc, argv);
@@ -102,7 +107,11 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     dds_config.domain_id = dds::resolve_domain(dds_config.domain_id);
     dds::Participant participant(dds_config);
     StatusReporter status(participant, spec.name, started_ns, spec.raw_endpoints);
-    ServiceContext ctx{spec.name, params, participant, log, status, dds_config.domain_id};
+    // The recorder's participant reads every topic raw, which typed endpoints of the clock topics would clash with.
+    const auto clock = spec.raw_endpoints ? ClockSync::disabled()
+                                          : std::make_unique<ClockSync>(participant, spec.name, log,
+                                                                        static_cast<std::int64_t>(clock_warn_s * 1e9));
+    ServiceContext ctx{spec.name, params, participant, log, status, *clock, dds_config.domain_id};
     log->info("started (config {}, domain {})", config_file, dds_config.domain_id);
     const int code = spec.run(ctx);
     log->info("stopped");

@@ -36,7 +36,7 @@ void BatteryParams::validate() const {
 BatteryGuard::BatteryGuard(const BatteryParams& p)
     : p_(config::validated(p)), max_age_ns_(graph::to_ns(p_.max_age_s)) {}
 
-void BatteryGuard::on_telemetry(const graph::RadioTelemetry& t) {
+void BatteryGuard::on_telemetry(const graph::RadioTelemetry& t, graph::StampNs now_ns) {
   if (!std::isfinite(t.vbat_v) || t.vbat_v < 0.0 || (last_ns_ && t.stamp_ns <= *last_ns_)) {
     ++ignored_;
     return;
@@ -49,12 +49,13 @@ void BatteryGuard::on_telemetry(const graph::RadioTelemetry& t) {
     filtered_v_ += (1.0 - std::exp(-dt_s / p_.filter_s)) * (t.vbat_v - filtered_v_);
   }
   last_ns_ = t.stamp_ns;
+  arrived_ns_ = now_ns;
   last_v_ = t.vbat_v;
   state_ = t.power_state;
 }
 
 bool BatteryGuard::fresh(graph::StampNs now_ns) const {
-  return last_ns_ && graph::diff_ns(now_ns, *last_ns_) <= max_age_ns_;
+  return arrived_ns_ && graph::diff_ns(now_ns, *arrived_ns_) <= max_age_ns_;
 }
 
 std::optional<double> BatteryGuard::filtered_v(graph::StampNs now_ns) const {

@@ -121,12 +121,43 @@ std::string FlightController::battery_refusal(const graph::Goal& g) const {
   if (own_goal_ && hold_ == Hold::kNone) return "the controller is landing the vehicle: " + goal_->requester;
   // A restored goal is not a take-off: its vehicle may be in the air (the first state decides), and a controller
   // that has just started has no battery reading yet.
-  if (airborne_ || g.origin == graph::GoalOrigin::kRestored) return {};
+  if (!is_takeoff(g)) return {};
   if (std::string why = battery_.takeoff_refusal(g.stamp_ns); !why.empty()) return "take-off refused: " + why;
   return {};
 }
 
-GoalDecision FlightController::on_goal(const graph::Goal& g) {
+bool FlightController::is_takeoff(const graph::Goal& g) const {
+  return (g.mode == GoalMode::kHover || g.mode == GoalMode::kBounce) && !airborne_ && g.origin != graph::GoalOrigin::kRestored;
+}
+
+std::string FlightController::clock_refusal() const {
+  if (!p_.clock.require_offset) return {};
+  if (!state_clock_) {
+    return std::string(kNoClockOffsetYet) + " to " + std::string(kStateSource) + " (pogo/clock/offset: is it running?)";
+  }
+  const double offset_ms = 1e-6 * static_cast<double>(state_clock_->offset_ns);
+  const double bound_ms = 1e3 * p_.clock.max_offset_s;
+  if (std::abs(offset_ms) > bound_ms) {
+    return fmt("the clock of %s is %+.1f ms from the controller's, beyond clock.max_offset_s %g ms: synchronise the hosts' "
+               "clocks (chrony, PTP)",
+               state_clock_->peer.c_str(), offset_ms, bound_ms);
+  }
+  if (0.5e-6 * static_cast<double>(state_clock_->round_trip_ns) > bound_ms) {
+    return fmt("the clock of %s cannot be measured to clock.max_offset_s %g ms (round trip %.1f ms)", state_clock_->peer.c_str(),
+               bound_ms, 1e-6 * static_cast<double>(state_clock_->round_trip_ns));
+  }
+  return {};
+}
+
+void FlightController::on_clock(const graph::ClockOffset& o) {
+  if (o.peer == kStateSource) state_clock_ = o;
+}
+
+GoalDecision FlightController::on_goal(const graph::Goal& request, StampNs now_ns) {
+  // The goal comes into force now, on this clock: the e-stop's hold and the stop latch are timed by when goals arrive
+  // here, never by the stamp of a tool that may run on another host.
+  graph::Goal g = request;
+  g.stamp_ns = now_ns;
   if (g.vehicle_id != vehicle_) {
     ++stats_.foreign_samples;
     return {false, "vehicle " + std::to_string(g.vehicle_id) + " is not this controller's vehicle " + std::to_string(vehicle_)};
@@ -152,13 +183,17 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
   } else {
     if (hold_ == Hold::kEmergencyStop && diff_ns(g.stamp_ns, hold_since_ns_) < estop_hold_ns_) {
       ++stats_.held_goals;
-      return {false, fmt("held by the emergency stop: a goal must be stamped at least safety.estop_hold_s %g s after it",
+      return {false, fmt("held by the emergency stop: a goal must come at least safety.estop_hold_s %g s after it",
                          p_.safety.estop_hold_s)};
     }
     // After the e-stop's hold, before anything changes: a goal that would release a hold must pass the battery too.
     if (std::string why = battery_refusal(g); !why.empty()) {
       ++stats_.battery_refusals;
       return {false, std::move(why)};
+    }
+    if (std::string why = is_takeoff(g) ? clock_refusal() : std::string(); !why.empty()) {
+      ++stats_.clock_refusals;
+      return {false, "take-off refused: " + why};
     }
     if (hold_ == Hold::kEmergencyStop) hold_ = Hold::kNone;
     if (hold_ == Hold::kStopped && g.mode != GoalMode::kLand && diff_ns(g.stamp_ns, hold_since_ns_) > 0) {
@@ -174,12 +209,12 @@ GoalDecision FlightController::on_goal(const graph::Goal& g) {
   return {true, {}};
 }
 
-void FlightController::on_telemetry(const graph::RadioTelemetry& t) {
+void FlightController::on_telemetry(const graph::RadioTelemetry& t, StampNs now_ns) {
   if (t.vehicle_id != vehicle_) {
     ++stats_.foreign_samples;
     return;
   }
-  battery_.on_telemetry(t);
+  battery_.on_telemetry(t, now_ns);
 }
 
 std::optional<graph::Goal> FlightController::take_own_goal() {
@@ -223,10 +258,15 @@ const char* FlightController::state_problem(const graph::VehicleState& s, StampN
     ++stats_.invalid_states;
     return "the state is invalid (tracking lost or the estimator gave up)";
   }
-  const std::int64_t age = diff_ns(now_ns, s.time.stamp_ns);
-  if (age > max_state_age_ns_ || age < -max_state_age_ns_) {
-    ++stats_.stale_states;
-    return "the state is older than safety.max_state_age_s (or stamped in the future: clocks apart?)";
+  // The state's age on arrival: its stamp is the estimator's clock, brought onto this one by the measured offset. Without
+  // an offset yet (a controller that has just restarted under a flight) the age cannot be told and is not judged: no
+  // take-off happens without one (clock_refusal), and the watchdog judges the states' flow on this clock alone.
+  if (state_clock_) {
+    const std::int64_t age = diff_ns(now_ns, diff_ns(s.time.stamp_ns, state_clock_->offset_ns));
+    if (age > max_state_age_ns_ || age < -max_state_age_ns_) {
+      ++stats_.stale_states;
+      return "the state is older than safety.max_state_age_s on arrival (or stamped in its future: has a clock stepped?)";
+    }
   }
   return nullptr;
 }
@@ -389,7 +429,7 @@ ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_n
   // The dead reckoning starts from the last measured state: the estimator's predictions drift (3 mm and 0.04 m/s
   // in 0.1 s of frozen mocap, which put the predicted touchdown 30 ms early), while the thrust is the newest.
   if (s.validity == graph::StateValidity::kValid || !last_flight_) {
-    last_flight_ = LastFlight{s.time.stamp_ns, s.position_m.z(), s.velocity_mps.z(), r(2, 2), limited};
+    last_flight_ = LastFlight{now_ns, s.position_m.z(), s.velocity_mps.z(), r(2, 2), limited};
   }
   last_flight_->thrust_n = limited;
   const Regime flying = own_goal_ ? Regime::kSafetyLanding : Regime::kFlying;

@@ -52,6 +52,7 @@ void Params::validate() const {
   require(nonneg(safety.safe_level_s) && safety.safe_level_s <= 10.0, "safety.safe_level_s must be in [0, 10] s");
   require(nonneg(safety.estop_hold_s) && safety.estop_hold_s <= 60.0, "safety.estop_hold_s must be in [0, 60] s");
   battery.validate();
+  require(positive(clock.max_offset_s) && clock.max_offset_s <= 1.0, "clock.max_offset_s must be in (0, 1] s");
 }
 
 Params load_params(const config::ParamFile& file) {
@@ -122,6 +123,12 @@ Params load_params(const config::ParamFile& file) {
       p.battery.land_below_v = b.in_range("land_below_v", 2.5, 4.35);
       p.battery.stop_below_v = b.in_range("stop_below_v", 2.5, 4.35);
       b.finish();
+    }
+    {
+      Section c = root.section("clock");
+      p.clock.require_offset = c.boolean("require_offset");
+      p.clock.max_offset_s = c.in_range("max_offset_s", 1e-4, 1.0);
+      c.finish();
     }
     {
       Section v = root.section("vehicles");

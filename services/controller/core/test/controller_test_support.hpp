@@ -15,7 +15,13 @@ inline constexpr std::int64_t kS = 1'000'000'000;
 /// An arbitrary epoch, so that nothing passes only because stamps start at zero.
 inline constexpr std::int64_t kT0 = 1'700'000'000LL * kS;
 
-inline Params shipped_with_battery() { return load_params(config::ParamFile::load(POGO_DEPLOY_DIR "/controller.yaml")); }
+/// The shipped parameters without the clock rule (no take-off before the estimator's clock offset is measured), which
+/// test_clock.cpp holds: the other tests feed no offsets.
+inline Params shipped_with_battery() {
+  Params p = load_params(config::ParamFile::load(POGO_DEPLOY_DIR "/controller.yaml"));
+  p.clock.require_offset = false;
+  return p;
+}
 
 /// The shipped parameters without the battery rules, for the tests of everything else (which feed no telemetry;
 /// test_battery.cpp holds the rules themselves).
@@ -57,5 +63,22 @@ inline graph::Goal goal_at(const Eigen::Vector3d& position_m, graph::GoalMode mo
   g.mode = mode;
   return g;
 }
+
+/// The estimator's clock as the controller measured it: offset_ns ahead, over a 0.2 ms round trip.
+inline graph::ClockOffset estimator_clock(std::int64_t offset_ns = 0, std::int64_t stamp_ns = kT0) {
+  graph::ClockOffset o;
+  o.service = std::string(graph::kControllerService);
+  o.peer = std::string(graph::kEstimatorService);
+  o.stamp_ns = stamp_ns;
+  o.offset_ns = offset_ns;
+  o.round_trip_ns = 200'000;
+  o.exchanges = 8;
+  return o;
+}
+
+/// Inputs arriving when they were stamped (one clock for the whole test).
+inline GoalDecision arrives(FlightController& fc, const graph::Goal& g) { return fc.on_goal(g, g.stamp_ns); }
+inline void arrives(FlightController& fc, const graph::RadioTelemetry& t) { fc.on_telemetry(t, t.stamp_ns); }
+inline void arrives(BatteryGuard& guard, const graph::RadioTelemetry& t) { guard.on_telemetry(t, t.stamp_ns); }
 
 }  // namespace pogo::controller::test

@@ -10,6 +10,8 @@
 namespace pogo::controller {
 namespace {
 
+using test::arrives;
+
 using graph::CommandKind;
 using graph::GoalMode;
 using graph::PowerState;
@@ -29,19 +31,19 @@ TEST(BatteryGuard, TakeOffNeedsAFreshReadingAboveTheLimit) {
   const BatteryParams p = test::shipped_with_battery().battery;
   BatteryGuard g(p);
   EXPECT_EQ(g.takeoff_refusal(kT0), "no battery reading yet (pogo/radio/telemetry: is the radio bridge's telemetry on?)");
-  g.on_telemetry(battery_at(4.05, kT0));
+  arrives(g, battery_at(4.05, kT0));
   EXPECT_EQ(g.takeoff_refusal(kT0 + 500 * kMs), "");
   EXPECT_EQ(g.takeoff_refusal(kT0 + 1100 * kMs), "no battery reading for more than battery.max_age_s (pogo/radio/telemetry stopped)");
 
   BatteryGuard low(p);
-  low.on_telemetry(battery_at(3.75, kT0));
+  arrives(low, battery_at(3.75, kT0));
   const std::string why = low.takeoff_refusal(kT0);
   EXPECT_NE(why.find("battery 3.75 V"), std::string::npos) << why;
   EXPECT_NE(why.find("is below battery.takeoff_min_v 3.80 V"), std::string::npos) << why;
 
   for (const PowerState s : {PowerState::kLow, PowerState::kShutDown, PowerState::kCharging, PowerState::kCharged}) {
     BatteryGuard g2(p);
-    g2.on_telemetry(battery_at(4.1, kT0, s));
+    arrives(g2, battery_at(4.1, kT0, s));
     EXPECT_NE(g2.takeoff_refusal(kT0), "") << graph::enum_label(s);
   }
 
@@ -59,14 +61,14 @@ TEST(BatteryGuard, TheFilterAveragesTheLoadNotOneDip) {
   // above land_below_v 3.3 V, while each dip is below it.
   std::int64_t t = kT0;
   for (int k = 0; k < 400; ++k, t += 10 * kMs) {
-    g.on_telemetry(battery_at(k % 50 >= 40 ? 3.2 : 3.5, t));
+    arrives(g, battery_at(k % 50 >= 40 ? 3.2 : 3.5, t));
     ASSERT_EQ(g.in_flight(t).action, BatteryVerdict::Action::kNone) << "at " << k * 10 << " ms";
   }
   EXPECT_NEAR(*g.filtered_v(t), 3.44, 0.05);
   // A sustained 3.25 V lands within a few filter_s.
   int lands_after = -1;
   for (int k = 0; k < 500 && lands_after < 0; ++k, t += 10 * kMs) {
-    g.on_telemetry(battery_at(3.25, t));
+    arrives(g, battery_at(3.25, t));
     if (g.in_flight(t).action == BatteryVerdict::Action::kLand) lands_after = k * 10;
   }
   EXPECT_GT(lands_after, 500);
@@ -76,9 +78,9 @@ TEST(BatteryGuard, TheFilterAveragesTheLoadNotOneDip) {
 
 TEST(BatteryGuard, OldNonFiniteAndStaleReadingsDecideNothing) {
   BatteryGuard g(test::shipped_with_battery().battery);
-  g.on_telemetry(battery_at(3.0, kT0));
-  g.on_telemetry(battery_at(4.2, kT0));                       // repeated stamp
-  g.on_telemetry(battery_at(std::nan(""), kT0 + 10 * kMs));  // non-finite
+  arrives(g, battery_at(3.0, kT0));
+  arrives(g, battery_at(4.2, kT0));                       // repeated stamp
+  arrives(g, battery_at(std::nan(""), kT0 + 10 * kMs));  // non-finite
   EXPECT_EQ(g.ignored(), 2u);
   EXPECT_EQ(g.in_flight(kT0).action, BatteryVerdict::Action::kStop);
   EXPECT_EQ(g.in_flight(kT0 + 2 * kS).action, BatteryVerdict::Action::kNone) << "a reading older than max_age_s";
@@ -103,32 +105,32 @@ struct Powered : ::testing::Test {
   std::int64_t t = kT0;
   graph::ControlCommand step(double vbat_v, const Eigen::Vector3d& at = kAt, PowerState s = PowerState::kBattery) {
     t += 10 * kMs;
-    fc.on_telemetry(battery_at(vbat_v, t, s));
+    arrives(fc, battery_at(vbat_v, t, s));
     const auto c = fc.on_state(state_at(at, t), t);
     EXPECT_TRUE(c.has_value());
     return c.value_or(graph::ControlCommand{});
   }
   void take_off(double vbat_v = 4.1) {
-    fc.on_telemetry(battery_at(vbat_v, t));
-    ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, t)));
+    arrives(fc, battery_at(vbat_v, t));
+    ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, t)));
     ASSERT_EQ(step(vbat_v).kind, CommandKind::kFly);
   }
 };
 
 TEST_F(Powered, ATakeOffIsRefusedWithTheReason) {
-  const auto none = fc.on_goal(goal_at(kAt, GoalMode::kHover, t));
+  const auto none = arrives(fc, goal_at(kAt, GoalMode::kHover, t));
   EXPECT_FALSE(none);
   EXPECT_EQ(none.reason, "take-off refused: no battery reading yet (pogo/radio/telemetry: is the radio bridge's telemetry on?)");
-  fc.on_telemetry(battery_at(3.7, t));
-  const auto low = fc.on_goal(goal_at(kAt, GoalMode::kBounce, t));
+  arrives(fc, battery_at(3.7, t));
+  const auto low = arrives(fc, goal_at(kAt, GoalMode::kBounce, t));
   EXPECT_FALSE(low);
   EXPECT_TRUE(starts_with(low.reason, "take-off refused: battery 3.70 V")) << low.reason;
   EXPECT_EQ(fc.stats().battery_refusals, 2u);
   // Land and e-stop are never refused over the battery; a restored goal is not a take-off.
-  EXPECT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kLand, t)));
+  EXPECT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kLand, t)));
   graph::Goal restored = goal_at(kAt, GoalMode::kHover, t);
   restored.origin = graph::GoalOrigin::kRestored;
-  EXPECT_TRUE(fc.on_goal(restored));
+  EXPECT_TRUE(arrives(fc, restored));
 }
 
 TEST_F(Powered, LowUnderLoadLandsTheVehicleOnItsOwnGoal) {
@@ -153,7 +155,7 @@ TEST_F(Powered, LowUnderLoadLandsTheVehicleOnItsOwnGoal) {
   EXPECT_EQ(fc.stats().battery_landings, 1u);
 
   // While it lands, hover and bounce are refused; the setpoint descends.
-  const auto again = fc.on_goal(goal_at(kAt, GoalMode::kHover, t));
+  const auto again = arrives(fc, goal_at(kAt, GoalMode::kHover, t));
   EXPECT_FALSE(again);
   EXPECT_TRUE(starts_with(again.reason, "the controller is landing the vehicle: battery low")) << again.reason;
   const graph::ControlCommand c = step(3.2, drifted);
@@ -163,15 +165,15 @@ TEST_F(Powered, LowUnderLoadLandsTheVehicleOnItsOwnGoal) {
   // Down: stopped, and a take-off on the recovered (but still low) cell is refused.
   EXPECT_EQ(step(3.4, Eigen::Vector3d(0.25, -0.05, 0.02)).kind, CommandKind::kStop);
   EXPECT_EQ(fc.regime(), Regime::kStopped);
-  EXPECT_FALSE(fc.on_goal(goal_at(kAt, GoalMode::kHover, t + kMs)));
+  EXPECT_FALSE(arrives(fc, goal_at(kAt, GoalMode::kHover, t + kMs)));
 }
 
 TEST_F(Powered, AGoalThatEndsAnEstopsHoldPassesTheBatteryToo) {
   take_off();
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, t)));
-  fc.on_telemetry(battery_at(3.6, t + 3 * kS));  // a new reading at rest, after the hold: too low to fly
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kEmergencyStop, t)));
+  arrives(fc, battery_at(3.6, t + 3 * kS));  // a new reading at rest, after the hold: too low to fly
   t += 3 * kS;
-  const auto d = fc.on_goal(goal_at(kAt, GoalMode::kHover, t));
+  const auto d = arrives(fc, goal_at(kAt, GoalMode::kHover, t));
   EXPECT_FALSE(d);
   EXPECT_TRUE(starts_with(d.reason, "take-off refused: battery 3.60 V")) << d.reason;
   EXPECT_EQ(fc.regime(), Regime::kEmergencyStop) << "still held";

@@ -10,6 +10,8 @@
 namespace pogo::controller {
 namespace {
 
+using test::arrives;
+
 using control::Phase;
 using test::FirmwareStandIn;
 using test::shipped_study;
@@ -36,7 +38,7 @@ std::vector<Step> fly(GoalMode mode, double seconds, std::uint64_t seed) {
   plant.reset(start);
   FirmwareStandIn firmware(study, 0.0);
   FlightController fc(test::shipped(), kVehicle);
-  EXPECT_TRUE(fc.on_goal(test::goal_at(goal, mode, kT0)));
+  EXPECT_TRUE(arrives(fc, test::goal_at(goal, mode, kT0)));
   std::vector<Step> out;
   const auto n = static_cast<long>(seconds / dt_s);
   for (long k = 1; k <= n; ++k) {
@@ -99,7 +101,7 @@ TEST(BounceClosedLoop, HoverHoldsTheGoal) {
 TEST(BounceClosedLoop, ARecordedRunReplaysBitIdentically) {
   const std::vector<Step> run = fly(GoalMode::kBounce, 2.0, 3);
   FlightController replay(test::shipped(), kVehicle);
-  ASSERT_TRUE(replay.on_goal(test::goal_at(shipped_study().scenario.goal_m, GoalMode::kBounce, kT0)));
+  ASSERT_TRUE(arrives(replay, test::goal_at(shipped_study().scenario.goal_m, GoalMode::kBounce, kT0)));
   for (const Step& recorded : run) {
     const auto c = replay.on_state(recorded.state, recorded.state.time.stamp_ns);
     ASSERT_TRUE(c.has_value());

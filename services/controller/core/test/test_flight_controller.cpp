@@ -8,6 +8,8 @@
 namespace pogo::controller {
 namespace {
 
+using test::arrives;
+
 using graph::CommandKind;
 using graph::GoalMode;
 using test::goal_at;
@@ -28,7 +30,7 @@ graph::ControlCommand fly_once(FlightController& fc, const graph::VehicleState& 
 TEST(FlightController, HoverAtTheGoalGivesTheWeightAndLevelAttitude) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0)));
   const graph::VehicleState s = state_at(kHoverAt, kT0 + 10 * kMs);
   const graph::ControlCommand c = fly_once(fc, s);
   EXPECT_EQ(c.kind, CommandKind::kFly);
@@ -46,17 +48,17 @@ TEST(FlightController, HoverAtTheGoalGivesTheWeightAndLevelAttitude) {
 TEST(FlightController, GoalOffsetsTiltTheThrustTowardsTheGoal) {
   FlightController fc(test::shipped(), kVehicle);
   // Goal ahead (+x): pitch forward, which is a positive ZYX pitch.
-  ASSERT_TRUE(fc.on_goal(goal_at({0.05, 0.0, 0.3}, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at({0.05, 0.0, 0.3}, GoalMode::kHover, kT0)));
   graph::ControlCommand c = fly_once(fc, state_at(kHoverAt, kT0 + 10 * kMs));
   EXPECT_GT(c.pitch_rad, 0.01);
   EXPECT_NEAR(c.roll_rad, 0.0, 1e-12);
   // Goal to the left (+y): a negative ZYX roll tilts b3 towards +y.
-  ASSERT_TRUE(fc.on_goal(goal_at({0.0, 0.05, 0.3}, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at({0.0, 0.05, 0.3}, GoalMode::kHover, kT0)));
   c = fly_once(fc, state_at(kHoverAt, kT0 + 20 * kMs));
   EXPECT_LT(c.roll_rad, -0.01);
   EXPECT_NEAR(c.pitch_rad, 0.0, 1e-12);
   // Facing +y, a goal at world +x lies to the right of the body: positive roll, no pitch.
-  ASSERT_TRUE(fc.on_goal(goal_at({0.05, 0.0, 0.3}, GoalMode::kHover, kT0, M_PI / 2)));
+  ASSERT_TRUE(arrives(fc, goal_at({0.05, 0.0, 0.3}, GoalMode::kHover, kT0, M_PI / 2)));
   c = fly_once(fc, state_at(kHoverAt, kT0 + 30 * kMs, M_PI / 2));
   EXPECT_GT(c.roll_rad, 0.01);
   EXPECT_NEAR(c.pitch_rad, 0.0, 1e-12);
@@ -81,7 +83,7 @@ TEST(FlightController, RollAndPitchAreTheZyxAnglesOfRdWhenTheHeadingMatches) {
   const Eigen::Matrix3d& rd = w.attitude_setpoint;
 
   FlightController fc(p, kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(goal, GoalMode::kHover, kT0, yaw)));
+  ASSERT_TRUE(arrives(fc, goal_at(goal, GoalMode::kHover, kT0, yaw)));
   graph::VehicleState s = state_at(kHoverAt, kT0 + 10 * kMs, rd_yaw);
   s.velocity_mps = rs.velocity_mps;
   const graph::ControlCommand c = fly_once(fc, s);
@@ -94,7 +96,7 @@ TEST(FlightController, RollAndPitchAreTheZyxAnglesOfRdWhenTheHeadingMatches) {
 TEST(FlightController, TiltAndThrustAreLimited) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at({2.0, 1.0, 2.5}, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at({2.0, 1.0, 2.5}, GoalMode::kHover, kT0)));
   const graph::ControlCommand c = fly_once(fc, state_at({0.0, 0.0, 0.1}, kT0 + 10 * kMs));
   EXPECT_NEAR(std::acos(std::cos(c.roll_rad) * std::cos(c.pitch_rad)), p.limits.max_tilt_rad, 1e-12);
   EXPECT_GT(c.pitch_rad, 0.0);
@@ -107,10 +109,10 @@ TEST(FlightController, TiltAndThrustAreLimited) {
 TEST(FlightController, YawRateIsAProportionalLawOnTheWrappedHeadingError) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0, 0.5)));
+  ASSERT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0, 0.5)));
   graph::ControlCommand c = fly_once(fc, state_at(kHoverAt, kT0 + 10 * kMs, 0.25));
   EXPECT_NEAR(c.yaw_rate_radps, p.heading.yaw_gain_1ps * 0.25, 1e-12);
-  ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0, 3.0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0, 3.0)));
   c = fly_once(fc, state_at(kHoverAt, kT0 + 20 * kMs, -3.0));
   EXPECT_NEAR(c.yaw_rate_radps, p.heading.yaw_gain_1ps * (6.0 - 2 * M_PI), 1e-9) << "the short way round";
   c = fly_once(fc, state_at(kHoverAt, kT0 + 30 * kMs, 1.0));
@@ -120,7 +122,7 @@ TEST(FlightController, YawRateIsAProportionalLawOnTheWrappedHeadingError) {
 TEST(FlightController, BounceAtRestInsideTheSphereDropsWithTheDescendThrust) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kBounce, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kBounce, kT0)));
   graph::VehicleState s = state_at({0.03, 0.0, 0.3}, kT0 + 10 * kMs);
   const graph::ControlCommand c = fly_once(fc, s);
   EXPECT_EQ(c.kind, CommandKind::kFly);
@@ -135,9 +137,9 @@ TEST(FlightController, LandRampsTheHeightDownThenStopsUntilANewFlightGoal) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
   const Eigen::Vector3d at(0.1, 0.2, 0.5);
-  ASSERT_TRUE(fc.on_goal(goal_at(at, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(at, GoalMode::kHover, kT0)));
   EXPECT_EQ(fly_once(fc, state_at(at, kT0 + 10 * kMs)).kind, CommandKind::kFly);
-  ASSERT_TRUE(fc.on_goal(goal_at({0.1, 0.2, 0.0}, GoalMode::kLand, kT0 + 15 * kMs)));
+  ASSERT_TRUE(arrives(fc, goal_at({0.1, 0.2, 0.0}, GoalMode::kLand, kT0 + 15 * kMs)));
   const double weight = p.mass_kg * p.gravity_mps2;
   EXPECT_DOUBLE_EQ(fly_once(fc, state_at(at, kT0 + 20 * kMs)).thrust_n, weight) << "the ramp starts where it is";
   // One second later the height setpoint is 0.2 m lower.
@@ -145,24 +147,24 @@ TEST(FlightController, LandRampsTheHeightDownThenStopsUntilANewFlightGoal) {
   EXPECT_NEAR(later.thrust_n, p.mass_kg * (p.gravity_mps2 - p.gains.kp_pos_1ps2.z() * p.land.speed_mps), 1e-12);
   EXPECT_EQ(later.phase, control::Phase::kHover);
   // A repeated land goal does not restart the ramp.
-  ASSERT_TRUE(fc.on_goal(goal_at({0.1, 0.2, 0.0}, GoalMode::kLand, kT0 + 1030 * kMs)));
+  ASSERT_TRUE(arrives(fc, goal_at({0.1, 0.2, 0.0}, GoalMode::kLand, kT0 + 1030 * kMs)));
   EXPECT_NEAR(fly_once(fc, state_at(at, kT0 + 2020 * kMs)).thrust_n,
               p.mass_kg * (p.gravity_mps2 - p.gains.kp_pos_1ps2.z() * 2 * p.land.speed_mps), 1e-12);
   EXPECT_EQ(fly_once(fc, state_at({0.1, 0.2, 0.029}, kT0 + 2030 * kMs)).kind, CommandKind::kStop);
   EXPECT_EQ(fly_once(fc, state_at(at, kT0 + 2040 * kMs)).kind, CommandKind::kStop) << "latched";
-  ASSERT_TRUE(fc.on_goal(goal_at({0.1, 0.2, 0.0}, GoalMode::kLand, kT0 + 2045 * kMs)));
+  ASSERT_TRUE(arrives(fc, goal_at({0.1, 0.2, 0.0}, GoalMode::kLand, kT0 + 2045 * kMs)));
   EXPECT_EQ(fly_once(fc, state_at(at, kT0 + 2050 * kMs)).kind, CommandKind::kStop) << "land again: still down";
-  ASSERT_TRUE(fc.on_goal(goal_at(at, GoalMode::kHover, kT0 + 2055 * kMs)));
+  ASSERT_TRUE(arrives(fc, goal_at(at, GoalMode::kHover, kT0 + 2055 * kMs)));
   EXPECT_EQ(fly_once(fc, state_at(at, kT0 + 2060 * kMs)).kind, CommandKind::kFly);
 }
 
 TEST(FlightController, EmergencyStopLatchesForTheHoldThenANewGoalReleasesIt) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0)));
   EXPECT_EQ(fly_once(fc, state_at(kHoverAt, kT0 + 10 * kMs)).kind, CommandKind::kFly);
   graph::Goal estop = goal_at(Eigen::Vector3d::Constant(std::nan("")), GoalMode::kEmergencyStop, kT0 + 20 * kMs);
-  ASSERT_TRUE(fc.on_goal(estop)) << "an e-stop is never refused over its unused fields";
+  ASSERT_TRUE(arrives(fc, estop)) << "an e-stop is never refused over its unused fields";
   EXPECT_EQ(fly_once(fc, state_at(kHoverAt, kT0 + 30 * kMs)).kind, CommandKind::kEmergencyStop);
   graph::VehicleState bad = state_at(kHoverAt, kT0 + 40 * kMs);
   bad.validity = graph::StateValidity::kInvalid;
@@ -171,25 +173,25 @@ TEST(FlightController, EmergencyStopLatchesForTheHoldThenANewGoalReleasesIt) {
   ASSERT_TRUE(watchdog.has_value());
   EXPECT_EQ(watchdog->kind, CommandKind::kEmergencyStop);
 
-  EXPECT_FALSE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0 + 20 * kMs + 1999 * kMs)));
+  EXPECT_FALSE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0 + 20 * kMs + 1999 * kMs)));
   EXPECT_EQ(fc.stats().held_goals, 1u);
   EXPECT_EQ(fly_once(fc, state_at(kHoverAt, kT0 + 2100 * kMs)).kind, CommandKind::kEmergencyStop);
-  ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0 + 20 * kMs + 2000 * kMs)));
+  ASSERT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0 + 20 * kMs + 2000 * kMs)));
   EXPECT_EQ(fly_once(fc, state_at(kHoverAt, kT0 + 2110 * kMs)).kind, CommandKind::kFly);
 }
 
 TEST(FlightController, BadGoalsAreRejectedAndTheLastGoodOneKept) {
   FlightController fc(test::shipped(), kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0)));
-  EXPECT_FALSE(fc.on_goal(goal_at({0.0, std::nan(""), 0.3}, GoalMode::kHover, kT0)));
-  EXPECT_FALSE(fc.on_goal(goal_at({0.0, 0.0, 0.3}, GoalMode::kHover, kT0, INFINITY)));
-  EXPECT_FALSE(fc.on_goal(goal_at({0.0, 0.0, 9.0}, GoalMode::kHover, kT0)));
-  EXPECT_FALSE(fc.on_goal(goal_at({0.0, 0.0, 0.3}, static_cast<GoalMode>(9), kT0)));
-  EXPECT_TRUE(fc.on_goal(goal_at({0.0, 0.0, 0.0}, GoalMode::kLand, kT0))) << "a landing ignores the height";
-  EXPECT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0)));
+  EXPECT_FALSE(arrives(fc, goal_at({0.0, std::nan(""), 0.3}, GoalMode::kHover, kT0)));
+  EXPECT_FALSE(arrives(fc, goal_at({0.0, 0.0, 0.3}, GoalMode::kHover, kT0, INFINITY)));
+  EXPECT_FALSE(arrives(fc, goal_at({0.0, 0.0, 9.0}, GoalMode::kHover, kT0)));
+  EXPECT_FALSE(arrives(fc, goal_at({0.0, 0.0, 0.3}, static_cast<GoalMode>(9), kT0)));
+  EXPECT_TRUE(arrives(fc, goal_at({0.0, 0.0, 0.0}, GoalMode::kLand, kT0))) << "a landing ignores the height";
+  EXPECT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0)));
   graph::Goal other = goal_at({1.0, 0.0, 0.3}, GoalMode::kHover, kT0);
   other.vehicle_id = kVehicle + 1;
-  EXPECT_FALSE(fc.on_goal(other));
+  EXPECT_FALSE(arrives(fc, other));
   EXPECT_EQ(fc.stats().rejected_goals, 4u);
   EXPECT_EQ(fc.stats().foreign_samples, 1u);
   EXPECT_EQ(fly_once(fc, state_at(kHoverAt, kT0 + 10 * kMs)).pitch_rad, 0.0) << "still the good goal";
@@ -197,7 +199,7 @@ TEST(FlightController, BadGoalsAreRejectedAndTheLastGoodOneKept) {
 
 TEST(FlightController, ForeignAndOutOfOrderStatesGetNoCommand) {
   FlightController fc(test::shipped(), kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kHoverAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kHoverAt, GoalMode::kHover, kT0)));
   graph::VehicleState other = state_at(kHoverAt, kT0 + 10 * kMs);
   other.vehicle_id = kVehicle + 1;
   EXPECT_FALSE(fc.on_state(other, kT0 + 10 * kMs).has_value());

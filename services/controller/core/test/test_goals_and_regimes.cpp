@@ -7,6 +7,8 @@
 namespace pogo::controller {
 namespace {
 
+using test::arrives;
+
 using graph::CommandKind;
 using graph::GoalMode;
 using test::goal_at;
@@ -20,21 +22,21 @@ const Eigen::Vector3d kAt(0.0, 0.0, 0.3);
 
 TEST(GoalDecision, ARefusalNamesTheLimitAndTheValue) {
   FlightController fc(test::shipped(), kVehicle);
-  const auto high = fc.on_goal(goal_at({0.0, 0.0, 100.0}, GoalMode::kHover, kT0));
+  const auto high = arrives(fc, goal_at({0.0, 0.0, 100.0}, GoalMode::kHover, kT0));
   EXPECT_FALSE(high);
   EXPECT_EQ(high.reason, "goal z 100 m is above limits.goal_max_m 2.5 m");
-  EXPECT_EQ(fc.on_goal(goal_at({0.0, 0.0, -1.0}, GoalMode::kHover, kT0)).reason, "goal z -1 m is below limits.goal_min_m 0.05 m");
-  EXPECT_EQ(fc.on_goal(goal_at({5.0, 0.0, 0.3}, GoalMode::kBounce, kT0)).reason, "goal x 5 m is above limits.goal_max_m 3 m");
-  EXPECT_EQ(fc.on_goal(goal_at({0.0, 0.0, std::nan("")}, GoalMode::kHover, kT0)).reason,
+  EXPECT_EQ(arrives(fc, goal_at({0.0, 0.0, -1.0}, GoalMode::kHover, kT0)).reason, "goal z -1 m is below limits.goal_min_m 0.05 m");
+  EXPECT_EQ(arrives(fc, goal_at({5.0, 0.0, 0.3}, GoalMode::kBounce, kT0)).reason, "goal x 5 m is above limits.goal_max_m 3 m");
+  EXPECT_EQ(arrives(fc, goal_at({0.0, 0.0, std::nan("")}, GoalMode::kHover, kT0)).reason,
             "the goal position and yaw must be finite");
-  EXPECT_EQ(fc.on_goal(goal_at(kAt, static_cast<GoalMode>(9), kT0)).reason, "unknown goal mode 9");
+  EXPECT_EQ(arrives(fc, goal_at(kAt, static_cast<GoalMode>(9), kT0)).reason, "unknown goal mode 9");
   auto other = goal_at(kAt, GoalMode::kHover, kT0);
   other.vehicle_id = kVehicle + 1;
-  EXPECT_FALSE(fc.on_goal(other));
+  EXPECT_FALSE(arrives(fc, other));
   EXPECT_EQ(fc.stats().rejected_goals, 5u);
   EXPECT_FALSE(fc.goal());  // nothing refused became the goal in force
 
-  const auto ok = fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0));
+  const auto ok = arrives(fc, goal_at(kAt, GoalMode::kHover, kT0));
   EXPECT_TRUE(ok);
   EXPECT_TRUE(ok.reason.empty());
   ASSERT_TRUE(fc.goal());
@@ -43,15 +45,15 @@ TEST(GoalDecision, ARefusalNamesTheLimitAndTheValue) {
 
 TEST(GoalDecision, AGoalHeldByTheEmergencyStopSaysSo) {
   FlightController fc(test::shipped(), kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, kT0)));
-  const auto held = fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + kS));
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kEmergencyStop, kT0)));
+  const auto held = arrives(fc, goal_at(kAt, GoalMode::kHover, kT0 + kS));
   EXPECT_FALSE(held);
-  EXPECT_EQ(held.reason, "held by the emergency stop: a goal must be stamped at least safety.estop_hold_s 2 s after it");
+  EXPECT_EQ(held.reason, "held by the emergency stop: a goal must come at least safety.estop_hold_s 2 s after it");
   EXPECT_EQ(fc.goal()->mode, GoalMode::kEmergencyStop);
   // A repeated e-stop restarts the hold.
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, kT0 + 2 * kS)));
-  EXPECT_FALSE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + 3 * kS)));
-  EXPECT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 + 4 * kS)));
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kEmergencyStop, kT0 + 2 * kS)));
+  EXPECT_FALSE(arrives(fc, goal_at(kAt, GoalMode::kHover, kT0 + 3 * kS)));
+  EXPECT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, kT0 + 4 * kS)));
 }
 
 graph::Goal restored(const Eigen::Vector3d& at, GoalMode mode, std::int64_t stamp_ns) {
@@ -62,7 +64,7 @@ graph::Goal restored(const Eigen::Vector3d& at, GoalMode mode, std::int64_t stam
 
 TEST(RestoredGoal, AVehicleOnTheGroundWaitsForANewGoal) {
   FlightController fc(test::shipped(), kVehicle);
-  ASSERT_TRUE(fc.on_goal(restored(kAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, restored(kAt, GoalMode::kHover, kT0)));
   const std::int64_t t = kT0 + 5 * kS;
   const auto c = fc.on_state(state_at({0.0, 0.0, 0.018}, t), t);
   ASSERT_TRUE(c);
@@ -72,14 +74,14 @@ TEST(RestoredGoal, AVehicleOnTheGroundWaitsForANewGoal) {
       << fc.regime_reason();
   EXPECT_EQ(fc.on_state(state_at({0.0, 0.0, 0.018}, t + 10 * kMs), t + 10 * kMs)->kind, CommandKind::kStop);
   // A goal asked for after the restart flies it.
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, t + 15 * kMs)));
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, t + 15 * kMs)));
   EXPECT_EQ(fc.on_state(state_at({0.0, 0.0, 0.018}, t + 20 * kMs), t + 20 * kMs)->kind, CommandKind::kFly);
 }
 
 TEST(RestoredGoal, AVehicleStillInTheAirFliesOnAndIsCoveredByTheSafeLevel) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
-  ASSERT_TRUE(fc.on_goal(restored(kAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, restored(kAt, GoalMode::kHover, kT0)));
   const std::int64_t t = kT0 + 5 * kS;
   EXPECT_EQ(fc.on_state(state_at({0.0, 0.0, 0.25}, t), t)->kind, CommandKind::kFly);
   EXPECT_EQ(fc.regime(), Regime::kFlying);
@@ -93,7 +95,7 @@ TEST(RestoredGoal, NothingIsCommandedBeforeTheFirstStateShowsWhetherTheVehicleFl
   // of a vehicle in the air (the fault suite saw it 1.1 s after a kill mid-bounce), a flight command would lift one
   // on the ground. So nothing, and the radio bridge's stale descent keeps the vehicle until a state comes.
   FlightController fc(test::shipped(), kVehicle);
-  ASSERT_TRUE(fc.on_goal(restored(kAt, GoalMode::kBounce, kT0)));
+  ASSERT_TRUE(arrives(fc, restored(kAt, GoalMode::kBounce, kT0)));
   const std::int64_t t = kT0 + 5 * kS;
   EXPECT_FALSE(fc.tick(t)) << "no state yet";
   EXPECT_FALSE(fc.tick(t + 500 * kMs));
@@ -108,7 +110,7 @@ TEST(Regime, EachTransitionIsCountedOnceWithItsReason) {
   const Params p = test::shipped();
   FlightController fc(p, kVehicle);
   EXPECT_EQ(fc.regime(), Regime::kIdle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, kT0)));
   std::int64_t t = kT0 + 10 * kMs;
   for (int i = 0; i < 5; ++i, t += 10 * kMs) ASSERT_EQ(fc.on_state(state_at(kAt, t), t)->kind, CommandKind::kFly);
   EXPECT_EQ(fc.regime(), Regime::kFlying);
@@ -127,7 +129,7 @@ TEST(Regime, EachTransitionIsCountedOnceWithItsReason) {
   EXPECT_EQ(fc.regime_reason(), "safe level: motors off at the predicted touchdown (" + why + ")");
   (void)fc.tick(lost + 2 * kS);
   EXPECT_EQ(fc.stats().transitions, 3u);
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kEmergencyStop, lost + 2 * kS)));
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kEmergencyStop, lost + 2 * kS)));
   EXPECT_EQ(fc.regime(), Regime::kEmergencyStop);
   EXPECT_EQ(fc.stats().transitions, 4u);
 }
@@ -136,7 +138,7 @@ TEST(Regime, ASafeLevelLongerThanSafeLevelSIsCutThere) {
   Params p = test::shipped();
   p.safety.safe_level_s = 0.5;  // shorter than the 0.743 s the sink from 0.3 m takes
   FlightController fc(p, kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, kT0)));
   ASSERT_EQ(fc.on_state(state_at(kAt, kT0 + 10 * kMs), kT0 + 10 * kMs)->kind, CommandKind::kFly);
   const std::int64_t lost = kT0 + 100 * kMs;
   ASSERT_EQ(fc.tick(lost)->kind, CommandKind::kSafeLevel);
@@ -148,7 +150,7 @@ TEST(Regime, ASafeLevelLongerThanSafeLevelSIsCutThere) {
 
 TEST(Regime, AStateBackInsideTheSafeLevelAtTheGroundStopsTheVehicle) {
   FlightController fc(test::shipped(), kVehicle);
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0)));
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, kT0)));
   ASSERT_EQ(fc.on_state(state_at(kAt, kT0 + 10 * kMs), kT0 + 10 * kMs)->kind, CommandKind::kFly);
   ASSERT_EQ(fc.tick(kT0 + 100 * kMs)->kind, CommandKind::kSafeLevel);
   // The estimator is back while the spring holds the vehicle at the ground: not a take-off from there.
@@ -168,7 +170,7 @@ namespace {
 TEST(Land, AVehicleThatIsNotFlyingIsStoppedAtOnce) {
   FlightController fc(test::shipped(), test::kVehicle);
   // On the emulator's stand, 0.1 m up, never flown: a landing has nothing to do but stop the motors.
-  ASSERT_TRUE(fc.on_goal(test::goal_at({0.0, 0.0, 0.3}, graph::GoalMode::kLand, test::kT0)));
+  ASSERT_TRUE(arrives(fc, test::goal_at({0.0, 0.0, 0.3}, graph::GoalMode::kLand, test::kT0)));
   const auto c = fc.on_state(test::state_at({0.0, 0.0, 0.1}, test::kT0 + test::kMs), test::kT0 + test::kMs);
   ASSERT_TRUE(c);
   EXPECT_EQ(c->kind, graph::CommandKind::kStop);

@@ -23,6 +23,7 @@ vehicles: {ids: [1, 2]}
 goal_store: {path: auto, resume_within_s: 10}
 battery: {enabled: true, require_telemetry: true, max_age_s: 1.0, filter_s: 1.0, takeoff_min_v: 3.8, land_below_v: 3.3,
           stop_below_v: 3.1}
+clock: {require_offset: true, max_offset_s: 0.02}
 )";
 }
 
@@ -57,6 +58,7 @@ TEST(FlightControlParams, ShippedFileMatchesTheVehicleParameterSet) {
 
 TEST(FlightControlParams, ErrorsNameTheFileAndTheKey) {
   EXPECT_EQ(load_error("land.speed_mps=-1"), "controller.yaml: key 'land.speed_mps': must be positive, got -1");
+  EXPECT_NE(load_error("clock.max_offset_s=2").find("key 'clock.max_offset_s'"), std::string::npos);
   EXPECT_NE(load_error("bhc.reengage=sideways").find("key 'bhc.reengage': must be one of rebound, touchdown"),
             std::string::npos);
   EXPECT_NE(load_error("limits.max_thrust_n=0.2").find("controller.yaml: limits.max_thrust_n must exceed the weight"),

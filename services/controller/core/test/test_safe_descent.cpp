@@ -14,6 +14,8 @@
 namespace pogo::controller {
 namespace {
 
+using test::arrives;
+
 using graph::CommandKind;
 using graph::GoalMode;
 using test::kMs;
@@ -42,7 +44,7 @@ Outcome lose_state(double goal_z_m, Loss loss, bool mid_descent) {
   plant.reset(start);
   test::FirmwareStandIn firmware(study, 0.0);
   FlightController fc(test::shipped(), kVehicle);
-  EXPECT_TRUE(fc.on_goal(test::goal_at({0.0, 0.0, goal_z_m}, mid_descent ? GoalMode::kBounce : GoalMode::kHover, kT0)));
+  EXPECT_TRUE(arrives(fc, test::goal_at({0.0, 0.0, goal_z_m}, mid_descent ? GoalMode::kBounce : GoalMode::kHover, kT0)));
   graph::ControlCommand last;
   std::optional<long> lost_at;
   Outcome out;

@@ -9,6 +9,8 @@
 namespace pogo::controller {
 namespace {
 
+using test::arrives;
+
 using graph::CommandKind;
 using graph::GoalMode;
 using test::goal_at;
@@ -24,7 +26,8 @@ struct Flying : ::testing::Test {
   Params p = test::shipped();
   FlightController fc{p, kVehicle};
   void SetUp() override {
-    ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0)));
+    fc.on_clock(test::estimator_clock());  // one clock: the states' ages are judged
+    ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, kT0)));
     ASSERT_EQ(command(state_at(kAt, kT0 + 10 * kMs), kT0 + 10 * kMs).kind, CommandKind::kFly);
   }
   graph::ControlCommand command(const graph::VehicleState& s, std::int64_t now_ns) {
@@ -60,7 +63,7 @@ struct Flying : ::testing::Test {
     // Latched: even a good state does not fly again without a new goal.
     const std::int64_t later = t + 10 * kMs;
     EXPECT_EQ(command(state_at(kAt, later), later).kind, CommandKind::kStop);
-    ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, later + 5 * kMs)));
+    ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, later + 5 * kMs)));
     EXPECT_EQ(command(state_at(kAt, later + 10 * kMs), later + 10 * kMs).kind, CommandKind::kFly);
   }
 };
@@ -160,7 +163,7 @@ TEST(FlightControllerStartUp, WithoutAGoalOrBeforeFlyingMotorsStayOff) {
   ASSERT_TRUE(c.has_value());
   EXPECT_EQ(c->kind, CommandKind::kStop) << "no goal, not airborne: no spin-up on the ground";
   // Not latched: the goal that arrives later (with an older stamp, as durable delivery may) flies.
-  ASSERT_TRUE(fc.on_goal(goal_at(kAt, GoalMode::kHover, kT0 - 60'000 * kMs)));
+  ASSERT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, kT0 - 60'000 * kMs)));
   EXPECT_EQ(fc.on_state(state_at({0.0, 0.0, 0.017}, kT0 + 20 * kMs), kT0 + 20 * kMs)->kind, CommandKind::kFly);
 }
 

@@ -37,6 +37,7 @@ VehicleFilter::VehicleFilter(graph::VehicleId id, const EstimatorParams& params)
 
 VehicleState VehicleFilter::on_pose(const MocapPose& pose, StampNs now_ns) {
   if (admit_stamp(pose.time.stamp_ns)) {
+    arrived_ns_ = now_ns;
     // Real mocap poses carry noise in every bit; a pose identical to the last one is a frozen stream
     // (a stalled server or bridge) and is treated as lost tracking, not as a vehicle holding still.
     const bool frozen = last_measured_ && pose.tracking_valid && pose.position_m == last_measured_->position_m &&
@@ -61,8 +62,11 @@ VehicleState VehicleFilter::on_pose(const MocapPose& pose, StampNs now_ns) {
 }
 
 std::optional<VehicleState> VehicleFilter::stale_state(StampNs now_ns) const {
-  if (!seen_ || elapsed_ns(seen_ns_, now_ns) <= pose_timeout_ns_) return std::nullopt;
-  return state_at(now_ns, now_ns, fused_from_);
+  // Both durations on this process's clock, from the last pose's arrival: the poses' stamps are the mocap bridge's
+  // clock, which may be another host's. The prediction runs on the poses' time line, as far past the last pose as
+  // this clock has run since it came.
+  if (!seen_ || elapsed_ns(arrived_ns_, now_ns) <= pose_timeout_ns_) return std::nullopt;
+  return state_at(seen_ns_ + (now_ns - arrived_ns_), now_ns, fused_from_);
 }
 
 bool VehicleFilter::admit_stamp(StampNs stamp_ns) {

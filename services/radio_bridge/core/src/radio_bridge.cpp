@@ -5,6 +5,7 @@
 
 #include "pogo/config/validated.hpp"
 #include "pogo/crtp/codec.hpp"
+#include "pogo/graph/service_names.hpp"
 #include "pogo/graph/stamps.hpp"
 
 namespace pogo::radio_bridge {
@@ -99,8 +100,8 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
     return {};
   }
   const bool flight = c.kind == CommandKind::kFly || c.kind == CommandKind::kSafeLevel;
-  if (flight) {
-    const std::int64_t age = diff_ns(now_ns, c.time.stamp_ns);
+  if (flight && controller_offset_ns_) {
+    const std::int64_t age = diff_ns(now_ns, diff_ns(c.time.stamp_ns, *controller_offset_ns_));
     if (age > timeout_ns_ || age < -timeout_ns_) {
       ++counters_.rejected_stale;
       return {};
@@ -238,7 +239,13 @@ void RadioBridge::on_sent(const graph::ControlCommand& c, graph::StampNs sent_ns
   // The IDL's bound of latency_us: at 60 Hz a one-second status holds 60.
   constexpr std::size_t kMaxLatencies = 256;
   if (c.vehicle_id != vehicle_ || c.time.mocap_stamp_ns <= 0 || latency_us_.size() >= kMaxLatencies) return;
-  latency_us_.push_back(static_cast<std::uint32_t>(std::max<std::int64_t>(0, graph::diff_ns(sent_ns, c.time.mocap_stamp_ns)) / 1000));
+  const std::int64_t latency_ns = graph::diff_ns(sent_ns, graph::diff_ns(c.time.mocap_stamp_ns, mocap_offset_ns_));
+  latency_us_.push_back(static_cast<std::uint32_t>(std::max<std::int64_t>(0, latency_ns) / 1000));
+}
+
+void RadioBridge::on_clock(const graph::ClockOffset& o) {
+  if (o.peer == graph::kControllerService) controller_offset_ns_ = o.offset_ns;
+  if (o.peer == graph::kMocapBridgeService) mocap_offset_ns_ = o.offset_ns;
 }
 
 graph::RadioLinkStatus RadioBridge::link_status(graph::StampNs now_ns, const link::LinkStats& stats, const std::string& uri) {

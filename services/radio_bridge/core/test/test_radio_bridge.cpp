@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "pogo/graph/service_names.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -94,7 +96,17 @@ TEST_F(Bridge, NonFiniteFlyCommandsAreRejectedAndCounted) {
   EXPECT_EQ(wires(bridge.tick(kT0)), std::vector<Bytes>{test::kStop}) << "a rejected command is not fresh";
 }
 
+graph::ClockOffset clock_of(std::string_view peer, std::int64_t offset_ns) {
+  graph::ClockOffset o;
+  o.service = std::string(graph::kRadioBridgeService);
+  o.peer = std::string(peer);
+  o.offset_ns = offset_ns;
+  o.round_trip_ns = 200'000;
+  return o;
+}
+
 TEST_F(Bridge, OutOfRangeUnknownAndStaleCommandsAreRejected) {
+  bridge.on_clock(clock_of(graph::kControllerService, 0));
   EXPECT_TRUE(send(command(CommandKind::kFly, kT0, 0.3, 0.61), kT0).empty());
   EXPECT_TRUE(send(command(CommandKind::kFly, kT0, 0.3, 0.0, -0.61), kT0).empty());
   EXPECT_TRUE(send(command(CommandKind::kFly, kT0, 0.3, 0.0, 0.0, 3.6), kT0).empty());
@@ -106,6 +118,26 @@ TEST_F(Bridge, OutOfRangeUnknownAndStaleCommandsAreRejected) {
   EXPECT_TRUE(send(command(CommandKind::kFly, kT0 + 101 * kMs), kT0).empty());
   EXPECT_TRUE(send(command(CommandKind::kFly, std::numeric_limits<std::int64_t>::min()), kT0).empty());
   EXPECT_EQ(bridge.counters().rejected_stale, 3u);
+}
+
+TEST_F(Bridge, ACommandsAgeIsJudgedOnThisClockThroughTheControllersOffset) {
+  // Before the controller's clock is measured, a command's stamp says nothing of its age: it is flown (its arrival
+  // starts the command timeout on this clock all the same).
+  EXPECT_FALSE(send(command(CommandKind::kFly, kT0 + 300 * kMs), kT0).empty());
+  // The controller's clock 300 ms ahead: its fresh commands carry stamps 300 ms ahead, and are flown; one made 150 ms
+  // ago on its clock is refused.
+  bridge.on_clock(clock_of(graph::kControllerService, 300 * kMs));
+  EXPECT_FALSE(send(command(CommandKind::kFly, kT0 + 310 * kMs), kT0 + 10 * kMs).empty());
+  EXPECT_TRUE(send(command(CommandKind::kFly, kT0 + 170 * kMs), kT0 + 20 * kMs).empty());
+  EXPECT_EQ(bridge.counters().rejected_stale, 1u);
+  // The latency from the mocap frame is taken on this clock too: the mocap bridge 2 s behind.
+  bridge.on_clock(clock_of(graph::kMocapBridgeService, -2000 * kMs));
+  auto c = command(CommandKind::kFly, kT0 + 330 * kMs);
+  c.time.mocap_stamp_ns = kT0 - 1997 * kMs;  // 3 ms before it was sent, on this clock
+  bridge.on_sent(c, kT0 + 6 * kMs);
+  const auto status = bridge.link_status(kT0 + 40 * kMs, {}, "udp://127.0.0.1:19950");
+  ASSERT_EQ(status.latency_us.size(), 1u);
+  EXPECT_EQ(status.latency_us[0], 3000u);
 }
 
 TEST_F(Bridge, ThrustClampsAndFloorsAreCounted) {

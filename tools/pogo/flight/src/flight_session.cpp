@@ -4,7 +4,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "pogo/controller/battery_guard.hpp"
+#include "pogo/controller/flight_controller.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/graph/goal_modes.hpp"
 #include "pogo/graph/service_names.hpp"
@@ -145,13 +145,13 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
   g.position_m = at_m;
   g.mode = mode;
   cli::RequestOutcome r = goals_.ask(g, kGoalAnswerS);
-  // The controller's telemetry may match a moment after ours: a take-off refused for want of its first battery
-  // reading is asked again (a new request) for as long as the session waits for telemetry.
+  // The controller's telemetry may match a moment after ours, and its first measure of the estimator's clock comes a few
+  // hundred ms after they discover each other: a take-off refused for want of either is asked again (a new request)
+  // for as long as the session waits for telemetry.
   const double until = elapsed() + kTelemetryWaitS;
   bool said = false;
-  while (r.kind == cli::RequestOutcome::Kind::kRefused && r.reason.find(controller::kNoBatteryReadingYet) != std::string::npos &&
-         elapsed() < until) {
-    if (!said) std::cerr << o_.tool << ": the controller has no battery reading yet: asking again\n";
+  while (r.kind == cli::RequestOutcome::Kind::kRefused && controller::refused_for_now(r.reason) && elapsed() < until) {
+    if (!said) std::cerr << o_.tool << ": the controller is not ready yet (" << r.reason << "): asking again\n";
     said = true;
     run_for(0.5);
     g.stamp_ns = dds::graph_now_ns();

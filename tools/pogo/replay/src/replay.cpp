@@ -8,6 +8,7 @@
 
 #include "pogo/estimator/estimator.hpp"
 #include "pogo/controller/flight_controller.hpp"
+#include "pogo/graph/service_names.hpp"
 
 namespace pogo::replay {
 
@@ -91,7 +92,8 @@ class GoalFeed {
     for (; next_ < goals_.size() && goals_[next_]->stamp_ns <= goal_stamp_ns; ++next_) {
       // A restored goal belongs to the run that restored it, which joined at it; the run before never saw it.
       if (goals_[next_]->origin == graph::GoalOrigin::kRestored && restored_at_ != next_) continue;
-      (void)c.on_goal(*goals_[next_]);
+      // Stamped by the controller when it came into force: the instant it arrived there.
+      (void)c.on_goal(*goals_[next_], goals_[next_]->stamp_ns);
     }
   }
 
@@ -139,8 +141,23 @@ Comparison replay_estimator(const estimator::EstimatorParams& params, const std:
 Comparison replay_controller(const controller::Params& params, const std::vector<graph::VehicleState>& states,
                              const std::vector<graph::Goal>& goals, const std::vector<graph::ControlCommand>& commands,
                              const std::vector<graph::StampNs>& run_starts,
-                             const std::vector<graph::RadioTelemetry>& telemetry) {
+                             const std::vector<graph::RadioTelemetry>& telemetry,
+                             const std::vector<graph::ClockOffset>& clock) {
   Comparison cmp;
+  // The controller's own measures of the other clocks, as it published them (its clock): fed at the first command at or
+  // after their stamp, as the service fed them to its cores at the wake it published them. A core made later (its
+  // vehicle's first command) starts from the latest of its run.
+  std::vector<const graph::ClockOffset*> offsets;
+  for (const auto& o : clock) {
+    if (o.service == graph::kControllerService) offsets.push_back(&o);
+  }
+  std::stable_sort(offsets.begin(), offsets.end(), [](const auto* a, const auto* b) { return a->stamp_ns < b->stamp_ns; });
+  std::size_t next_offset = 0;
+  std::map<std::string, graph::ClockOffset> latest_offset;
+  const auto radio_offset_ns = [&] {
+    const auto it = latest_offset.find(std::string(graph::kRadioBridgeService));
+    return it == latest_offset.end() ? std::int64_t{0} : it->second.offset_ns;
+  };
   const auto state_of = by_vehicle_and_stamp(states);
   std::map<graph::VehicleId, GoalFeed> feeds;
   for (const auto& g : goals) feeds[g.vehicle_id].add(&g);
@@ -154,16 +171,31 @@ Comparison replay_controller(const controller::Params& params, const std::vector
     const graph::StampNs now = rec->time.stamp_ns;
     if (run.restarts_at(now)) {
       controllers.clear();
+      latest_offset.clear();
       for (auto& [id, feed] : feeds) feed.join(run.start());
       cmp.restarted(run.start());
     }
     const graph::VehicleId id = rec->vehicle_id;
-    auto c = controllers.try_emplace(id, params, id).first;
-    for (; next_reading < readings.size() && readings[next_reading]->stamp_ns <= now; ++next_reading) {
-      const graph::RadioTelemetry& t = *readings[next_reading];
-      controllers.try_emplace(t.vehicle_id, params, t.vehicle_id).first->second.on_telemetry(t);
+    const auto controller_of = [&](graph::VehicleId v) -> controller::FlightController& {
+      auto [it, made] = controllers.try_emplace(v, params, v);
+      if (made) {
+        for (const auto& [peer, o] : latest_offset) it->second.on_clock(o);
+      }
+      return it->second;
+    };
+    for (; next_offset < offsets.size() && offsets[next_offset]->stamp_ns <= now; ++next_offset) {
+      const graph::ClockOffset& o = *offsets[next_offset];
+      if (o.stamp_ns < run.start()) continue;  // measured by an earlier run of the service
+      latest_offset[o.peer] = o;
+      for (auto& [v, ctl] : controllers) ctl.on_clock(o);
     }
-    feeds[id].offer_until(rec->goal_stamp_ns, c->second);
+    controller::FlightController& c = controller_of(id);
+    // Readings in the order they reached the controller: their stamps (the radio bridge's clock) brought onto its clock.
+    for (; next_reading < readings.size() && readings[next_reading]->stamp_ns - radio_offset_ns() <= now; ++next_reading) {
+      const graph::RadioTelemetry& t = *readings[next_reading];
+      controller_of(t.vehicle_id).on_telemetry(t, now);
+    }
+    feeds[id].offer_until(rec->goal_stamp_ns, c);
     std::optional<graph::ControlCommand> made;
     if (rec->time.trigger_stamp_ns != 0) {
       const auto it = state_of.find({id, rec->time.trigger_stamp_ns});
@@ -171,9 +203,9 @@ Comparison replay_controller(const controller::Params& params, const std::vector
         cmp.input_missing();
         continue;
       }
-      made = c->second.on_state(*it->second, now);
+      made = c.on_state(*it->second, now);
     } else {
-      made = c->second.tick(now);
+      made = c.tick(now);
     }
     if (made) {
       cmp.compare(*rec, *made);

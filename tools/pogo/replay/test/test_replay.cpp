@@ -7,6 +7,7 @@
 #include "pogo/config/param_file.hpp"
 #include "pogo/estimator/estimator.hpp"
 #include "pogo/controller/flight_controller.hpp"
+#include "pogo/graph/service_names.hpp"
 #include "pogo/replay/replay.hpp"
 
 namespace pogo::replay {
@@ -33,6 +34,7 @@ struct Recorded {
   std::vector<graph::Goal> goals;
   std::vector<graph::ControlCommand> commands;
   std::vector<graph::RadioTelemetry> telemetry;
+  std::vector<graph::ClockOffset> clock;  ///< the controller's measures of the estimator's clock
 };
 
 constexpr int kDrainedAt = 170;  ///< vehicle 2's battery reads 2.5 V from this frame: the controller lands it, then stops it
@@ -53,8 +55,21 @@ Recorded make_run(const controller::Params& fc_params, std::optional<int> restar
     ctl.clear();
     for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) ctl.emplace(v, controller::FlightController(fc_params, v));
   };
-  start_controllers();
   const StampNs t0 = kT0;
+  // The controller measures the estimator's clock (0.4 ms ahead) soon after each start, as its service does, and
+  // publishes what it measured: no take-off without it.
+  const auto measure = [&](StampNs t) {
+    graph::ClockOffset o;
+    o.service = std::string(graph::kControllerService);
+    o.peer = std::string(graph::kEstimatorService);
+    o.stamp_ns = t;
+    o.offset_ns = 400'000;
+    o.round_trip_ns = 150'000;
+    run.clock.push_back(o);
+    for (auto& [v, c] : ctl) c.on_clock(o);
+  };
+  start_controllers();
+  measure(t0 - 20'000'000);
   const auto goal = [&](graph::VehicleId v, StampNs t, graph::GoalMode mode) {
     graph::Goal g;
     g.vehicle_id = v;
@@ -62,7 +77,7 @@ Recorded make_run(const controller::Params& fc_params, std::optional<int> restar
     g.position_m = {0.1 * v, 0.0, 0.5};
     g.mode = mode;
     run.goals.push_back(g);
-    ctl.at(v).on_goal(g);
+    ctl.at(v).on_goal(g, g.stamp_ns);
   };
   const auto answer = [&](const graph::VehicleState& s, StampNs now) {
     run.states.push_back(s);
@@ -75,7 +90,7 @@ Recorded make_run(const controller::Params& fc_params, std::optional<int> restar
     r.stamp_ns = t;
     r.vbat_v = vbat_v;
     run.telemetry.push_back(r);
-    ctl.at(v).on_telemetry(r);
+    ctl.at(v).on_telemetry(r, r.stamp_ns);
   };
   for (graph::VehicleId v : {graph::VehicleId{1}, graph::VehicleId{2}}) battery(v, t0 - 10'000'000, 4.0);
   goal(1, t0, graph::GoalMode::kHover);
@@ -86,12 +101,13 @@ Recorded make_run(const controller::Params& fc_params, std::optional<int> restar
     if (restart_at && k == *restart_at) {
       est.emplace(estimator_params());
       start_controllers();
+      measure(t - 500'000);  // just after the run began (1 ms before the frame)
       for (auto& [v, c] : ctl) {
         const auto latest = std::find_if(run.goals.rbegin(), run.goals.rend(), [&](const graph::Goal& g) { return g.vehicle_id == v; });
         if (latest == run.goals.rend()) continue;
         graph::Goal restored = *latest;
         restored.origin = graph::GoalOrigin::kRestored;
-        EXPECT_TRUE(c.on_goal(restored));
+        EXPECT_TRUE(c.on_goal(restored, restored.stamp_ns));
         run.goals.push_back(restored);
       }
     }
@@ -128,7 +144,7 @@ TEST(Replay, UnchangedCoresReproduceEveryOutputBitForBit) {
   EXPECT_EQ(est.compared(), run.states.size());
   EXPECT_TRUE(est.bit_identical());
 
-  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, {}, run.telemetry);
+  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, {}, run.telemetry, run.clock);
   EXPECT_EQ(ctl.compared(), run.commands.size());
   EXPECT_TRUE(ctl.bit_identical());
   for (const auto& [name, d] : ctl.fields()) EXPECT_EQ(d.differing, 0u) << name;
@@ -141,7 +157,7 @@ TEST(Replay, TheBatteryDecisionsAreMadeAgainFromTheRecordedTelemetry) {
   ASSERT_NE(own, run.goals.end()) << "vehicle 2 was landed by its controller";
   EXPECT_EQ(own->vehicle_id, 2);
   EXPECT_EQ(run.commands.back().kind, graph::CommandKind::kStop) << "and stopped at the critical voltage";
-  EXPECT_TRUE(replay_controller(params, run.states, run.goals, run.commands, {}, run.telemetry).bit_identical());
+  EXPECT_TRUE(replay_controller(params, run.states, run.goals, run.commands, {}, run.telemetry, run.clock).bit_identical());
   // Without the telemetry the replayed controller has no battery reading: it refuses the take-offs the recorded one flew.
   const Comparison blind = replay_controller(params, run.states, run.goals, run.commands);
   EXPECT_FALSE(blind.bit_identical());
@@ -151,7 +167,7 @@ TEST(Replay, TheBatteryDecisionsAreMadeAgainFromTheRecordedTelemetry) {
 TEST(Replay, AChangedGainShowsWhereAndByHowMuchTheCommandsDiffer) {
   const Recorded run = make_run(controller_params());
   const Comparison ctl = replay_controller(controller_params({"position_gains.kp_pos_1ps2=[9.0, 9.0, 9.0]"}), run.states,
-                                           run.goals, run.commands, {}, run.telemetry);
+                                           run.goals, run.commands, {}, run.telemetry, run.clock);
   EXPECT_FALSE(ctl.bit_identical());
   EXPECT_EQ(ctl.inputs_missing(), 0u);
   EXPECT_GT(ctl.fields().at("thrust_n").differing, 0u);
@@ -169,7 +185,7 @@ TEST(Replay, AnInputTheRecordingLostIsCountedAndTheRunDiverges) {
 
   Recorded run2 = make_run(controller_params());
   run2.goals.erase(run2.goals.begin() + 2);  // the bounce goal
-  const Comparison ctl = replay_controller(controller_params(), run2.states, run2.goals, run2.commands, {}, run2.telemetry);
+  const Comparison ctl = replay_controller(controller_params(), run2.states, run2.goals, run2.commands, {}, run2.telemetry, run2.clock);
   EXPECT_FALSE(ctl.bit_identical());
   EXPECT_GT(ctl.fields().at("goal_stamp_ns").differing, 0u);
 }
@@ -178,7 +194,7 @@ TEST(Replay, ARecorderThatSubscribedLateSkipsTheFirstOutputsApartFromGaps) {
   Recorded run = make_run(controller_params());
   // The controller answered these states before the recorder's subscription to pogo/state matched.
   run.states.erase(run.states.begin(), run.states.begin() + 4);
-  const Comparison ctl = replay_controller(controller_params(), run.states, run.goals, run.commands, {}, run.telemetry);
+  const Comparison ctl = replay_controller(controller_params(), run.states, run.goals, run.commands, {}, run.telemetry, run.clock);
   EXPECT_EQ(ctl.late_start_skipped(), 4u);
   EXPECT_EQ(ctl.inputs_missing(), 0u);
   EXPECT_EQ(ctl.compared(), run.commands.size() - 4);
@@ -199,7 +215,7 @@ TEST(Replay, ARestartedServiceIsReplayedAsAFreshCoreFromItsStart) {
     EXPECT_EQ(est.compared(), run.states.size());
     ASSERT_EQ(est.restarts().size(), 1u);
     EXPECT_EQ(est.restarts()[0], runs[1]);
-    const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs, run.telemetry);
+    const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs, run.telemetry, run.clock);
     EXPECT_TRUE(ctl.bit_identical()) << restart_at;
     EXPECT_EQ(ctl.compared(), run.commands.size());
     EXPECT_EQ(ctl.restarts().size(), 1u);
@@ -214,7 +230,7 @@ TEST(Replay, ARestartedControllerStartsFromTheGoalItRestored) {
   const auto params = controller_params();
   const Recorded run = make_run(params, 130);
   const std::vector<StampNs> runs{kT0 + 130 * kPeriodNs - 1'000'000};
-  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs, run.telemetry);
+  const Comparison ctl = replay_controller(params, run.states, run.goals, run.commands, runs, run.telemetry, run.clock);
   EXPECT_TRUE(ctl.bit_identical());
   for (const auto& [name, d] : ctl.fields()) EXPECT_EQ(d.differing, 0u) << name;
 }

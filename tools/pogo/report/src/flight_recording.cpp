@@ -49,6 +49,7 @@ bool take_message(const std::string& topic, const mcap::Message& m, report::Reco
   if (topic == d::kTruthTopic.name) return take<msg::EmulatorTruthPubSubType>(m, rec.truth, kFromMsg);
   if (topic == d::kRadioStatusTopic.name) return take<msg::RadioLinkStatusPubSubType>(m, rec.radio, kFromMsg);
   if (topic == d::kRadioTelemetryTopic.name) return take<msg::RadioTelemetryPubSubType>(m, rec.telemetry, kFromMsg);
+  if (topic == d::kClockOffsetTopic.name) return take<msg::ClockOffsetPubSubType>(m, rec.clock, kFromMsg);
   if (topic == d::kStatusTopic.name) return take_status(m, rec);
   if (topic == d::kEmulatorControlTopic.name) return decodes<msg::EmulatorControlPubSubType>(m);
   return true;  // not a graph topic: counted, not decoded

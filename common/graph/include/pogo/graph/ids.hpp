@@ -6,6 +6,6 @@
 namespace pogo::graph {
 
 using VehicleId = std::uint16_t;  ///< the IDL's `@key unsigned short vehicle_id`
-using StampNs = std::int64_t;     ///< nanoseconds of the graph clock (CLOCK_REALTIME of the host)
+using StampNs = std::int64_t;     ///< nanoseconds of the graph clock (pogo/dds graph_clock.hpp: the host's CLOCK_REALTIME, not stepping within a process)
 
 }  // namespace pogo::graph

@@ -1,6 +1,6 @@
 #pragma once
 // What every service main shares: the command line (--config FILE, --set KEY=VALUE, --domain N,
-// --dds-profiles FILE, --log-level L), the YAML parameters with overrides, one DDS participant from the
+// --dds-profiles FILE, --log-level L, --clock-warn-s S), the YAML parameters with overrides, one DDS participant from the
 // profiles, spdlog logging prefixed with the service name, SIGINT/SIGTERM shutdown, and the
 // once-a-second ServiceStatus heartbeat on pogo/status.
 
@@ -15,6 +15,7 @@
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/raw_writer.hpp"
 #include "pogo/msg/ServiceStatusPubSubTypes.h"
+#include "pogo/service/clock_sync.hpp"
 
 namespace pogo::service {
 
@@ -53,6 +54,8 @@ struct ServiceContext {
   dds::Participant& participant;
   std::shared_ptr<spdlog::logger> log;
   StatusReporter& status;
+  /// The other services' clocks against this one's: call clock.take(now, status) at every wake (clock_sync.hpp).
+  ClockSync& clock;
   int domain_id = 0;  ///< the graph's DDS domain (--domain, else $POGO_DOMAIN, else 0)
 };
 

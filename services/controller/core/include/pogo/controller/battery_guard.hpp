@@ -1,6 +1,8 @@
 #pragma once
 // The battery rules of the off-board controller, from the vehicle's own telemetry (pogo/radio/telemetry: pm.vbat and
-// pm.state). Pure: the time is the samples' stamps and the argument now_ns.
+// pm.state). Pure: the time is the argument now_ns, this process's clock: a reading's age is how long ago it arrived
+// (the radio bridge that stamped it may be on a host whose clock is elsewhere); the readings' own stamps order them and
+// time the filter.
 //
 // The terminal voltage sags with the load (the cell's series resistance: ~0.3 V at hover on a Crazyflie 2.1) and a
 // bounce draws in pulses, so every rule but the take-off one reads the voltage through a first-order low-pass of
@@ -48,8 +50,9 @@ class BatteryGuard {
  public:
   explicit BatteryGuard(const BatteryParams& p);
 
-  /// The vehicle's next telemetry sample. Older or repeated stamps and non-finite voltages are ignored (counted).
-  void on_telemetry(const graph::RadioTelemetry& t);
+  /// The vehicle's next telemetry sample, arrived at now_ns. Older or repeated stamps and non-finite voltages are
+  /// ignored (counted).
+  void on_telemetry(const graph::RadioTelemetry& t, graph::StampNs now_ns);
 
   /// Why a take-off at now_ns is refused, or empty when it may go.
   std::string takeoff_refusal(graph::StampNs now_ns) const;
@@ -67,7 +70,8 @@ class BatteryGuard {
 
   BatteryParams p_;
   std::int64_t max_age_ns_;
-  std::optional<graph::StampNs> last_ns_;
+  std::optional<graph::StampNs> last_ns_;      ///< the last reading's stamp (the radio bridge's clock)
+  std::optional<graph::StampNs> arrived_ns_;   ///< when it arrived (this process's clock)
   double filtered_v_ = 0.0;
   double last_v_ = 0.0;
   graph::PowerState state_ = graph::PowerState::kBattery;

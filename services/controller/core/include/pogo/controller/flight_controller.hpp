@@ -1,17 +1,21 @@
 #pragma once
 // The off-board controller of one vehicle: one Command per State sample, the paper's Bounce-Hover
 // Controller over the geometric position law, ending in the firmware's legacy interface (collective
-// thrust, roll and pitch, a yaw rate). Pure: time is the now_ns argument and the sample stamps.
+// thrust, roll and pitch, a yaw rate). Pure: time is the now_ns argument, the controller's own clock. Every age and
+// hold is judged on it, from when each input arrived (the now_ns it came with); the stamps of other processes, which
+// may be other hosts, are compared only with their own (a state with the last state) or through the measured offset
+// of their clock (on_clock).
 //
 // Precedence, highest first:
-//   e-stop     kEmergencyStop, latched. Only a hover/bounce/land goal stamped at least estop_hold_s after
+//   e-stop     kEmergencyStop, latched. Only a hover/bounce/land goal arriving at least estop_hold_s after
 //              the latest e-stop goal releases it, so a goal publisher that was still repeating the old goal
 //              cannot undo it; the firmware latches too, so the vehicle must be restarted anyway.
 //   stopped    kStop, latched after landing or after a safe-level period ran out. Only a hover or
-//              bounce goal stamped after the latch releases it: a vehicle that fell does not take off
+//              bounce goal arriving after the latch releases it: a vehicle that fell does not take off
 //              again on its own when the mocap returns.
-//   bad input  a state that is kInvalid, non-finite, not a unit rotation, or more than max_state_age_s
-//              from now_ns, or no goal yet: never a command from old data. An airborne vehicle (one that
+//   bad input  a state that is kInvalid, non-finite, not a unit rotation, or more than max_state_age_s old on
+//              arrival (its stamp brought onto this clock by the estimator's measured offset), or no goal yet:
+//              never a command from old data. An airborne vehicle (one that
 //              was sent kFly since the last stop) gets kSafeLevel (level at safe_thrust_n, which sinks it)
 //              from the first bad sample until touchdown_delay_s after the touchdown predicted from the last
 //              state flown on (touchdown.hpp), or safe_level_s at most, then kStop (latched): the motors go
@@ -24,6 +28,8 @@
 //              at its x and y, readable once through take_own_goal() so the service publishes it as the goal in
 //              force), and hover and bounce goals are refused until it is down. A take-off (a hover or bounce goal
 //              for a vehicle not flying) is refused when the battery may not fly; a restored goal is not a take-off.
+//   clock      a take-off is refused while the estimator's clock offset is unknown, beyond clock.max_offset_s, or
+//              measured less precisely than that: the states' ages would not be worth checking.
 //   land       the height setpoint falls at land.speed_mps from where the vehicle was when the landing
 //              began, at the goal's x and y; at or below landed_height_m: kStop (latched). A vehicle not
 //              flown since the last stop (on the ground or a stand, after an e-stop) is stopped at once.
@@ -49,6 +55,7 @@
 #include "pogo/controller/params.hpp"
 #include "pogo/controller/touchdown.hpp"
 #include "pogo/graph/samples.hpp"
+#include "pogo/graph/service_names.hpp"
 
 namespace pogo::controller {
 
@@ -70,10 +77,22 @@ struct Stats {
   std::uint64_t battery_refusals = 0;   ///< goals refused by the battery rules
   std::uint64_t battery_landings = 0;
   std::uint64_t battery_stops = 0;
+  std::uint64_t clock_refusals = 0;     ///< take-offs refused for the estimator's clock offset
 };
 
 /// The answer to a goal: accepted as the goal in force, or refused with the reason (which limit was
 /// crossed, what holds the vehicle). Converts to bool: accepted.
+/// How a take-off refusal for want of a first clock measurement begins (a controller or estimator that has just
+/// started: the first exchange takes a few hundred ms after discovery); a tool may ask again.
+inline constexpr const char* kNoClockOffsetYet = "no clock offset measured yet";
+/// Whether a refusal is one of those a controller gives only for a moment after it (or its inputs) started: no battery
+/// reading yet, no clock offset yet. A tool may ask again.
+inline bool refused_for_now(std::string_view reason) {
+  return reason.find(kNoBatteryReadingYet) != std::string_view::npos || reason.find(kNoClockOffsetYet) != std::string_view::npos;
+}
+/// The service whose states the controller flies on, whose clock offset its age check uses.
+inline constexpr std::string_view kStateSource = graph::kEstimatorService;
+
 struct GoalDecision {
   bool accepted = false;
   std::string reason;  ///< for a refusal: why; for an acceptance: empty
@@ -98,11 +117,16 @@ class FlightController {
  public:
   FlightController(const Params& params, graph::VehicleId vehicle);
 
-  /// Takes the goal as the latest one, or refuses it with the reason (and counts it).
-  GoalDecision on_goal(const graph::Goal& goal);
+  /// Takes the goal, arrived at now_ns, as the latest one (stamped now_ns: when it came into force), or refuses it with
+  /// the reason (and counts it).
+  GoalDecision on_goal(const graph::Goal& goal, graph::StampNs now_ns);
 
-  /// The vehicle's own telemetry (battery), read as the latest value.
-  void on_telemetry(const graph::RadioTelemetry& t);
+  /// The vehicle's own telemetry (battery), read as the latest value, arrived at now_ns.
+  void on_telemetry(const graph::RadioTelemetry& t, graph::StampNs now_ns);
+
+  /// A measure of another service's clock against this one's (pogo/clock/offset, as the service published it); the
+  /// estimator's is kept for the states' ages.
+  void on_clock(const graph::ClockOffset& offset);
 
   /// The goal the controller set itself since the last call (a battery landing), to publish as the goal in force.
   std::optional<graph::Goal> take_own_goal();
@@ -132,6 +156,9 @@ class FlightController {
 
   std::string goal_refusal(const graph::Goal& goal) const;
   std::string battery_refusal(const graph::Goal& goal) const;
+  std::string clock_refusal() const;
+  /// A hover or bounce goal for a vehicle not flying, not restored (whose vehicle may be in the air).
+  bool is_takeoff(const graph::Goal& goal) const;
   /// The battery's verdict acted on: a stop, or the own land goal; nullopt when the flight goes on.
   std::optional<graph::ControlCommand> battery_action(const graph::VehicleState& state, graph::StampNs now_ns);
   void enter(Regime r, std::string reason);
@@ -162,6 +189,7 @@ class FlightController {
   std::optional<graph::StampNs> last_answer_ns_;
   std::optional<LandRamp> ramp_;
   BatteryGuard battery_;
+  std::optional<graph::ClockOffset> state_clock_;  ///< the estimator's clock against this one's
   bool own_goal_ = false;          ///< the goal in force is the controller's own (a battery landing)
   bool own_goal_unread_ = false;   ///< not yet taken by take_own_goal()
   bool resume_check_ = false;  ///< a restored goal waits for the first usable state to see if it may resume

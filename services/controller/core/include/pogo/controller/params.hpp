@@ -47,6 +47,12 @@ struct SafetyParams {
   double estop_hold_s = 2.0;             ///< goals stamped sooner after an e-stop cannot release it; at most 60 s
 };
 
+/// The estimator's clock against the controller's (pogo/clock/offset), on which the states' age check depends.
+struct ClockParams {
+  bool require_offset = true;  ///< no take-off until the offset is measured (false: a core driven without one, tests)
+  double max_offset_s = 0.02;  ///< no take-off beyond it (or with a round trip twice it); at most 1 s
+};
+
 /// Where the service keeps the goals in force so that a restarted controller resumes them. Read by the
 /// service main (the core never touches files); kept here so that one loader checks every key of the file.
 struct GoalStoreParams {
@@ -66,6 +72,7 @@ struct Params {
   LandParams land;
   SafetyParams safety;
   BatteryParams battery;
+  ClockParams clock;
   void validate() const;
 };
 

@@ -17,7 +17,7 @@ namespace pogo::controller {
 
 /// The last measured state the controller flew on, and the newest thrust it commanded.
 struct LastFlight {
-  graph::StampNs stamp_ns = 0;
+  graph::StampNs stamp_ns = 0;  ///< when the state arrived (the controller's clock, as the time it is predicted to)
   double z_m = 0.0;          ///< height of the centre of mass
   double vz_mps = 0.0;       ///< vertical velocity, up positive
   double b3_z = 1.0;         ///< the body axis's vertical component (cosine of the tilt)

@@ -27,7 +27,8 @@ class VehicleFilter {
   /// pose's mocap stamp and frame. Never throws.
   graph::VehicleState on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
 
-  /// The estimate at now_ns if the last pose is more than pose_timeout_s older, else nothing.
+  /// The estimate now if no pose has arrived for more than pose_timeout_s (judged on this process's clock, from the
+  /// now_ns the last pose came with), else nothing.
   std::optional<graph::VehicleState> stale_state(graph::StampNs now_ns) const;
 
   const Counters& counters() const { return counters_; }
@@ -57,7 +58,8 @@ class VehicleFilter {
   graph::StampNs fused_ns_ = 0;  // stamp of the pose the estimate is at
   graph::Provenance fused_from_;
   bool seen_ = false;            // a pose with an in-order stamp has arrived
-  graph::StampNs seen_ns_ = 0;   // its stamp
+  graph::StampNs seen_ns_ = 0;   // its stamp (the mocap bridge's clock)
+  graph::StampNs arrived_ns_ = 0;  // when it arrived (this process's clock: the now_ns it came with)
   int gated_in_a_row_ = 0;
   int out_of_order_in_a_row_ = 0;
   Counters counters_;

@@ -1,6 +1,8 @@
 #pragma once
 // The radio bridge of one vehicle: Commands in, CRTP packets out, in the order they are to be sent.
-// Pure: time is the now_ns argument; the service main owns the link.
+// Pure: time is the now_ns argument, this process's clock; every timeout runs on it from when an input arrived. A
+// command's age on arrival is its stamp brought onto this clock by the controller's measured offset (on_clock), and the
+// latency from the mocap frame by the mocap bridge's: those processes may be other hosts.
 //
 //   kFly           legacy RPYT: roll and pitch in degrees (the codec applies the firmware's pitch sign),
 //                  the yaw rate in deg/s with the legacy sign (the firmware negates it: see kYawRateWireSign),
@@ -15,7 +17,8 @@
 // The firmware ignores legacy thrust until one setpoint with thrust 0 arrives, and locks again when its
 // commander stops; so the first RPYT after start-up and after any stop is preceded by a zero-thrust one.
 // A stop or an e-stop is never refused over its unused fields or its age; a fly or safe-level command is
-// refused (nothing sent, counted) when it is non-finite, outside the limits, or older than the timeout.
+// refused (nothing sent, counted) when it is non-finite, outside the limits, or older than the timeout on arrival
+// (judged once the controller's clock offset is known).
 // With no accepted command for command_timeout_s, tick() acts for the missing controller: a vehicle that was
 // flying (last command kFly or kSafeLevel) gets the stale descent, level at stale_descent.thrust_n, until a
 // fresh pose shows it at stale_descent.landed_height_m, or rising off the spring below rebound_below_m (a
@@ -69,6 +72,9 @@ class RadioBridge {
   RadioBridge(const Params& params, graph::VehicleId vehicle);
 
   std::vector<crtp::Packet> on_command(const graph::ControlCommand& command, graph::StampNs now_ns);
+  /// A measure of another service's clock against this one's (pogo/clock/offset): the controller's and the mocap
+  /// bridge's are kept.
+  void on_clock(const graph::ClockOffset& offset);
   /// An external-pose packet, or nullopt when the pose is refused or inside the rate limit.
   std::optional<crtp::Packet> on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
   /// Stop setpoints while no command is fresh; nothing otherwise.
@@ -112,6 +118,8 @@ class RadioBridge {
   std::optional<graph::StampNs> arrived_ns_;  ///< when the newest command for this vehicle arrived, accepted or not
   std::optional<graph::StampNs> first_tick_ns_;
   std::vector<std::uint32_t> latency_us_;      ///< since the previous link_status
+  std::optional<std::int64_t> controller_offset_ns_;  ///< the controller's clock minus this one's
+  std::int64_t mocap_offset_ns_ = 0;                  ///< the mocap bridge's (0 until measured)
   graph::CommandKind last_kind_ = graph::CommandKind::kStop;
   std::optional<graph::StampNs> next_pose_due_ns_;
   std::optional<graph::StampNs> descent_since_ns_;

@@ -29,14 +29,16 @@ Comparison replay_estimator(const estimator::EstimatorParams& params, const std:
 
 /// pogo-controller: one controller per vehicle; `goals` are the goals in force the controller published
 /// (pogo/goal, each one it accepted; its own, GoalOrigin::kSafety, it makes again itself). Before each recorded
-/// command the vehicle's telemetry stamped no later than the command (the battery rules' input, which the service
-/// reads at every wake) and every goal stamped no later than the command's goal are offered, then the command is
-/// re-made from the state it names (on_state), or by the watchdog (tick). Telemetry is matched by stamp, not by
-/// arrival: a sample that reached the service after the command it is stamped before can change a battery decision
-/// at its threshold by one command.
+/// command the controller's own clock measures (`clock`, pogo/clock/offset of pogo-controller) stamped no later than it,
+/// the vehicle's telemetry stamped no later than the command on the controller's clock (the radio bridge's stamps moved
+/// by its measured offset; the battery rules' input, which the service reads at every wake) and every goal in force
+/// stamped no later than the command's goal are offered, then the command is re-made from the state it names
+/// (on_state), or by the watchdog (tick). Telemetry is matched by stamp, not by arrival: a sample that reached the
+/// service after the command it is stamped before can change a battery decision at its threshold by one command.
 Comparison replay_controller(const controller::Params& params, const std::vector<graph::VehicleState>& states,
                              const std::vector<graph::Goal>& goals, const std::vector<graph::ControlCommand>& commands,
                              const std::vector<graph::StampNs>& run_starts = {},
-                             const std::vector<graph::RadioTelemetry>& telemetry = {});
+                             const std::vector<graph::RadioTelemetry>& telemetry = {},
+                             const std::vector<graph::ClockOffset>& clock = {});
 
 }  // namespace pogo::replay

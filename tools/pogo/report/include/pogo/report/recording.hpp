@@ -42,6 +42,7 @@ struct Recording {
   std::vector<graph::EmulatorTruth> truth;
   std::vector<graph::RadioLinkStatus> radio;
   std::vector<graph::RadioTelemetry> telemetry;
+  std::vector<graph::ClockOffset> clock;  ///< every service's measures of the others' clocks (pogo/clock/offset)
   /// Per service name (pogo/status), when each of its runs began, ascending: more than one means it was
   /// restarted during the recording.
   std::map<std::string, std::vector<StampNs>> service_runs;
