@@ -24,6 +24,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/graph)
 pogo_graph_test(graph_two_vehicles test_two_vehicles.sh 300)
 # The battery rules on the emulated battery (a nearly empty cell).
 pogo_graph_test(graph_battery test_battery.sh 300)
+# Hosts whose clocks differ, played by libfaketime: offsets measured, a take-off refused beyond the bound, a step in flight.
+pogo_graph_test(graph_clocks test_clocks.sh 300)
 # pogo experiment heights at reduced size (the graph it launches itself).
 pogo_graph_test(graph_experiment test_experiment.sh 400)
 

@@ -12,7 +12,7 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "--- $f" >&2; tail -15 "$f" >&2; done; exit 1; }
+fail() { echo "FAIL: $*" >&2; [ -n "${POGO_KEEP_LOGS:-}" ] && cp -r "$work" "$POGO_KEEP_LOGS"; for f in "$work"/*.log; do echo "--- $f" >&2; tail -15 "$f" >&2; done; exit 1; }
 # start NAME ARGS...: runs $bin/NAME with $common and ARGS, its output in $work/NAME.log, its pid in pid_NAME.
 start() {
   local name="$1"; shift
