@@ -29,6 +29,12 @@ pogo_graph_test(graph_clocks test_clocks.sh 300)
 # pogo experiment heights at reduced size (the graph it launches itself).
 pogo_graph_test(graph_experiment test_experiment.sh 400)
 
+# The graph over three hosts (network namespaces on a bridge, inside a namespace of the test's own with no route out):
+# discovery servers, a killed SERVER, a link cut for 2 s, delay and loss; no loopback guard, as its traffic is on the
+# namespaces' own veth links by design and cannot leave them.
+add_test(NAME graph_multihost COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/test_multihost.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
+set_tests_properties(graph_multihost PROPERTIES RUN_SERIAL TRUE TIMEOUT 400)
+
 # The Debian package, unpacked and used with the checkout and the build tree hidden (tests/install).
 add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(install_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -1,4 +1,6 @@
 #include "goal_store.hpp"
+
+#include "pogo/config/install_paths.hpp"
 #include "pogo/graph/goal_modes.hpp"
 
 #include <unistd.h>
@@ -42,13 +44,7 @@ proto::Result<graph::GoalMode> mode_of(const std::string& name) {
 
 std::filesystem::path goal_store_path(const std::string& configured, int domain_id) {
   if (configured != "auto") return configured;
-  std::filesystem::path dir;
-  if (const char* env = std::getenv("POGO_STATE_DIR"); env != nullptr && *env != '\0') {
-    dir = env;
-  } else {
-    dir = std::filesystem::temp_directory_path() / ("pogo-state-" + std::to_string(::getuid()));
-  }
-  return dir / ("controller-goals-domain-" + std::to_string(domain_id) + ".yaml");
+  return config::state_dir() / ("controller-goals-domain-" + std::to_string(domain_id) + ".yaml");
 }
 
 proto::Status save_goals(const std::filesystem::path& file, const StoredGoals& stored) {

@@ -67,8 +67,9 @@ pogo::service::Answer apply(const pogo::msg::EmulatorControl& c, std::vector<Veh
   return {false, "vehicle " + std::to_string(c.vehicle_id()) + " is not emulated (vehicles: " + ids + ")"};
 }
 
-/// `natnet`: the emulated Motive's address and ports, from the command line.
-int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& natnet) {
+/// `natnet`: the emulated Motive's address and ports; `crtp_address`: the address the emulated radios bind (the
+/// command line).
+int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& natnet, const std::string& crtp_address) {
   const std::filesystem::path file(ctx.params.name());
   const emu::EmulatorParams params = emu::read_emulator_params(ctx.params.node(), ctx.params.name(), file.parent_path());
   const emu::PlantSetup plant = emu::load_plant(params);
@@ -78,12 +79,12 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
   std::vector<pogo::graph::VehicleId> ids;
   for (std::size_t i = 0; i < params.vehicles.size(); ++i) {
     const auto& slot = params.vehicles[i];
-    auto socket = pogo::proto::UdpSocket::bind("127.0.0.1", slot.crtp_port);
+    auto socket = pogo::proto::UdpSocket::bind(crtp_address, slot.crtp_port);
     if (!socket) throw std::runtime_error("CRTP port " + std::to_string(slot.crtp_port) + ": " + socket.error().message);
     vehicles.push_back(
         Vehicle{emu::VehicleSim(emu::vehicle_config(params, i, plant), plant.vehicle, start_ns), std::move(*socket), std::nullopt});
     ids.push_back(slot.id);
-    ctx.log->info("vehicle {} ({}): CRTP on udp://127.0.0.1:{}", slot.id, slot.rigid_body_name, slot.crtp_port);
+    ctx.log->info("vehicle {} ({}): CRTP on udp://{}:{}", slot.id, slot.rigid_body_name, crtp_address, slot.crtp_port);
   }
   emu::MocapEmulator mocap(params.mocap, ids, start_ns);
   pogo::natnet::ServerConfig ncfg = natnet;
@@ -162,15 +163,19 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
 int main(int argc, char** argv) {
   pogo::natnet::ServerConfig natnet;
   natnet.bind_address = "127.0.0.1";
+  std::string crtp_address = "127.0.0.1";
   return pogo::service::service_main(
       argc, argv,
       {std::string(pogo::graph::kEmulatorService), "PogoDrone plant emulator: NatNet out, CRTP in, ground truth on DDS", "emulator_params.yaml",
        [&](CLI::App& app) {
          app.add_option("--natnet-address", natnet.bind_address, "address the emulated Motive binds")->capture_default_str();
+         app.add_option("--crtp-address", crtp_address,
+                        "address the emulated vehicles' radios bind (a radio bridge on another host sends there)")
+             ->capture_default_str();
          app.add_option("--natnet-port", natnet.command_port, "NatNet command port")->check(CLI::Range(0, 65535))->capture_default_str();
          app.add_option("--natnet-data-port", natnet.data_port, "NatNet data port (frames' source)")
              ->check(CLI::Range(0, 65535))
              ->capture_default_str();
        },
-       [&](pogo::service::ServiceContext& ctx) { return run(ctx, natnet); }});
+       [&](pogo::service::ServiceContext& ctx) { return run(ctx, natnet, crtp_address); }});
 }

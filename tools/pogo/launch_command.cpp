@@ -3,8 +3,12 @@
 // behaviour (output, restarts, stopping, exit codes) in launch/include/pogo/launch/process_supervisor.hpp.
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -13,6 +17,7 @@
 #include "commands.hpp"
 #include "pogo/config/install_paths.hpp"
 #include "pogo/dds/participant.hpp"
+#include "pogo/launch/host_profile.hpp"
 #include "pogo/launch/launch_file.hpp"
 #include "pogo/launch/process_supervisor.hpp"
 
@@ -28,7 +33,33 @@ struct LaunchArgs {
   double grace_s = -1.0;
   std::string color = "auto";
   int domain = -1;
+  std::string host;
+  bool write_profile = false;
 };
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The host's generated profiles, written where the processes of this host (and its tools) read them.
+std::filesystem::path write_host_profiles(const launch::LaunchFile& file, const std::string& host, int domain) {
+  const std::filesystem::path dir = config::state_dir() / "dds";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path path = dir / (file.graph + "-" + host + "-domain-" + std::to_string(domain) + ".xml");
+  const std::string xml = launch::host_profiles_xml(file, host, domain, read_text(dds::default_profiles_file()));
+  const std::filesystem::path part = path.string() + ".part";
+  {
+    std::ofstream out(part);
+    out << xml;
+    if (!out.flush()) throw std::runtime_error("cannot write " + part.string());
+  }
+  std::filesystem::rename(part, path);  // whole or not at all: a process of the host may be reading it
+  return path;
+}
 
 bool use_color(const std::string& mode, int fd) {
   if (mode != "auto") return mode == "always";
@@ -59,6 +90,12 @@ Runner add_launch_command(CLI::App& app) {
   sub->add_option("--domain", args->domain,
                   "the graph's DDS domain and port offset (default: the file's domain, else $POGO_DOMAIN, else 0)")
       ->check(CLI::Range(0, 232));
+  sub->add_option("--host", args->host,
+                  "start this host's processes of a graph spread over hosts (the file's hosts:), with its discovery server "
+                  "and its generated DDS profiles");
+  sub->add_flag("--write-profile", args->write_profile,
+                "with --host: write the host's DDS profiles, print their path and exit (for the tools on that host: "
+                "export POGO_DDS_PROFILES=$(pogo launch FILE --host NAME --write-profile))");
   sub->add_option("--color", args->color, "colour the [name] prefixes: auto (when a terminal), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   sub->footer(
@@ -72,7 +109,29 @@ Runner add_launch_command(CLI::App& app) {
     const int domain = args->domain >= 0 ? args->domain : file.domain ? *file.domain : dds::resolve_domain(dds::kDomainFromEnvironment);
     const char* runs = std::getenv("POGO_RUNS_DIR");
     launch::apply_identity(file, domain, runs != nullptr && *runs != '\0' ? std::filesystem::path(runs) : std::filesystem::absolute("runs"));
-    const launch::Graph graph = launch::select_graph(file, args->only, args->skip, config::executable_dir());
+    if (args->write_profile && args->host.empty()) throw std::invalid_argument("--write-profile needs --host NAME");
+    std::filesystem::path profiles;
+    if (!args->host.empty()) {
+      if (file.hosts.empty()) throw std::invalid_argument("--host " + args->host + ": " + file.file + " has no hosts:");
+      if (!file.host(args->host)) throw std::invalid_argument("--host: no host named '" + args->host + "' in " + file.file);
+      profiles = write_host_profiles(file, args->host, domain);
+      if (args->write_profile) {
+        std::printf("%s\n", profiles.c_str());
+        return 0;
+      }
+    }
+    launch::Graph graph = launch::select_graph(file, args->only, args->skip, config::executable_dir(), args->host);
+    if (!args->host.empty()) {
+      // The host's discovery server first (clients retry until it answers, so nothing waits for it), then every
+      // process of the host on the host's profiles.
+      auto servers = launch::discovery_server_processes(file, args->host, domain, profiles, config::state_dir() / "dds");
+      for (auto& p : servers) {
+        p.command[0] = launch::resolve_executable(p.command[0], config::executable_dir());
+        if (p.command[0].empty()) throw std::runtime_error("fast-discovery-server not found in PATH (Debian package fastdds-tools)");
+      }
+      graph.processes.insert(graph.processes.begin(), servers.begin(), servers.end());
+      for (auto& p : graph.processes) p.env.emplace_back("POGO_DDS_PROFILES", profiles.string());
+    }
     launch::RunOptions o;
     o.duration_s = args->duration_s;
     if (args->grace_s >= 0.0) o.grace_period_s = args->grace_s;

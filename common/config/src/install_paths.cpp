@@ -1,6 +1,9 @@
 #include "pogo/config/install_paths.hpp"
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <string>
 #include <stdexcept>
 #include <system_error>
 
@@ -25,6 +28,11 @@ std::filesystem::path deploy_dir() {
   throw std::runtime_error("cannot find the shipped deploy files (share/pogodrone/deploy in a folder above " +
                            (start.empty() ? std::string("the executable") : start.string()) +
                            "); install the package or set POGO_DEPLOY_DIR");
+}
+
+std::filesystem::path state_dir() {
+  if (const char* env = std::getenv("POGO_STATE_DIR"); env != nullptr && *env != '\0') return env;
+  return std::filesystem::temp_directory_path() / ("pogo-state-" + std::to_string(::getuid()));
 }
 
 }  // namespace pogo::config

@@ -131,6 +131,13 @@ std::string Section::choice(std::string_view key, const std::vector<std::string>
 
 bool Section::boolean(std::string_view key) { return choice(key, {"true", "false"}) == "true"; }
 
+std::vector<std::string> Section::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
 Section Section::section(std::string_view key) {
   const YAML::Node n = require(key);
   if (!n.IsMap()) fail(key, "must be a mapping of keys to values");

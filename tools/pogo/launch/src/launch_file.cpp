@@ -51,6 +51,7 @@ ProcessSpec parse_process(const Section& item, const std::filesystem::path& dir,
   Section r = item.renamed("processes[" + p.name + "]");
   p.command = r.nonempty_words("command", "must be a non-empty list of strings: the executable, then its arguments");
   for (auto& c : p.command) c = resolve_dot_path(c, dir);
+  if (r.has("host")) p.host = r.word("host");
   if (r.has("enabled")) p.enabled = r.boolean("enabled");
   p.env = graph_env;
   if (r.has("env")) {
@@ -97,6 +98,13 @@ ProcessSpec parse_process(const Section& item, const std::filesystem::path& dir,
 
 }  // namespace
 
+const Host* LaunchFile::host(std::string_view name) const {
+  for (const auto& h : hosts) {
+    if (h.name == name) return &h;
+  }
+  return nullptr;
+}
+
 const ProcessSpec* LaunchFile::find(std::string_view name) const {
   for (const auto& p : processes) {
     if (p.name == name) return &p;
@@ -124,13 +132,17 @@ void apply_identity(LaunchFile& file, int domain, const std::filesystem::path& r
           out += std::to_string(domain);
         } else if (what == "runs" && rest.empty()) {
           out += runs_dir.string();
+        } else if (what == "address" && std::regex_match(rest, std::regex(" +[A-Za-z0-9_][A-Za-z0-9_.-]*"))) {
+          const Host* h = file.host(rest.substr(rest.find_first_not_of(' ')));
+          if (h == nullptr) throw ParamError(key + ": '" + m[0].str() + "' names no host of the file's hosts:");
+          out += h->address;
         } else if (what == "port" && std::regex_match(rest, std::regex(" +[0-9]{1,5}"))) {
           const int base = std::stoi(rest);
           const int port = port_for(base, domain);
           if (base < 1 || port > 65535) throw ParamError(key + ": $(port " + std::to_string(base) + ") is outside 1..65535 in domain " + std::to_string(domain));
           out += std::to_string(port);
         } else {
-          throw ParamError(key + ": unknown substitution '" + m[0].str() + "' (known: $(domain), $(port N), $(runs))");
+          throw ParamError(key + ": unknown substitution '" + m[0].str() + "' (known: $(domain), $(port N), $(runs), $(address HOST))");
         }
         begin = m[0].second;
       }
@@ -147,6 +159,42 @@ ProcessSpec* LaunchFile::find(std::string_view name) {
 
 namespace {
 
+std::vector<Host> parse_hosts(Section& root) {
+  static const std::regex kName("[A-Za-z0-9_][A-Za-z0-9_.-]*");
+  static const std::regex kAddress(R"((25[0-5]|2[0-4][0-9]|1?[0-9]?[0-9])(\.(25[0-5]|2[0-4][0-9]|1?[0-9]?[0-9])){3})");
+  std::vector<Host> out;
+  Section hosts = root.section("hosts");
+  for (const std::string& name : hosts.keys()) {
+    if (!std::regex_match(name, kName)) hosts.fail(name, "a host name must be letters, digits, '_', '.' or '-'");
+    Section h = hosts.section(name);
+    Host host{name, h.word("address")};
+    if (!std::regex_match(host.address, kAddress)) h.fail("address", "must be an IPv4 address, got '" + host.address + "'");
+    for (const auto& other : out) {
+      if (other.address == host.address) h.fail("address", host.address + " is already the address of host " + other.name);
+    }
+    h.finish();
+    out.push_back(std::move(host));
+  }
+  if (out.empty()) root.fail("hosts", "must name at least one host");
+  hosts.finish();
+  return out;
+}
+
+Discovery parse_discovery(Section d, const LaunchFile& file) {
+  Discovery out;
+  out.servers = d.nonempty_words("servers", "must be a non-empty list of host names");
+  if (out.servers.size() > 4) d.fail("servers", "at most 4 discovery servers");
+  for (std::size_t i = 0; i < out.servers.size(); ++i) {
+    if (!file.host(out.servers[i])) d.fail("servers", "no host named '" + out.servers[i] + "' in hosts:");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (out.servers[j] == out.servers[i]) d.fail("servers", "host '" + out.servers[i] + "' is named twice");
+    }
+  }
+  if (d.has("port")) out.port = d.integer_in_range("port", 1, 65535);
+  d.finish();
+  return out;
+}
+
 LaunchFile parse_root(const YAML::Node& node, const std::string& name, const std::filesystem::path& dir) {
   LaunchFile out;
   out.file = name;
@@ -158,12 +206,26 @@ LaunchFile parse_root(const YAML::Node& node, const std::string& name, const std
   if (root.has("domain")) out.domain = root.integer_in_range("domain", 0, kMaxDomain);
   std::vector<std::pair<std::string, std::string>> env;
   if (root.has("env")) env = env_map(root, "env");
+  if (root.has("hosts")) out.hosts = parse_hosts(root);
+  if (root.has("discovery")) {
+    if (out.hosts.empty()) root.fail("discovery", "only with hosts: (a graph on one host discovers over loopback)");
+    out.discovery = parse_discovery(root.section("discovery"), out);
+  } else if (!out.hosts.empty()) {
+    root.fail("discovery", "missing: a graph with hosts: needs its discovery servers");
+  }
   const std::vector<Section> items = root.sections("processes");
   for (std::size_t i = 0; i < items.size(); ++i) {
     ProcessSpec p = parse_process(items[i], out.dir, env);
     if (out.find(p.name)) {
       throw ParamError(name + ": key 'processes[" + std::to_string(i) + "].name': '" + p.name +
                        "' is already the name of another process");
+    }
+    if (!out.hosts.empty() && p.host.empty()) {
+      throw ParamError(name + ": key 'processes[" + p.name + "].host': missing: with hosts: every process names its host");
+    }
+    if (!p.host.empty() && !out.host(p.host)) {
+      throw ParamError(name + ": key 'processes[" + p.name + "].host': " +
+                       (out.hosts.empty() ? "only with hosts:" : "no host named '" + p.host + "' in hosts:"));
     }
     out.processes.push_back(std::move(p));
   }
@@ -224,6 +286,12 @@ YAML::Node merged(YAML::Node base, const YAML::Node& over, const std::string& na
   if (keys.has("graph")) base["graph"] = keys.word("graph");
   if (keys.has("grace_period_s")) base["grace_period_s"] = keys.nonneg("grace_period_s");
   if (keys.has("domain")) base["domain"] = keys.integer_in_range("domain", 0, kMaxDomain);
+  for (const char* whole : {"hosts", "discovery"}) {  // replaced whole; checked when the merged graph is parsed
+    if (keys.has(whole)) {
+      (void)keys.section(whole);
+      base[whole] = YAML::Clone(over[whole]);
+    }
+  }
   if (keys.has("env")) {
     if (!base["env"]) base["env"] = YAML::Node(YAML::NodeType::Map);
     for (const auto& [k, v] : keys.scalar_map("env")) base["env"][k] = v;
@@ -326,8 +394,13 @@ std::string resolve_executable(const std::string& exe, const std::filesystem::pa
   return {};
 }
 
-Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
-                   const std::vector<std::string>& skip, const std::filesystem::path& first_dir) {
+Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only, const std::vector<std::string>& skip,
+                   const std::filesystem::path& first_dir, const std::string& host) {
+  if (!host.empty() && file.hosts.empty()) throw std::invalid_argument("--host " + host + ": " + file.file + " has no hosts:");
+  if (host.empty() && !file.hosts.empty()) {
+    throw std::invalid_argument(file.file + " spreads the graph over hosts: start each with --host NAME");
+  }
+  if (!host.empty() && !file.host(host)) throw std::invalid_argument("--host: no host named '" + host + "' in " + file.file);
   for (const auto* names : {&only, &skip}) {
     const char* option = names == &only ? "--only" : "--skip";
     for (const auto& n : *names) {
@@ -346,8 +419,11 @@ Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
   g.name = file.graph;
   g.file = file.file;
   g.grace_period_s = file.grace_period_s;
+  std::string running;
   for (const auto& p : file.processes) {
     const bool chosen = p.enabled && (only.empty() || listed(only, p.name)) && !listed(skip, p.name);
+    if (chosen) running += (running.empty() ? "" : " ") + p.name;
+    if (chosen && p.host != host) continue;  // another host's
     if (!chosen) {
       g.not_started.push_back(p.name);
       continue;
@@ -361,11 +437,11 @@ Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
     }
     g.processes.push_back(std::move(q));
   }
-  if (g.processes.empty()) throw std::invalid_argument(file.file + ": no process left to start");
+  if (g.processes.empty()) {
+    throw std::invalid_argument(file.file + ": no process left to start" + (host.empty() ? "" : " on host " + host));
+  }
   // What runs, for processes whose work depends on who else is in the graph (the mocap bridge waits for its
-  // readers): the names, space-separated.
-  std::string running;
-  for (const auto& p : g.processes) running += (running.empty() ? "" : " ") + p.name;
+  // readers): the names, space-separated, on every host.
   for (auto& p : g.processes) p.env.emplace_back(std::string(kGraphProcessesVariable), running);
   return g;
 }

@@ -433,6 +433,8 @@ class ProcessSupervisor {
     for (auto& e : env) envp.push_back(e.data());
     envp.push_back(nullptr);
     const std::string exec_error = "pogo launch: cannot execute '" + s.command[0] + "': ";
+    const std::string cwd = s.working_dir.string();
+    const std::string cwd_error = "pogo launch: cannot enter '" + cwd + "': ";
 
     std::array<int, 2> out{}, err{};
     if (::pipe2(out.data(), O_CLOEXEC) != 0) throw_errno("pipe2");
@@ -464,6 +466,10 @@ class ProcessSupervisor {
       if (null >= 0) ::dup2(null, 0);
       ::dup2(o, 1);
       ::dup2(e, 2);
+      if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) {
+        write_all(2, cwd_error + std::strerror(errno) + "\n");
+        ::_exit(127);
+      }
       ::execve(argv[0], argv.data(), envp.data());
       const int error = errno;
       write_all(2, exec_error + std::strerror(error) + "\n");

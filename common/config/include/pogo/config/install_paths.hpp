@@ -15,4 +15,8 @@ std::filesystem::path executable_dir();
 /// std::runtime_error naming where it looked.
 std::filesystem::path deploy_dir();
 
+/// The folder for what a run leaves for the next one (the controller's goal store, each host's generated DDS
+/// profiles, a discovery server's database): $POGO_STATE_DIR if set, else /tmp/pogo-state-<uid>. Not created here.
+std::filesystem::path state_dir();
+
 }  // namespace pogo::config

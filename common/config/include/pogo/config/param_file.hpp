@@ -58,6 +58,8 @@ class Section {
   /// shares the record of keys read.
   Section renamed(std::string prefix) const;
   bool has(std::string_view key) const;
+  /// The keys of this section, in the file's order (a mapping whose keys are names the file chooses: hosts:).
+  std::vector<std::string> keys() const;
 
   /// Throws ParamError naming the first key of this section that nobody read.
   void finish() const;

@@ -32,6 +32,22 @@
 //                                processes the graph starts (after --only and --skip), space-separated.
 //   env: {KEY: VALUE, ...}       optional. Added to the environment of every process (over the
 //                                launcher's own). Values are taken as written (7400 -> "7400").
+//   hosts:                       optional: the graph spread over several hosts, each started with
+//     NAME: {address: A.B.C.D}   `pogo launch FILE --host NAME`. Every process then names its host, and the
+//                                participants discover each other through Fast DDS Discovery Servers
+//                                (below) over UDP unicast on the hosts' addresses: no multicast, no
+//                                loopback-only profile. Each host's participant profiles are generated from
+//                                this file and the shipped deploy/dds/profiles.xml (host_profile.hpp), and
+//                                every process of the host gets POGO_DDS_PROFILES pointing at them. Host
+//                                names are like process names; addresses are IPv4, distinct.
+//   discovery:                   required with hosts, else not allowed.
+//     servers: [HOST, ...]       1 to 4 hosts, distinct, each running one discovery server (Debian's
+//                                fast-discovery-server, started by `pogo launch --host` on that host as the
+//                                process discovery-server-N): the first a SERVER, the others BACKUPs
+//                                (servers that keep their discovery data on disk and resume it after a
+//                                restart). Every participant is a client of all of them, so the graph keeps
+//                                discovering while any one is up.
+//     port: 11811                optional, 1..65535, default 11811: the servers' UDP port, + 128 N in domain N.
 //   processes:                   required, a non-empty list; started in file order, subject to
 //                                start_after. Each entry:
 //     - name: NAME               required, unique, [A-Za-z0-9_][A-Za-z0-9_.-]*, not "launch". The output
@@ -42,6 +58,7 @@
 //                                against the launch file's folder, so "./params/x.yaml" next to the
 //                                file works from any working directory; other relative paths are
 //                                left to the child, whose working directory is the launcher's.
+//       host: NAME               required with hosts:, else not allowed: where the process runs.
 //       enabled: true            optional, default true. false: the entry is parsed and validated
 //                                (but its executable is not looked up) and it is not started. The
 //                                place for processes that are not ready yet, e.g. the recorder:
@@ -69,7 +86,8 @@
 //
 // Command line edits (see pogo launch --help): --only NAME / --skip NAME choose the processes to start
 // (names must exist; a disabled process cannot be chosen), --set NAME.args+=VALUE appends one argument
-// to NAME's command (not "./"-resolved: it is relative to the caller's working directory).
+// to NAME's command (not "./"-resolved: it is relative to the caller's working directory). In command
+// elements, $(address HOST) becomes that host's address (with hosts:).
 
 #include <filesystem>
 #include <optional>
@@ -91,6 +109,7 @@ struct StartAfter {
 
 struct ProcessSpec {
   std::string name;
+  std::string host;                                      ///< with hosts: where it runs; empty otherwise
   std::vector<std::string> command;                      ///< "./" elements already resolved
   std::vector<std::pair<std::string, std::string>> env;  ///< the graph's env, then the process's
   bool enabled = true;
@@ -100,14 +119,27 @@ struct ProcessSpec {
   double restart_delay_s = 1.0;
   std::optional<StartAfter> start_after;
   std::optional<std::string> ready_line;
+  std::filesystem::path working_dir;  ///< empty: the launcher's (not a file key: the launcher's own processes)
 };
 
 inline constexpr int kMaxDomain = 232;
 /// Ports of graph N are the shipped ports + N * kPortsPerDomain: room for 128 vehicles' CRTP ports.
 inline constexpr int kPortsPerDomain = 128;
 
+struct Host {
+  std::string name;
+  std::string address;  ///< IPv4, dotted
+};
+
+struct Discovery {
+  std::vector<std::string> servers;  ///< host names: the first a SERVER, the others BACKUPs
+  int port = 11811;                  ///< before the domain's offset
+};
+
 struct LaunchFile {
   std::string graph;
+  std::vector<Host> hosts;            ///< empty: one host, the loopback-only profile
+  std::optional<Discovery> discovery; ///< with hosts
   std::optional<int> domain;  ///< the file's domain key
   std::string file;           ///< the name used in error messages
   std::filesystem::path dir;  ///< absolute folder that "./" paths resolve against
@@ -116,6 +148,7 @@ struct LaunchFile {
 
   const ProcessSpec* find(std::string_view name) const;
   ProcessSpec* find(std::string_view name);
+  const Host* host(std::string_view name) const;
 };
 
 /// Validates launch-file text; `name` is used in errors, `dir` is the folder "./" paths resolve against.
@@ -147,11 +180,14 @@ struct Graph {
 /// Set in every started process's environment: the names of the processes the graph starts, space-separated.
 inline constexpr std::string_view kGraphProcessesVariable = "POGO_GRAPH_PROCESSES";
 
-/// Chooses the enabled processes (all, or those in `only`, minus those in `skip`) and resolves their
-/// executables (see resolve_executable), and gives each kGraphProcessesVariable. Throws std::invalid_argument for names that do not exist,
-/// name a disabled process or leave nothing to start, ParamError for an executable that is not found.
-Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
-                   const std::vector<std::string>& skip, const std::filesystem::path& first_dir);
+/// Chooses the enabled processes (all, or those in `only`, minus those in `skip`; with `host`, only that host's) and
+/// resolves their executables (see resolve_executable), and gives each kGraphProcessesVariable (with hosts: the
+/// processes the whole graph starts on every host, so that a process waiting for its readers waits for those on other
+/// hosts too). Throws std::invalid_argument for names that do not exist, name a disabled process or leave nothing to
+/// start, or for a host the file does not have (or a host given for a file without hosts, or none for one with them),
+/// ParamError for an executable that is not found.
+Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only, const std::vector<std::string>& skip,
+                   const std::filesystem::path& first_dir, const std::string& host = {});
 
 /// `exe` with a '/' is returned as it is; otherwise the first executable regular file named `exe` in
 /// `first_dir`, then in the folders of PATH. Empty if there is none.
