@@ -20,6 +20,7 @@
                 53-65 us without). The entities are created without it, so they offer and request none.
        latched  goals and modes: reliable, transient local, keep last 1 per vehicle, so a late joiner gets them
        event    occasional reliable messages (emulator control, status): reliable, volatile, keep last 16
+       clock    the clock exchange: best effort, volatile, keep last 16 (see the profile)
      Resource limits: every endpoint holds up to 256 instances (vehicles; status by service), with as many samples
        per instance as its history keeps. Fast DDS's default is 10 instances: with 11 vehicles every sample of the
        11th failed to write, silently (the services now count and log failed writes). 256 is twice the vehicles one
@@ -154,6 +155,32 @@
       <durability><kind>VOLATILE</kind></durability>
     </qos>
     <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>4096</max_samples><max_instances>256</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
+  </data_reader>
+  <!-- clock: the clock exchange, pogo/clock/probe and pogo/clock/echo (services/runtime clock_sync.hpp). Best effort: a
+       lost probe or echo is one exchange fewer in the window, while reliable, every one of them also cost a heartbeat
+       and an acknack per matched reader (and a GAP to each reader whose content filter left it out): with six services
+       probing one another, under the loopback guard's tracer, that load stalled services for seconds at start and their
+       launcher killed them as stopped. Keep last 16 per requester: the echoes of one probe arrive together. -->
+  <data_writer profile_name="clock">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>4096</max_samples><max_instances>256</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
+  </data_writer>
+  <data_reader profile_name="clock">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>4096</max_samples><max_instances>256</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
+  </data_reader>
+  <data_reader profile_name="record_clock">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos><resourceLimitsQos><max_samples>65536</max_samples><max_instances>256</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
   <data_reader profile_name="record_stream">
     <qos>

@@ -8,6 +8,7 @@
 #include <typeinfo>
 
 #include "pogo/config/install_paths.hpp"
+#include "pogo/dds/leading_string_filter.hpp"
 
 namespace pogo::dds {
 
@@ -48,6 +49,10 @@ Participant::Participant(const DdsConfig& config) {
                                                           config.participant_profile, config.discovery_listener,
                                                           eprosima::fastdds::dds::StatusMask::none());
   if (participant_ == nullptr) throw std::runtime_error("cannot create the DDS participant from profile " + config.participant_profile);
+  // On every participant, so that a writer applies its readers' filters of this class before sending.
+  if (participant_->register_content_filter_factory(kLeadingStringFilter, &leading_string_filter_factory()) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(std::string("cannot register the content filter class ") + kLeadingStringFilter);
+  }
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) throw std::runtime_error("cannot create the DDS publisher/subscriber");
@@ -73,6 +78,19 @@ eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name, const
   auto* t = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
   if (t == nullptr) throw std::runtime_error("cannot create DDS topic " + name + " of type " + type.get_type_name());
   topics_[name] = t;
+  return t;
+}
+
+eprosima::fastdds::dds::ContentFilteredTopic* Participant::filtered_topic(const std::string& name,
+                                                                          const eprosima::fastdds::dds::TypeSupport& type,
+                                                                          const ContentFilter& filter) {
+  auto* base = topic(name, type);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = filtered_.find(filter.name); it != filtered_.end()) return it->second;
+  auto* t = participant_->create_contentfilteredtopic(filter.name, base, filter.expression, filter.parameters,
+                                                      filter.filter_class.c_str());
+  if (t == nullptr) throw std::runtime_error("cannot filter " + name + " by '" + filter.expression + "'");
+  filtered_[filter.name] = t;
   return t;
 }
 

@@ -1,5 +1,11 @@
 // The DDS layer on loopback: typed round trip, late joiners on latched topics, raw CDR, deadlines, shutdown.
 #include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "pogo/dds/leading_string_filter.hpp"
+#include "pogo/msg/ClockProbePubSubTypes.h"
 #include <unistd.h>
 
 #include <chrono>
@@ -68,6 +74,34 @@ TEST(Dds, TypedSamplesCrossBetweenParticipantsAndWakeTheTrigger) {
   EXPECT_EQ(got->position_m().x(), 1.25);
   EXPECT_EQ(got->time().stamp_ns(), 123456789);
   EXPECT_EQ(trigger.wait(0.05), Trigger::Wake::kTimeout);
+}
+
+TEST(Dds, AReaderFilteredByItsLeadingStringGetsOnlyItsOwnSamples) {
+  Participant a(DdsConfig{});
+  Participant b(DdsConfig{});
+  const std::string topic = unique("echo");
+  Writer<pogo::msg::ClockProbePubSubType> writer(a, topic, "event");
+  const ContentFilter mine{"echo to estimator", kLeadingStringFilter, "requester", {"pogo-estimator"}};
+  Reader<pogo::msg::ClockProbePubSubType> estimator(b, topic, "event", &mine);
+  const ContentFilter theirs{"echo to controller", kLeadingStringFilter, "requester", {"pogo-controller"}};
+  Reader<pogo::msg::ClockProbePubSubType> controller(b, topic, "event", &theirs);
+  ASSERT_TRUE(eventually([&] { return writer.matched() == 2; }));
+  for (const char* to : {"pogo-estimator", "pogo-controller", "pogo-estimator", "pogo-estimator-2", "pogo-"}) {
+    pogo::msg::ClockProbe echo;
+    echo.requester(to);
+    echo.responder("pogo-radio-bridge");
+    ASSERT_TRUE(writer.write(echo));
+  }
+  std::vector<std::string> got_e, got_c;
+  ASSERT_TRUE(eventually([&] {
+    for (const auto& e : estimator.take_all()) got_e.push_back(e.requester().to_string());
+    for (const auto& e : controller.take_all()) got_c.push_back(e.requester().to_string());
+    return got_e.size() >= 2 && got_c.size() >= 1;
+  }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // nothing else comes
+  for (const auto& e : estimator.take_all()) got_e.push_back(e.requester().to_string());
+  EXPECT_EQ(got_e, (std::vector<std::string>{"pogo-estimator", "pogo-estimator"}));
+  EXPECT_EQ(got_c, (std::vector<std::string>{"pogo-controller"}));
 }
 
 TEST(Dds, ALateJoinerGetsTheLatchedGoalOfEveryVehicle) {

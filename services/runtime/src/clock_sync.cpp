@@ -8,6 +8,7 @@
 
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/leading_string_filter.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/msg/convert.hpp"
@@ -36,11 +37,13 @@ std::string host_identity() {
 }  // namespace
 
 struct ClockSync::Endpoints {
-  Endpoints(dds::Participant& p)
+  Endpoints(dds::Participant& p, const std::string& service)
       : probes_out(p, dds::kClockProbeTopic),
         probes_in(p, dds::kClockProbeTopic),
         echoes_out(p, dds::kClockEchoTopic),
-        echoes_in(p, dds::kClockEchoTopic),
+        // Only the echoes of this service's probes, filtered by the writers: with every service echoing every probe,
+        // unfiltered each echo would go to every service (6 services: 6 times the packets).
+        echoes_in(p, dds::kClockEchoTopic, dds::ContentFilter{"pogo/clock/echo to " + service, dds::kLeadingStringFilter, "requester", {service}}),
         offsets(p, dds::kClockOffsetTopic) {}
   dds::Writer<msg::ClockProbePubSubType> probes_out;
   dds::Reader<msg::ClockProbePubSubType> probes_in;
@@ -54,7 +57,7 @@ struct ClockSync::Endpoints {
 std::unique_ptr<ClockSync> ClockSync::disabled() { return std::unique_ptr<ClockSync>(new ClockSync()); }
 
 ClockSync::ClockSync(dds::Participant& p, std::string service, std::shared_ptr<spdlog::logger> log, std::int64_t warn_offset_ns)
-    : service_(std::move(service)), log_(std::move(log)), warn_offset_ns_(warn_offset_ns), endpoints_(std::make_unique<Endpoints>(p)) {
+    : service_(std::move(service)), log_(std::move(log)), warn_offset_ns_(warn_offset_ns), endpoints_(std::make_unique<Endpoints>(p, service_)) {
   endpoints_->trigger.attach(endpoints_->probes_in.data_condition());
   endpoints_->trigger.attach(endpoints_->echoes_in.data_condition());
   endpoints_->trigger.attach(endpoints_->stop);

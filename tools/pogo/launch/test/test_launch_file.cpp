@@ -275,7 +275,7 @@ TEST(LaunchIdentity, UnknownSubstitutionsAndPortsOutOfRangeAreErrorsNamingTheEle
     apply_identity(f, 0);
     FAIL() << "an unknown substitution was accepted";
   } catch (const config::ParamError& e) {
-    EXPECT_EQ(std::string(e.what()), "t.yaml: key 'processes[a].command[1]': unknown substitution '$(prot 1510)' (known: $(domain), $(port N), $(runs))");
+    EXPECT_EQ(std::string(e.what()), "t.yaml: key 'processes[a].command[1]': unknown substitution '$(prot 1510)' (known: $(domain), $(port N), $(runs), $(address HOST))");
   }
   LaunchFile g = parse_launch_file("graph: g\nprocesses: [{name: a, command: [x, \"$(port 65000)\"]}]", "t.yaml", "/");
   EXPECT_THROW(apply_identity(g, 10), config::ParamError);

@@ -72,10 +72,15 @@ class Reader {
 
   /// On a topic of the table: its name and profile, and a type that cannot differ from the reader's.
   Reader(Participant& p, const Topic<PubSubType>& t) : Reader(p, std::string(t.name), std::string(t.profile)) {}
+  /// On a topic of the table, only the samples `filter` (an SQL-like content filter, Fast DDS's default filter class)
+  /// lets through; the writers apply it, so the others are not even sent to this reader.
+  Reader(Participant& p, const Topic<PubSubType>& t, const ContentFilter& filter)
+      : Reader(p, std::string(t.name), std::string(t.profile), &filter) {}
   /// On a topic outside the table (tests, benchmarks).
-  Reader(Participant& p, const std::string& topic_name, const std::string& profile)
+  Reader(Participant& p, const std::string& topic_name, const std::string& profile, const ContentFilter* filter = nullptr)
       : participant_(p), type_(new PubSubType()) {
-    auto* topic = p.topic(topic_name, type_);
+    eprosima::fastdds::dds::TopicDescription* topic = p.topic(topic_name, type_);
+    if (filter != nullptr) topic = p.filtered_topic(topic_name, type_, *filter);
     std::int64_t deadline_ns = 0;
     const auto qos = reader_qos(p, profile, deadline_ns);
     deadline_ = DeadlineMonitor(deadline_ns);

@@ -7,11 +7,13 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace pogo::dds {
 
@@ -26,6 +28,16 @@ int resolve_domain(int requested);
 /// see deploy/dds/profiles.xml pogo_tool, and tests/faults/churn).
 inline constexpr const char* kServiceProfile = "pogo_participant";
 inline constexpr const char* kToolProfile = "pogo_tool";
+
+/// A content filter for a reader. `name` makes the filtered topic unique within the participant; `filter_class` is a
+/// class registered on every participant (leading_string_filter.hpp), whose meaning of `expression` and `parameters` it
+/// defines.
+struct ContentFilter {
+  std::string name;
+  std::string filter_class;
+  std::string expression;  ///< never empty: an empty expression turns the filter off
+  std::vector<std::string> parameters;
+};
 
 struct DdsConfig {
   std::string profiles_file;                          ///< empty: $POGO_DDS_PROFILES, else the shipped file
@@ -57,6 +69,10 @@ class Participant {
 
   /// The topic of that name, created on first use; the type is registered under its own name.
   eprosima::fastdds::dds::Topic* topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type);
+  /// That topic seen through `filter`, created on first use (by the filter's name). Throws std::runtime_error when the
+  /// middleware refuses the expression.
+  eprosima::fastdds::dds::ContentFilteredTopic* filtered_topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type,
+                                                               const ContentFilter& filter);
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
@@ -68,6 +84,7 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;
 };
 
 }  // namespace pogo::dds

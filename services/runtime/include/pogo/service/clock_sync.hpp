@@ -33,10 +33,11 @@ class StatusReporter;
 class ClockSync {
  public:
   /// Probes once every kProbePeriodNs, and kQuickProbes times at kQuickPeriodNs first, so that a service that has just
-  /// started knows its peers' offsets within a second of discovering them.
+  /// started knows its peers' offsets within a second of discovering them (no faster: under the loopback guard's
+  /// tracer, every service probing at 10 Hz at once stalled a service for 3 s at start, and its launcher killed it).
   static constexpr std::int64_t kProbePeriodNs = 1'000'000'000;
-  static constexpr std::int64_t kQuickPeriodNs = 100'000'000;
-  static constexpr int kQuickProbes = 10;
+  static constexpr std::int64_t kQuickPeriodNs = 250'000'000;
+  static constexpr int kQuickProbes = 4;
 
   /// A disabled ClockSync (a service whose participant reads the clock topics raw: the recorder) measures nothing.
   static std::unique_ptr<ClockSync> disabled();
