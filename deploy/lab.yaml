@@ -1,7 +1,7 @@
 # The lab graph: the same services as deploy/emulator.yaml, pointed at the hardware. No code changes:
 # only the emulator is gone, the mocap bridge talks to the Motive PC, the radio bridge to a Crazyradio.
-# Edit the two addresses below (Motive's IP; the Crazyflie's radio URI), and in deploy/dds/profiles.xml
-# whitelist the lab interface only if services run on more than one host.
+# Edit the two addresses below (Motive's IP; the Crazyflie's radio URI). To run the services on more than one host,
+# see deploy/three_hosts.yaml (hosts:, discovery servers, pogo launch --host).
 # Format (include: and how its keys merge): tools/pogo/launch/include/pogo/launch/launch_file.hpp.
 include: ./emulator.yaml
 graph: lab

@@ -2,8 +2,9 @@
 <!-- Fast DDS profiles of the PogoDrone graph. Every participant is created from `pogo_participant`:
      builtin transports off, shared memory plus UDPv4 bound to 127.0.0.1 only, 127.0.0.1 as the initial peer
      and as the metatraffic and default unicast locator, so nothing is multicast and nothing leaves loopback.
-     For a graph spread over hosts, copy this file, whitelist the lab interface and list the peers (or a
-     Discovery Server), and point POGO_DDS_PROFILES (or each service's --dds-profiles option) at the copy.
+     A graph spread over hosts does not use these participant profiles: `pogo launch FILE --host NAME` generates each
+     host's (UDP unicast on its address, clients of the graph's discovery servers) from the launch file's hosts: and
+     the QoS profiles below (tools/pogo/launch host_profile.hpp); see deploy/three_hosts.yaml.
 
      What carries the samples: UDPv4 on 127.0.0.1. The default unicast locator makes each participant
      announce that locator only, so the SHM transport is registered but carries nothing. Left so on
