@@ -4,7 +4,9 @@
 #   1. 300 ms ahead: every service measures it (pogo/clock/offset), the controller and the estimator report it loudly, and
 #      the controller refuses the take-off naming the offset and the bound; pogo mission ends at once with that reason
 #      (exit 1) instead of waiting for a flight that cannot come.
-#   2. 8 ms ahead (within clock.max_offset_s): the mission flies; the measured offset is within 1 ms of 8 ms.
+#      pogo clock shows it beyond the bound (exit 1).
+#   2. 8 ms ahead (within clock.max_offset_s): the mission flies; the measured offset is within 1 ms of 8 ms; pogo clock
+#      exits 0.
 #   3. The controller's host clock steps by +0.5 s in mid-flight (as an NTP step would; CLOCK_MONOTONIC does not step):
 #      the controller logs the step, its own clock does not follow it, and the flight goes on without a safe level.
 # Usage: test_clocks.sh BIN_DIR DEPLOY_DIR
@@ -79,6 +81,14 @@ assert abs(s['offset_ns']) < 1e6, s
 print('clock: controller 300 ms ahead measured %+.1f ms by the radio bridge; refused in %s s' % (seen[('pogo-radio-bridge','pogo-controller')]['offset_ns']/1e6, '$took'))" \
   || fail "pogo/clock/offset does not show the controller's clock: $(head -c 600 "$work/offsets.json")"
 
+set +e
+"$bin/pogo" clock --domain "$domain" --duration 3 >"$work/clock.out" 2>"$work/clock.err"
+code=$?
+set -e
+[ "$code" -eq 1 ] || fail "pogo clock exited $code with the controller 300 ms ahead: $(cat "$work/clock.out" "$work/clock.err")"
+grep -Eq "^pogo-estimator +pogo-controller +\+(29[0-9]|30[0-9])\.[0-9]{3} .*BEYOND THE BOUND" "$work/clock.out" \
+  || fail "pogo clock does not show the controller's clock beyond the bound: $(cat "$work/clock.out")"
+
 # 2. 8 ms ahead: within the bound, the mission flies; the offset is measured.
 stop_controller
 start_controller "+0.008"
@@ -91,6 +101,10 @@ rows=[json.loads(l) for l in open('$work/offsets2.json') if l.startswith('{')]
 r=[x for x in rows if x['service']=='pogo-controller' and x['peer']=='pogo-estimator'][-1]
 assert -9e6 < r['offset_ns'] < -7e6, r
 print('clock: controller 8 ms ahead flew; measured %+.2f ms' % (-r['offset_ns']/1e6))" || fail "the 8 ms offset was not measured"
+
+"$bin/pogo" clock --domain "$domain" --duration 3 >"$work/clock2.out" 2>&1 \
+  || fail "pogo clock with the controller 8 ms ahead: $(cat "$work/clock2.out")"
+grep -q "every offset within 20 ms" "$work/clock2.out" || fail "pogo clock did not say the clocks are within the bound"
 
 # 3. A step of the controller's host clock in mid-hover: logged, not followed, the flight goes on.
 stop_controller

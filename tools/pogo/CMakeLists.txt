@@ -19,6 +19,7 @@ add_library(pogo_cli STATIC
   mission_command.cpp
   experiment_command.cpp
   param_command.cpp
+  clock_command.cpp
   emulator_command.cpp
   sim_command.cpp
   info_command.cpp

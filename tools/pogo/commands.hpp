@@ -23,5 +23,6 @@ Runner add_info_command(CLI::App& app);
 Runner add_play_command(CLI::App& app);
 Runner add_report_command(CLI::App& app);
 Runner add_replay_command(CLI::App& app);
+Runner add_clock_command(CLI::App& app);
 
 }  // namespace pogo::cli

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   add(pogo::cli::add_play_command);
   add(pogo::cli::add_report_command);
   add(pogo::cli::add_replay_command);
+  add(pogo::cli::add_clock_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

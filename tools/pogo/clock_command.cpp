@@ -1,0 +1,79 @@
+// pogo clock: the graph's clocks as its services measure them (pogo/clock/offset): for every service, each other
+// service's clock against its own, with the round trip the estimate is from. The check a lab runs after setting up its
+// hosts' time synchronisation: exit 0 when every offset is within --max-offset-s, 1 when one is not, 3 when nothing
+// was heard within --duration.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "commands.hpp"
+#include "pogo/dds/endpoints.hpp"
+#include "pogo/dds/topics.hpp"
+#include "pogo/dds/trigger.hpp"
+#include "pogo/msg/convert.hpp"
+
+namespace pogo::cli {
+namespace {
+
+struct ClockArgs {
+  double duration_s = 3.0;
+  double max_offset_s = 0.02;
+  int domain = dds::kDomainFromEnvironment;
+};
+
+int run_clock(const ClockArgs& a) {
+  dds::Shutdown::install();
+  dds::Participant participant(dds::tool_config(a.domain));
+  dds::Reader<msg::ClockOffsetPubSubType> offsets(participant, std::string(dds::kClockOffsetTopic.name), "record_event");
+  dds::Trigger trigger;
+  trigger.attach(offsets.data_condition());
+  std::map<std::pair<std::string, std::string>, graph::ClockOffset> latest;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.duration_s);
+  while (std::chrono::steady_clock::now() < end && trigger.wait(0.1) != dds::Trigger::Wake::kShutdown) {
+    for (const auto& m : offsets.take_all()) {
+      if (const auto o = msg::from_msg(m)) latest[{o->service, o->peer}] = *o;
+    }
+  }
+  if (latest.empty()) {
+    std::fprintf(stderr, "pogo clock: no pogo/clock/offset within %g s (is a graph running on this domain?)\n", a.duration_s);
+    return 3;
+  }
+  int beyond = 0;
+  std::printf("%-20s %-20s %12s %12s  %s\n", "service", "its measure of", "offset ms", "+- ms", "");
+  for (const auto& [key, o] : latest) {
+    const double offset_ms = 1e-6 * static_cast<double>(o.offset_ns);
+    const bool out = std::abs(offset_ms) > 1e3 * a.max_offset_s;
+    beyond += out ? 1 : 0;
+    std::printf("%-20s %-20s %+12.3f %12.3f  %s%s\n", key.first.c_str(), key.second.c_str(), offset_ms,
+                0.5e-6 * static_cast<double>(o.round_trip_ns), o.same_host ? "same host" : "measured by exchange",
+                out ? "  BEYOND THE BOUND" : "");
+  }
+  if (beyond > 0) {
+    std::fprintf(stderr, "pogo clock: %d offsets beyond --max-offset-s %g s: synchronise the hosts' clocks (chrony, PTP)\n", beyond,
+                 a.max_offset_s);
+    return 1;
+  }
+  std::printf("every offset within %g ms\n", 1e3 * a.max_offset_s);
+  return 0;
+}
+
+}  // namespace
+
+Runner add_clock_command(CLI::App& app) {
+  auto a = std::make_shared<ClockArgs>();
+  CLI::App* sub = app.add_subcommand("clock", "The graph's clocks as its services measure them (pogo/clock/offset)");
+  sub->add_option("--duration", a->duration_s, "seconds to listen (every service publishes once a second)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--max-offset-s", a->max_offset_s, "exit 1 when an offset is beyond this (the controller's clock.max_offset_s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--domain", a->domain, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
+  sub->footer("Exit codes: 0 every offset within the bound, 1 one beyond it, 3 nothing heard.");
+  return [a] { return run_clock(*a); };
+}
+
+}  // namespace pogo::cli
