@@ -82,7 +82,7 @@ print('clock: controller 300 ms ahead measured %+.1f ms by the radio bridge; ref
   || fail "pogo/clock/offset does not show the controller's clock: $(head -c 600 "$work/offsets.json")"
 
 set +e
-"$bin/pogo" clock --domain "$domain" --duration 3 >"$work/clock.out" 2>"$work/clock.err"
+"$bin/pogo" clock --domain "$domain" --duration 6 >"$work/clock.out" 2>"$work/clock.err"
 code=$?
 set -e
 [ "$code" -eq 1 ] || fail "pogo clock exited $code with the controller 300 ms ahead: $(cat "$work/clock.out" "$work/clock.err")"
@@ -102,7 +102,7 @@ r=[x for x in rows if x['service']=='pogo-controller' and x['peer']=='pogo-estim
 assert -9e6 < r['offset_ns'] < -7e6, r
 print('clock: controller 8 ms ahead flew; measured %+.2f ms' % (-r['offset_ns']/1e6))" || fail "the 8 ms offset was not measured"
 
-"$bin/pogo" clock --domain "$domain" --duration 3 >"$work/clock2.out" 2>&1 \
+"$bin/pogo" clock --domain "$domain" --duration 6 >"$work/clock2.out" 2>&1 \
   || fail "pogo clock with the controller 8 ms ahead: $(cat "$work/clock2.out")"
 grep -q "every offset within 20 ms" "$work/clock2.out" || fail "pogo clock did not say the clocks are within the bound"
 

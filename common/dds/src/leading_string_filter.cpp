@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "pogo/dds/raw_key.hpp"
+
 namespace pogo::dds {
 namespace {
 
@@ -42,13 +44,8 @@ IContentFilterFactory& leading_string_filter_factory() {
 }
 
 bool leading_string_equals(std::span<const std::uint8_t> cdr, std::string_view value) {
-  if (cdr.size() < 8 || cdr[0] != 0x00 || cdr[1] > 0x01) return false;  // CDR_BE (0x0000) or CDR_LE (0x0001) only
-  const bool little = cdr[1] == 0x01;
-  const std::uint32_t length = little ? cdr[4] | (cdr[5] << 8) | (cdr[6] << 16) | (static_cast<std::uint32_t>(cdr[7]) << 24)
-                                      : (static_cast<std::uint32_t>(cdr[4]) << 24) | (cdr[5] << 16) | (cdr[6] << 8) | cdr[7];
-  // The length counts the terminating NUL.
-  if (length == 0 || length - 1 != value.size() || cdr.size() - 8 < length || cdr[8 + value.size()] != 0) return false;
-  return std::string_view(reinterpret_cast<const char*>(cdr.data() + 8), value.size()) == value;
+  const auto text = leading_string(cdr);
+  return text && text->chars == value;
 }
 
 }  // namespace pogo::dds

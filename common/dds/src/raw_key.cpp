@@ -218,6 +218,19 @@ pogo::proto::Result<KeyLayout> key_layout_from_idl(std::string_view idl, std::st
   return layout_of_key_type(first.type);
 }
 
+pogo::proto::Result<LeadingString> leading_string(std::span<const std::uint8_t> cdr) {
+  if (cdr.size() < 4) return make_error(Errc::kTruncated, "shorter than the encapsulation header");
+  bool little = true;
+  if (!little_endian_encapsulation(cdr, little)) return make_error(Errc::kBadValue, "encapsulation is neither CDR_BE nor CDR_LE");
+  const std::span<const std::uint8_t> body = cdr.subspan(4);
+  if (body.size() < 4) return make_error(Errc::kTruncated, "the sample ends inside its first string's length");
+  const std::uint32_t length = read_u32(body.data(), little);  // with the terminating NUL
+  if (length > body.size() - 4) return make_error(Errc::kTruncated, "the sample ends inside its first string");
+  // The typed reader keeps the characters before the first NUL.
+  const auto* chars = reinterpret_cast<const char*>(body.data() + 4);
+  return LeadingString{std::string_view(chars, length == 0 ? 0 : ::strnlen(chars, length)), little};
+}
+
 pogo::proto::Result<KeyHash> key_hash(const KeyLayout& layout, std::span<const std::uint8_t> cdr, bool force_md5) {
   if (layout.kind == KeyLayout::Kind::kNone || layout.kind == KeyLayout::Kind::kOpaque) {
     return make_error(Errc::kBadValue, "key hash: the layout names no key member");
@@ -239,12 +252,10 @@ pogo::proto::Result<KeyHash> key_hash(const KeyLayout& layout, std::span<const s
     max_key_bytes = layout.size_bytes;
   } else {
     const std::uint32_t bound = layout.string_bound == 0 ? kUnboundedStringKeyBound : layout.string_bound;
-    if (body.size() < 4) return make_error(Errc::kTruncated, "key hash: the sample ends inside its key's length");
-    const std::uint32_t length = read_u32(body.data(), little);  // with the terminating NUL
-    if (length > body.size() - 4) return make_error(Errc::kTruncated, "key hash: the sample ends inside its key string");
-    // The typed reader keeps the characters before the first NUL, and serializeKey writes c_str().
-    const auto* chars = reinterpret_cast<const char*>(body.data() + 4);
-    const std::size_t n = length == 0 ? 0 : ::strnlen(chars, length);
+    const auto text = leading_string(cdr);
+    if (!text) return make_error(text.error().code, "key hash: " + text.error().message);
+    // serializeKey writes c_str(): the characters before the first NUL.
+    const std::size_t n = text->chars.size();
     if (n > bound) return make_error(Errc::kBadValue, "key hash: key string longer than its bound " + std::to_string(bound));
     const auto with_nul = static_cast<std::uint32_t>(n + 1);
     key = {static_cast<std::uint8_t>(with_nul >> 24), static_cast<std::uint8_t>(with_nul >> 16),

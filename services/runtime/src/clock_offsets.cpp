@@ -49,17 +49,4 @@ std::optional<OffsetEstimate> ClockOffsets::estimate(const std::string& peer, st
   return best(it->first, it->second);
 }
 
-std::vector<OffsetEstimate> ClockOffsets::estimates(std::int64_t now_ns) {
-  std::vector<OffsetEstimate> out;
-  for (auto it = peers_.begin(); it != peers_.end();) {
-    if (it->second.window.empty() || now_ns - it->second.window.back().received_ns > kForgetAfterNs) {
-      it = peers_.erase(it);
-      continue;
-    }
-    out.push_back(best(it->first, it->second));
-    ++it;
-  }
-  return out;
-}
-
 }  // namespace pogo::service

@@ -124,6 +124,11 @@ void ClockSync::run() {
 std::vector<graph::ClockOffset> ClockSync::take(std::int64_t now_ns, StatusReporter& status) {
   std::vector<graph::ClockOffset> out;
   if (!endpoints_) return out;
+  {
+    // Most wakes (the emulator's 1 kHz loop) have nothing new: they pay for one lock, not the host-step check.
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (changed_.empty()) return out;
+  }
   const std::int64_t step = dds::host_step_ns();
   if (std::llabs(step - reported_step_ns_) > kStepReportNs) {
     log_->warn("the host's clock stepped by {:+.3f} s (now {:+.3f} s from this process's clock, which does not step: stamps of "
@@ -133,7 +138,6 @@ std::vector<graph::ClockOffset> ClockSync::take(std::int64_t now_ns, StatusRepor
   }
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (changed_.empty()) return out;
     for (const auto& peer : changed_) {
       const auto est = offsets_.estimate(peer, now_ns);
       if (!est) continue;

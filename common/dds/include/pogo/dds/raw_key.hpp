@@ -53,6 +53,14 @@ pogo::proto::Result<KeyLayout> key_layout_from_idl(std::string_view idl, std::st
 /// The key hash of one serialized sample (4-byte encapsulation header first, CDR or CDR big-endian).
 /// kTruncated when the bytes end inside the key, kBadValue for a bad encapsulation or string, and for
 /// kNone / kOpaque layouts (there is no hash to compute).
+/// The first member of a CDR sample (encapsulation header first; plain CDR, either byte order) read as a string: the
+/// characters before its first NUL, as the typed reader keeps them. An error for anything else.
+struct LeadingString {
+  std::string_view chars;  ///< into the sample
+  bool little_endian = true;
+};
+pogo::proto::Result<LeadingString> leading_string(std::span<const std::uint8_t> cdr);
+
 pogo::proto::Result<KeyHash> key_hash(const KeyLayout& layout, std::span<const std::uint8_t> cdr,
                                       bool force_md5 = false);
 

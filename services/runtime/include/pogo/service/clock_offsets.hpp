@@ -5,7 +5,7 @@
 // For each peer the last kWindow exchanges are kept and the estimate is the offset of the one with the shortest round
 // trip: its error is at most half that round trip, and a delayed probe or echo (a busy responder, a queue in the
 // network) only lengthens its own round trip, so it is passed over instead of biasing the estimate, as NTP's clock
-// filter does. A peer on this host gives its offset exactly (the anchors' difference) with each echo. A peer not heard from for kForgetAfterNs is forgotten (it stopped or left the graph).
+// filter does. A peer on this host gives its offset exactly (the anchors' difference) with each echo. A peer not heard from for kForgetAfterNs gives no estimate (it stopped or left the graph).
 
 #include <cstdint>
 #include <deque>
@@ -51,8 +51,6 @@ class ClockOffsets {
   bool add(const std::string& peer, const ClockExchange& e);
   /// The current estimate for `peer`, if it was heard from within kForgetAfterNs of now_ns.
   std::optional<OffsetEstimate> estimate(const std::string& peer, std::int64_t now_ns) const;
-  /// Every peer heard from within kForgetAfterNs of now_ns; forgets the others.
-  std::vector<OffsetEstimate> estimates(std::int64_t now_ns);
   std::uint64_t implausible() const { return implausible_; }
 
  private:

@@ -9,7 +9,7 @@
 //
 // An offset beyond the warning bound is logged as a warning and put in the service's status as an error at once, and
 // again every 10 s while it lasts; a step of the host's clock (pogo/dds graph_clock.hpp: this process's clock does not
-// follow it) is logged once per step.
+// follow it) is logged once per step, checked as the estimates come (about once a second).
 
 #include <cstdint>
 #include <memory>
