@@ -86,6 +86,6 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "PogoDrone stack: a bouncing quadrotor's s
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")  # pogo report and pogo sweep --out draw their figures with it
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, openssl")  # pogo report and pogo sweep --out draw figures with it; pogo security runs openssl
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)

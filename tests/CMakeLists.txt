@@ -26,6 +26,9 @@ pogo_graph_test(graph_two_vehicles test_two_vehicles.sh 300)
 pogo_graph_test(graph_battery test_battery.sh 300)
 # Hosts whose clocks differ, played by libfaketime: offsets measured, a take-off refused beyond the bound, a step in flight.
 pogo_graph_test(graph_clocks test_clocks.sh 300)
+# DDS Security tried as an attacker would: no identity, identities without the grant, tampered and expired documents;
+# the secured graph flies, records and replays.
+pogo_graph_test(graph_security test_security.sh 400)
 # pogo experiment heights at reduced size (the graph it launches itself).
 pogo_graph_test(graph_experiment test_experiment.sh 400)
 

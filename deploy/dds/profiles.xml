@@ -157,6 +157,24 @@
     </qos>
     <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>4096</max_samples><max_instances>256</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
+  <!-- measure: pogo/clock/offset. Reliable and transient local, 64 deep per measuring service: the controller's own
+       measures are inputs of its core (pogo replay feeds them back), and a restarted controller publishes its first ones
+       within a second of starting, before the recorder has discovered it; volatile, they were lost, and the replay of
+       the run refused the take-off the live controller had accepted (graph_integration, once in a full run). -->
+  <data_writer profile_name="measure">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos><resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
+  </data_writer>
+  <data_reader profile_name="measure">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos><resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
+  </data_reader>
   <!-- clock: the clock exchange, pogo/clock/probe and pogo/clock/echo (services/runtime clock_sync.hpp). Best effort: a
        lost probe or echo is one exchange fewer in the window, while reliable, every one of them also cost a heartbeat
        and an acknack per matched reader (and a GAP to each reader whose content filter left it out): with six services
@@ -201,6 +219,13 @@
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos><resourceLimitsQos><max_samples>65536</max_samples><max_instances>256</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
+  </data_reader>
+  <data_reader profile_name="record_measure">
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
     <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos><resourceLimitsQos><max_samples>65536</max_samples><max_instances>256</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>

@@ -10,6 +10,7 @@ add_subdirectory(topic)
 add_subdirectory(requests)
 add_subdirectory(flight)
 add_subdirectory(experiment)
+add_subdirectory(security)
 
 # One file per verb: each wires its options to the libraries above.
 add_library(pogo_cli STATIC
@@ -20,6 +21,7 @@ add_library(pogo_cli STATIC
   experiment_command.cpp
   param_command.cpp
   clock_command.cpp
+  security_command.cpp
   emulator_command.cpp
   sim_command.cpp
   info_command.cpp
@@ -29,7 +31,7 @@ add_library(pogo_cli STATIC
   replay_command.cpp)
 target_include_directories(pogo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pogo_cli PUBLIC pogo_request_client pogo_flight pogo_experiment pogo_info_report pogo_player pogo_replay pogo_mcap pogo_report
-                      pogo_report_io pogo_figures pogo_sweep_report pogo_topic_census pogo_sim pogo_launch pogo_service
+                      pogo_report_io pogo_figures pogo_sweep_report pogo_topic_census pogo_sim pogo_launch pogo_service pogo_security
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(pogo main.cpp)

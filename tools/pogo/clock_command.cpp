@@ -26,8 +26,8 @@ struct ClockArgs {
 
 int run_clock(const ClockArgs& a) {
   dds::Shutdown::install();
-  dds::Participant participant(dds::tool_config(a.domain));
-  dds::Reader<msg::ClockOffsetPubSubType> offsets(participant, std::string(dds::kClockOffsetTopic.name), "record_event");
+  dds::Participant participant(dds::tool_config("tool-clock", a.domain));
+  dds::Reader<msg::ClockOffsetPubSubType> offsets(participant, std::string(dds::kClockOffsetTopic.name), "record_measure");
   dds::Trigger trigger;
   trigger.attach(offsets.data_condition());
   std::map<std::pair<std::string, std::string>, graph::ClockOffset> latest;

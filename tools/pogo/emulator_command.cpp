@@ -47,7 +47,7 @@ Runner add_emulator_command(CLI::App& app) {
       c.delta_v_mps()[static_cast<std::size_t>(i)] = a->dv[static_cast<std::size_t>(i)];
       c.delta_w_radps()[static_cast<std::size_t>(i)] = a->dw[static_cast<std::size_t>(i)];
     }
-    dds::Participant participant(dds::tool_config(a->domain));
+    dds::Participant participant(dds::tool_config("tool-emulator", a->domain));
     EmulatorRequester emulator(participant, "pogo emulator");
     const RequestOutcome r = emulator.ask(c, a->wait_s);
     const std::string what = "emulator: " + a->action + " vehicle " + std::to_string(a->vehicle);

@@ -190,7 +190,7 @@ int run_experiment(const ExperimentArgs& a) {
               << "); the flights begin once its vehicle is seen\n";
   }
 
-  dds::DdsConfig cfg = dds::tool_config(a.domain);
+  dds::DdsConfig cfg = dds::tool_config("tool-experiment", a.domain);
   dds::Participant participant(cfg);
   flight::SessionOptions o = flight::session_options(a.vehicle_params, a.source);
   o.vehicle = a.vehicle;

@@ -53,7 +53,7 @@ Runner add_goal_command(CLI::App& app) {
     g.yaw_rad = a->yaw;
     g.mode = mode_of(a->mode);
     if (!g.position_m.allFinite() || !std::isfinite(g.yaw_rad)) throw std::invalid_argument("the goal must be finite");
-    dds::DdsConfig cfg = dds::tool_config(a->domain);
+    dds::DdsConfig cfg = dds::tool_config("tool-goal", a->domain);
     dds::Participant participant(cfg);
     GoalRequester requester(participant, "pogo goal");
     const RequestOutcome r = requester.ask(g, a->wait_s);

@@ -18,6 +18,7 @@
 #include "pogo/config/install_paths.hpp"
 #include "pogo/dds/participant.hpp"
 #include "pogo/launch/host_profile.hpp"
+#include "pogo/dds/security.hpp"
 #include "pogo/launch/launch_file.hpp"
 #include "pogo/launch/process_supervisor.hpp"
 
@@ -114,6 +115,12 @@ Runner add_launch_command(CLI::App& app) {
     if (!args->host.empty()) {
       if (file.hosts.empty()) throw std::invalid_argument("--host " + args->host + ": " + file.file + " has no hosts:");
       if (!file.host(args->host)) throw std::invalid_argument("--host: no host named '" + args->host + "' in " + file.file);
+      // The discovery servers (fast-discovery-server) are not secured participants: a secured client would not
+      // authenticate them, and the graph would never discover itself.
+      if (!dds::resolve_security_dir("").empty() && file.discovery && !file.discovery->servers.empty()) {
+        throw std::invalid_argument("--host with DDS Security ($POGO_SECURE): a graph discovering itself through Discovery "
+                                    "Servers cannot be secured yet; run it without --secure, or on one host");
+      }
       profiles = write_host_profiles(file, args->host, domain);
       if (args->write_profile) {
         std::printf("%s\n", profiles.c_str());

@@ -1,5 +1,7 @@
 // pogo: the one command-line tool of the PogoDrone stack.
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <map>
 
@@ -9,6 +11,10 @@
 int main(int argc, char** argv) {
   CLI::App app{"pogo: the PogoDrone stack tool: simulate and sweep the study, launch and command the graph, inspect its\ntopics, and read, play, replay and report recordings"};
   app.require_subcommand(1);
+  std::string secure, identity;
+  app.add_option("--secure", secure,
+                 "DDS Security: the folder `pogo security init` made, for this tool and every process it starts ($POGO_SECURE)");
+  app.add_option("--identity", identity, "DDS Security: authenticate as this identity, not as the verb's own tool-<verb> ($POGO_IDENTITY)");
   std::map<CLI::App*, pogo::cli::Runner> runners;
   const auto add = [&](auto&& adder) {
     const std::size_t before = app.get_subcommands({}).size();
@@ -30,6 +36,7 @@ int main(int argc, char** argv) {
   add(pogo::cli::add_report_command);
   add(pogo::cli::add_replay_command);
   add(pogo::cli::add_clock_command);
+  add(pogo::cli::add_security_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -40,6 +47,9 @@ int main(int argc, char** argv) {
     std::cerr << "pogo: error: " << e.what() << " (see pogo --help)\n";
     return 2;
   }
+  // In the environment, so that a graph `pogo launch` starts is secured with the same folder.
+  if (!secure.empty()) setenv("POGO_SECURE", std::filesystem::absolute(secure).c_str(), 1);
+  if (!identity.empty()) setenv("POGO_IDENTITY", identity.c_str(), 1);
   try {
     for (auto* sub : app.get_subcommands()) return runners.at(sub)();
   } catch (const pogo::config::ParamError& e) {

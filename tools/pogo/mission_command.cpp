@@ -74,7 +74,7 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
 
 int fly(const MissionArgs& a) {
   dds::Shutdown::install();
-  dds::DdsConfig cfg = dds::tool_config(a.domain);
+  dds::DdsConfig cfg = dds::tool_config("tool-mission", a.domain);
   dds::Participant participant(cfg);
   flight::SessionOptions o = flight::session_options(a.vehicle_params, a.source);
   o.vehicle = a.vehicle;

@@ -34,7 +34,7 @@ void add_common(CLI::App& sub, ParamArgs& a) {
 
 int ask(const ParamArgs& a, bool write) {
   dds::Shutdown::install();
-  dds::DdsConfig cfg = dds::tool_config(a.domain);
+  dds::DdsConfig cfg = dds::tool_config("tool-param", a.domain);
   dds::Participant participant(cfg);
   ParamRequester requester(participant, "pogo param");
   const auto v = static_cast<std::uint16_t>(a.vehicle);
@@ -50,7 +50,7 @@ int ask(const ParamArgs& a, bool write) {
 /// The vehicle's table as the radio bridge published it, waiting up to wait_s for it.
 std::optional<graph::VehicleParams> table(const ParamArgs& a) {
   dds::Shutdown::install();
-  dds::DdsConfig cfg = dds::tool_config(a.domain);
+  dds::DdsConfig cfg = dds::tool_config("tool-param", a.domain);
   dds::Participant participant(cfg);
   dds::Reader<msg::VehicleParamsPubSubType> tables(participant, dds::kParamsTopic);
   dds::Trigger trigger;

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "pogo/dds/security.hpp"
 #include "pogo/play/player.hpp"
 #include "pogo/dds/trigger.hpp"
 
@@ -39,6 +40,7 @@ Runner add_play_command(CLI::App& app) {
   sub->add_option("--domain", c->dds.domain_id, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   return [c, start_s, end_s, start, end, spin_us] {
     c->spin_ns = *spin_us * 1000;
+    c->dds.identity = dds::resolve_tool_identity("tool-play");  // after the parse: `pogo --identity` sets it
     if (start->count() > 0) c->playback.start_s = *start_s;
     if (end->count() > 0) c->playback.end_s = *end_s;
     dds::Shutdown::install();

@@ -120,7 +120,7 @@ class CensusListener final : public eprosima::fastdds::dds::DomainParticipantLis
 
 int list_live(int domain, double listen_s) {
   CensusListener listener;
-  dds::DdsConfig cfg = dds::tool_config(domain);
+  dds::DdsConfig cfg = dds::tool_config("tool-topic", domain);
   cfg.discovery_listener = &listener;
   {
     dds::Participant p(cfg);
@@ -155,7 +155,7 @@ Runner add_topic_command(CLI::App& app) {
     if (a->verb == "list") {
       if (a->table) {
         for (const auto& t : dds::kAllTopics) {
-          std::cout << std::left << std::setw(24) << t.name << std::setw(30) << t.type << t.profile << "\n";
+          std::cout << std::left << std::setw(26) << t.name << std::setw(30) << t.type << t.profile << "\n";
         }
         return 0;
       }
@@ -165,7 +165,7 @@ Runner add_topic_command(CLI::App& app) {
     if (a->topic.empty()) throw std::invalid_argument("topic " + a->verb + " needs a topic name");
     const dds::TopicInfo& t = dds::find_topic(a->topic);
     dds::Shutdown::install();
-    dds::DdsConfig cfg = dds::tool_config(a->domain);
+    dds::DdsConfig cfg = dds::tool_config("tool-topic", a->domain);
     dds::Participant p(cfg);
     if (a->verb == "hz") return hz(p, t, a->duration_s);
     return dds::visit_topic(t.name, [&](const auto& typed) { return echo(p, typed, a->count, a->duration_s); });

@@ -9,6 +9,7 @@
 
 #include "pogo/config/install_paths.hpp"
 #include "pogo/dds/leading_string_filter.hpp"
+#include "pogo/dds/security.hpp"
 
 namespace pogo::dds {
 
@@ -18,6 +19,14 @@ using eprosima::fastrtps::types::ReturnCode_t;
 std::string default_profiles_file() {
   if (const char* env = std::getenv("POGO_DDS_PROFILES"); env != nullptr && *env != '\0') return env;
   return (config::deploy_dir() / "dds" / "profiles.xml").string();
+}
+
+DdsConfig tool_config(const std::string& identity, int domain) {
+  DdsConfig c;
+  c.domain_id = domain;
+  c.participant_profile = kToolProfile;
+  c.identity = resolve_tool_identity(identity);
+  return c;
 }
 
 int resolve_domain(int requested) {
@@ -45,10 +54,25 @@ Participant::Participant(const DdsConfig& config) {
   if (factory->get_participant_qos_from_profile(config.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("DDS profiles file " + file + " has no participant profile '" + config.participant_profile + "'");
   }
-  participant_ = factory->create_participant_with_profile(static_cast<eprosima::fastdds::dds::DomainId_t>(resolve_domain(config.domain_id)),
-                                                          config.participant_profile, config.discovery_listener,
-                                                          eprosima::fastdds::dds::StatusMask::none());
-  if (participant_ == nullptr) throw std::runtime_error("cannot create the DDS participant from profile " + config.participant_profile);
+  const auto domain = static_cast<eprosima::fastdds::dds::DomainId_t>(resolve_domain(config.domain_id));
+  security_dir_ = resolve_security_dir(config.security_dir);
+  if (security_dir_.empty()) {
+    participant_ = factory->create_participant_with_profile(domain, config.participant_profile, config.discovery_listener,
+                                                            eprosima::fastdds::dds::StatusMask::none());
+    if (participant_ == nullptr) throw std::runtime_error("cannot create the DDS participant from profile " + config.participant_profile);
+  } else {
+    // The profile's QoS (its transports: loopback only) with the security plugins' properties added.
+    if (config.identity.empty()) throw std::invalid_argument("DDS Security (" + security_dir_ + ") needs an identity for this participant");
+    identity_ = config.identity;
+    for (auto& [name, value] : security_properties(security_dir_, identity_)) qos.properties().properties().emplace_back(name, value);
+    participant_ = factory->create_participant(domain, qos, config.discovery_listener, eprosima::fastdds::dds::StatusMask::none());
+    if (participant_ == nullptr) {
+      const std::string why = security_problem(security_dir_, identity_);
+      throw std::runtime_error("DDS Security refused identity '" + identity_ + "' of " + security_dir_ + ": " +
+                               (why.empty() ? "the middleware's error above says why" : why) + " (`pogo security check " +
+                               security_dir_ + "` checks every file)");
+    }
+  }
   // On every participant, so that a writer applies its readers' filters of this class before sending.
   if (participant_->register_content_filter_factory(kLeadingStringFilter, &leading_string_filter_factory()) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error(std::string("cannot register the content filter class ") + kLeadingStringFilter);
@@ -62,6 +86,12 @@ Participant::~Participant() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::string Participant::refusal_hint(const std::string& topic, const char* action) const {
+  if (security_dir_.empty() || security_grants(security_dir_, identity_, topic, std::string(action) == "publish")) return "";
+  return std::string(": DDS Security does not let identity '") + identity_ + "' " + action + " " + topic + " (its grants: " +
+         (std::filesystem::path(security_dir_) / "identities" / identity_ / "permissions.xml").string() + ")";
 }
 
 eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type) {

@@ -79,7 +79,7 @@ RawReader::RawReader(Participant& p, const std::string& topic_name, const std::s
   auto* topic = raw_topic(p, topic_name, type_);
   std::int64_t deadline_ns = 0;  // the recorder's profiles have none; a raw reader does not report misses
   reader_ = p.subscriber()->create_datareader(topic, reader_qos(p, profile, deadline_ns));
-  if (reader_ == nullptr) throw std::runtime_error("cannot create a raw reader on " + topic_name);
+  if (reader_ == nullptr) throw std::runtime_error("cannot create a raw reader on " + topic_name + p.refusal_hint(topic_name, "subscribe to"));
   reader_->get_statuscondition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
 }
 

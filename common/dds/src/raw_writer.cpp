@@ -16,7 +16,7 @@ RawWriter::RawWriter(Participant& p, const std::string& topic_name, const std::s
   type_.reset(new RawType(type_name, key, max_bytes));
   auto* topic = raw_topic(p, topic_name, type_);
   writer_ = p.publisher()->create_datawriter(topic, writer_qos(p, profile));
-  if (writer_ == nullptr) throw std::runtime_error("cannot create a raw writer on " + topic_name + " with profile " + profile);
+  if (writer_ == nullptr) throw std::runtime_error("cannot create a raw writer on " + topic_name + " with profile " + profile + p.refusal_hint(topic_name, "publish"));
 }
 
 RawWriter::~RawWriter() { participant_.publisher()->delete_datawriter(writer_); }

@@ -23,6 +23,7 @@
 #include "latency_figures.hpp"
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/security.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/requests/request_client.hpp"
@@ -40,6 +41,7 @@ constexpr dds::Topic<pogo::msg::MocapPosePubSubType> kOneHopTopic{{"pogo/bench/o
 dds::DdsConfig dds_config(int domain) {
   dds::DdsConfig c;
   c.domain_id = domain;
+  c.identity = dds::resolve_tool_identity("tool-bench");
   return c;
 }
 

@@ -45,10 +45,10 @@ std::vector<TopicCensus::Row> TopicCensus::rows() const {
 
 std::string format_census(const std::vector<TopicCensus::Row>& rows) {
   std::ostringstream s;
-  s << std::left << std::setw(24) << "topic" << std::setw(30) << "type" << std::setw(9) << "writers" << std::setw(9) << "readers"
+  s << std::left << std::setw(26) << "topic" << std::setw(30) << "type" << std::setw(9) << "writers" << std::setw(9) << "readers"
     << "profile\n";
   for (const auto& r : rows) {
-    s << std::left << std::setw(24) << r.topic << std::setw(30) << r.type << std::setw(9) << r.writers << std::setw(9) << r.readers
+    s << std::left << std::setw(26) << r.topic << std::setw(30) << r.type << std::setw(9) << r.writers << std::setw(9) << r.readers
       << (r.project ? r.profile : std::string("(not a project topic)")) << "\n";
   }
   return s.str();

@@ -33,7 +33,7 @@ class Writer {
       : participant_(p), type_(new PubSubType()) {
     auto* topic = p.topic(topic_name, type_);
     writer_ = p.publisher()->create_datawriter(topic, writer_qos(p, profile));
-    if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name + " with profile " + profile);
+    if (writer_ == nullptr) throw std::runtime_error("cannot create a writer on " + topic_name + " with profile " + profile + p.refusal_hint(topic_name, "publish"));
   }
   ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
   Writer(const Writer&) = delete;
@@ -85,7 +85,7 @@ class Reader {
     const auto qos = reader_qos(p, profile, deadline_ns);
     deadline_ = DeadlineMonitor(deadline_ns);
     reader_ = p.subscriber()->create_datareader(topic, qos);
-    if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name + " with profile " + profile);
+    if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_name + " with profile " + profile + p.refusal_hint(topic_name, "subscribe to"));
     reader_->get_statuscondition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
   }
   ~Reader() { participant_.subscriber()->delete_datareader(reader_); }

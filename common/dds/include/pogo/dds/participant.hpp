@@ -43,18 +43,18 @@ struct DdsConfig {
   std::string profiles_file;                          ///< empty: $POGO_DDS_PROFILES, else the shipped file
   std::string participant_profile = kServiceProfile;
   int domain_id = kDomainFromEnvironment;  ///< one graph, one domain: set once (launch file, --domain, POGO_DOMAIN)
+  /// DDS Security (security.hpp): the folder `pogo security init` made; empty: $POGO_SECURE, else security off.
+  std::string security_dir;
+  /// The identity of that folder the participant authenticates as: a service's name, a tool's tool-<verb>.
+  std::string identity;
   /// Told of the remote writers and readers discovered (tools: `pogo topic list`); not owned, must
   /// outlive the participant. Services leave it null: they act on samples from WaitSets only.
   eprosima::fastdds::dds::DomainParticipantListener* discovery_listener = nullptr;
 };
 
-/// A tool's participant (profile kToolProfile) on `domain`.
-inline DdsConfig tool_config(int domain = kDomainFromEnvironment) {
-  DdsConfig c;
-  c.domain_id = domain;
-  c.participant_profile = kToolProfile;
-  return c;
-}
+/// A tool's participant (profile kToolProfile) on `domain`, as identity `identity` when the graph is secured
+/// (`pogo --identity NAME` overrides it: $POGO_IDENTITY).
+DdsConfig tool_config(const std::string& identity, int domain = kDomainFromEnvironment);
 
 /// The shipped profiles file: $POGO_DDS_PROFILES if set, else deploy/dds/profiles.xml of the source tree.
 std::string default_profiles_file();
@@ -77,11 +77,15 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  /// Why the middleware may have refused an endpoint on `topic` ("publish" or "subscribe"): with security on, the
+  /// identity's permissions; empty otherwise. For the endpoints' errors.
+  std::string refusal_hint(const std::string& topic, const char* action) const;
 
  private:
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::string security_dir_, identity_;
   std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;

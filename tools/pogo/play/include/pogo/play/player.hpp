@@ -30,7 +30,7 @@ struct PlayerConfig {
   /// thread woken from sleep on a host whose idle CPUs wake slowly (a VM) is late by up to
   /// milliseconds, one that spins is not; the cost is up to this much CPU per message.
   std::int64_t spin_ns = 1'000'000;
-  pogo::dds::DdsConfig dds = pogo::dds::tool_config();
+  pogo::dds::DdsConfig dds = pogo::dds::tool_config("tool-play");
 };
 
 struct PlayReport {
