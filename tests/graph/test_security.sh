@@ -137,38 +137,31 @@ py "p='$work/tampered/identities/tool-topic/permissions.p7s'
 s=open(p).read()
 s=s.replace('<subscribe>', '<publish><topics><topic>pogo/goal/request</topic></topics></publish><subscribe>', 1)
 open(p,'w').write(s)"
-set +e
-"$bin/pogo" --secure "$work/tampered" --identity tool-topic goal --mode hover --z 0.3 --domain "$domain" --wait 4 \
-  >"$work/tampered.out" 2>&1
-code=$?
-set -e
-[ "$code" -ne 0 ] || fail "tampered permissions were accepted"
-grep -q "DDS Security refused identity 'tool-topic' of $work/tampered: the permissions .*tool-topic/permissions.p7s: its signature does not match its content (edited after signing)" \
-  "$work/tampered.out" || fail "tampered permissions: $(tail -5 "$work/tampered.out")"
-set +e
-pogo security check "$work/tampered" >"$work/tampered_check.out" 2>&1
-code=$?
-set -e
-[ "$code" -eq 1 ] || fail "pogo security check passed a tampered folder"
-grep -A3 "^tool-topic" "$work/tampered_check.out" | grep -q "permissions .*REFUSED: its signature does not match its content" \
-  || fail "pogo security check does not name the tampered document: $(cat "$work/tampered_check.out")"
-echo "security: tampered permissions refused: $(grep -o "refused identity.*" "$work/tampered.out" | cut -c1-40)...: $(grep -o "its signature.*signing)" "$work/tampered.out")"
+# refused_at_start FOLDER WHAT REASON CMD...: CMD (a pogo verb, as tool-topic) on FOLDER fails at start naming the file
+# WHAT (certificate or permissions) and REASON, and pogo security check FOLDER says the same (exit 1).
+refused_at_start() {
+  local folder="$1" what="$2" reason="$3" code
+  shift 3
+  set +e
+  "$bin/pogo" --secure "$folder" --identity tool-topic "$@" --domain "$domain" >"$folder.out" 2>&1
+  code=$?
+  pogo security check "$folder" >"$folder.check" 2>&1
+  local check_code=$?
+  set -e
+  [ "$code" -ne 0 ] || fail "$folder: $reason, yet accepted"
+  grep -q "DDS Security refused identity 'tool-topic' of $folder: the $what .*tool-topic/.*: $reason" "$folder.out" \
+    || fail "$folder: refused without the reason '$reason': $(tail -5 "$folder.out")"
+  [ "$check_code" -eq 1 ] || fail "pogo security check passed $folder"
+  grep -A2 "^tool-topic" "$folder.check" | grep -q "$what .*REFUSED: $reason" \
+    || fail "pogo security check does not say '$reason': $(cat "$folder.check")"
+  echo "security: refused at start: $(grep -o "refused identity.*" "$folder.out" | cut -c1-24)...: $reason"
+}
+refused_at_start "$work/tampered" permissions "its signature does not match its content (edited after signing)" \
+  goal --mode hover --z 0.3 --wait 4
 
 # Expired certificates: the folder's CAs kept, its identities issued again three days ago for one day.
 cp -r "$sec" "$work/expired"
 faketime -f "-3d" "$bin/pogo" security init "$work/expired" --days 1 >"$work/expired_init.log" 2>&1 \
   || fail "issuing expired identities: $(tail -3 "$work/expired_init.log")"
-set +e
-"$bin/pogo" --secure "$work/expired" topic list --domain "$domain" --duration 1 >"$work/expired.out" 2>&1
-code=$?
-set -e
-[ "$code" -ne 0 ] || fail "an expired certificate was accepted"
-grep -q "DDS Security refused identity 'tool-topic' of $work/expired: the certificate .*tool-topic/cert.pem: certificate has expired" \
-  "$work/expired.out" || fail "expired certificate: $(tail -5 "$work/expired.out")"
-set +e
-pogo security check "$work/expired" >"$work/expired_check.out" 2>&1
-set -e
-grep -A2 "^tool-topic" "$work/expired_check.out" | grep -q "certificate .*REFUSED: certificate has expired" \
-  || fail "pogo security check does not say the certificate expired: $(cat "$work/expired_check.out")"
-echo "security: expired certificate refused: $(grep -o "refused identity.*" "$work/expired.out" | cut -c1-40)...: certificate has expired"
+refused_at_start "$work/expired" certificate "certificate has expired" topic list --duration 1
 echo "security: PASS"

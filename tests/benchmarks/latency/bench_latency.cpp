@@ -94,7 +94,8 @@ int hover(const HoverArgs& a) {
   g.position_m = goal;
   g.mode = pogo::graph::GoalMode::kHover;
   pogo::cli::GoalRequester goals(participant, "pogo_bench_latency");
-  if (const auto r = goals.ask(g, 30.0); r.kind != pogo::cli::RequestOutcome::Kind::kAccepted) {
+  const auto sleep_s = [](double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); };
+  if (const auto r = goals.ask_when_ready(g, 30.0, 30.0, sleep_s); r.kind != pogo::cli::RequestOutcome::Kind::kAccepted) {
     throw std::runtime_error(r.describe("hover goal"));
   }
   std::cerr << "hover: take-off to " << a.z_m << " m\n";

@@ -1,4 +1,4 @@
 # The asking side of acknowledged requests (goals, emulator controls), for the tools and the benchmarks.
 add_library(pogo_request_client STATIC src/request_client.cpp)
 target_include_directories(pogo_request_client PUBLIC include)
-target_link_libraries(pogo_request_client PUBLIC pogo_service)
+target_link_libraries(pogo_request_client PUBLIC pogo_service pogo_controller_core)

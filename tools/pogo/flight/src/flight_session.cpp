@@ -4,7 +4,6 @@
 #include <cmath>
 #include <iostream>
 
-#include "pogo/controller/flight_controller.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/graph/goal_modes.hpp"
 #include "pogo/graph/service_names.hpp"
@@ -144,19 +143,10 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
   g.stamp_ns = dds::graph_now_ns();
   g.position_m = at_m;
   g.mode = mode;
-  cli::RequestOutcome r = goals_.ask(g, kGoalAnswerS);
-  // The controller's telemetry may match a moment after ours, and its first measure of the estimator's clock comes a few
-  // hundred ms after they discover each other: a take-off refused for want of either is asked again (a new request)
-  // for as long as the session waits for telemetry.
-  const double until = elapsed() + kTelemetryWaitS;
-  bool said = false;
-  while (r.kind == cli::RequestOutcome::Kind::kRefused && controller::refused_for_now(r.reason) && elapsed() < until) {
-    if (!said) std::cerr << o_.tool << ": the controller is not ready yet (" << r.reason << "): asking again\n";
-    said = true;
-    run_for(0.5);
-    g.stamp_ns = dds::graph_now_ns();
-    r = goals_.ask(g, kGoalAnswerS);
-  }
+  // The controller's telemetry may match a moment after ours: asked again for as long as the session waits for telemetry.
+  const cli::RequestOutcome r = goals_.ask_when_ready(
+      g, kGoalAnswerS, kTelemetryWaitS, [this](double s) { run_for(s); },
+      [this](const std::string& reason) { std::cerr << o_.tool << ": the controller is not ready yet (" << reason << "): asking again\n"; });
   if (r.kind != cli::RequestOutcome::Kind::kAccepted) {
     throw FlightEnded(r.describe(std::string(graph::goal_mode_name(mode)) + " goal for vehicle " + std::to_string(o_.vehicle)));
   }

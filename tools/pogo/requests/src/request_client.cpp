@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "pogo/controller/flight_controller.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/msg/convert.hpp"
 
@@ -54,6 +55,22 @@ RequestOutcome GoalRequester::ask(graph::Goal goal, double timeout_s, bool durin
   goal.requester = requester_;
   goal.origin = graph::GoalOrigin::kRequested;
   return client_.request(writer_, msg::to_msg(goal), goal.request_id, timeout_s, during_shutdown);
+}
+
+RequestOutcome GoalRequester::ask_when_ready(graph::Goal goal, double timeout_s, double ready_s,
+                                             const std::function<void(double)>& wait,
+                                             const std::function<void(const std::string&)>& on_wait) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(ready_s);
+  RequestOutcome r = ask(goal, timeout_s);
+  for (bool told = false; r.kind == RequestOutcome::Kind::kRefused && controller::refused_for_now(r.reason) &&
+                          std::chrono::steady_clock::now() < until;
+       told = true) {
+    if (!told && on_wait) on_wait(r.reason);
+    wait(0.5);
+    goal.stamp_ns = dds::graph_now_ns();
+    r = ask(goal, timeout_s);
+  }
+  return r;
 }
 
 EmulatorRequester::EmulatorRequester(dds::Participant& participant, std::string tool)

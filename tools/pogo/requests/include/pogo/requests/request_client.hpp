@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -80,6 +81,12 @@ class GoalRequester {
  public:
   GoalRequester(dds::Participant& participant, std::string tool);
   RequestOutcome ask(graph::Goal goal, double timeout_s, bool during_shutdown = false);
+  /// As ask(), asking again (a new request, stamped again) for up to `ready_s` while the controller refuses for a reason
+  /// that passes by itself (controller::refused_for_now: its first battery reading or its first measure of the
+  /// estimator's clock is yet to come, a few hundred ms after discovery). Between asks `wait(0.5)` (a tool keeps reading
+  /// its topics); `on_wait(reason)` is told at the first such refusal.
+  RequestOutcome ask_when_ready(graph::Goal goal, double timeout_s, double ready_s, const std::function<void(double)>& wait,
+                                const std::function<void(const std::string&)>& on_wait = {});
 
  private:
   std::string requester_;
