@@ -14,6 +14,7 @@
 #   5. 10 ms each way and 2 % loss on the control host's link (tests/multihost/wire.py, a user-space netem: this
 #      machine's kernel has none): the frame loss and what the mission made of it are printed; once the link is clean
 #      again a mission flies.
+#   6. The hosts secured with DDS Security (discovering as peers): the mission flies; without an identity nothing is seen.
 # Usage: test_multihost.sh BIN_DIR DEPLOY_DIR
 set -euo pipefail
 if [ -z "${POGO_NETNS_TEST:-}" ]; then
@@ -55,16 +56,25 @@ on_host() {
   on "$h" env POGO_STATE_DIR="$work/state-$h" POGO_CLOCK_HOST="$h" POGO_DDS_PROFILES="${profile[$h]:-}" "$@"
 }
 declare -A profile
-for h in mocap control radio; do
-  profile[$h]="$(on_host "$h" "$bin/pogo" launch "$work/hosts.yaml" --host "$h" --domain "$domain" --write-profile)"
-done
-for h in mocap control radio; do
-  # exec: the pid is the launcher's, which a SIGINT stops with its whole graph.
-  (exec nsenter --net=/proc/${host_pid[$h]}/ns/net env POGO_STATE_DIR="$work/state-$h" POGO_CLOCK_HOST="$h" \
-     POGO_DDS_PROFILES="${profile[$h]}" POGO_RUNS_DIR="$work/runs" POGO_RUN_NAME=flight \
-     "$bin/pogo" launch "$work/hosts.yaml" --host "$h" --domain "$domain" --color never >"$work/$h.log" 2>&1) &
-  launches+=($!)
-done
+# launch_hosts FILE RUN [POGO ARGS...]: every host's part of FILE on $domain, `pogo ARGS launch FILE --host NAME`, its
+# log in $work/NAME.log (NAME-RUN.log but for the first run, "flight"), its recording $work/runs/RUN.mcap; the tools'
+# profiles in profile[NAME].
+launch_hosts() {
+  local file="$1" run="$2" h log
+  shift 2
+  for h in mocap control radio; do
+    profile[$h]="$(on_host "$h" "$bin/pogo" launch "$file" --host "$h" --domain "$domain" --write-profile)"
+  done
+  for h in mocap control radio; do
+    log="$work/$h$([ "$run" = flight ] || echo "-$run").log"
+    # exec: the pid is the launcher's, which a SIGINT stops with its whole graph.
+    (exec nsenter --net=/proc/${host_pid[$h]}/ns/net env POGO_STATE_DIR="$work/state-$h" POGO_CLOCK_HOST="$h" \
+       POGO_DDS_PROFILES="${profile[$h]}" POGO_RUNS_DIR="$work/runs" POGO_RUN_NAME="$run" \
+       "$bin/pogo" "$@" launch "$file" --host "$h" --domain "$domain" --color never >"$log" 2>&1) &
+    launches+=($!)
+  done
+}
+launch_hosts "$work/hosts.yaml" flight
 wait_log() {  # wait_log WHAT SECONDS HOST REGEX
   local end=$(( $(date +%s) + $2 ))
   until grep -Eq "$4" "$work/$3.log"; do [ "$(date +%s)" -lt "$end" ] || fail "no $1 within $2 s"; sleep 0.2; done
@@ -159,3 +169,30 @@ py "clean=float('$(cat "$work/rate_clean.txt")'.split()[0]); lossy=float('$(cat 
 print('hosts: link delayed 10 ms each way, 2 %% loss on the control host: pogo/state %.1f -> %.1f Hz (%.1f %% of the frames lost); clean latency %s; %s' %
       (clean, lossy, 100 * max(0.0, 1 - lossy / clean), '$(latency_of "$work/mission1.out")', '''$lossy_flight'''))"
 echo "hosts: the link clean again: the mission flew ($(latency_of "$work/mission6.out"))"
+
+# 6. The same hosts secured with DDS Security, discovering as peers (discovery: {peers: true}: Fast DDS 2.9's discovery
+#    servers cannot be secured): every host relaunched with --secure; the mission flies across them; a participant on
+#    the radio host without an identity finds none of the graph's endpoints, one with an identity finds them.
+for p in "${launches[@]}"; do kill -INT "$p" 2>/dev/null || true; done
+for p in "${launches[@]}"; do wait "$p" 2>/dev/null || true; done
+launches=()
+"$bin/pogo" security init "$work/security" >"$work/security_init.log" || fail "pogo security init: $(tail -3 "$work/security_init.log")"
+cat >"$work/secure_hosts.yaml" <<YAML
+include: $work/hosts.yaml
+discovery: {peers: true}
+YAML
+domain=$((domain + 1))
+launch_hosts "$work/secure_hosts.yaml" secure --secure "$work/security"
+wait_log "secured pose stream" 60 mocap-secure "pogo/mocap/pose: [0-9]+ subscribers matched; streaming"
+wait_log "secured telemetry" 30 radio-secure "vehicle 1: telemetry streaming"
+on_host control "$bin/pogo" --secure "$work/security" mission --domain "$domain" --hover-s 2 --bounces 2 --timeout 60 \
+  >"$work/mission_secure.out" 2>"$work/mission_secure.log" || fail "the secured mission across hosts failed: $(tail -3 "$work/mission_secure.log")"
+endpoints() {  # endpoints [POGO ARGS...]: how many writers and readers pogo topic list finds from the radio host
+  on_host radio "$bin/pogo" "$@" topic list --domain "$domain" --duration 4 2>/dev/null |
+    awk '$3 ~ /^[0-9]+$/ && $4 ~ /^[0-9]+$/ { n += $3 + $4 } END { print n + 0 }'
+}
+with_identity=$(endpoints --secure "$work/security")
+without=$(endpoints)
+[ "$with_identity" -ge 20 ] || fail "with an identity the radio host finds only $with_identity endpoints of the secured graph"
+[ "$without" -eq 0 ] || fail "without an identity the radio host finds $without endpoints of the secured graph"
+echo "hosts: secured (DDS Security, peers discovery): the mission flew ($(latency_of "$work/mission_secure.out")); from the radio host $with_identity endpoints with an identity, $without without"

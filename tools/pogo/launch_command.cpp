@@ -117,9 +117,9 @@ Runner add_launch_command(CLI::App& app) {
       if (!file.host(args->host)) throw std::invalid_argument("--host: no host named '" + args->host + "' in " + file.file);
       // The discovery servers (fast-discovery-server) are not secured participants: a secured client would not
       // authenticate them, and the graph would never discover itself.
-      if (!dds::resolve_security_dir("").empty() && file.discovery && !file.discovery->servers.empty()) {
-        throw std::invalid_argument("--host with DDS Security ($POGO_SECURE): a graph discovering itself through Discovery "
-                                    "Servers cannot be secured yet; run it without --secure, or on one host");
+      if (!dds::resolve_security_dir("").empty() && file.discovery && !file.discovery->peers) {
+        throw std::invalid_argument("--host with DDS Security ($POGO_SECURE): " + file.file + " discovers through Discovery "
+                                    "Servers, which Fast DDS 2.9 cannot secure; give it discovery: {peers: true}");
       }
       profiles = write_host_profiles(file, args->host, domain);
       if (args->write_profile) {

@@ -31,14 +31,22 @@ std::string server_list(const LaunchFile& file, int domain, const std::string& e
 
 std::string client_profile(const LaunchFile& file, const Host& h, int domain, const char* name, const char* protocol,
                            const char* lease) {
+  // peers: true: simple discovery to every host's address (each participant slot on it: the transport's
+  // maxInitialPeersRange), announced as quickly as the shipped profile does.
+  const bool peers = file.discovery->peers;
+  std::string initial_peers;
+  for (const Host& other : file.hosts) initial_peers += udp_locator(other.address);
   return std::string("  <participant profile_name=\"") + name + "\">\n    <rtps>\n"
          "      <useBuiltinTransports>false</useBuiltinTransports>\n"
          "      <userTransports><transport_id>pogo_shm</transport_id><transport_id>pogo_udp_host</transport_id></userTransports>\n"
          "      <defaultUnicastLocatorList>" + udp_locator(h.address) + "</defaultUnicastLocatorList>\n"
-         "      <builtin>\n        <discovery_config>\n          <discoveryProtocol>" + protocol + "</discoveryProtocol>\n"
-         "          " + server_list(file, domain) + "\n" + lease +
-         "        </discovery_config>\n"
-         "        <metatrafficUnicastLocatorList>" + udp_locator(h.address) + "</metatrafficUnicastLocatorList>\n"
+         "      <builtin>\n        <discovery_config>\n          <discoveryProtocol>" + (peers ? "SIMPLE" : protocol) +
+         "</discoveryProtocol>\n          " +
+         (peers ? "<initialAnnouncements><count>40</count><period><sec>0</sec><nanosec>50000000</nanosec></period></initialAnnouncements>"
+                : server_list(file, domain)) +
+         "\n" + lease + "        </discovery_config>\n"
+         "        <metatrafficUnicastLocatorList>" + udp_locator(h.address) + "</metatrafficUnicastLocatorList>\n" +
+         (peers ? "        <initialPeersList>" + initial_peers + "</initialPeersList>\n" : "") +
          "      </builtin>\n    </rtps>\n  </participant>\n";
 }
 
@@ -68,7 +76,8 @@ std::string host_profiles_xml(const LaunchFile& file, const std::string& host, i
       "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\">\n<profiles>\n"
       "  <transport_descriptors>\n"
       "    <transport_descriptor><transport_id>pogo_udp_host</transport_id><type>UDPv4</type>"
-      "<interfaceWhiteList><address>" + h->address + "</address></interfaceWhiteList></transport_descriptor>\n"
+      "<maxInitialPeersRange>32</maxInitialPeersRange><interfaceWhiteList><address>" + h->address +
+      "</address></interfaceWhiteList></transport_descriptor>\n"
       "    <transport_descriptor><transport_id>pogo_shm</transport_id><type>SHM</type></transport_descriptor>\n"
       "  </transport_descriptors>\n";
   xml += client_profile(file, *h, domain, "pogo_participant", "CLIENT", "");

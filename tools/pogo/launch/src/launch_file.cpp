@@ -182,7 +182,14 @@ std::vector<Host> parse_hosts(Section& root) {
 
 Discovery parse_discovery(Section d, const LaunchFile& file) {
   Discovery out;
-  out.servers = d.nonempty_words("servers", "must be a non-empty list of host names");
+  if (d.has("peers")) {
+    if (!d.boolean("peers")) d.fail("peers", "only peers: true (or servers: [...] instead)");
+    if (d.has("servers") || d.has("port")) d.fail("peers", "peers: true takes no servers or port");
+    out.peers = true;
+    d.finish();
+    return out;
+  }
+  out.servers = d.nonempty_words("servers", "must be a non-empty list of host names (or peers: true)");
   if (out.servers.size() > 4) d.fail("servers", "at most 4 discovery servers");
   for (std::size_t i = 0; i < out.servers.size(); ++i) {
     if (!file.host(out.servers[i])) d.fail("servers", "no host named '" + out.servers[i] + "' in hosts:");

@@ -158,5 +158,39 @@ TEST(LaunchHosts, TheGeneratedProfileIsUnicastOnTheHostsAddressThroughEveryServe
   EXPECT_EQ(qos.wire_protocol().builtin.discovery_config.m_DiscoveryServers.size(), 1u);
 }
 
+TEST(LaunchHosts, PeersDiscoveryNeedsNoServerAndProbesEveryHost) {
+  std::string y = kHosts;
+  y.replace(y.find("  servers: [control, mocap]\n"), 28, "  peers: true\n");
+  const LaunchFile f = parse_launch_file(y, "lab.yaml", "/tmp");
+  ASSERT_TRUE(f.discovery);
+  EXPECT_TRUE(f.discovery->peers);
+  EXPECT_TRUE(discovery_server_processes(f, "control", 2, "/tmp/p.xml", "/tmp").empty());
+  const std::string control = host_profiles_xml(f, "control", 2, shipped_profiles());
+  EXPECT_EQ(control.find("multicast"), std::string::npos);
+  EXPECT_EQ(control.find("pogo_discovery_server"), std::string::npos);
+  test::TempDir dir;
+  const std::string path = dir.file("control.xml");
+  std::ofstream(path) << control;
+  using eprosima::fastdds::dds::DomainParticipantFactory;
+  using eprosima::fastrtps::types::ReturnCode_t;
+  auto* factory = DomainParticipantFactory::get_instance();
+  ASSERT_EQ(factory->load_XML_profiles_file(path), ReturnCode_t::RETCODE_OK);
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  ASSERT_EQ(factory->get_participant_qos_from_profile("pogo_participant", qos), ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(qos.wire_protocol().builtin.discovery_config.discoveryProtocol, eprosima::fastrtps::rtps::DiscoveryProtocol_t::SIMPLE);
+  std::vector<std::string> peers;
+  for (const auto& l : qos.wire_protocol().builtin.initialPeersList) peers.push_back(eprosima::fastrtps::rtps::IPLocator::toIPv4string(l));
+  EXPECT_EQ(peers, (std::vector<std::string>{"10.1.0.1", "10.1.0.2"}));
+  EXPECT_EQ(qos.wire_protocol().builtin.metatrafficMulticastLocatorList.size(), 0u);
+
+  const auto error_with = [&](const std::string& to) {
+    std::string e = kHosts;
+    e.replace(e.find("  servers: [control, mocap]\n"), 28, to);
+    return error_of(e);
+  };
+  EXPECT_NE(error_with("  peers: false\n").find("key 'discovery.peers': only peers: true"), std::string::npos);
+  EXPECT_NE(error_with("  peers: true\n  port: 1\n").find("key 'discovery.peers': peers: true takes no servers or port"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pogo::launch

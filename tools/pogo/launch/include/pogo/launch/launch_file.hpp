@@ -48,6 +48,11 @@
 //                                restart). Every participant is a client of all of them, so the graph keeps
 //                                discovering while any one is up.
 //     port: 11811                optional, 1..65535, default 11811: the servers' UDP port, + 128 N in domain N.
+//     peers: true                instead of servers and port: no discovery server; every participant sends its
+//                                announcements to every host's address (unicast initial peers, Fast DDS's simple
+//                                discovery), still nothing multicast. What a graph secured with DDS Security
+//                                uses (`pogo --secure DIR launch FILE --host NAME`): Fast DDS 2.9's discovery
+//                                servers are not secured participants (secure servers came in Fast DDS 2.10).
 //   processes:                   required, a non-empty list; started in file order, subject to
 //                                start_after. Each entry:
 //     - name: NAME               required, unique, [A-Za-z0-9_][A-Za-z0-9_.-]*, not "launch". The output
@@ -132,7 +137,10 @@ struct Host {
 };
 
 struct Discovery {
-  std::vector<std::string> servers;  ///< host names: the first a SERVER, the others BACKUPs
+  /// peers: true: no servers; every participant finds the others at every host's address (Fast DDS's simple discovery
+  /// over unicast initial peers). The one kind a secured graph can use: Fast DDS 2.9's Discovery Servers cannot be.
+  bool peers = false;
+  std::vector<std::string> servers;  ///< host names: the first a SERVER, the others BACKUPs (empty with peers)
   int port = 11811;                  ///< before the domain's offset
 };
 
