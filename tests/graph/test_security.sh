@@ -116,8 +116,8 @@ else
   fail "the secured recording does not replay bit for bit: $(cat "$work/replay.out")"
 fi
 
-# Recorded commands played back into the graph: pogo play (tool-play may republish states, never commands) and an
-# identity of a service that does not command (the estimator's).
+# Recorded commands played back into the graph: pogo play (tool-play may republish only under names outside pogo/*) and
+# an identity of a service that does not command (the estimator's).
 z0="$(truth_z)"
 for who in tool-play pogo-estimator; do
   set +e
@@ -130,6 +130,10 @@ for who in tool-play pogo-estimator; do
   echo "security: refused: pogo play of pogo/command as $who"
 done
 grounded "after playing the recorded commands"
+pogo --secure "$sec" play "$work/secure.mcap" --domain "$domain" --topics pogo/state --remap pogo/state=replay/state --rate 20 \
+  >"$work/play_renamed.out" 2>&1 || fail "pogo play under another name was refused: $(tail -3 "$work/play_renamed.out")"
+echo "security: pogo play of pogo/state as replay/state: $(grep -o "pogo play: [0-9]* messages" "$work/play_renamed.out")"
+grep -Eq "pogo play: [1-9][0-9]* messages" "$work/play_renamed.out" || fail "pogo play under another name played nothing: $(tail -3 "$work/play_renamed.out")"
 
 # 4. Tampered permissions: tool-topic's document given a publish rule after signing.
 cp -r "$sec" "$work/tampered"

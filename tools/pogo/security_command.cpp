@@ -43,6 +43,12 @@ int run_init(const SecurityArgs& a) {
                                         std::tuple{f.permissions_ca, permissions_ca_key, "PogoDrone Permissions CA"}}) {
     if (fs::exists(cert) && fs::exists(key)) {
       std::printf("kept %s (%s, until %s)\n", cert.c_str(), name, sec::certificate_end(cert).c_str());
+    } else if (fs::exists(cert) || fs::exists(key)) {
+      // A host's copy holds the certificates without the keys: a new CA there would be trusted by no other host.
+      throw std::invalid_argument(std::string(name) + ": " + (fs::exists(cert) ? cert : key).string() + " is there without its " +
+                                  (fs::exists(cert) ? "key " + key.string() : "certificate " + cert.string()) +
+                                  ": init issues identities with the CA keys (run it where they are kept), or remove " +
+                                  ca.string() + " to make new CAs that no host trusts yet");
     } else {
       sec::make_ca(key, cert, name, a.ca_days);
       std::printf("made %s (%s, until %s)\n", cert.c_str(), name, sec::certificate_end(cert).c_str());
@@ -51,8 +57,9 @@ int run_init(const SecurityArgs& a) {
   const fs::path governance_xml = dir / "governance.xml";
   write_text(governance_xml, sec::governance_xml());
   sec::sign_document(f.permissions_ca, permissions_ca_key, governance_xml, f.governance);
+  // A day to spare on each side: Fast DDS reads the documents' times in the host's time zone, and hosts' clocks differ.
   const long long now = static_cast<long long>(std::time(nullptr));
-  const sec::Validity validity{sec::document_time(now), sec::document_time(now + 86400LL * a.days)};
+  const sec::Validity validity{sec::document_time(now - 86400LL), sec::document_time(now + 86400LL * (a.days + 1))};
   for (const sec::Role& role : sec::graph_roles()) {
     const dds::SecurityFiles id = dds::security_files(dir, role.identity);
     fs::create_directories(id.certificate.parent_path());
@@ -62,7 +69,7 @@ int run_init(const SecurityArgs& a) {
     sec::sign_document(f.permissions_ca, permissions_ca_key, permissions_xml, id.permissions);
     std::printf("  %-20s %s\n", role.identity.c_str(), role.what.c_str());
   }
-  std::printf("%zu identities in %s, valid until %s UTC. Every host needs ca/*.pem, governance.p7s and the folders of the\n"
+  std::printf("%zu identities in %s, their permissions valid until %s UTC. Every host needs ca/*.pem, governance.p7s and the folders of the\n"
               "identities it runs; keep ca/*.key off the hosts (init again with them to renew).\n",
               sec::graph_roles().size(), (dir / "identities").c_str(), validity.not_after.c_str());
   return 0;
@@ -96,7 +103,9 @@ int run_check(const SecurityArgs& a) {
     }
     const std::string cert_problem = dds::certificate_problem(f.identity_ca, f.certificate);
     report("certificate", cert_problem, cert_problem.empty() ? ", until " + sec::certificate_end(f.certificate) : "");
-    report("permissions", dds::signature_problem(f.permissions_ca, f.permissions), "");
+    std::string permissions = dds::signature_problem(f.permissions_ca, f.permissions);
+    if (permissions.empty()) permissions = dds::permissions_problem(f.permissions, name, sec::document_time(std::time(nullptr)));
+    report("permissions", permissions, "");
   }
   if (problems > 0) {
     std::fprintf(stderr, "pogo security: %d problems in %s: a participant with such a file is refused\n", problems, dir.c_str());

@@ -91,7 +91,7 @@ Participant::~Participant() {
 std::string Participant::refusal_hint(const std::string& topic, const char* action) const {
   if (security_dir_.empty() || security_grants(security_dir_, identity_, topic, std::string(action) == "publish")) return "";
   return std::string(": DDS Security does not let identity '") + identity_ + "' " + action + " " + topic + " (its grants: " +
-         (std::filesystem::path(security_dir_) / "identities" / identity_ / "permissions.xml").string() + ")";
+         (security_files(security_dir_, identity_).permissions.parent_path() / "permissions.xml").string() + ")";
 }
 
 eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type) {

@@ -43,7 +43,7 @@ void require_readable(const fs::path& file, const std::string& what, const std::
   if (in) return;
   throw std::invalid_argument("DDS Security: identity '" + identity + "' of " + dir.string() + ": " + what + " " +
                               file.string() + (fs::exists(file) ? " cannot be read" : " does not exist") +
-                              " (pogo security init " + dir.string() + " makes the folder; `pogo security list` names its identities)");
+                              " (pogo security init " + dir.string() + " makes the folder; `pogo security check` verifies it)");
 }
 
 std::string uri(const fs::path& file) { return "file://" + fs::absolute(file).string(); }

@@ -8,6 +8,9 @@
 #include <openssl/x509.h>
 #include <openssl/x509_vfy.h>
 
+#include <ctime>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 #include "pogo/dds/security.hpp"
@@ -27,6 +30,8 @@ using Cert = std::unique_ptr<X509, Deleter<X509, X509_free>>;
 using Store = std::unique_ptr<X509_STORE, Deleter<X509_STORE, X509_STORE_free>>;
 using StoreCtx = std::unique_ptr<X509_STORE_CTX, Deleter<X509_STORE_CTX, X509_STORE_CTX_free>>;
 using Pkcs7 = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
+void free_stack(STACK_OF(X509) * s) { sk_X509_free(s); }  // the stack only: its certificates are owned elsewhere
+using CertStack = std::unique_ptr<STACK_OF(X509), Deleter<STACK_OF(X509), free_stack>>;
 
 Cert read_cert(const fs::path& file) {
   const Bio bio(BIO_new_file(file.c_str(), "r"));
@@ -34,25 +39,36 @@ Cert read_cert(const fs::path& file) {
 }
 
 /// A store that trusts only `ca`, or null when it cannot be read.
-Store store_of(const fs::path& ca) {
-  const Cert ca_cert = read_cert(ca);
+Store store_of(const Cert& ca_cert) {
   if (!ca_cert) return nullptr;
   Store store(X509_STORE_new());
   if (!store || X509_STORE_add_cert(store.get(), ca_cert.get()) != 1) return nullptr;
   return store;
 }
 
+/// The reason of the last error OpenSSL queued, the queue cleared.
 std::string openssl_reason() {
-  const unsigned long e = ERR_get_error();
+  const unsigned long e = ERR_peek_last_error();
   ERR_clear_error();
   const char* reason = e == 0 ? nullptr : ERR_reason_error_string(e);
   return reason == nullptr ? "unknown" : reason;
 }
 
+/// The text of the first <tag>...</tag> in `text`, or "".
+std::string element(const std::string& text, const std::string& tag) {
+  const auto at = text.find("<" + tag + ">");
+  if (at == std::string::npos) return "";
+  const auto from = at + tag.size() + 2;
+  const auto end = text.find("</" + tag + ">", from);
+  return end == std::string::npos ? "" : text.substr(from, end - from);
+}
+
 }  // namespace
 
 std::string certificate_problem(const fs::path& ca, const fs::path& cert) {
-  const Store store = store_of(ca);
+  ERR_clear_error();  // what an earlier failure (the middleware's own, in this thread) left
+  const Cert ca_cert = read_cert(ca);
+  const Store store = store_of(ca_cert);
   if (!store) return "the CA certificate " + ca.string() + " cannot be read";
   const Cert c = read_cert(cert);
   if (!c) return "not a PEM certificate";
@@ -63,7 +79,9 @@ std::string certificate_problem(const fs::path& ca, const fs::path& cert) {
 }
 
 std::string signature_problem(const fs::path& ca, const fs::path& signed_doc) {
-  const Store store = store_of(ca);
+  ERR_clear_error();
+  const Cert ca_cert = read_cert(ca);
+  const Store store = store_of(ca_cert);
   if (!store) return "the CA certificate " + ca.string() + " cannot be read";
   const Bio in(BIO_new_file(signed_doc.c_str(), "r"));
   if (!in) return "cannot be read";
@@ -74,12 +92,32 @@ std::string signature_problem(const fs::path& ca, const fs::path& signed_doc) {
     ERR_clear_error();
     return "not an S/MIME signed document";
   }
+  // The signer must be the CA itself, not any certificate the document carries that chains to it (NOINTERN: only the
+  // certificates given; NOVERIFY: the CA needs no chain of its own).
+  const CertStack signers(sk_X509_new_null());
+  if (!signers || sk_X509_push(signers.get(), ca_cert.get()) == 0) return "cannot be verified (out of memory)";
   const Bio out(BIO_new(BIO_s_mem()));
-  if (PKCS7_verify(p7.get(), nullptr, store.get(), content.get(), out.get(), PKCS7_TEXT) == 1) return "";
+  if (PKCS7_verify(p7.get(), signers.get(), store.get(), content.get(), out.get(), PKCS7_TEXT | PKCS7_NOINTERN | PKCS7_NOVERIFY) == 1) {
+    return "";
+  }
   const std::string reason = openssl_reason();
   if (reason == "digest failure" || reason == "signature failure") return "its signature does not match its content (edited after signing)";
-  if (reason == "certificate verify error") return "not signed by this folder's permissions CA";
+  if (reason == "signer certificate not found" || reason == "certificate verify error") return "not signed by this folder's permissions CA";
   return "its signature does not verify (" + reason + ")";
+}
+
+std::string permissions_problem(const fs::path& permissions, const std::string& identity, const std::string& now_utc) {
+  std::ifstream in(permissions);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  if (element(text, "subject_name") != security_subject(identity)) {
+    return "its grant is for '" + element(text, "subject_name") + "', not " + security_subject(identity);
+  }
+  const std::string from = element(text, "not_before"), to = element(text, "not_after");
+  // The documents' form sorts as text; pogo security init writes UTC with a day to spare on each side, as Fast DDS reads
+  // the times in the host's time zone.
+  if (from.empty() || to.empty()) return "it has no validity";
+  if (now_utc < from || now_utc > to) return "valid from " + from + " to " + to + " (UTC), not now (" + now_utc + ")";
+  return "";
 }
 
 std::string security_problem(const fs::path& dir, const std::string& identity) {
@@ -87,6 +125,12 @@ std::string security_problem(const fs::path& dir, const std::string& identity) {
   if (auto p = certificate_problem(f.identity_ca, f.certificate); !p.empty()) return "the certificate " + f.certificate.string() + ": " + p;
   if (auto p = signature_problem(f.permissions_ca, f.governance); !p.empty()) return "the governance " + f.governance.string() + ": " + p;
   if (auto p = signature_problem(f.permissions_ca, f.permissions); !p.empty()) return "the permissions " + f.permissions.string() + ": " + p;
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char now_text[32];
+  std::strftime(now_text, sizeof now_text, "%Y-%m-%dT%H:%M:%S", &utc);
+  if (auto p = permissions_problem(f.permissions, identity, now_text); !p.empty()) return "the permissions " + f.permissions.string() + ": " + p;
   return "";
 }
 

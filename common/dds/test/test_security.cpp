@@ -70,6 +70,18 @@ TEST_F(SecurityFolder, GrantsAreReadRuleByRule) {
   EXPECT_FALSE(security_grants(dir_, "tool-nobody", "pogo/state", false)) << "no document: nothing granted";
 }
 
+TEST_F(SecurityFolder, PermissionsAreForTheIdentityAndNow) {
+  const auto file = dir_ / "permissions.p7s";
+  write(file, "<grant><subject_name>CN=tool-goal,O=PogoDrone</subject_name><validity><not_before>2026-01-01T00:00:00"
+              "</not_before><not_after>2027-01-01T00:00:00</not_after></validity></grant>");
+  EXPECT_EQ(permissions_problem(file, "tool-goal", "2026-06-01T12:00:00"), "");
+  EXPECT_EQ(permissions_problem(file, "tool-topic", "2026-06-01T12:00:00"),
+            "its grant is for 'CN=tool-goal,O=PogoDrone', not CN=tool-topic,O=PogoDrone");
+  EXPECT_EQ(permissions_problem(file, "tool-goal", "2027-01-01T00:00:01"),
+            "valid from 2026-01-01T00:00:00 to 2027-01-01T00:00:00 (UTC), not now (2027-01-01T00:00:01)");
+  EXPECT_NE(permissions_problem(file, "tool-goal", "2025-12-31T23:59:59"), "");
+}
+
 TEST(Security, IdentityNames) {
   EXPECT_TRUE(valid_identity_name("pogo-controller"));
   EXPECT_TRUE(valid_identity_name("tool-goal2"));

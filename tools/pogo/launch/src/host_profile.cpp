@@ -35,7 +35,7 @@ std::string client_profile(const LaunchFile& file, const Host& h, int domain, co
   // maxInitialPeersRange), announced as quickly as the shipped profile does.
   const bool peers = file.discovery->peers;
   std::string initial_peers;
-  for (const Host& other : file.hosts) initial_peers += udp_locator(other.address);
+  for (const Host& other : file.hosts) initial_peers += peers ? udp_locator(other.address) : "";
   return std::string("  <participant profile_name=\"") + name + "\">\n    <rtps>\n"
          "      <useBuiltinTransports>false</useBuiltinTransports>\n"
          "      <userTransports><transport_id>pogo_shm</transport_id><transport_id>pogo_udp_host</transport_id></userTransports>\n"

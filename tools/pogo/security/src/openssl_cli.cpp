@@ -1,5 +1,7 @@
 #include "pogo/security/openssl_cli.hpp"
 
+#include "pogo/dds/security.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -7,6 +9,8 @@
 
 #include <array>
 #include <cerrno>
+#include <cstdio>
+#include <random>
 #include <stdexcept>
 
 extern char** environ;
@@ -44,15 +48,16 @@ CommandResult run_command(const std::vector<std::string>& argv) {
   }
   close(pipe_fds[0]);
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  pid_t waited = -1;
+  while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.exit_code = waited == pid && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
 
 std::string run_checked(const std::vector<std::string>& argv, const std::string& what) {
   const CommandResult r = run_command(argv);
-  if (r.exit_code != 0) throw std::runtime_error(what + " failed (" + argv[0] + " " + argv[1] + "): " + r.output);
+  if (r.exit_code != 0) throw std::runtime_error(what + " failed (" + argv.front() + (argv.size() > 1 ? " " + argv[1] : "") + "): " + r.output);
   return r.output;
 }
 
@@ -60,7 +65,20 @@ namespace {
 
 const std::vector<std::string> kNewKey{"-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes"};
 
-std::string subject(const std::string& common_name) { return "/O=PogoDrone/CN=" + common_name; }
+/// The subject dds::security_subject names (CN=NAME,O=PogoDrone), in openssl's -subj form.
+std::string subject(const std::string& common_name) { return std::string("/O=") + dds::kSecurityOrganisation + "/CN=" + common_name; }
+
+/// 128 random bits as hex: certificates issued again (renewed) never repeat a serial.
+std::string random_serial() {
+  std::random_device device;
+  std::string hex = "0x";
+  char byte[3];
+  for (int i = 0; i < 16; ++i) {
+    std::snprintf(byte, sizeof byte, "%02x", static_cast<unsigned>(device() & 0xFFu));
+    hex += byte;
+  }
+  return hex;
+}
 
 void private_file(const fs::path& file) {
   fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
@@ -88,9 +106,8 @@ void issue_certificate(const fs::path& ca_cert, const fs::path& ca_key, const st
                   std::vector<std::string>{"-keyout", key.string(), "-out", request.string(), "-subj", subject(common_name)},
               "the key of " + common_name);
   private_file(key);
-  // A random serial: certificates issued again (renewed) never repeat one.
   run_checked({"openssl", "x509", "-req", "-in", request.string(), "-CA", ca_cert.string(), "-CAkey", ca_key.string(),
-               "-set_serial", "0x" + run_checked({"openssl", "rand", "-hex", "16"}, "a serial").substr(0, 32), "-days",
+               "-set_serial", random_serial(), "-days",
                std::to_string(days), "-sha256", "-out", cert.string()},
               "the certificate of " + common_name);
   fs::remove(request);
@@ -104,8 +121,10 @@ void sign_document(const fs::path& ca_cert, const fs::path& ca_key, const fs::pa
 
 std::string certificate_end(const fs::path& cert) {
   const std::string out = run_checked({"openssl", "x509", "-noout", "-enddate", "-in", cert.string()}, "reading " + cert.string());
-  const auto eq = out.find('=');
-  return eq == std::string::npos ? out : out.substr(eq + 1, out.find('\n') - eq - 1);
+  const auto at = out.find("notAfter=");
+  if (at == std::string::npos) throw std::runtime_error("reading " + cert.string() + ": no notAfter in: " + out);
+  const auto from = at + 9;
+  return out.substr(from, out.find('\n', from) - from);
 }
 
 }  // namespace pogo::security

@@ -57,10 +57,10 @@ std::vector<Role> make_roles() {
       tool("tool-bench", "the latency benchmark: its own pair's topic and hover goals",
            {"pogo/bench/*", name(dds::kGoalRequestTopic)}),
   };
-  // Republishes a recording for viewers, never into what flies a vehicle or what only one service may write.
-  Role play = tool("tool-play", "pogo play: republishes recordings, but nothing a vehicle acts on", {"*"});
-  play.deny_publish = {name(dds::kCommandTopic),      name(dds::kPoseTopic),           name(dds::kGoalTopic),
-                       name(dds::kGoalRequestTopic),  name(dds::kParamRequestTopic),   name(dds::kEmulatorControlTopic)};
+  // Republishes a recording for viewers under other names (--remap pogo/state=replay/state): a played sample can never
+  // be taken for the live graph's (a state, a telemetry reading, a clock echo or a reply each steer a service).
+  Role play = tool("tool-play", "pogo play: republishes recordings, under names outside pogo/* only", {"*"});
+  play.deny_publish = {"pogo/*"};
   roles.push_back(std::move(play));
   return roles;
 }

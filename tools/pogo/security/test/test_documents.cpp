@@ -2,6 +2,9 @@
 // control reads (its first matching rule decides, so a deny must come before the allow).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "pogo/dds/security.hpp"
@@ -11,16 +14,20 @@
 namespace pogo::security {
 namespace {
 
+/// Whether `identity`'s permissions, as init writes them, let it publish `topic`: read back rule by rule by the same
+/// reader a refused participant uses (dds::security_grants).
 bool publishes(const std::string& identity, const std::string& topic) {
   const Role* r = find_role(identity);
   if (r == nullptr) return false;
-  for (const auto& d : r->deny_publish) {
-    if (d == topic) return false;
-  }
-  for (const auto& p : r->publish) {
-    if (p == topic || p == "*" || (p.back() == '*' && topic.rfind(p.substr(0, p.size() - 1), 0) == 0)) return true;
-  }
-  return false;
+  char pattern[] = "/tmp/pogo-roles-XXXXXX";
+  if (mkdtemp(pattern) == nullptr) return false;
+  const std::filesystem::path dir = pattern;
+  const auto file = dds::security_files(dir, identity).permissions;
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream(file) << permissions_xml(*r, dds::security_subject(identity), {"2026-01-01T00:00:00", "2027-01-01T00:00:00"});
+  const bool granted = dds::security_grants(dir, identity, topic, true);
+  std::filesystem::remove_all(dir);
+  return granted;
 }
 
 TEST(Roles, OnlyTheOwnersWriteWhatFliesAVehicle) {
@@ -37,7 +44,9 @@ TEST(Roles, OnlyTheOwnersWriteWhatFliesAVehicle) {
   EXPECT_EQ(request_writers, (std::set<std::string>{"tool-goal", "tool-mission", "tool-experiment", "tool-bench"}));
   EXPECT_FALSE(publishes("tool-topic", "pogo/goal/request"));
   EXPECT_FALSE(publishes("pogo-recorder", "pogo/command"));
-  EXPECT_TRUE(publishes("tool-play", "pogo/state"));
+  EXPECT_FALSE(publishes("tool-play", "pogo/state")) << "a played state could be taken for the live one";
+  EXPECT_TRUE(publishes("tool-play", "replay/pogo/state"));
+  EXPECT_TRUE(publishes("tool-bench", "pogo/bench/one_hop"));
 }
 
 TEST(Roles, NamesAreUniqueAndValid) {
@@ -69,8 +78,8 @@ TEST(Documents, PermissionsPutTheDenyFirstAndDenyByDefault) {
   ASSERT_NE(deny, std::string::npos);
   ASSERT_NE(allow, std::string::npos);
   EXPECT_LT(deny, allow);
-  EXPECT_NE(xml.find("<topic>pogo/command</topic>", deny), std::string::npos);
-  EXPECT_LT(xml.find("<topic>pogo/command</topic>", deny), allow);
+  EXPECT_NE(xml.find("<topic>pogo/*</topic>", deny), std::string::npos);
+  EXPECT_LT(xml.find("<topic>pogo/*</topic>", deny), allow);
   EXPECT_NE(xml.find("<default>DENY</default>"), std::string::npos);
 }
 

@@ -51,8 +51,12 @@ std::string certificate_problem(const std::filesystem::path& ca, const std::file
 /// Why `signed_doc` (S/MIME) does not verify against `ca` (edited after signing, another CA's), or "" when it does.
 std::string signature_problem(const std::filesystem::path& ca, const std::filesystem::path& signed_doc);
 
+/// Why the permissions document (its text) is not the one for `identity` at `now_utc` ("YYYY-MM-DDTHH:MM:SS"): its grant
+/// names another subject, or the instant is outside its validity; "" when it is.
+std::string permissions_problem(const std::filesystem::path& permissions, const std::string& identity, const std::string& now_utc);
+
 /// The first reason the builtin plugins will refuse `identity` of `dir`, naming the file ("" when none is found): its
-/// certificate, the governance, its permissions, checked as the plugins check them.
+/// certificate, the governance, its permissions (signature, subject, validity now), checked as the plugins check them.
 std::string security_problem(const std::filesystem::path& dir, const std::string& identity);
 
 /// Whether the permissions `identity` holds in `dir` grant publishing (or subscribing to) `topic`, read from its signed

@@ -50,7 +50,8 @@
 //     port: 11811                optional, 1..65535, default 11811: the servers' UDP port, + 128 N in domain N.
 //     peers: true                instead of servers and port: no discovery server; every participant sends its
 //                                announcements to every host's address (unicast initial peers, Fast DDS's simple
-//                                discovery), still nothing multicast. What a graph secured with DDS Security
+//                                discovery; up to 32 participants per host, tools included: the transport's
+//                                maxInitialPeersRange), still nothing multicast. What a graph secured with DDS Security
 //                                uses (`pogo --secure DIR launch FILE --host NAME`): Fast DDS 2.9's discovery
 //                                servers are not secured participants (secure servers came in Fast DDS 2.10).
 //   processes:                   required, a non-empty list; started in file order, subject to

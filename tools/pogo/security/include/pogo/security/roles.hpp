@@ -11,7 +11,7 @@ namespace pogo::security {
 
 struct Role {
   std::string identity;                  ///< the certificate's CN, the participant's --identity
-  std::string what;                      ///< one line for `pogo security list`
+  std::string what;                      ///< one line, for what `pogo security init` prints
   std::vector<std::string> publish;      ///< topic names or fnmatch patterns it may write
   std::vector<std::string> subscribe;    ///< ... and read
   std::vector<std::string> deny_publish; ///< checked first: names it may never write, whatever `publish` allows
