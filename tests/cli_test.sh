@@ -31,6 +31,8 @@ expect_error() {
   grep -q '^pogo: error: ' <<<"$err" || fail "'$*' error should start with 'pogo: error:': $err"
 }
 expect_error 2 sim --model 4d
+expect_error 2 topic echo pogo/status --vehicle 1   # status is keyed by service, not vehicle
+expect_error 2 topic hz pogo/state --vehicle 1
 expect_error 2 sim --param pogo.no_such_key=1
 expect_error 2 sim --param pogo.spring_k_npm=-5
 expect_error 2 sim --model 3d --contact notebook

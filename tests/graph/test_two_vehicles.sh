@@ -36,4 +36,9 @@ for v in 1 2; do
     || fail "vehicle $v: mission figures out of bounds: $summary"
 done
 grep -q "flying vehicles \[1, 2\]" "$work/pogo-controller.log" || fail "the controller does not fly vehicles 1 and 2"
+"$bin/pogo" topic echo pogo/state --domain "$domain" --vehicle 2 -n 20 --duration 10 >"$work/state2.json" 2>&1 || true
+python3 -c "import json
+rows=[json.loads(l) for l in open('$work/state2.json') if l.startswith('{')]
+assert len(rows) == 20 and {r['vehicle_id'] for r in rows} == {2}, rows[:2]
+print('pogo topic echo pogo/state --vehicle 2: 20 samples, all of vehicle 2')" || fail "echo --vehicle 2: $(head -c 300 "$work/state2.json")"
 echo "two vehicles flew their missions at the same time"

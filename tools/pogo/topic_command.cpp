@@ -20,8 +20,9 @@
 namespace pogo::cli {
 namespace {
 
+/// Echoes samples as JSON lines; with `vehicle` (>= 0) only that vehicle's (a per-vehicle topic's vehicle_id).
 template <class PubSub>
-int echo(dds::Participant& p, const dds::Topic<PubSub>& t, int count, double duration_s) {
+int echo(dds::Participant& p, const dds::Topic<PubSub>& t, int count, double duration_s, int vehicle) {
   dds::Reader reader(p, t);
   dds::Trigger trigger;
   trigger.attach(reader.data_condition());
@@ -30,7 +31,9 @@ int echo(dds::Participant& p, const dds::Topic<PubSub>& t, int count, double dur
   while ((count <= 0 || seen < count) && (duration_s <= 0 || std::chrono::steady_clock::now() < end)) {
     if (trigger.wait(0.1) == dds::Trigger::Wake::kShutdown) break;
     for (const auto& s : reader.take_all()) {
-      std::cout << msg::to_json(s).dump() << "\n" << std::flush;
+      const auto j = msg::to_json(s);
+      if (vehicle >= 0 && j.value("vehicle_id", -1) != vehicle) continue;
+      std::cout << j.dump() << "\n" << std::flush;
       if (count > 0 && ++seen >= count) break;
     }
   }
@@ -45,12 +48,17 @@ std::optional<std::uint16_t> vehicle_of(const std::vector<std::uint8_t>& cdr) {
   return static_cast<std::uint16_t>(little ? cdr[4] | (cdr[5] << 8) : (cdr[4] << 8) | cdr[5]);
 }
 
+/// Whether the topic's type starts with `@key unsigned short vehicle_id` (every per-vehicle topic).
+bool keyed_by_vehicle(const dds::TopicInfo& t) {
+  const auto* schema = schemas::find(t.type);
+  return schema != nullptr && schema->idl_text.find("@key unsigned short vehicle_id") != std::string_view::npos;
+}
+
 int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
   // The recorder's deep-history profile of the class: keep-last 1 would keep one sample of all vehicles
   // between two wakes, and a topic carrying two vehicles at 60 Hz showed 60 Hz.
   dds::RawReader reader(p, std::string(t.name), std::string(t.type), true, "record_" + std::string(t.profile));
-  const auto* schema = schemas::find(t.type);
-  const bool per_vehicle = schema != nullptr && schema->idl_text.find("@key unsigned short vehicle_id") != std::string_view::npos;
+  const bool per_vehicle = keyed_by_vehicle(t);
   dds::Trigger trigger;
   trigger.attach(reader.data_condition());
   const auto start = std::chrono::steady_clock::now();
@@ -135,6 +143,7 @@ struct TopicArgs {
   std::string verb;
   std::string topic;
   int count = 0;
+  int vehicle = -1;
   double duration_s = 0.0;
   int domain = dds::kDomainFromEnvironment;
   bool table = false;
@@ -148,6 +157,7 @@ Runner add_topic_command(CLI::App& app) {
   sub->add_option("verb", a->verb, "list, echo or hz")->required()->check(CLI::IsMember({"list", "echo", "hz"}));
   sub->add_option("topic", a->topic, "topic name (echo, hz)");
   sub->add_option("-n,--count", a->count, "echo: stop after N samples");
+  sub->add_option("--vehicle", a->vehicle, "echo: only this vehicle's samples (a per-vehicle topic)")->check(CLI::Range(0, 65535));
   sub->add_option("--duration", a->duration_s, "stop after S seconds (list: listen for S seconds, default 2)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--table", a->table, "list: the project's topic table, without joining the domain");
   sub->add_option("--domain", a->domain, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
@@ -164,11 +174,16 @@ Runner add_topic_command(CLI::App& app) {
     }
     if (a->topic.empty()) throw std::invalid_argument("topic " + a->verb + " needs a topic name");
     const dds::TopicInfo& t = dds::find_topic(a->topic);
+    if (a->vehicle >= 0 && a->verb != "echo") throw std::invalid_argument("--vehicle is for topic echo");
+    if (a->vehicle >= 0 && !keyed_by_vehicle(t)) {
+      throw std::invalid_argument("--vehicle: " + std::string(t.name) + " is not per vehicle (its type " + std::string(t.type) +
+                                  " has no vehicle_id key)");
+    }
     dds::Shutdown::install();
     dds::DdsConfig cfg = dds::tool_config("tool-topic", a->domain);
     dds::Participant p(cfg);
     if (a->verb == "hz") return hz(p, t, a->duration_s);
-    return dds::visit_topic(t.name, [&](const auto& typed) { return echo(p, typed, a->count, a->duration_s); });
+    return dds::visit_topic(t.name, [&](const auto& typed) { return echo(p, typed, a->count, a->duration_s, a->vehicle); });
   };
 }
 
