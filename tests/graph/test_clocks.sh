@@ -34,7 +34,9 @@ start_controller() {
     echo "$1" >"$work/faketime"
     how=(FAKETIME_TIMESTAMP_FILE="$work/faketime" FAKETIME_CACHE_DURATION=1)
   fi
-  env LD_PRELOAD="$faketime_lib" "${how[@]}" FAKETIME_DONT_FAKE_MONOTONIC=1 \
+  # A host of its own (POGO_CLOCK_HOST): its clock is measured by exchange, as another PC's would be; on one kernel
+  # the offset would be taken as a step of the shared host clock, exact, which is no reason to refuse.
+  env LD_PRELOAD="$faketime_lib" "${how[@]}" FAKETIME_DONT_FAKE_MONOTONIC=1 POGO_CLOCK_HOST=faked-controller-host \
     "$bin/pogo-controller" "${common[@]}" --config "$deploy/controller.yaml" >>"$work/pogo-controller.log" 2>&1 &
   pids+=($!)
   pid_pogo_controller=$!
@@ -73,7 +75,7 @@ py "import json
 rows=[json.loads(l) for l in open('$work/offsets.json') if l.startswith('{')]
 seen={(r['service'], r['peer']): r for r in rows}
 r=seen[('pogo-radio-bridge','pogo-controller')]
-assert 290e6 < r['offset_ns'] < 310e6 and r['same_host'], r
+assert 290e6 < r['offset_ns'] < 310e6 and not r['same_host'], r
 r=seen[('pogo-controller','pogo-mocap-bridge')]
 assert -310e6 < r['offset_ns'] < -290e6, r
 s=seen[('pogo-estimator','pogo-mocap-bridge')]
@@ -88,6 +90,8 @@ set -e
 [ "$code" -eq 1 ] || fail "pogo clock exited $code with the controller 300 ms ahead: $(cat "$work/clock.out" "$work/clock.err")"
 grep -Eq "^pogo-estimator +pogo-controller +\+(29[0-9]|30[0-9])\.[0-9]{3} .*BEYOND THE BOUND" "$work/clock.out" \
   || fail "pogo clock does not show the controller's clock beyond the bound: $(cat "$work/clock.out")"
+grep -E "^(service|pogo-controller +pogo-estimator|pogo-estimator +pogo-(controller|mocap-bridge)|pogo-radio-bridge +pogo-controller) " \
+  "$work/clock.out" | sed 's/^/clock: | /'
 
 # 2. 8 ms ahead: within the bound, the mission flies; the offset is measured.
 stop_controller

@@ -45,10 +45,11 @@ int run_clock(const ClockArgs& a) {
   std::printf("%-20s %-20s %12s %12s  %s\n", "service", "its measure of", "offset ms", "+- ms", "");
   for (const auto& [key, o] : latest) {
     const double offset_ms = 1e-6 * static_cast<double>(o.offset_ns);
-    const bool out = std::abs(offset_ms) > 1e3 * a.max_offset_s;
+    // Processes on one host differ only by a step of its clock between their starts, exactly known: not a sync problem.
+    const bool out = !o.same_host && std::abs(offset_ms) > 1e3 * a.max_offset_s;
     beyond += out ? 1 : 0;
     std::printf("%-20s %-20s %+12.3f %12.3f  %s%s\n", key.first.c_str(), key.second.c_str(), offset_ms,
-                0.5e-6 * static_cast<double>(o.round_trip_ns), o.same_host ? "same host" : "measured by exchange",
+                0.5e-6 * static_cast<double>(o.round_trip_ns), o.same_host ? "same host (exact)" : "measured by exchange",
                 out ? "  BEYOND THE BOUND" : "");
   }
   if (beyond > 0) {

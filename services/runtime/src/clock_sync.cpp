@@ -172,7 +172,14 @@ void ClockSync::report(const graph::ClockOffset& o, std::int64_t now_ns, StatusR
   const bool newly = beyond_.insert(o.peer).second;
   if (!newly && !it->second.allow(now_ns)) return;
   if (newly) it->second.allow(now_ns);
-  char what[200];
+  char what[240];
+  if (o.same_host) {
+    // Exact, and compensated wherever stamps are compared: the host's clock stepped between the two processes' starts.
+    std::snprintf(what, sizeof(what), "clock of %s is %+.1f ms from this one on this host (its clock stepped between their starts; "
+                  "compared through the offset exactly)", o.peer.c_str(), ms(o.offset_ns));
+    log_->info("{}", what);
+    return;
+  }
   std::snprintf(what, sizeof(what), "clock of %s is %+.1f ms from this one (bound %.1f ms, round trip %.3f ms): synchronise the hosts",
                 o.peer.c_str(), ms(o.offset_ns), ms(warn_offset_ns_), ms(o.round_trip_ns));
   log_->warn("{}", what);

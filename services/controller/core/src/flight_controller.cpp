@@ -135,6 +135,9 @@ std::string FlightController::clock_refusal() const {
   if (!state_clock_) {
     return std::string(kNoClockOffsetYet) + " to " + std::string(kStateSource) + " (pogo/clock/offset: is it running?)";
   }
+  // On one kernel the offset is exact (a host clock step between the two processes' starts) and every age is taken
+  // through it: nothing to synchronise. A chrony step at boot while the services start must not ground the graph.
+  if (state_clock_->same_host) return {};
   const double offset_ms = 1e-6 * static_cast<double>(state_clock_->offset_ns);
   const double bound_ms = 1e3 * p_.clock.max_offset_s;
   if (std::abs(offset_ms) > bound_ms) {

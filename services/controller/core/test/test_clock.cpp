@@ -61,6 +61,17 @@ TEST(Clock, AnOffsetBeyondTheBoundRefusesTakeOffNamingItAndTheBound) {
   EXPECT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kEmergencyStop, kT0 + 3 * kMs)));
 }
 
+TEST(Clock, AnOffsetOnTheSameHostIsNoReasonToRefuse) {
+  // One kernel, the host's clock stepped between the estimator's start and the controller's (chrony at boot): the
+  // offset is exact and ages are taken through it.
+  FlightController fc(with_clock_rule(), kVehicle);
+  auto o = estimator_clock(-300 * kMs);
+  o.same_host = true;
+  o.round_trip_ns = 0;
+  fc.on_clock(o);
+  EXPECT_TRUE(arrives(fc, goal_at(kAt, GoalMode::kHover, kT0)));
+}
+
 TEST(Clock, StatesAreAgedOnArrivalThroughTheOffset) {
   // The estimator 300 ms ahead (the bound raised so that it may fly): its fresh states carry stamps 300 ms ahead.
   FlightController fc(with_clock_rule(0.5), kVehicle);
