@@ -14,7 +14,7 @@ target_include_directories(pogo_dds_shm PUBLIC include)
 add_executable(pogo_dds_key_tests test/test_raw_key.cpp test/test_deadline_monitor.cpp test/test_shm_segments.cpp
                test/test_leading_string_filter.cpp test/test_security.cpp)
 target_link_libraries(pogo_dds_key_tests PRIVATE pogo_dds pogo_dds_shm pogo_msgs_examples GTest::gtest_main)
-target_compile_definitions(pogo_dds_key_tests PRIVATE POGO_IDL_DIR="${CMAKE_SOURCE_DIR}/idl")
+target_compile_definitions(pogo_dds_key_tests PRIVATE POGO_IDL_DIR="${CMAKE_SOURCE_DIR}/idl" POGO_DEPLOY_DIR="${CMAKE_SOURCE_DIR}/deploy")
 gtest_discover_tests(pogo_dds_key_tests DISCOVERY_TIMEOUT 60)
 
 # test_raw_writer.cpp before test_dds.cpp: the latter's last test requests the process-wide shutdown.

@@ -43,7 +43,7 @@ int resolve_domain(int requested) {
   return std::stoi(text);
 }
 
-Participant::Participant(const DdsConfig& config) {
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const DdsConfig& config, const std::string& security_dir) {
   const std::string file = config.profiles_file.empty() ? default_profiles_file() : config.profiles_file;
   if (!std::filesystem::exists(file)) throw std::runtime_error("DDS profiles file " + file + " does not exist");
   auto* factory = DomainParticipantFactory::get_instance();
@@ -54,17 +54,26 @@ Participant::Participant(const DdsConfig& config) {
   if (factory->get_participant_qos_from_profile(config.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("DDS profiles file " + file + " has no participant profile '" + config.participant_profile + "'");
   }
-  const auto domain = static_cast<eprosima::fastdds::dds::DomainId_t>(resolve_domain(config.domain_id));
+  if (security_dir.empty()) return qos;
+  if (config.identity.empty()) throw std::invalid_argument("DDS Security (" + security_dir + ") needs an identity for this participant");
+  for (auto& [name, value] : security_properties(security_dir, config.identity)) qos.properties().properties().emplace_back(name, value);
+  return qos;
+}
+
+Participant::Participant(const DdsConfig& config) {
   security_dir_ = resolve_security_dir(config.security_dir);
+  // Loads the profiles file: the factory knows the profile by name from here on.
+  const eprosima::fastdds::dds::DomainParticipantQos qos = participant_qos(config, security_dir_);
+  auto* factory = DomainParticipantFactory::get_instance();
+  const auto domain = static_cast<eprosima::fastdds::dds::DomainId_t>(resolve_domain(config.domain_id));
   if (security_dir_.empty()) {
     participant_ = factory->create_participant_with_profile(domain, config.participant_profile, config.discovery_listener,
                                                             eprosima::fastdds::dds::StatusMask::none());
     if (participant_ == nullptr) throw std::runtime_error("cannot create the DDS participant from profile " + config.participant_profile);
   } else {
-    // The profile's QoS (its transports: loopback only) with the security plugins' properties added.
-    if (config.identity.empty()) throw std::invalid_argument("DDS Security (" + security_dir_ + ") needs an identity for this participant");
+    // The profile's own QoS (its transports and locators: loopback only) with the security plugins' properties added:
+    // participant_qos() never starts from a default-constructed QoS. Properties cannot be added after creation.
     identity_ = config.identity;
-    for (auto& [name, value] : security_properties(security_dir_, identity_)) qos.properties().properties().emplace_back(name, value);
     participant_ = factory->create_participant(domain, qos, config.discovery_listener, eprosima::fastdds::dds::StatusMask::none());
     if (participant_ == nullptr) {
       const std::string why = security_problem(security_dir_, identity_);

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace pogo::dds {
@@ -89,7 +90,27 @@ std::vector<std::string> elements(const std::string& text, const std::string& ta
   return out;
 }
 
+/// The text of the first <tag>...</tag> in `text`, or "".
+std::string first(const std::string& text, const std::string& tag) {
+  const auto all = elements(text, tag);
+  return all.empty() ? std::string() : all.front();
+}
+
 }  // namespace
+
+std::string permissions_problem(const fs::path& permissions, const std::string& identity, const std::string& now_utc) {
+  std::ifstream in(permissions);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  if (first(text, "subject_name") != security_subject(identity)) {
+    return "its grant is for '" + first(text, "subject_name") + "', not " + security_subject(identity);
+  }
+  const std::string from = first(text, "not_before"), to = first(text, "not_after");
+  // The documents' form sorts as text; pogo security init writes UTC with a day to spare on each side, as Fast DDS reads
+  // the times in the host's time zone.
+  if (from.empty() || to.empty()) return "it has no validity";
+  if (now_utc < from || now_utc > to) return "valid from " + from + " to " + to + " (UTC), not now (" + now_utc + ")";
+  return "";
+}
 
 bool security_grants(const fs::path& dir, const std::string& identity, const std::string& topic, bool publish) {
   std::ifstream in(security_files(dir, identity).permissions);

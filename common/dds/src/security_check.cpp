@@ -9,8 +9,6 @@
 #include <openssl/x509_vfy.h>
 
 #include <ctime>
-#include <fstream>
-#include <iterator>
 #include <memory>
 
 #include "pogo/dds/security.hpp"
@@ -54,15 +52,6 @@ std::string openssl_reason() {
   return reason == nullptr ? "unknown" : reason;
 }
 
-/// The text of the first <tag>...</tag> in `text`, or "".
-std::string element(const std::string& text, const std::string& tag) {
-  const auto at = text.find("<" + tag + ">");
-  if (at == std::string::npos) return "";
-  const auto from = at + tag.size() + 2;
-  const auto end = text.find("</" + tag + ">", from);
-  return end == std::string::npos ? "" : text.substr(from, end - from);
-}
-
 }  // namespace
 
 std::string certificate_problem(const fs::path& ca, const fs::path& cert) {
@@ -104,20 +93,6 @@ std::string signature_problem(const fs::path& ca, const fs::path& signed_doc) {
   if (reason == "digest failure" || reason == "signature failure") return "its signature does not match its content (edited after signing)";
   if (reason == "signer certificate not found" || reason == "certificate verify error") return "not signed by this folder's permissions CA";
   return "its signature does not verify (" + reason + ")";
-}
-
-std::string permissions_problem(const fs::path& permissions, const std::string& identity, const std::string& now_utc) {
-  std::ifstream in(permissions);
-  const std::string text{std::istreambuf_iterator<char>(in), {}};
-  if (element(text, "subject_name") != security_subject(identity)) {
-    return "its grant is for '" + element(text, "subject_name") + "', not " + security_subject(identity);
-  }
-  const std::string from = element(text, "not_before"), to = element(text, "not_after");
-  // The documents' form sorts as text; pogo security init writes UTC with a day to spare on each side, as Fast DDS reads
-  // the times in the host's time zone.
-  if (from.empty() || to.empty()) return "it has no validity";
-  if (now_utc < from || now_utc > to) return "valid from " + from + " to " + to + " (UTC), not now (" + now_utc + ")";
-  return "";
 }
 
 std::string security_problem(const fs::path& dir, const std::string& identity) {

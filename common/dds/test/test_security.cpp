@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fastdds/rtps/common/Locator.h>
+
+#include "pogo/dds/participant.hpp"
 #include "pogo/dds/security.hpp"
 
 namespace pogo::dds {
@@ -54,6 +57,28 @@ TEST_F(SecurityFolder, PropertiesTurnOnTheThreeBuiltinPlugins) {
   EXPECT_EQ(value("dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
   EXPECT_EQ(value("dds.sec.auth.builtin.PKI-DH.identity_certificate"), "file://" + f.certificate.string());
   EXPECT_EQ(value("dds.sec.access.builtin.Access-Permissions.permissions"), "file://" + f.permissions.string());
+}
+
+TEST_F(SecurityFolder, ASecuredParticipantKeepsTheLoopbackOnlyProfile) {
+  const SecurityFiles f = security_files(dir_, "tool-topic");
+  for (const auto& file : {f.identity_ca, f.permissions_ca, f.governance, f.certificate, f.private_key, f.permissions}) write(file, "x");
+  DdsConfig config = tool_config("tool-topic");
+  config.profiles_file = POGO_DEPLOY_DIR "/dds/profiles.xml";
+  const auto plain = participant_qos(config, "");
+  const auto secured = participant_qos(config, dir_.string());
+  for (const auto* q : {&plain, &secured}) {
+    EXPECT_FALSE(q->transport().use_builtin_transports);
+    const auto& b = q->wire_protocol().builtin;
+    ASSERT_EQ(b.metatrafficUnicastLocatorList.size(), 1u);
+    EXPECT_EQ(eprosima::fastrtps::rtps::IPLocator::toIPv4string(*b.metatrafficUnicastLocatorList.begin()), "127.0.0.1");
+    EXPECT_EQ(b.metatrafficMulticastLocatorList.size(), 0u);
+    ASSERT_EQ(b.initialPeersList.size(), 1u);
+    EXPECT_EQ(eprosima::fastrtps::rtps::IPLocator::toIPv4string(*b.initialPeersList.begin()), "127.0.0.1");
+    EXPECT_EQ(q->wire_protocol().builtin.discovery_config.leaseDuration.seconds, 600) << "the tool profile's lease";
+  }
+  EXPECT_EQ(plain.properties().properties().size() + 9, secured.properties().properties().size());
+  config.identity.clear();
+  EXPECT_THROW((void)participant_qos(config, dir_.string()), std::invalid_argument);
 }
 
 TEST_F(SecurityFolder, GrantsAreReadRuleByRule) {

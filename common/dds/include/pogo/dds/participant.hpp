@@ -5,6 +5,7 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
@@ -58,6 +59,12 @@ DdsConfig tool_config(const std::string& identity, int domain = kDomainFromEnvir
 
 /// The shipped profiles file: $POGO_DDS_PROFILES if set, else deploy/dds/profiles.xml of the source tree.
 std::string default_profiles_file();
+
+/// The QoS a participant of `config` is created with: the named profile's, read from the profiles file (loading it into
+/// the factory), never a default-constructed QoS (which would ignore the loopback-only profile and multicast); with
+/// `security_dir` (resolved: resolve_security_dir) the security plugins' properties for config.identity are added.
+/// Throws as Participant does for a missing file, profile, identity or security file.
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const DdsConfig& config, const std::string& security_dir);
 
 class Participant {
  public:
