@@ -41,5 +41,5 @@ estimator:
   pose_timeout_s: 0.05
   # Float quaternions from NatNet or VRPN are unit to ~1e-7; 1e-3 only catches decoding bugs.
   quaternion_norm_tolerance: 0.001
-  # Distinct vehicle ids kept; poses of more are refused (stray ids cannot grow memory).
-  max_vehicles: 16
+  # No vehicle count here: the estimator keeps as many vehicles as its DDS endpoints hold instances (256 in
+  # deploy/dds/profiles.xml, the bound every service checks its fleet against), and refuses poses of more.

@@ -26,14 +26,16 @@ constexpr std::int64_t kMinWaitNs = 1'000'000;
 
 int run(pogo::service::ServiceContext& ctx) {
   pogo::config::Section root = ctx.params.root();
-  const auto params = pogo::estimator::load_estimator_params(root.section("estimator"));
+  auto params = pogo::estimator::load_estimator_params(root.section("estimator"));
   root.finish();
-  pogo::estimator::Estimator estimator(params);
   dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, dds::kPoseTopic);
   dds::Writer<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
-  pogo::service::require_instances(static_cast<std::size_t>(params.max_vehicles), states.max_instances(), "estimator.max_vehicles");
+  // As many vehicles as a state writer holds instances: the bound the mocap bridge, the controller and the radio
+  // bridge check their configured fleets against at start, so a vehicle they fly is never refused here.
+  params.max_vehicles = states.max_instances() > 0 ? std::min(states.max_instances(), 65536) : 65536;
+  pogo::estimator::Estimator estimator(params);
   std::map<pogo::graph::VehicleId, pogo::graph::StateValidity> validity;
-  pogo::service::RateLimiter write_log, refused_log;
+  pogo::service::RateLimiter write_log, refused_log, beyond_log;
   std::uint64_t decode_refused = 0, core_refused_seen = 0;
   const auto publish = [&](const pogo::graph::VehicleState& s) {
     // Each change of a vehicle's validity is a safety transition: logged once, with what it means.
@@ -63,7 +65,7 @@ int run(pogo::service::ServiceContext& ctx) {
     ctx.status.rejected = decode_refused + core;
     ctx.status.write_failures = states.failures();
     if (core != core_refused_seen && refused_log.allow(now)) {
-      ctx.log->warn("poses refused so far: {} beyond estimator.max_vehicles {}, {} non-finite, {} not a unit rotation, {} out of order",
+      ctx.log->warn("poses refused so far: {} of vehicles beyond the {} the DDS profile holds, {} non-finite, {} not a unit rotation, {} out of order",
                     c.refused, params.max_vehicles, c.non_finite, c.non_unit, c.out_of_order);
       core_refused_seen = core;
     }
@@ -84,7 +86,16 @@ int run(pogo::service::ServiceContext& ctx) {
         ++decode_refused;
         continue;
       }
+      const std::uint64_t refused_before = estimator.refused();
       publish(estimator.on_pose(*p, dds::graph_now_ns()));
+      if (estimator.refused() != refused_before && beyond_log.allow(p->time.stamp_ns)) {
+        // Never silent: a vehicle beyond the bound stays invalid, so the status (every tool's view) names it.
+        const std::string why = "vehicle " + std::to_string(p->vehicle_id) + ": poses refused: already " +
+                                std::to_string(params.max_vehicles) + " vehicles, the instances a DDS endpoint holds (" +
+                                dds::default_profiles_file() + ")";
+        ctx.status.error(why);
+        ctx.log->error("{}", why);
+      }
     }
     const auto now = dds::graph_now_ns();
     if (now - last_silent_ns >= kSilentReportNs) {

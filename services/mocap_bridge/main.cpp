@@ -31,6 +31,7 @@ struct Publisher {
     for (const auto& p : poses) {
       if (writer.write(msg::to_msg(p))) ++status.samples_out;
     }
+    status.write_failures = writer.failures();
   }
 };
 
@@ -171,6 +172,7 @@ int run(service::ServiceContext& ctx) {
   wait.finish();
   Publisher out{pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, pogo::dds::kPoseTopic),
                 ctx.status};
+  service::require_instances(mapper.bindings().size(), out.writer.max_instances(), "vehicles");
   // Both sections are validated whichever source is chosen, so that switching is an edit of one key.
   const natnet::ClientConfig natnet = natnet_config(root.section("natnet"));
   const proto::Endpoint vrpn = vrpn_server(root.section("vrpn"));

@@ -14,6 +14,7 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/link/link.hpp"
+#include "pogo/link/uri.hpp"
 #include "pogo/radio_bridge/command_owner.hpp"
 #include "pogo/radio_bridge/params.hpp"
 #include "pogo/radio_bridge/radio_bridge.hpp"
@@ -66,6 +67,7 @@ struct Options {
 int run(pogo::service::ServiceContext& ctx, const Options& options) {
   const rb::Params params = rb::load_params(ctx.params);
   std::map<VehicleId, Vehicle> vehicles;
+  std::map<std::string, int> endpoint_of;  // a link's endpoint (UDP address, radio dongle) -> its vehicle
   for (const auto& spec : options.links) {
     const auto eq = spec.find('=');
     int id = -1;
@@ -74,6 +76,17 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
     } catch (const std::exception&) {
     }
     if (id < 0 || id > 65535) throw std::invalid_argument("--link '" + spec + "' must look like VEHICLE=URI");
+    // Two vehicles on one endpoint would each take the other's packets; a dongle is claimed by one link (one vehicle
+    // per Crazyradio until a shared radio schedules several): refused at start rather than failing on the air.
+    if (const auto uri = pogo::link::parse_uri(spec.substr(eq + 1))) {
+      const std::string where = std::holds_alternative<pogo::link::RadioUri>(*uri)
+                                    ? "Crazyradio " + std::to_string(std::get<pogo::link::RadioUri>(*uri).device)
+                                    : pogo::link::to_string(*uri);
+      if (const auto [at, fresh] = endpoint_of.try_emplace(where, id); !fresh) {
+        throw std::invalid_argument("--link '" + spec + "': " + where + " is already vehicle " + std::to_string(at->second) +
+                                    "'s (one link per vehicle, one vehicle per radio)");
+      }
+    }
     auto link = pogo::link::open_link(spec.substr(eq + 1));
     if (!link) throw std::runtime_error("vehicle " + std::to_string(id) + ": " + link.error().message);
     if (vehicles.count(static_cast<VehicleId>(id)) != 0) {

@@ -8,6 +8,7 @@
 #include "pogo/emulator/crazyflie.hpp"
 #include "pogo/emulator/seeds.hpp"
 #include "pogo/model/step_guard.hpp"
+#include "pogo/natnet/frame.hpp"
 #include "pogo/sim/study_params.hpp"
 
 namespace pogo::emulator {
@@ -69,9 +70,7 @@ AttitudeGains read_attitude(Section s) {
 }  // namespace
 
 void EmulatorParams::validate() const {
-  if (vehicles.empty() || vehicles.size() > kMaxVehicles) {
-    throw std::invalid_argument("vehicles: between 1 and 16 vehicles");
-  }
+  if (vehicles.empty()) throw std::invalid_argument("vehicles: at least one vehicle");
   std::set<VehicleId> ids;
   std::set<std::string> names;
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
@@ -87,6 +86,17 @@ void EmulatorParams::validate() const {
   mocap.validate();
   attitude.validate();
   battery.validate();
+  // What NatNet itself can carry: a client fetches every description in one datagram and gets every body's pose in one
+  // frame, so a fleet beyond that cannot be streamed at all (about 1,700 bodies with short names).
+  natnet::FrameOfData frame;
+  frame.rigid_bodies.resize(vehicles.size());
+  if (!natnet::encode(frame, natnet::Bitstream::k4_1)) {
+    throw std::invalid_argument("vehicles: " + std::to_string(vehicles.size()) + " rigid bodies do not fit one NatNet frame (65535 bytes)");
+  }
+  if (!natnet::encode(model_def(*this), natnet::Bitstream::k4_1)) {
+    throw std::invalid_argument("vehicles: the descriptions of " + std::to_string(vehicles.size()) +
+                                " rigid bodies do not fit one NatNet model definition (65535 bytes)");
+  }
 }
 
 EmulatorParams read_emulator_params(const YAML::Node& root, const std::string& file_name,
@@ -97,7 +107,6 @@ EmulatorParams read_emulator_params(const YAML::Node& root, const std::string& f
   const std::filesystem::path plant = s.word("plant_params_file");
   out.plant_params_file = plant.is_absolute() ? plant : base_dir / plant;
   const std::vector<Section> list = s.sections("vehicles");
-  if (list.size() > kMaxVehicles) s.fail("vehicles", "at most " + std::to_string(kMaxVehicles) + " vehicles");
   out.crtp_base_port = static_cast<std::uint16_t>(
       s.integer_in_range("crtp_base_port", 1024, 65535 - static_cast<int>(list.size()) + 1));
   out.start_on_stand = s.boolean("start_on_stand");

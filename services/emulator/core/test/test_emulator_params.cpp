@@ -113,5 +113,34 @@ TEST(EmulatorParams, MistakesNameTheFileAndTheKey) {
   EXPECT_THROW(load_emulator_params("/nonexistent/emulator.yaml"), config::ParamError);
 }
 
+
+// No cap of the emulator's own: a fleet is bounded by what NatNet carries in one datagram (and, in the service, by the
+// DDS profile's instances), not by a count picked here.
+std::string fleet(int n, int name_chars) {
+  std::string list;
+  for (int i = 1; i <= n; ++i) {
+    std::string name = "cf" + std::to_string(i);
+    name.resize(static_cast<std::size_t>(name_chars), 'x');
+    list += "  - {vehicle_id: " + std::to_string(i) + ", rigid_body_name: " + name + ", start_m: [" + std::to_string(0.6 * (i % 10)) +
+            ", " + std::to_string(0.6 * (i / 10)) + ", 0.1], start_yaw_rad: 0.0}\n";
+  }
+  std::string yaml = kGood;
+  const auto from = yaml.find("  - {vehicle_id: 1");
+  const auto to = yaml.find("mocap:");
+  return yaml.replace(from, to - from, list);
+}
+
+TEST(EmulatorParams, AFleetIsBoundedByWhatNatNetCarries) {
+  const EmulatorParams p = parse(fleet(200, 8));
+  ASSERT_EQ(p.vehicles.size(), 200u);
+  EXPECT_EQ(p.vehicles[199].crtp_port, 20199);
+  // 300 bodies named with 255 characters: their descriptions are ~80 KB, beyond one NatNet message.
+  EXPECT_NE(error_of(fleet(300, 255)).find("vehicles: the descriptions of 300 rigid bodies do not fit one NatNet model definition"),
+            std::string::npos)
+      << error_of(fleet(300, 255));
+  // Beyond the ports above the base: refused naming crtp_base_port.
+  EXPECT_NE(error_of(replaced(fleet(200, 8), "crtp_base_port: 20000", "crtp_base_port: 65400")).find("crtp_base_port"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pogo::emulator

@@ -48,7 +48,6 @@ struct IntField {
 
 constexpr IntField kInts[] = {
     {"reinit_after_rejections", &EstimatorParams::reinit_after_rejections, 1, 1000},
-    {"max_vehicles", &EstimatorParams::max_vehicles, 1, 65536},  // every VehicleId
 };
 
 std::string number(double v) {
@@ -84,6 +83,8 @@ void EstimatorParams::validate() const {
   for (const auto& f : kInts) {
     if (auto e = int_error(f, this->*f.member)) fail(f.key, *e);
   }
+  // Not a key of the file: the service sets it from the instances its DDS profile holds (the fleet's bound).
+  if (max_vehicles < 1 || max_vehicles > 65536) fail("max_vehicles", "must be in [1, 65536], got " + std::to_string(max_vehicles));
 }
 
 EstimatorParams load_estimator_params(config::Section section) {

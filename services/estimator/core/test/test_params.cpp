@@ -25,7 +25,6 @@ const char* const kGood = R"(estimator:
   predict_for_s: 0.1
   pose_timeout_s: 0.05
   quaternion_norm_tolerance: 0.001
-  max_vehicles: 16
 )";
 
 EstimatorParams load(const std::string& yaml) {
@@ -72,8 +71,8 @@ TEST(EstimatorParams, NegativeKeyIsNamed) {
 TEST(EstimatorParams, OutOfRangeAndMalformedKeysAreNamed) {
   EXPECT_EQ(error_of(replaced(kGood, "reinit_after_rejections: 3", "reinit_after_rejections: 2.5")),
             "est.yaml: key 'estimator.reinit_after_rejections': must be a whole number, got 2.5");
-  EXPECT_EQ(error_of(replaced(kGood, "max_vehicles: 16", "max_vehicles: 0")),
-            "est.yaml: key 'estimator.max_vehicles': must be in [1, 65536], got 0");
+  // The vehicle bound is the DDS profile's, not the file's: an old file that still sets it is told so.
+  EXPECT_EQ(error_of(std::string(kGood) + "  max_vehicles: 16\n"), "est.yaml: key 'estimator.max_vehicles': unknown key");
   EXPECT_EQ(error_of(replaced(kGood, "predict_for_s: 0.1", "predict_for_s: 60")),
             "est.yaml: key 'estimator.predict_for_s': must be at most 10, got 60");
   EXPECT_EQ(error_of(replaced(kGood, "gate_nis: 16.27", "gate_nis: .nan")),

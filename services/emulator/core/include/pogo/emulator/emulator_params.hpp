@@ -22,8 +22,6 @@
 
 namespace pogo::emulator {
 
-inline constexpr std::size_t kMaxVehicles = 16;
-
 struct VehicleSlot {
   VehicleId id = 1;
   std::string rigid_body_name = "cf1";
@@ -41,7 +39,9 @@ struct EmulatorParams {
   MocapParams mocap;
   AttitudeGains attitude;
   BatteryParams battery;  ///< every vehicle's
-  /// Ids, names and ports unique, 1..kMaxVehicles vehicles, ports from the base; throws invalid_argument.
+  /// Ids, names and ports unique, at least one vehicle, ports from the base, the model definitions and a frame of every
+  /// vehicle each within one NatNet datagram (the protocol's own bound); throws invalid_argument. The graph's bound,
+  /// the DDS profiles' instances per endpoint, is the service's to check (it owns the endpoints).
   void validate() const;
 };
 

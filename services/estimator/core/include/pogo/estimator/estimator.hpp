@@ -29,6 +29,7 @@ class Estimator {
   std::vector<graph::VehicleState> tick(graph::StampNs now_ns) const;
 
   Counters counters() const;                   ///< all vehicles, plus the refused poses
+  std::uint64_t refused() const { return refused_; }  ///< poses of vehicles beyond max_vehicles
   Counters counters(graph::VehicleId id) const;  ///< zero for an unknown vehicle
   const EstimatorParams& params() const { return params_; }
 

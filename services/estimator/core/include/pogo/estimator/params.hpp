@@ -43,8 +43,10 @@ struct EstimatorParams {
 
   /// A pose quaternion whose norm is further than this from 1 is rejected; closer ones are normalized.
   double quaternion_norm_tolerance = 1e-3;
-  /// Vehicles beyond this many distinct ids are refused, so stray ids cannot grow memory without bound.
-  int max_vehicles = 16;
+  /// Vehicles beyond this many distinct ids are refused, so stray ids cannot grow memory without bound. Not read from
+  /// the file: pogo-estimator sets it to the instances its state writer holds (deploy/dds/profiles.xml), the bound
+  /// every service of the graph checks its fleet against, so no vehicle the graph flies is ever cut off here.
+  int max_vehicles = 256;
 
   void validate() const;
   bool operator==(const EstimatorParams&) const = default;
