@@ -25,5 +25,6 @@ Runner add_report_command(CLI::App& app);
 Runner add_replay_command(CLI::App& app);
 Runner add_clock_command(CLI::App& app);
 Runner add_security_command(CLI::App& app);
+Runner add_fleet_command(CLI::App& app);
 
 }  // namespace pogo::cli

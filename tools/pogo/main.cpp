@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   add(pogo::cli::add_replay_command);
   add(pogo::cli::add_clock_command);
   add(pogo::cli::add_security_command);
+  add(pogo::cli::add_fleet_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
