@@ -6,10 +6,14 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "commands.hpp"
 #include "pogo/dds/graph_clock.hpp"
+#include "pogo/flight/fleet_inputs.hpp"
+#include "pogo/flight/fleet_vehicles.hpp"
 #include "pogo/flight/flight_session.hpp"
+#include "pogo/report/fleet_summary.hpp"
 #include "pogo/flight/summary_json.hpp"
 #include "pogo/flight/vehicle_params.hpp"
 
@@ -18,6 +22,7 @@ namespace {
 
 struct MissionArgs {
   int vehicle = 1;
+  std::string vehicles;  ///< a fleet: "all" or "1,2,5-9"; empty: the one --vehicle
   std::vector<double> at_m{0.0, 0.0};  ///< x, y of the hover and bounce goal
   double height_m = 0.3;
   double hover_s = 8.0;
@@ -29,13 +34,21 @@ struct MissionArgs {
   std::string vehicle_params;
 };
 
-report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
+std::string report_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%g", v);
+  return b;
+}
+
+// who: "mission", or "mission: vehicle N" when a fleet flies.
+report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a, const std::string& who = "mission") {
   const Eigen::Vector3d goal = flight::goal_point(a.at_m, a.height_m);
   report::FlightSummary summary;
   summary.emulated = f.source() == flight::Source::kTruth;
   summary.battery_rest_v = f.feed().battery().rest_v;
 
-  std::cerr << "mission: take-off to " << a.height_m << " m and hover\n";
+  // One write per line: a fleet's sessions print from their own threads.
+  std::cerr << who + ": take-off to " + report_number(a.height_m) + " m and hover\n";
   const flight::FlightSample h0 = f.settle_in_hover(goal);
   report::RmsError hover_error;
   flight::FlightSample h1 = h0;
@@ -44,7 +57,7 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
     hover_error.add(h1.r_m - goal);
   }
 
-  std::cerr << "mission: bounce " << a.bounces << " times\n";
+  std::cerr << who + ": bounce " + std::to_string(a.bounces) + " times\n";
   const int drops_before = f.drops();
   // From the first drop to the start of the drop after the last counted bounce: whole bounce cycles.
   const flight::FlightSample b0 = f.bounce_from_first_drop(goal);
@@ -61,7 +74,7 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a) {
   if (b0.hard_stops >= 0) summary.hard_stops = b1.hard_stops - b0.hard_stops;
   summary.hover_time_s = h1.t_s - h0.t_s;
 
-  std::cerr << "mission: land\n";
+  std::cerr << who + ": land\n";
   f.land(goal, 30.0);
   // A second on the ground: the radio's next status window of latencies, and a battery reading at rest.
   f.run_for(1.0);
@@ -95,13 +108,78 @@ int fly(const MissionArgs& a) {
   }
 }
 
+// Every vehicle of the fleet flies the demo at once, each above its own spot (where it stands), each in its own
+// session on one thread of its own; the samples are read once for all (fleet_inputs.hpp). A vehicle whose flight ends
+// early is landed as a lone one is, and the others fly on.
+int fly_fleet(const MissionArgs& a) {
+  dds::Shutdown::install();
+  dds::Participant participant(dds::tool_config("tool-mission", a.domain));
+  std::vector<int> vehicles = flight::parse_vehicle_list(a.vehicles);
+  if (vehicles.empty()) {
+    std::cerr << "mission: looking for the graph's vehicles (pogo/state)\n";
+    vehicles = flight::discover_vehicles(participant);
+    if (vehicles.empty()) throw std::runtime_error("no vehicle's state came: is the graph running (pogo launch)?");
+  }
+  std::cerr << "mission: flying " << vehicles.size() << " vehicles\n";
+  flight::FleetInputs inputs(participant, vehicles);
+  std::vector<report::FleetRow> rows(vehicles.size());
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    threads.emplace_back([&, i] {
+      report::FleetRow& row = rows[i];
+      row.vehicle = vehicles[i];
+      const std::string who = "mission: vehicle " + std::to_string(row.vehicle);
+      try {
+        flight::SessionOptions o = flight::session_options(a.vehicle_params, a.source);
+        o.vehicle = row.vehicle;
+        o.timeout_s = a.timeout_s;
+        o.stall_s = a.stall_s;
+        o.tool = "pogo mission";
+        flight::FlightSession f(participant, inputs.of(row.vehicle), o);
+        try {
+          f.start();
+          f.make_ready();
+          MissionArgs mine = a;
+          const flight::FlightSample at = f.next();
+          mine.at_m = {at.r_m.x(), at.r_m.y()};
+          row.flown = fly_demo(f, mine, who);
+        } catch (const flight::FlightEnded& e) {
+          row.failure = e.what();
+          std::cerr << who + ": " + e.what() + "; " + f.land_after_failure(e) + "\n";
+        }
+      } catch (const std::exception& e) {
+        row.failure = e.what();
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  int failed = 0;
+  for (const auto& r : rows) {
+    nlohmann::ordered_json v = r.flown ? flight::summary_json(*r.flown) : nlohmann::ordered_json::object();
+    v["vehicle"] = r.vehicle;
+    if (!r.flown) {
+      v["failure"] = r.failure;
+      ++failed;
+    }
+    j.push_back(v);
+  }
+  std::printf("\n%s%s\n", report::format_fleet_summary(rows).c_str(), nlohmann::ordered_json{{"fleet", j}}.dump().c_str());
+  if (failed > 0) throw std::runtime_error(std::to_string(failed) + " of " + std::to_string(rows.size()) + " vehicles did not fly the mission");
+  return 0;
+}
+
 }  // namespace
 
 Runner add_mission_command(CLI::App& app) {
   auto a = std::make_shared<MissionArgs>();
   CLI::App* sub = app.add_subcommand("mission", "Fly take-off, hover, bounces and landing through a running graph; print the summary");
-  sub->add_option("--vehicle", a->vehicle, "vehicle id")->check(CLI::Range(0, 65535))->capture_default_str();
+  auto* one = sub->add_option("--vehicle", a->vehicle, "vehicle id")->check(CLI::Range(0, 65535))->capture_default_str();
+  auto* fleet = sub->add_option("--vehicles", a->vehicles,
+                  "a fleet, at once: 'all' (every vehicle whose state comes) or ids such as 1,2,5-9; each flies above its own spot")
+      ->excludes(one);
   sub->add_option("--at", a->at_m, "x,y of the hover and bounce goal [m] (the vehicle's own spot when several fly)")
+      ->excludes(fleet)
       ->delimiter(',')
       ->expected(2)
       ->check(CLI::Range(-10.0, 10.0))
@@ -116,7 +194,7 @@ Runner add_mission_command(CLI::App& app) {
       ->capture_default_str();
   flight::add_source_options(*sub, a->source, a->vehicle_params);
   sub->add_option("--domain", a->domain, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
-  return [a] { return fly(*a); };
+  return [a] { return a->vehicles.empty() ? fly(*a) : fly_fleet(*a); };
 }
 
 }  // namespace pogo::cli

@@ -1,6 +1,6 @@
 # pogo_flight: one vehicle flown through a running graph by the tools (pogo mission, pogo experiment). The feed is
 # pure (truth or state + telemetry into the report's samples, tested alone); the session speaks DDS.
-add_library(pogo_flight STATIC src/vehicle_feed.cpp src/flight_session.cpp src/summary_json.cpp src/vehicle_params.cpp)
+add_library(pogo_flight STATIC src/vehicle_feed.cpp src/flight_session.cpp src/session_inputs.cpp src/fleet_inputs.cpp src/fleet_vehicles.cpp src/summary_json.cpp src/vehicle_params.cpp)
 target_include_directories(pogo_flight PUBLIC include)
 target_link_libraries(pogo_flight PUBLIC pogo_report pogo_request_client pogo_msgs_convert pogo_sim pogo_controller_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 

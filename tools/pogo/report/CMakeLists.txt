@@ -2,6 +2,7 @@
 # Pure (no DDS, no files, no clock): the command decodes the recording and writes the files.
 add_library(pogo_report STATIC
   src/flight_summary.cpp
+  src/fleet_summary.cpp
   src/flight_report.cpp
   src/summary_markdown.cpp
   src/telemetry_energy.cpp)

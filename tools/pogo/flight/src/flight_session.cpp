@@ -27,19 +27,10 @@ std::string seconds(double s) {
 }  // namespace
 
 FlightSession::FlightSession(dds::Participant& p, const SessionOptions& o)
-    : o_(o),
-      participant_(p),
-      truth_(p, dds::kTruthTopic),
-      states_(p, dds::kStateTopic),
-      telemetry_(p, dds::kRadioTelemetryTopic),
-      commands_(p, dds::kCommandTopic),
-      radio_(p, dds::kRadioStatusTopic),
-      status_(p, dds::kStatusTopic),
-      in_force_(p, dds::kGoalTopic),
-      goals_(p, o.tool) {
-  trigger_.attach(truth_.data_condition());
-  trigger_.attach(states_.data_condition());
-}
+    : o_(o), participant_(p), own_inputs_(std::make_unique<ReaderInputs>(p)), inputs_(*own_inputs_), goals_(p, o.tool) {}
+
+FlightSession::FlightSession(dds::Participant& p, SessionInputs& inputs, const SessionOptions& o)
+    : o_(o), participant_(p), inputs_(inputs), goals_(p, o.tool) {}
 
 void FlightSession::start() {
   if (o_.source) {
@@ -51,12 +42,11 @@ void FlightSession::start() {
     while (!feed_) {
       if (dds::Shutdown::requested()) throw FlightEnded("interrupted");
       if (elapsed() > o_.timeout_s) throw FlightEnded("no sample of vehicle " + std::to_string(o_.vehicle) + " within the timeout");
-      trigger_.wait(0.2);
-      const auto truth = truth_.take_all();
-      if (std::any_of(truth.begin(), truth.end(), [&](const auto& m) { return m.vehicle_id() == o_.vehicle; })) {
+      const InputBatch b = inputs_.take(0.2);
+      if (std::any_of(b.truth.begin(), b.truth.end(), [&](const auto& m) { return m.vehicle_id() == o_.vehicle; })) {
         feed_.emplace(static_cast<graph::VehicleId>(o_.vehicle), Source::kTruth, o_.curve, o_.power);
       }
-      for (const auto& m : states_.take_all()) {
+      for (const auto& m : b.states) {
         if (m.vehicle_id() == o_.vehicle && !first_state_s) first_state_s = elapsed();
       }
       if (!feed_ && first_state_s && elapsed() - *first_state_s > kChooseSourceS) {
@@ -64,7 +54,8 @@ void FlightSession::start() {
       }
     }
   }
-  std::cerr << o_.tool << ": vehicle " << o_.vehicle << " seen through " << source_name(feed_->source()) << "\n";
+  // One write per line: a fleet's sessions print from their own threads.
+  std::cerr << o_.tool + ": vehicle " + std::to_string(o_.vehicle) + " seen through " + source_name(feed_->source()) + "\n";
   next();
   const double until = elapsed() + kTelemetryWaitS;
   while (!feed_->has_telemetry()) {
@@ -73,7 +64,7 @@ void FlightSession::start() {
         throw FlightEnded("no telemetry of vehicle " + std::to_string(o_.vehicle) + " in " + seconds(kTelemetryWaitS) +
                           " s (pogo/radio/telemetry): its energy cannot be measured; is the radio bridge's telemetry on?");
       }
-      std::cerr << o_.tool << ": no telemetry of the vehicle: no battery readings, no energy from the motors\n";
+      std::cerr << o_.tool + ": vehicle " + std::to_string(o_.vehicle) + ": no telemetry: no battery readings, no energy from the motors\n";
       return;
     }
     next();
@@ -122,7 +113,8 @@ void FlightSession::make_ready(double wait_upright_s) {
   const cli::RequestOutcome r = emulator.ask(c, feed_->source() == Source::kTruth ? kGoalAnswerS : 1.5);
   double until = elapsed() + 5.0;
   if (r.kind == cli::RequestOutcome::Kind::kAccepted) {
-    std::cerr << o_.tool << ": the vehicle was on its side (body axis " << seconds(tilt_deg) << " deg from up): the emulator reset it\n";
+    std::cerr << o_.tool + ": vehicle " + std::to_string(o_.vehicle) + " was on its side (body axis " + seconds(tilt_deg) +
+                     " deg from up): the emulator reset it\n";
   } else if (r.kind == cli::RequestOutcome::Kind::kNoAnswer && wait_upright_s > 0.0) {
     std::cerr << o_.tool << ": the vehicle is on its side (body axis " << seconds(tilt_deg) << " deg from up): set it upright on its "
               << "stick (waiting up to " << seconds(wait_upright_s) << " s)\n";
@@ -146,7 +138,9 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
   // The controller's telemetry may match a moment after ours: asked again for as long as the session waits for telemetry.
   const cli::RequestOutcome r = goals_.ask_when_ready(
       g, kGoalAnswerS, kTelemetryWaitS, [this](double s) { run_for(s); },
-      [this](const std::string& reason) { std::cerr << o_.tool << ": the controller is not ready yet (" << reason << "): asking again\n"; });
+      [this](const std::string& reason) {
+        std::cerr << o_.tool + ": vehicle " + std::to_string(o_.vehicle) + ": the controller is not ready yet (" + reason + "): asking again\n";
+      });
   if (r.kind != cli::RequestOutcome::Kind::kAccepted) {
     throw FlightEnded(r.describe(std::string(graph::goal_mode_name(mode)) + " goal for vehicle " + std::to_string(o_.vehicle)));
   }
@@ -154,10 +148,11 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
 }
 
 bool FlightSession::poll(double wait_s) {
-  trigger_.wait(wait_s);
-  drain_side_topics();
-  check_graph_alive();
-  for (const auto& m : truth_.take_all()) {
+  const InputBatch b = inputs_.take(wait_s);
+  drain_side_topics(b);
+  check_graph_alive(b);
+  for (const auto& m : b.truth) {
+    if (m.vehicle_id() != o_.vehicle) continue;
     const auto t = msg::from_msg(m);
     if (!t) continue;
     if (auto s = feed_->on_truth(*t)) {
@@ -165,7 +160,8 @@ bool FlightSession::poll(double wait_s) {
       have_ = true;
     }
   }
-  for (const auto& m : states_.take_all()) {
+  for (const auto& m : b.states) {
+    if (m.vehicle_id() != o_.vehicle) continue;
     const auto st = msg::from_msg(m);
     if (!st) continue;
     if (auto s = feed_->on_state(*st)) {
@@ -206,17 +202,18 @@ std::string FlightSession::land_after_failure(const FlightEnded& why) {
   }
 }
 
-void FlightSession::drain_side_topics() {
-  for (const auto& m : telemetry_.take_all()) {
+void FlightSession::drain_side_topics(const InputBatch& b) {
+  for (const auto& m : b.telemetry) {
+    if (m.vehicle_id() != o_.vehicle) continue;
     if (const auto t = msg::from_msg(m); t && feed_) feed_->on_telemetry(*t);
   }
-  for (const auto& c : commands_.take_all()) {
+  for (const auto& c : b.commands) {
     if (c.vehicle_id() == o_.vehicle) drops_.update(static_cast<control::Phase>(c.phase()));
   }
-  for (const auto& s : radio_.take_all()) {
+  for (const auto& s : b.radio) {
     if (s.vehicle_id() == o_.vehicle) latency_us_.insert(latency_us_.end(), s.latency_us().begin(), s.latency_us().end());
   }
-  for (const auto& m : in_force_.take_all()) {
+  for (const auto& m : b.in_force) {
     if (m.vehicle_id() != o_.vehicle || ours_.empty() || ours_.count(m.request_id()) > 0) continue;
     const auto g = msg::from_msg(m);
     if (!g) continue;
@@ -228,9 +225,9 @@ void FlightSession::drain_side_topics() {
   }
 }
 
-void FlightSession::check_graph_alive() {
+void FlightSession::check_graph_alive(const InputBatch& b) {
   const double now = elapsed();
-  for (const auto& m : status_.take_all()) {
+  for (const auto& m : b.status) {
     const std::string service = m.service().to_string();
     // The recorder is not required: a full disk ends the recording, not the flight.
     if (service != graph::kRecorderService) heartbeats_[service] = now;

@@ -1,6 +1,7 @@
 // The flying tools' view of a vehicle: from the emulator's truth, or from its state and its own telemetry.
 #include <gtest/gtest.h>
 
+#include "pogo/flight/fleet_vehicles.hpp"
 #include "pogo/flight/vehicle_feed.hpp"
 
 namespace pogo::flight {
@@ -81,6 +82,26 @@ TEST(VehicleFeed, TheTruthSourceCarriesTheTelemetrysEnergyBesideItsOwn) {
   ASSERT_TRUE(s->telemetry_energy);
   EXPECT_GT(s->telemetry_energy->energy_sum_newton_s, 0.0);
   EXPECT_FALSE(f.on_state(state(kT0)));
+}
+
+}  // namespace
+}  // namespace pogo::flight
+
+namespace pogo::flight {
+namespace {
+
+TEST(FleetVehicles, ListsAndRanges) {
+  EXPECT_EQ(parse_vehicle_list("all"), std::vector<int>{});
+  EXPECT_EQ(parse_vehicle_list("3"), std::vector<int>{3});
+  EXPECT_EQ(parse_vehicle_list("5-7,1,6"), (std::vector<int>{1, 5, 6, 7}));
+  for (const char* bad : {"", "0", "1,,2", "x", "3-1", "1-", "65536", "2.5"}) {
+    EXPECT_THROW(parse_vehicle_list(bad), std::invalid_argument) << bad;
+  }
+  try {
+    parse_vehicle_list("1,b");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "vehicles '1,b': 'b' is not a vehicle id (1..65535)");
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 add_executable(pogo_report_tests
   test_flight_summary.cpp
+  test_fleet_summary.cpp
   test_flight_report.cpp
   test_telemetry_energy.cpp)
 # The telemetry energy is checked against the emulated vehicle's truth (test-only dependency).

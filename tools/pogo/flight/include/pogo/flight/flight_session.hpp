@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -16,6 +17,7 @@
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
+#include "pogo/flight/session_inputs.hpp"
 #include "pogo/flight/vehicle_feed.hpp"
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/requests/request_client.hpp"
@@ -50,7 +52,10 @@ class FlightSession {
   static constexpr double kChooseSourceS = 3.0;
   static constexpr double kTelemetryWaitS = 10.0;
 
+  /// Reads the topics itself (ReaderInputs).
   FlightSession(dds::Participant& p, const SessionOptions& o);
+  /// Takes its samples from `inputs` (a fleet's dispatcher, fleet_inputs.hpp), which must outlive the session.
+  FlightSession(dds::Participant& p, SessionInputs& inputs, const SessionOptions& o);
 
   /// Waits for the first sample (choosing the source) and, when the vehicle reports a battery, for its first
   /// reading; the vehicle source needs its telemetry (its energy comes from it).
@@ -90,20 +95,14 @@ class FlightSession {
 
  private:
   bool poll(double wait_s);
-  void drain_side_topics();
-  void check_graph_alive();
+  void drain_side_topics(const InputBatch& b);
+  void check_graph_alive(const InputBatch& b);
 
   SessionOptions o_;
   dds::Participant& participant_;
-  dds::Reader<msg::EmulatorTruthPubSubType> truth_;
-  dds::Reader<msg::VehicleStatePubSubType> states_;
-  dds::Reader<msg::RadioTelemetryPubSubType> telemetry_;
-  dds::Reader<msg::ControlCommandPubSubType> commands_;
-  dds::Reader<msg::RadioLinkStatusPubSubType> radio_;
-  dds::Reader<msg::ServiceStatusPubSubType> status_;
-  dds::Reader<msg::GoalPubSubType> in_force_;
+  std::unique_ptr<SessionInputs> own_inputs_;  ///< when the session reads the topics itself
+  SessionInputs& inputs_;
   cli::GoalRequester goals_;
-  dds::Trigger trigger_;
   std::optional<VehicleFeed> feed_;
   bool taken_over_ = false;                    ///< an e-stop or the controller's own landing holds the vehicle
   std::set<std::uint64_t> ours_;               ///< the goals we asked for (their goals in force are expected)
