@@ -7,6 +7,7 @@
 // vehicle's regime (flying, safe level, stopped, e-stop) is logged once with its reason. The vehicles' telemetry
 // (pogo/radio/telemetry) is read at every wake for the battery rules; a landing the controller decides itself (battery
 // low) becomes the goal in force like a requested one, and goes to the status as an error with its reason.
+#include <algorithm>
 #include <map>
 
 #include "goal_store.hpp"
@@ -29,6 +30,7 @@ namespace fc = pogo::controller;
 using pogo::graph::VehicleId;
 
 constexpr double kWatchdogS = 0.01;
+constexpr std::int64_t kWatchdogNs = 10'000'000;
 constexpr std::int64_t kStoreRefreshNs = 1'000'000'000;
 
 std::string id_list(const std::vector<std::uint16_t>& ids) {
@@ -238,7 +240,11 @@ int run(pogo::service::ServiceContext& ctx) {
 
   dds::Trigger trigger;
   trigger.attach(states.data_condition());
-  while (trigger.wait(kWatchdogS) != dds::Trigger::Wake::kShutdown) {
+  // The watchdog's look at every vehicle runs every kWatchdogS, not at every wake: wakes come with the states, and a
+  // look at every vehicle at each one made a frame's work grow with the square of the fleet.
+  std::int64_t next_tick_ns = 0;
+  double wait_s = kWatchdogS;
+  while (trigger.wait(wait_s) != dds::Trigger::Wake::kShutdown) {
     const auto now = dds::graph_now_ns();
     controllers.on_clock(ctx.clock.take(now, ctx.status));
     for (const auto& m : telemetry.take_all()) controllers.on_telemetry(m, now);
@@ -247,7 +253,11 @@ int run(pogo::service::ServiceContext& ctx) {
       ++ctx.status.samples_in;
       controllers.on_state(m, now);
     }
-    controllers.tick(now);
+    if (now >= next_tick_ns) {
+      controllers.tick(now);
+      next_tick_ns = now + kWatchdogNs;
+    }
+    wait_s = std::clamp(static_cast<double>(next_tick_ns - now) * 1e-9, 0.0, kWatchdogS);
     ctx.status.deadline_misses = states.deadline_misses();
     ctx.status.maybe_publish(now);
   }

@@ -23,6 +23,7 @@ namespace dds = pogo::dds;
 // and a few system calls (under the loopback guard's strace, each one a stop) while poses are flowing.
 constexpr std::int64_t kSilentReportNs = 20'000'000;
 constexpr std::int64_t kMinWaitNs = 1'000'000;
+constexpr std::int64_t kAccountNs = 100'000'000;  // the refusal counters, for the once-a-second status
 
 int run(pogo::service::ServiceContext& ctx) {
   pogo::config::Section root = ctx.params.root();
@@ -73,6 +74,7 @@ int run(pogo::service::ServiceContext& ctx) {
   dds::Trigger trigger;
   trigger.attach(poses.data_condition());
   std::int64_t last_silent_ns = dds::graph_now_ns();
+  std::int64_t last_account_ns = 0;
   const auto until_next_look_s = [&] {
     // Clamped: the wait is never longer than the report period, whatever the clock reads.
     const std::int64_t wait_ns = std::clamp(last_silent_ns + kSilentReportNs - dds::graph_now_ns(), kMinWaitNs, kSilentReportNs);
@@ -102,7 +104,11 @@ int run(pogo::service::ServiceContext& ctx) {
       for (const auto& s : estimator.tick(now)) publish(s);
       last_silent_ns = now;
     }
-    account(now);
+    // Summing every vehicle's counters at each wake would make a frame's work grow with the square of the fleet.
+    if (now - last_account_ns >= kAccountNs) {
+      account(now);
+      last_account_ns = now;
+    }
     ctx.status.deadline_misses = poses.deadline_misses();
     ctx.clock.take(now, ctx.status);
     ctx.status.maybe_publish(now);

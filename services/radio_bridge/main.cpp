@@ -2,8 +2,9 @@
 // forwarded as external poses, stop setpoints when commands go stale, link status on pogo/radio/status, and the
 // vehicle's own log blocks on pogo/radio/telemetry (telemetry_client.hpp: TOCs, params, blocks at connect), and
 // its param table and the tools' param reads and writes (param_service.hpp).
-// Trigger: pogo/command; the poses are read as latest values; the 10 ms watchdog drives staleness and
-// the radio's idle polling.
+// Trigger: pogo/command; the poses are read as latest values; each vehicle's housekeeping (staleness, the radio's
+// idle polling, downlink, telemetry, link status) runs when it is due: every 10 ms, at its command's stale deadline,
+// every 1 ms while it awaits an answer. The wait is until the next vehicle is due.
 #include <map>
 #include <memory>
 #include <optional>
@@ -33,7 +34,11 @@ namespace dds = pogo::dds;
 namespace rb = pogo::radio_bridge;
 using pogo::graph::VehicleId;
 
-constexpr double kWatchdogS = 0.01;
+constexpr std::int64_t kSweepNs = 10'000'000;
+// A vehicle awaiting an answer (a TOC or param download, a tool's param) or whose downlink is busy is looked at again
+// this soon, so a connect is not slowed to one packet per sweep.
+constexpr std::int64_t kBusySweepNs = 1'000'000;
+constexpr std::uint64_t kBusyPackets = 2;
 constexpr std::int64_t kStatusPeriodNs = 1'000'000'000;
 
 struct Vehicle {
@@ -47,6 +52,7 @@ struct Vehicle {
   rb::TelemetryClient::Phase telemetry_phase = rb::TelemetryClient::Phase::kIdle;  // as last logged
   std::uint64_t landed_seen = 0;          // stale descents that reached the ground, as last logged
   std::uint64_t level_landed_seen = 0;    // the controller's safe levels that reached the ground, as last logged
+  std::int64_t due_ns = 0;                // its housekeeping (ticks, downlink, telemetry, status) is due
 };
 
 std::string writer_name(const rb::WriterId& w) {
@@ -148,11 +154,15 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
     const auto it = vehicles.find(id);
     return it == vehicles.end() || !params.telemetry.enabled ? nullptr : &it->second.telemetry;
   };
-  const auto send_to = [&](VehicleId id, const std::vector<pogo::crtp::Packet>& packets) { send(vehicles.at(id), packets); };
+  const auto send_to = [&](VehicleId id, const std::vector<pogo::crtp::Packet>& packets) {
+    Vehicle& v = vehicles.at(id);
+    send(v, packets);
+    v.due_ns = 0;  // a tool's request went out: its answer is looked for at once
+  };
 
   dds::Trigger trigger;
   trigger.attach(commands.data_condition());
-  double wait_s = kWatchdogS;
+  double wait_s = 0.0;
   while (trigger.wait(wait_s) != dds::Trigger::Wake::kShutdown) {
     for (const auto& o : ctx.clock.take(dds::graph_now_ns(), ctx.status)) {
       for (auto& [id, v] : vehicles) v.core.on_clock(o);
@@ -180,9 +190,18 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       if (auto packet = it->second.core.on_pose(*p, dds::graph_now_ns())) send(it->second, {*packet});
     }
     const auto now = dds::graph_now_ns();
-    wait_s = kWatchdogS;
     param_service.take_requests(now, client_of, send_to);
+    // Each vehicle's housekeeping when it is due (every 10 ms, at its command's stale deadline, sooner while busy), not
+    // at every wake: the wakes come with every command, and looking at every vehicle at each one made a frame's work
+    // grow with the square of the fleet.
+    std::int64_t next_due_ns = now + kSweepNs;
     for (auto& [id, v] : vehicles) {
+      if (now < v.due_ns) {
+        next_due_ns = std::min(next_due_ns, v.due_ns);
+        continue;
+      }
+      v.due_ns = now + kSweepNs;
+      std::uint64_t downlink = 0;
       const auto before = v.core.stale();
       send(v, v.core.tick(now));
       const auto after = v.core.stale();
@@ -218,9 +237,10 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       }
       // Wake when the newest command goes stale, so the first stop leaves at command_timeout_s, not up to
       // a watchdog period later.
-      if (const auto stale = v.core.stale_at_ns(now)) wait_s = std::min(wait_s, std::max(0.0, static_cast<double>(*stale - now) * 1e-9));
+      if (const auto stale = v.core.stale_at_ns(now)) v.due_ns = std::min(v.due_ns, std::max(now, *stale));
       if (auto s = v.link->idle(static_cast<double>(now) * 1e-9); !s) ctx.status.error(s.error().message);
       for (auto packet = v.link->receive(0); packet && packet->has_value(); packet = v.link->receive(0)) {
+        ++downlink;
         if ((*packet)->port == 0) {
           ctx.log->info("vehicle {} console: {}", id, std::string((*packet)->payload.begin(), (*packet)->payload.end()));
         }
@@ -254,7 +274,10 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
         v.last_status_ns = now;
         if (trace) trace->flush();
       }
+      if (downlink >= kBusyPackets || (params.telemetry.enabled && v.telemetry.awaiting())) v.due_ns = std::min(v.due_ns, now + kBusySweepNs);
+      next_due_ns = std::min(next_due_ns, v.due_ns);
     }
+    wait_s = std::max(0.0, static_cast<double>(next_due_ns - now) * 1e-9);
     ctx.status.deadline_misses = commands.deadline_misses();
     ctx.status.write_failures = status.failures();
     ctx.status.maybe_publish(now);

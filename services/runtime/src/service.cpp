@@ -24,8 +24,14 @@ void require_instances(std::size_t vehicles, std::int32_t max_instances, const s
   }
 }
 
-StatusReporter::StatusReporter(dds::Participant& p, std::string service, std::int64_t started_ns, bool raw)
-    : service_(std::move(service)), started_ns_(started_ns) {
+std::string instance_name(const std::string& option, const std::string& service) {
+  if (!option.empty()) return option.substr(0, 64);
+  const char* launched = std::getenv("POGO_PROCESS_NAME");
+  return launched != nullptr && *launched != '\0' ? std::string(launched).substr(0, 64) : service;
+}
+
+StatusReporter::StatusReporter(dds::Participant& p, std::string service, std::string instance, std::int64_t started_ns, bool raw)
+    : service_(std::move(service)), instance_(std::move(instance)), started_ns_(started_ns) {
   const std::string topic(dds::kStatusTopic.name);
   const std::string profile(dds::kStatusTopic.profile);
   if (!raw) {
@@ -47,6 +53,7 @@ void StatusReporter::error(const std::string& what) {
 void StatusReporter::maybe_publish(std::int64_t now_ns) {
   if (last_ns_ != 0 && now_ns - last_ns_ < 1'000'000'000) return;
   msg::ServiceStatus s;
+  s.instance(instance_);
   s.service(service_);
   s.stamp_ns(now_ns);
   s.started_ns(started_ns_);
@@ -86,6 +93,10 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
   dds_config.identity = spec.name;
   app.add_option("--secure", dds_config.security_dir, "DDS Security folder (pogo security init; default: $POGO_SECURE, else off)");
   app.add_option("--identity", dds_config.identity, "the identity of that folder to authenticate as")->capture_default_str();
+  std::string instance;
+  app.add_option("--instance", instance,
+                 "this process's name in pogo/status, telling two of one service apart (default: $POGO_PROCESS_NAME, set by pogo "
+                 "launch, else the service's name)");
   app.add_option("--log-level", level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app.add_option("--clock-warn-s", clock_warn_s,
@@ -109,7 +120,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     params.set_all(overrides);
     dds_config.domain_id = dds::resolve_domain(dds_config.domain_id);
     dds::Participant participant(dds_config);
-    StatusReporter status(participant, spec.name, started_ns, spec.raw_endpoints);
+    StatusReporter status(participant, spec.name, instance_name(instance, spec.name), started_ns, spec.raw_endpoints);
     // The recorder's participant reads every topic raw, which typed endpoints of the clock topics would clash with.
     const auto clock = spec.raw_endpoints ? ClockSync::disabled()
                                           : std::make_unique<ClockSync>(participant, spec.name, log,

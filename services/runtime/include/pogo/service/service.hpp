@@ -1,6 +1,6 @@
 #pragma once
 // What every service main shares: the command line (--config FILE, --set KEY=VALUE, --domain N,
-// --dds-profiles FILE, --log-level L, --clock-warn-s S), the YAML parameters with overrides, one DDS participant from the
+// --dds-profiles FILE, --log-level L, --clock-warn-s S, --instance NAME), the YAML parameters with overrides, one DDS participant from the
 // profiles, spdlog logging prefixed with the service name, SIGINT/SIGTERM shutdown, and the
 // once-a-second ServiceStatus heartbeat on pogo/status.
 
@@ -24,7 +24,8 @@ class StatusReporter {
   /// raw: publish through a raw writer, for a process whose participant reads pogo/status raw (the
   /// recorder): a participant cannot hold typed and raw endpoints of one type. started_ns: when this
   /// run of the service began (graph clock), which every status carries so a replay can tell runs apart.
-  StatusReporter(dds::Participant& p, std::string service, std::int64_t started_ns, bool raw = false);
+  /// instance: which process of the service this is (the status's key; see ServiceStatus.idl).
+  StatusReporter(dds::Participant& p, std::string service, std::string instance, std::int64_t started_ns, bool raw = false);
 
   std::uint64_t samples_in = 0;
   std::uint64_t samples_out = 0;
@@ -41,12 +42,17 @@ class StatusReporter {
   std::unique_ptr<dds::Writer<msg::ServiceStatusPubSubType>> typed_;
   std::unique_ptr<dds::RawWriter> raw_;
   std::string service_;
+  std::string instance_;
   std::int64_t started_ns_;
   std::string last_error_;
   std::uint64_t heartbeat_ = 0;
   std::int64_t last_ns_ = 0;
   std::uint64_t last_in_ = 0;
 };
+
+/// The status's instance name: --instance when given, else $POGO_PROCESS_NAME (pogo launch sets it to the process's
+/// name in the launch file), else the service's own name.
+std::string instance_name(const std::string& option, const std::string& service);
 
 struct ServiceContext {
   std::string name;

@@ -79,6 +79,8 @@ class TelemetryClient {
   bool take_table_changed();
 
   Phase phase() const { return phase_; }
+  /// A request to the vehicle is outstanding: its answer is awaited (the caller reads the link promptly).
+  bool awaiting() const { return pending_.has_value(); }
   const std::string& failure() const { return failure_; }
   const crtp::Toc& log_toc() const { return log_toc_; }
   const crtp::Toc& param_toc() const { return param_toc_; }
