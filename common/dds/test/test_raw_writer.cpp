@@ -123,7 +123,7 @@ TEST_F(RawWriterTest, RawAndTypedWritersShareInstancesAtATypedReader) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      handles[s.service().to_string()].insert(info.instance_handle);
+      handles[s.instance().to_string()].insert(info.instance_handle);
       ++samples;
     }
     return samples == 4;

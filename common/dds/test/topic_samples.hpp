@@ -149,9 +149,10 @@ inline msg::EmulatorControl emulator_control(unsigned short id) {
   return m;
 }
 
-inline msg::ServiceStatus service_status(const std::string& service) {
+inline msg::ServiceStatus service_status(const std::string& instance) {
   msg::ServiceStatus m;
-  m.service(service);
+  m.instance(instance);
+  m.service("pogo-estimator");
   m.stamp_ns(1'700'000'000'823'456'789);
   m.started_ns(1'699'999'923'000'000'001);
   m.heartbeat(77);

@@ -80,6 +80,7 @@ int survivor() {
   msg::MocapPose pose;
   pose.vehicle_id(1);
   msg::ServiceStatus st;
+  st.instance("churn-survivor");
   st.service("churn-survivor");
   st.started_ns(now_ns());
   std::uint64_t tick = 0, samples_in = 0;

@@ -228,13 +228,16 @@ void FlightSession::drain_side_topics(const InputBatch& b) {
 void FlightSession::check_graph_alive(const InputBatch& b) {
   const double now = elapsed();
   for (const auto& m : b.status) {
-    const std::string service = m.service().to_string();
-    // The recorder is not required: a full disk ends the recording, not the flight.
-    if (service != graph::kRecorderService) heartbeats_[service] = now;
+    // The recorder is not required: a full disk ends the recording, not the flight. Each instance is watched (a
+    // fleet's second emulator, say), named by its service and, when they differ, its process.
+    if (m.service().to_string() == graph::kRecorderService) continue;
+    const std::string who = m.instance().to_string() == m.service().to_string() ? m.service().to_string()
+                                                                               : m.service().to_string() + " (" + m.instance().to_string() + ")";
+    heartbeats_[who] = now;
   }
-  for (const auto& [service, at] : heartbeats_) {
+  for (const auto& [who, at] : heartbeats_) {
     if (now - at > o_.stall_s + kHeartbeatMarginS) {
-      throw FlightEnded(service + " has sent no status for " + seconds(now - at) + " s: it died or stalled (see the graph's log)",
+      throw FlightEnded(who + " has sent no status for " + seconds(now - at) + " s: it died or stalled (see the graph's log)",
                         FlightEnded::Graph::kDead);
     }
   }

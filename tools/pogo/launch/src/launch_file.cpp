@@ -449,7 +449,10 @@ Graph select_graph(const LaunchFile& file, const std::vector<std::string>& only,
   }
   // What runs, for processes whose work depends on who else is in the graph (the mocap bridge waits for its
   // readers): the names, space-separated, on every host.
-  for (auto& p : g.processes) p.env.emplace_back(std::string(kGraphProcessesVariable), running);
+  for (auto& p : g.processes) {
+    p.env.emplace_back(std::string(kGraphProcessesVariable), running);
+    p.env.emplace_back(std::string(kProcessNameVariable), p.name);
+  }
   return g;
 }
 

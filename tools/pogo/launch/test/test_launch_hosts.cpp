@@ -101,6 +101,9 @@ TEST(LaunchHosts, AHostStartsItsOwnProcessesAndKnowsTheWholeGraph) {
   const auto it = std::find_if(env.begin(), env.end(), [](const auto& e) { return e.first == kGraphProcessesVariable; });
   ASSERT_NE(it, env.end());
   EXPECT_EQ(it->second, "bridge controller estimator") << "a process waiting for its readers waits for every host's";
+  const auto own = std::find_if(env.begin(), env.end(), [](const auto& e) { return e.first == kProcessNameVariable; });
+  ASSERT_NE(own, env.end());
+  EXPECT_EQ(own->second, "controller") << "each process is told its own name (its status instance)";
   EXPECT_THROW((void)select_graph(f, {}, {}, {}), std::invalid_argument) << "a graph over hosts needs --host";
   EXPECT_THROW((void)select_graph(f, {}, {}, {}, "radio"), std::invalid_argument);
   const LaunchFile one = parse_launch_file("graph: g\nprocesses: [{name: a, command: [/bin/true]}]\n", "one.yaml", "/tmp");

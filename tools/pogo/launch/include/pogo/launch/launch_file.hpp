@@ -188,9 +188,11 @@ struct Graph {
 
 /// Set in every started process's environment: the names of the processes the graph starts, space-separated.
 inline constexpr std::string_view kGraphProcessesVariable = "POGO_GRAPH_PROCESSES";
+/// Set in every started process's environment: its own name in the launch file (the services' status instance).
+inline constexpr std::string_view kProcessNameVariable = "POGO_PROCESS_NAME";
 
 /// Chooses the enabled processes (all, or those in `only`, minus those in `skip`; with `host`, only that host's) and
-/// resolves their executables (see resolve_executable), and gives each kGraphProcessesVariable (with hosts: the
+/// resolves their executables (see resolve_executable), and gives each kProcessNameVariable and kGraphProcessesVariable (with hosts: the
 /// processes the whole graph starts on every host, so that a process waiting for its readers waits for those on other
 /// hosts too). Throws std::invalid_argument for names that do not exist, name a disabled process or leave nothing to
 /// start, or for a host the file does not have (or a host given for a file without hosts, or none for one with them),
