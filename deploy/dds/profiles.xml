@@ -27,6 +27,11 @@
        11th failed to write, silently (the services now count and log failed writes). 256 is twice the vehicles one
        graph's ports leave room for (tools/pogo/launch kPortsPerDomain); each service checks its configured
        vehicles against it at start. allocated_samples keeps the preallocation small; the rest grows on demand.
+     Reliable writers (latched, event, measure) send a heartbeat every 200 ms (Fast DDS's default: 3 s). A reliable
+       reader delivers in order, so one sample lost on the way (a datagram dropped by a busy tool's socket) held every
+       later one back until the writer's next heartbeat let the reader ask again: with 50 vehicles flying and the
+       mission tool taking ~14,000 samples a second, a service's status came 2.5 s late and the tools' heartbeat
+       watchdog failed the whole fleet (2 of 2 runs of bench_scale.sh at 50 vehicles); with 200 ms, see README "Scale".
      The recorder reads each class with its record_* reader profile: the same reliability and durability
      (so it matches the same writers) but a deep history, so a burst between two wakes is not overwritten. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -129,6 +134,7 @@
   </data_reader>
 
   <data_writer profile_name="latched">
+    <times><heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod></times>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -144,6 +150,7 @@
   </data_reader>
 
   <data_writer profile_name="event">
+    <times><heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod></times>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
@@ -162,6 +169,7 @@
        within a second of starting, before the recorder has discovered it; volatile, they were lost, and the replay of
        the run refused the take-off the live controller had accepted (graph_integration, once in a full run). -->
   <data_writer profile_name="measure">
+    <times><heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod></times>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
