@@ -5,3 +5,4 @@ target_include_directories(pogo_bench PRIVATE ${CMAKE_SOURCE_DIR}/common/sim/tes
 add_executable(pogo_bench_mcap bench_mcap.cpp)
 target_link_libraries(pogo_bench_mcap PRIVATE pogo_mcap benchmark::benchmark)
 add_subdirectory(latency)
+add_subdirectory(scale)
