@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "pogo/topic/key_rates.hpp"
 #include "pogo/topic/topic_census.hpp"
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/raw_reader.hpp"
@@ -78,11 +79,7 @@ int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - window).count();
     if (dt >= 1.0) {
       std::cout << t.name << ": " << std::fixed << std::setprecision(1) << static_cast<double>(n) / dt << " Hz";
-      if (by_vehicle.size() > 1) {
-        std::cout << " (" << by_vehicle.size() << " vehicles:";
-        for (const auto& [id, k] : by_vehicle) std::cout << " " << id << " at " << static_cast<double>(k) / dt << " Hz";
-        std::cout << ")";
-      }
+      std::cout << topic::format_vehicle_rates(by_vehicle, dt);
       std::cout << ", " << (n ? bytes / n : 0) << " B per sample\n" << std::flush;
       n = bytes = 0;
       by_vehicle.clear();
