@@ -14,6 +14,7 @@
      the transports, refuses keyed types (ours are keyed by vehicle_id).
 
      Data-writer and data-reader profiles by traffic class:
+       frame    the */frame topics (a whole frame in one sample): as stream, keep last 4 (see the profile)
        stream   the 60 Hz samples: best effort, keep last 1, deadline two mocap periods (33.3 ms). The deadline
                 is read from here but counted by the project's DDS layer (common/dds deadline_monitor.hpp), not
                 by Fast DDS: 2.9 re-arms a timer through its event thread for every sample a deadline endpoint
@@ -133,6 +134,27 @@
     <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
 
+  <!-- frame: the */frame topics, a whole mocap frame's poses, states or commands in one sample, the services' hot path.
+       As stream, but keep last 4: one instance (the publisher) carries every vehicle, so keep-last 1 would let a
+       watchdog's frame (the states of one silent vehicle) overwrite a frame of the whole fleet before the reader took
+       it; each sample is taken and answered in order. -->
+  <data_writer profile_name="frame">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <deadline><period><sec>0</sec><nanosec>33333333</nanosec></period></deadline>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos><resourceLimitsQos><max_samples>1024</max_samples><max_instances>256</max_instances><max_samples_per_instance>4</max_samples_per_instance><allocated_samples>8</allocated_samples></resourceLimitsQos></topic>
+  </data_writer>
+  <data_reader profile_name="frame">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <deadline><period><sec>0</sec><nanosec>33333333</nanosec></period></deadline>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos><resourceLimitsQos><max_samples>1024</max_samples><max_instances>256</max_instances><max_samples_per_instance>4</max_samples_per_instance><allocated_samples>8</allocated_samples></resourceLimitsQos></topic>
+  </data_reader>
+
   <data_writer profile_name="latched">
     <times><heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod></times>
     <qos>
@@ -210,6 +232,13 @@
     <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos><resourceLimitsQos><max_samples>65536</max_samples><max_instances>256</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
   </data_reader>
   <data_reader profile_name="record_stream">
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos><resourceLimitsQos><max_samples>65536</max_samples><max_instances>256</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos></topic>
+  </data_reader>
+  <data_reader profile_name="record_frame">
     <qos>
       <reliability><kind>BEST_EFFORT</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>

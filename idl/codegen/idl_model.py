@@ -264,10 +264,31 @@ class _Parser:
         self.model.structs[self.scoped(name)] = Struct(self.scoped(name), fields, comment, self.stem)
 
 
+def _include_order(paths):
+    """Common first, then by name, each file after the files it #includes (a file may use only what is declared before)."""
+    by_stem = {p.stem: p for p in paths}
+    done, ordered = set(), []
+
+    def visit(stem, chain):
+        if stem in done:
+            return
+        if stem in chain:
+            raise SystemExit(f"generate.py: #include cycle through {by_stem[stem]}")
+        for name in re.findall(r'^\s*#\s*include\s*"([^"]+)\.idl"', by_stem[stem].read_text(), re.M):
+            if name in by_stem:
+                visit(name, chain | {stem})
+        done.add(stem)
+        ordered.append(by_stem[stem])
+
+    for p in sorted(paths, key=lambda p: (p.stem != "Common", p.stem)):
+        visit(p.stem, frozenset())
+    return ordered
+
+
 def load(idl_dir):
-    """Every .idl file of idl_dir, Common first, then by name (a file may use only what is declared before)."""
+    """Every .idl file of idl_dir, in _include_order."""
     model = Model()
-    files = sorted(Path(idl_dir).glob("*.idl"), key=lambda p: (p.stem != "Common", p.stem))
+    files = _include_order(list(Path(idl_dir).glob("*.idl")))
     for path in files:
         model.files.append(path.stem)
         _Parser(str(path), model).parse()

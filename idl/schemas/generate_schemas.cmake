@@ -8,8 +8,8 @@
 # #ifndef/#define/#endif guards, #pragma) is removed, because the IDL readers of Foxglove and Lichtblick
 # (@foxglove/omgidl-parser) reject them. Comments stay: they carry the units.
 #
-# Top-level struct = a struct no struct of these files uses as a member or base type (Vector3, Provenance
-# are parts; MocapPose is a topic type). tests check that these are exactly the types of the topic table.
+# Top-level struct = a struct no struct of these files uses as a member or base type, or a keyed one (Vector3,
+# Provenance are parts; MocapPose is a topic type, also when MocapFrame holds a sequence of them). tests check that these are exactly the types of the topic table.
 # The struct analysis is a token walk, not a full IDL parser: a use is recognised by the struct's simple
 # name, so two structs of one simple name in different modules are refused.
 cmake_minimum_required(VERSION 3.25)
@@ -173,11 +173,12 @@ set(used_files "")
 set(count 0)
 foreach(scoped IN LISTS structs)
   string(REGEX REPLACE "^.*::" "" simple "${scoped}")
-  if(simple IN_LIST uses)
+  get_property(keyed GLOBAL PROPERTY "POGO_IDL_KEYED_${scoped}")
+  # A keyed struct is a topic's type even when another uses it (a frame's sequence of poses).
+  if(simple IN_LIST uses AND NOT keyed)
     continue()
   endif()
   get_property(file_name GLOBAL PROPERTY "POGO_IDL_FILE_${scoped}")
-  get_property(keyed GLOBAL PROPERTY "POGO_IDL_KEYED_${scoped}")
   string(REGEX REPLACE "\\.idl$" "" stem "${file_name}")
   if(NOT stem IN_LIST used_files)
     list(APPEND used_files "${stem}")

@@ -1,5 +1,6 @@
 // pogo-controller: per configured vehicle, the Bounce-Hover Controller over the geometric position law.
-// Trigger: pogo/state (one command per state). Goal requests (pogo/goal/request) are read at every wake
+// Trigger: pogo/state/frame (the states of one estimator wake in one sample; one command per state, published the same
+// way on pogo/command/frame, then one per vehicle on pogo/command). Goal requests (pogo/goal/request) are read at every wake
 // (at least every 10 ms, the watchdog period) and each is answered on pogo/reply: accepted, it becomes the
 // goal in force, published latched on pogo/goal and kept in the goal store, so it outlives the tool that
 // asked and a restart of this service; refused, the reason goes to the requester and the log. The watchdog
@@ -53,6 +54,7 @@ class Controllers {
         params_(params),
         store_path_(pogo::controller::goal_store_path(params.goal_store.path, ctx.domain_id)),
         commands_(ctx.participant, dds::kCommandTopic),
+        command_frames_(ctx.participant, dds::kCommandFrameTopic),
         in_force_(ctx.participant, dds::kGoalTopic),
         replies_(ctx.participant, ctx.name, ctx.log) {
     pogo::service::require_instances(params.vehicle_ids.size(), commands_.max_instances(), "vehicles.ids");
@@ -108,11 +110,17 @@ class Controllers {
       const auto d = it->second.on_goal(*g, now_ns);
       if (!d) return {false, d.reason};
       publish_in_force(*it->second.goal());
-      persist(now_ns);
+      store_dirty_ = true;  // written once after this wake's requests (persist_requests): a fleet asks 100 at once
       log_transitions();
       return {true, "in force"};
     });
     if (!answer.accepted) ++ctx_.status.rejected;
+  }
+
+  /// The goal store, once for all the goals this wake's requests put in force: written per request, 100 vehicles asking
+  /// together stalled the controller past the states' age limit (each write holds every vehicle's goal).
+  void persist_requests(std::int64_t now_ns) {
+    if (store_dirty_) persist(now_ns);
   }
 
   void on_state(const pogo::msg::VehicleState& m, std::int64_t now_ns) {
@@ -134,7 +142,7 @@ class Controllers {
       }
       return;
     }
-    publish(it->second.on_state(*s, now_ns), now_ns);
+    made_.push_back(it->second.on_state(*s, now_ns));
   }
 
   void on_telemetry(const pogo::msg::RadioTelemetry& m, std::int64_t now_ns) {
@@ -157,7 +165,8 @@ class Controllers {
   }
 
   void tick(std::int64_t now_ns) {
-    for (auto& [id, c] : controllers_) publish(c.tick(now_ns), now_ns);
+    for (auto& [id, c] : controllers_) made_.push_back(c.tick(now_ns));
+    publish_made(pogo::graph::Provenance{}, now_ns);
     bool own = false;
     for (auto& [id, c] : controllers_) {
       if (const auto g = c.take_own_goal()) {
@@ -168,19 +177,44 @@ class Controllers {
     }
     if (log_transitions() || own) persist(now_ns);
     if (now_ns - last_persist_ns_ >= kStoreRefreshNs) persist(now_ns);
-    ctx_.status.write_failures = commands_.failures() + in_force_.failures() + replies_.failures();
+    ctx_.status.write_failures = commands_.failures() + command_frames_.failures() + in_force_.failures() + replies_.failures();
   }
 
  private:
-  void publish(const std::optional<pogo::graph::ControlCommand>& c, std::int64_t now_ns) {
-    if (!c) return;
-    if (commands_.write(pogo::msg::to_msg(*c))) {
-      ++ctx_.status.samples_out;
-    } else if (write_log_.allow(now_ns)) {
-      ctx_.log->error("vehicle {}: a command could not be written ({} more since the last report)", c->vehicle_id,
+  /// The commands made since the last call: whole on pogo/command/frame first (the radio bridge's input), then one per
+  /// vehicle on pogo/command (the tools' and the recorder's). frame: the state frame's provenance (none: the watchdog's).
+  void publish_made(const pogo::graph::Provenance& frame, std::int64_t now_ns) {
+    pogo::graph::CommandFrame f;
+    for (auto& c : made_) {
+      if (c) f.commands.push_back(std::move(*c));
+    }
+    made_.clear();
+    if (f.commands.empty()) return;
+    f.source = ctx_.instance;
+    f.time = pogo::graph::Provenance{dds::graph_now_ns(), frame.mocap_stamp_ns, frame.mocap_frame, frame.stamp_ns};
+    if (!command_frames_.write(pogo::msg::to_msg(f)) && write_log_.allow(now_ns)) {
+      ctx_.log->error("a frame of {} commands could not be written ({} more since the last report)", f.commands.size(),
                       write_log_.suppressed());
     }
+    for (const auto& c : f.commands) {
+      if (commands_.write(pogo::msg::to_msg(c))) {
+        ++ctx_.status.samples_out;
+      } else if (write_log_.allow(now_ns)) {
+        ctx_.log->error("vehicle {}: a command could not be written ({} more since the last report)", c.vehicle_id,
+                        write_log_.suppressed());
+      }
+    }
   }
+
+ public:
+  /// A state frame: every state's command, then the frame of them.
+  void on_state_frame(const pogo::msg::StateFrame& m, std::int64_t now_ns) {
+    for (const auto& s : m.states()) on_state(s, now_ns);
+    publish_made(pogo::graph::Provenance{m.time().stamp_ns(), m.time().mocap_stamp_ns(), m.time().mocap_frame(), m.time().trigger_stamp_ns()},
+                 now_ns);
+  }
+
+ private:
 
   void publish_in_force(const pogo::graph::Goal& g) {
     if (!in_force_.write(pogo::msg::to_msg(g))) ctx_.log->error("vehicle {}: the goal in force could not be published", g.vehicle_id);
@@ -196,6 +230,7 @@ class Controllers {
       if (c.goal() && fc::holds_a_flight(c.regime())) s.goals[id] = *c.goal();
     }
     last_persist_ns_ = now_ns;
+    store_dirty_ = false;
     if (auto saved = pogo::controller::save_goals(store_path_, s); !saved) {
       ctx_.status.error("goal store: " + saved.error().message);
       if (store_log_.allow(now_ns)) ctx_.log->error("goal store: {} (a restart would not resume the goals)", saved.error().message);
@@ -222,17 +257,20 @@ class Controllers {
   const fc::Params& params_;
   std::filesystem::path store_path_;
   dds::Writer<pogo::msg::ControlCommandPubSubType> commands_;
+  dds::Writer<pogo::msg::CommandFramePubSubType> command_frames_;
+  std::vector<std::optional<pogo::graph::ControlCommand>> made_;  ///< this wake's commands, published together
   dds::Writer<pogo::msg::GoalPubSubType> in_force_;
   pogo::service::Replier replies_;
   std::map<VehicleId, fc::FlightController> controllers_;
   std::map<VehicleId, std::uint64_t> transitions_;
   std::int64_t last_persist_ns_ = 0;
+  bool store_dirty_ = false;  ///< a goal put in force since the store was last written
   pogo::service::RateLimiter unconfigured_log_, bad_state_log_, write_log_, store_log_;
 };
 
 int run(pogo::service::ServiceContext& ctx) {
   const fc::Params params = fc::load_params(ctx.params);
-  dds::Reader<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
+  dds::Reader<pogo::msg::StateFramePubSubType> states(ctx.participant, dds::kStateFrameTopic);
   dds::Reader<pogo::msg::GoalPubSubType> requests(ctx.participant, dds::kGoalRequestTopic);
   dds::Reader<pogo::msg::RadioTelemetryPubSubType> telemetry(ctx.participant, dds::kRadioTelemetryTopic);
   Controllers controllers(ctx, params);
@@ -249,9 +287,10 @@ int run(pogo::service::ServiceContext& ctx) {
     controllers.on_clock(ctx.clock.take(now, ctx.status));
     for (const auto& m : telemetry.take_all()) controllers.on_telemetry(m, now);
     for (const auto& m : requests.take_all()) controllers.on_request(m, now);
+    controllers.persist_requests(now);
     for (const auto& m : states.take_all()) {
       ++ctx.status.samples_in;
-      controllers.on_state(m, now);
+      controllers.on_state_frame(m, now);
     }
     if (now >= next_tick_ns) {
       controllers.tick(now);

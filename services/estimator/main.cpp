@@ -1,5 +1,6 @@
 // pogo-estimator: per vehicle, a Kalman filter from pogo/mocap/pose to pogo/state.
-// Trigger: pogo/mocap/pose; the watchdog timeout lets the core predict, then invalidate, vehicles
+// Trigger: pogo/mocap/frame (every pose of a frame in one sample; its states go out the same way on pogo/state/frame,
+// then one per vehicle on pogo/state); the watchdog timeout lets the core predict, then invalidate, vehicles
 // whose poses stopped coming.
 #include <algorithm>
 #include <map>
@@ -29,7 +30,8 @@ int run(pogo::service::ServiceContext& ctx) {
   pogo::config::Section root = ctx.params.root();
   auto params = pogo::estimator::load_estimator_params(root.section("estimator"));
   root.finish();
-  dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, dds::kPoseTopic);
+  dds::Reader<pogo::msg::MocapFramePubSubType> frames(ctx.participant, dds::kPoseFrameTopic);
+  dds::Writer<pogo::msg::StateFramePubSubType> state_frames(ctx.participant, dds::kStateFrameTopic);
   dds::Writer<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
   // As many vehicles as a state writer holds instances: the bound the mocap bridge, the controller and the radio
   // bridge check their configured fleets against at start, so a vehicle they fly is never refused here.
@@ -38,7 +40,7 @@ int run(pogo::service::ServiceContext& ctx) {
   std::map<pogo::graph::VehicleId, pogo::graph::StateValidity> validity;
   pogo::service::RateLimiter write_log, refused_log, beyond_log;
   std::uint64_t decode_refused = 0, core_refused_seen = 0;
-  const auto publish = [&](const pogo::graph::VehicleState& s) {
+  const auto log_validity = [&](const pogo::graph::VehicleState& s) {
     // Each change of a vehicle's validity is a safety transition: logged once, with what it means.
     const auto [it, fresh] = validity.try_emplace(s.vehicle_id, s.validity);
     if (fresh || it->second != s.validity) {
@@ -52,10 +54,25 @@ int run(pogo::service::ServiceContext& ctx) {
         ctx.log->warn("vehicle {}: state invalid (no usable pose): the controller must not fly on it", s.vehicle_id);
       }
     }
-    if (states.write(pogo::msg::to_msg(s))) {
-      ++ctx.status.samples_out;
-    } else if (write_log.allow(s.time.stamp_ns)) {
-      ctx.log->error("vehicle {}: a state could not be written ({} more since the last report)", s.vehicle_id, write_log.suppressed());
+  };
+  // A wake's states: whole on pogo/state/frame first (the controller's input), then one per vehicle on pogo/state (the
+  // tools' and the recorder's). frame: the mocap frame's provenance, or none for the watchdog's states.
+  const auto publish = [&](const std::vector<pogo::graph::VehicleState>& made, const pogo::graph::Provenance& frame) {
+    if (made.empty()) return;
+    pogo::graph::StateFrame f;
+    f.source = ctx.instance;
+    f.time = pogo::graph::Provenance{dds::graph_now_ns(), frame.mocap_stamp_ns, frame.mocap_frame, frame.stamp_ns};
+    f.states = made;
+    if (!state_frames.write(pogo::msg::to_msg(f)) && write_log.allow(f.time.stamp_ns)) {
+      ctx.log->error("a frame of {} states could not be written ({} more since the last report)", made.size(), write_log.suppressed());
+    }
+    for (const auto& s : made) {
+      log_validity(s);
+      if (states.write(pogo::msg::to_msg(s))) {
+        ++ctx.status.samples_out;
+      } else if (write_log.allow(s.time.stamp_ns)) {
+        ctx.log->error("vehicle {}: a state could not be written ({} more since the last report)", s.vehicle_id, write_log.suppressed());
+      }
     }
   };
   // Poses the core refused (beyond max_vehicles, non-finite, not a unit rotation, out of order) and those
@@ -64,7 +81,7 @@ int run(pogo::service::ServiceContext& ctx) {
     const auto c = estimator.counters();
     const std::uint64_t core = c.refused + c.non_finite + c.non_unit + c.out_of_order;
     ctx.status.rejected = decode_refused + core;
-    ctx.status.write_failures = states.failures();
+    ctx.status.write_failures = states.failures() + state_frames.failures();
     if (core != core_refused_seen && refused_log.allow(now)) {
       ctx.log->warn("poses refused so far: {} of vehicles beyond the {} the DDS profile holds, {} non-finite, {} not a unit rotation, {} out of order",
                     c.refused, params.max_vehicles, c.non_finite, c.non_unit, c.out_of_order);
@@ -72,7 +89,7 @@ int run(pogo::service::ServiceContext& ctx) {
     }
   };
   dds::Trigger trigger;
-  trigger.attach(poses.data_condition());
+  trigger.attach(frames.data_condition());
   std::int64_t last_silent_ns = dds::graph_now_ns();
   std::int64_t last_account_ns = 0;
   const auto until_next_look_s = [&] {
@@ -81,27 +98,32 @@ int run(pogo::service::ServiceContext& ctx) {
     return static_cast<double>(wait_ns) * 1e-9;
   };
   while (trigger.wait(until_next_look_s()) != dds::Trigger::Wake::kShutdown) {
-    for (const auto& m : poses.take_all()) {
+    for (const auto& m : frames.take_all()) {
       ++ctx.status.samples_in;
-      const auto p = pogo::msg::from_msg(m);
-      if (!p) {
-        ++decode_refused;
+      const auto frame = pogo::msg::from_msg(m);
+      if (!frame) {
+        decode_refused += m.poses().size();
         continue;
       }
-      const std::uint64_t refused_before = estimator.refused();
-      publish(estimator.on_pose(*p, dds::graph_now_ns()));
-      if (estimator.refused() != refused_before && beyond_log.allow(p->time.stamp_ns)) {
-        // Never silent: a vehicle beyond the bound stays invalid, so the status (every tool's view) names it.
-        const std::string why = "vehicle " + std::to_string(p->vehicle_id) + ": poses refused: already " +
-                                std::to_string(params.max_vehicles) + " vehicles, the instances a DDS endpoint holds (" +
-                                dds::default_profiles_file() + ")";
-        ctx.status.error(why);
-        ctx.log->error("{}", why);
+      std::vector<pogo::graph::VehicleState> made;
+      made.reserve(frame->poses.size());
+      for (const auto& p : frame->poses) {
+        const std::uint64_t refused_before = estimator.refused();
+        made.push_back(estimator.on_pose(p, dds::graph_now_ns()));
+        if (estimator.refused() != refused_before && beyond_log.allow(p.time.stamp_ns)) {
+          // Never silent: a vehicle beyond the bound stays invalid, so the status (every tool's view) names it.
+          const std::string why = "vehicle " + std::to_string(p.vehicle_id) + ": poses refused: already " +
+                                  std::to_string(params.max_vehicles) + " vehicles, the instances a DDS endpoint holds (" +
+                                  dds::default_profiles_file() + ")";
+          ctx.status.error(why);
+          ctx.log->error("{}", why);
+        }
       }
+      publish(made, frame->time);
     }
     const auto now = dds::graph_now_ns();
     if (now - last_silent_ns >= kSilentReportNs) {
-      for (const auto& s : estimator.tick(now)) publish(s);
+      publish(estimator.tick(now), pogo::graph::Provenance{});
       last_silent_ns = now;
     }
     // Summing every vehicle's counters at each wake would make a frame's work grow with the square of the fleet.
@@ -109,7 +131,7 @@ int run(pogo::service::ServiceContext& ctx) {
       account(now);
       last_account_ns = now;
     }
-    ctx.status.deadline_misses = poses.deadline_misses();
+    ctx.status.deadline_misses = frames.deadline_misses();
     ctx.clock.take(now, ctx.status);
     ctx.status.maybe_publish(now);
   }

@@ -20,18 +20,33 @@ namespace {
 
 using namespace pogo;
 
+// sequence<MocapPose, 256> in idl/MocapPose.idl.
+constexpr std::size_t kMaxFramePoses = 256;
+
 double steady_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// Each frame twice: whole, on pogo/mocap/frame, first (the estimator's and the radio bridge's input: one write, one
+// wake each), then one pose per vehicle on pogo/mocap/pose (the tools' and the recorder's, keyed by vehicle).
 struct Publisher {
+  pogo::dds::Writer<msg::MocapFramePubSubType> frames;
   pogo::dds::Writer<msg::MocapPosePubSubType> writer;
   service::StatusReporter& status;
+  std::string source;
   void publish(const std::vector<graph::MocapPose>& poses) {
+    if (poses.empty()) return;
+    graph::MocapFrame f;
+    f.source = source;
+    f.time = poses.front().time;
+    f.time.stamp_ns = pogo::dds::graph_now_ns();
+    f.time.trigger_stamp_ns = poses.front().time.stamp_ns;
+    f.poses = poses;
+    if (frames.write(msg::to_msg(f))) ++status.samples_out;
     for (const auto& p : poses) {
       if (writer.write(msg::to_msg(p))) ++status.samples_out;
     }
-    status.write_failures = writer.failures();
+    status.write_failures = writer.failures() + frames.failures();
   }
 };
 
@@ -144,21 +159,24 @@ int run_vrpn(service::ServiceContext& ctx, const proto::Endpoint& server, mocap_
 // one by one, each a little later. A pose sent before the recorder has matched is in the estimator's
 // history but not in the recording, which then cannot replay the estimator bit for bit. So the bridge
 // waits for the subscribers the graph is known to have, for a bounded time, before it streams.
-void wait_for_subscribers(service::ServiceContext& ctx, const pogo::dds::Writer<msg::MocapPosePubSubType>& writer,
-                          std::size_t want, double wait_s) {
+// The services read the frames, the recorder the per-vehicle poses: the readers of both count.
+void wait_for_subscribers(service::ServiceContext& ctx, const Publisher& out, std::size_t want, double wait_s) {
   if (want == 0) return;
+  const auto matched = [&] { return out.frames.matched() + out.writer.matched(); };
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
-  while (writer.matched() < want && std::chrono::steady_clock::now() < give_up && !pogo::dds::Shutdown::requested()) {
+  while (matched() < want && std::chrono::steady_clock::now() < give_up && !pogo::dds::Shutdown::requested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  const std::size_t got = writer.matched();
+  const std::size_t got = matched();
   if (got < want) {
-    ctx.log->warn("{}: {} of {} subscribers matched after {:.1f} s; streaming anyway", pogo::dds::kPoseTopic.name, got, want, wait_s);
+    ctx.log->warn("{}: {} of {} subscribers matched after {:.1f} s; streaming anyway (readers of {} and of {})", pogo::dds::kPoseTopic.name,
+                  got, want, wait_s, pogo::dds::kPoseFrameTopic.name, pogo::dds::kPoseTopic.name);
     return;
   }
   // Matching is seen by each side of a pair at its own moment: a short settle lets the readers' side catch up.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  ctx.log->info("{}: {} subscribers matched; streaming", pogo::dds::kPoseTopic.name, got);
+  ctx.log->info("{}: {} subscribers matched; streaming (readers of {} and of {})", pogo::dds::kPoseTopic.name, got,
+                pogo::dds::kPoseFrameTopic.name, pogo::dds::kPoseTopic.name);
 }
 
 int run(service::ServiceContext& ctx) {
@@ -170,14 +188,18 @@ int run(service::ServiceContext& ctx) {
   const std::size_t want = mocap_bridge::readers_in_graph(wait.words("readers"), std::getenv("POGO_GRAPH_PROCESSES"));
   const double wait_s = wait.in_range("timeout_s", 0.0, 60.0);
   wait.finish();
-  Publisher out{pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, pogo::dds::kPoseTopic),
-                ctx.status};
+  Publisher out{pogo::dds::Writer<msg::MocapFramePubSubType>(ctx.participant, pogo::dds::kPoseFrameTopic),
+                pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, pogo::dds::kPoseTopic), ctx.status, ctx.instance};
   service::require_instances(mapper.bindings().size(), out.writer.max_instances(), "vehicles");
+  if (mapper.bindings().size() > kMaxFramePoses) {
+    throw std::invalid_argument("vehicles: " + std::to_string(mapper.bindings().size()) + " vehicles, but a frame sample (pogo/mocap/frame) holds " +
+                                std::to_string(kMaxFramePoses) + " poses (idl/MocapPose.idl)");
+  }
   // Both sections are validated whichever source is chosen, so that switching is an edit of one key.
   const natnet::ClientConfig natnet = natnet_config(root.section("natnet"));
   const proto::Endpoint vrpn = vrpn_server(root.section("vrpn"));
   root.finish();
-  wait_for_subscribers(ctx, out.writer, want, wait_s);
+  wait_for_subscribers(ctx, out, want, wait_s);
   if (source == "natnet") return run_natnet(ctx, natnet, mapper, out, silence_s);
   return run_vrpn(ctx, vrpn, mapper, out, silence_s);
 }

@@ -2,7 +2,8 @@
 // forwarded as external poses, stop setpoints when commands go stale, link status on pogo/radio/status, and the
 // vehicle's own log blocks on pogo/radio/telemetry (telemetry_client.hpp: TOCs, params, blocks at connect), and
 // its param table and the tools' param reads and writes (param_service.hpp).
-// Trigger: pogo/command; the poses are read as latest values; each vehicle's housekeeping (staleness, the radio's
+// Trigger: pogo/command/frame (a controller wake's commands in one sample); the poses are read as latest values from
+// pogo/mocap/frame; each vehicle's housekeeping (staleness, the radio's
 // idle polling, downlink, telemetry, link status) runs when it is due: every 10 ms, at its command's stale deadline,
 // every 1 ms while it awaits an answer. The wait is until the next vehicle is due.
 #include <map>
@@ -105,8 +106,8 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
                              pogo::service::RateLimiter(), pogo::service::RateLimiter(),
                              rb::TelemetryClient(params.telemetry, static_cast<VehicleId>(id))});
   }
-  dds::Reader<pogo::msg::ControlCommandPubSubType> commands(ctx.participant, dds::kCommandTopic);
-  dds::Reader<pogo::msg::MocapPosePubSubType> poses(ctx.participant, dds::kPoseTopic);
+  dds::Reader<pogo::msg::CommandFramePubSubType> commands(ctx.participant, dds::kCommandFrameTopic);
+  dds::Reader<pogo::msg::MocapFramePubSubType> poses(ctx.participant, dds::kPoseFrameTopic);
   dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, dds::kRadioStatusTopic);
   dds::Writer<pogo::msg::RadioTelemetryPubSubType> telemetry(ctx.participant, dds::kRadioTelemetryTopic);
   pogo::service::require_instances(vehicles.size(), telemetry.max_instances(), "--link");
@@ -168,26 +169,30 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       for (auto& [id, v] : vehicles) v.core.on_clock(o);
     }
     for (const auto& [m, writer] : commands.take_all_with_writers()) {
-      const auto now = dds::graph_now_ns();
       ++ctx.status.samples_in;
-      const auto c = pogo::msg::from_msg(m);
-      const auto it = c ? vehicles.find(c->vehicle_id) : vehicles.end();
-      if (it == vehicles.end()) {
-        ++ctx.status.rejected;
-        continue;
+      for (const auto& mc : m.commands()) {
+        const auto now = dds::graph_now_ns();
+        const auto c = pogo::msg::from_msg(mc);
+        const auto it = c ? vehicles.find(c->vehicle_id) : vehicles.end();
+        if (it == vehicles.end()) {
+          ++ctx.status.rejected;
+          continue;
+        }
+        if (!owned(it->first, it->second, writer, now)) continue;
+        const auto packets = it->second.core.on_command(*c, now);
+        send(it->second, packets);
+        const auto sent = dds::graph_now_ns();
+        it->second.core.on_sent(*c, sent);
+        if (trace && !packets.empty()) trace->add(pogo::service::hop_stamps(*c, now, sent));
       }
-      if (!owned(it->first, it->second, writer, now)) continue;
-      const auto packets = it->second.core.on_command(*c, now);
-      send(it->second, packets);
-      const auto sent = dds::graph_now_ns();
-      it->second.core.on_sent(*c, sent);
-      if (trace && !packets.empty()) trace->add(pogo::service::hop_stamps(*c, now, sent));
     }
     for (const auto& m : poses.take_all()) {
-      const auto p = pogo::msg::from_msg(m);
-      const auto it = p ? vehicles.find(p->vehicle_id) : vehicles.end();
-      if (it == vehicles.end()) continue;
-      if (auto packet = it->second.core.on_pose(*p, dds::graph_now_ns())) send(it->second, {*packet});
+      for (const auto& mp : m.poses()) {
+        const auto p = pogo::msg::from_msg(mp);
+        const auto it = p ? vehicles.find(p->vehicle_id) : vehicles.end();
+        if (it == vehicles.end()) continue;
+        if (auto packet = it->second.core.on_pose(*p, dds::graph_now_ns())) send(it->second, {*packet});
+      }
     }
     const auto now = dds::graph_now_ns();
     param_service.take_requests(now, client_of, send_to);

@@ -63,9 +63,12 @@ check_topic() {  # TOPIC WRITERS MIN_READERS
   awk -v t="$1" -v w="$2" -v r="$3" '$1 == t { found = 1; if ($3 != w || $4 < r) exit 1 } END { exit found ? 0 : 1 }' "$work/topics.out" \
     || fail "pogo topic list: $1 should have $2 writer(s) and at least $3 readers: $(cat "$work/topics.out")"
 }
-check_topic pogo/mocap/pose 1 3  # estimator, radio bridge, recorder
-check_topic pogo/state 1 2       # controller, recorder
-check_topic pogo/command 1 2     # radio bridge, recorder
+check_topic pogo/mocap/frame 1 2    # estimator, radio bridge: the services take a frame's samples in one
+check_topic pogo/mocap/pose 1 1     # recorder: the same poses one per vehicle, for tools and recordings
+check_topic pogo/state/frame 1 1    # controller
+check_topic pogo/state 1 1          # recorder
+check_topic pogo/command/frame 1 1  # radio bridge
+check_topic pogo/command 1 1        # recorder
 check_topic pogo/radio/telemetry 1 1  # recorder
 
 # The vehicle's own telemetry (its log blocks through the radio bridge): the cell drained by the flight, the power

@@ -120,12 +120,13 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     params.set_all(overrides);
     dds_config.domain_id = dds::resolve_domain(dds_config.domain_id);
     dds::Participant participant(dds_config);
-    StatusReporter status(participant, spec.name, instance_name(instance, spec.name), started_ns, spec.raw_endpoints);
+    const std::string instance_id = instance_name(instance, spec.name);
+    StatusReporter status(participant, spec.name, instance_id, started_ns, spec.raw_endpoints);
     // The recorder's participant reads every topic raw, which typed endpoints of the clock topics would clash with.
     const auto clock = spec.raw_endpoints ? ClockSync::disabled()
                                           : std::make_unique<ClockSync>(participant, spec.name, log,
                                                                         static_cast<std::int64_t>(clock_warn_s * 1e9));
-    ServiceContext ctx{spec.name, params, participant, log, status, *clock, dds_config.domain_id};
+    ServiceContext ctx{spec.name, params, participant, log, status, *clock, dds_config.domain_id, instance_id};
     log->info("started (config {}, domain {})", config_file, dds_config.domain_id);
     const int code = spec.run(ctx);
     log->info("stopped");

@@ -48,7 +48,7 @@ std::vector<int> parse_vehicle_list(const std::string& text) {
 }
 
 std::vector<int> discover_vehicles(dds::Participant& p, double settle_s, double max_s) {
-  dds::Reader<msg::VehicleStatePubSubType> states(p, dds::kStateTopic);
+  dds::Reader<msg::StateFramePubSubType> states(p, dds::kStateFrameTopic);
   dds::Trigger trigger;
   trigger.attach(states.data_condition());
   using clock = std::chrono::steady_clock;
@@ -59,8 +59,10 @@ std::vector<int> discover_vehicles(dds::Participant& p, double settle_s, double 
   while (since(start) < max_s && !dds::Shutdown::requested()) {
     if (since(start) >= settle_s && since(last_new) >= settle_s && !seen.empty()) break;
     trigger.wait(0.1);
-    for (const auto& s : states.take_all()) {
-      if (seen.insert(s.vehicle_id()).second) last_new = clock::now();
+    for (const auto& f : states.take_all()) {
+      for (const auto& s : f.states()) {
+        if (seen.insert(s.vehicle_id()).second) last_new = clock::now();
+      }
     }
   }
   return {seen.begin(), seen.end()};

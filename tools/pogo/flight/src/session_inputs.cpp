@@ -4,9 +4,9 @@ namespace pogo::flight {
 
 ReaderInputs::ReaderInputs(dds::Participant& p)
     : truth_(p, dds::kTruthTopic),
-      states_(p, dds::kStateTopic),
+      states_(p, dds::kStateFrameTopic),
       telemetry_(p, dds::kRadioTelemetryTopic),
-      commands_(p, dds::kCommandTopic),
+      commands_(p, dds::kCommandFrameTopic),
       radio_(p, dds::kRadioStatusTopic),
       status_(p, dds::kStatusTopic),
       in_force_(p, dds::kGoalTopic) {
@@ -18,9 +18,13 @@ InputBatch ReaderInputs::take(double wait_s) {
   trigger_.wait(wait_s);
   InputBatch b;
   b.truth = truth_.take_all();
-  b.states = states_.take_all();
+  for (auto& f : states_.take_all()) {
+    for (auto& s : f.states()) b.states.push_back(std::move(s));
+  }
   b.telemetry = telemetry_.take_all();
-  b.commands = commands_.take_all();
+  for (auto& f : commands_.take_all()) {
+    for (auto& c : f.commands()) b.commands.push_back(std::move(c));
+  }
   b.radio = radio_.take_all();
   b.status = status_.take_all();
   b.in_force = in_force_.take_all();

@@ -33,14 +33,15 @@ std::vector<Role> make_roles() {
   namespace g = pogo::graph;
   const std::string reply = name(dds::kReplyTopic);
   std::vector<Role> roles{
-      service(g::kMocapBridgeService, "the mocap bridge: the only writer of poses", {name(dds::kPoseTopic)}, {}),
-      service(g::kEstimatorService, "the estimator: poses in, states out", {name(dds::kStateTopic)}, {name(dds::kPoseTopic)}),
+      service(g::kMocapBridgeService, "the mocap bridge: the only writer of poses", {name(dds::kPoseTopic), name(dds::kPoseFrameTopic)}, {}),
+      service(g::kEstimatorService, "the estimator: poses in, states out", {name(dds::kStateTopic), name(dds::kStateFrameTopic)},
+              {name(dds::kPoseFrameTopic)}),
       service(g::kControllerService, "the controller: the only writer of commands and of the goals in force",
-              {name(dds::kCommandTopic), name(dds::kGoalTopic), reply},
-              {name(dds::kStateTopic), name(dds::kGoalRequestTopic), name(dds::kRadioTelemetryTopic)}),
+              {name(dds::kCommandTopic), name(dds::kCommandFrameTopic), name(dds::kGoalTopic), reply},
+              {name(dds::kStateFrameTopic), name(dds::kGoalRequestTopic), name(dds::kRadioTelemetryTopic)}),
       service(g::kRadioBridgeService, "the radio bridge: commands and poses to the vehicles, their telemetry and params back",
               {name(dds::kRadioStatusTopic), name(dds::kRadioTelemetryTopic), name(dds::kParamsTopic), reply},
-              {name(dds::kCommandTopic), name(dds::kPoseTopic), name(dds::kParamRequestTopic)}),
+              {name(dds::kCommandFrameTopic), name(dds::kPoseFrameTopic), name(dds::kParamRequestTopic)}),
       service(g::kEmulatorService, "the plant emulator: its truth, and its controls (reset, push, faults)",
               {name(dds::kTruthTopic), reply}, {name(dds::kEmulatorControlTopic)}),
       // Reads everything (its participant reads every topic, not only pogo/*); runs no clock exchange.

@@ -63,6 +63,7 @@ struct ServiceContext {
   /// The other services' clocks against this one's: call clock.take(now, status) at every wake (clock_sync.hpp).
   ClockSync& clock;
   int domain_id = 0;  ///< the graph's DDS domain (--domain, else $POGO_DOMAIN, else 0)
+  std::string instance;  ///< this process among the service's (instance_name); the key of its */frame samples
 };
 
 struct ServiceSpec {

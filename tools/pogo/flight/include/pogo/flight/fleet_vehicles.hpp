@@ -13,7 +13,7 @@ namespace pogo::flight {
 /// 1..65535; std::invalid_argument naming the bad part otherwise.
 std::vector<int> parse_vehicle_list(const std::string& text);
 
-/// The vehicles whose states come (pogo/state): listens until no new one has shown up for settle_s, at least
+/// The vehicles whose states come (pogo/state/frame): listens until no new one has shown up for settle_s, at least
 /// settle_s and at most max_s; sorted. Empty when none came.
 std::vector<int> discover_vehicles(dds::Participant& p, double settle_s = 1.0, double max_s = 10.0);
 

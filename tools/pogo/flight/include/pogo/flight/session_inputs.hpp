@@ -30,7 +30,9 @@ class SessionInputs {
   virtual InputBatch take(double wait_s) = 0;
 };
 
-/// The topics read by this process's own readers.
+/// The topics read by this process's own readers. States and commands come from the services' frame topics
+/// (pogo/state/frame, pogo/command/frame: one sample per wake of the estimator and the controller, whatever the fleet),
+/// unpacked: at 100 vehicles the per-vehicle topics were 12,000 samples a second more into this process.
 class ReaderInputs final : public SessionInputs {
  public:
   explicit ReaderInputs(dds::Participant& p);
@@ -38,9 +40,9 @@ class ReaderInputs final : public SessionInputs {
 
  private:
   dds::Reader<msg::EmulatorTruthPubSubType> truth_;
-  dds::Reader<msg::VehicleStatePubSubType> states_;
+  dds::Reader<msg::StateFramePubSubType> states_;
   dds::Reader<msg::RadioTelemetryPubSubType> telemetry_;
-  dds::Reader<msg::ControlCommandPubSubType> commands_;
+  dds::Reader<msg::CommandFramePubSubType> commands_;
   dds::Reader<msg::RadioLinkStatusPubSubType> radio_;
   dds::Reader<msg::ServiceStatusPubSubType> status_;
   dds::Reader<msg::GoalPubSubType> in_force_;
