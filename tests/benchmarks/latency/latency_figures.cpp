@@ -15,16 +15,16 @@ bool parse_field(std::string_view text, T& out) {
   return ec == std::errc() && end == text.data() + text.size();
 }
 
-nlohmann::ordered_json to_json(const report::LatencySummary& l) {
-  return {{"samples", l.samples}, {"p50_us", l.p50_us}, {"p99_us", l.p99_us}, {"max_us", l.max_us}};
-}
-
 nlohmann::ordered_json to_json(const SequenceAccounting& a) {
   return {{"first", a.first},         {"last", a.last},       {"expected", a.expected},
           {"delivered", a.delivered}, {"missing", a.missing}, {"repeated", a.repeated}};
 }
 
 }  // namespace
+
+nlohmann::ordered_json to_json(const report::LatencySummary& l) {
+  return {{"samples", l.samples}, {"p50_us", l.p50_us}, {"p99_us", l.p99_us}, {"max_us", l.max_us}};
+}
 
 std::string to_csv_line(const OneHopSample& s) {
   return std::to_string(s.seq) + ',' + std::to_string(s.written_ns) + ',' + std::to_string(s.taken_ns);

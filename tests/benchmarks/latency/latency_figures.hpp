@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "nlohmann/json.hpp"
 #include "pogo/protocols/result.hpp"
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/service/hop_trace.hpp"
@@ -42,6 +43,9 @@ SequenceAccounting account(std::vector<std::uint32_t> numbers);
 
 /// Durations in whole microseconds (negative ones, impossible on one clock, count as 0).
 std::uint32_t to_us(std::int64_t from_ns, std::int64_t to_ns);
+
+/// samples, p50_us, p99_us, max_us.
+nlohmann::ordered_json to_json(const report::LatencySummary& l);
 
 struct GraphFigures {
   report::LatencySummary end_to_end;     ///< frame at the mocap bridge -> last CRTP packet sent

@@ -3,7 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(pogo_scale_figures STATIC scale_figures.cpp)
 target_include_directories(pogo_scale_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pogo_scale_figures PUBLIC pogo_service pogo_report nlohmann_json::nlohmann_json)
+target_link_libraries(pogo_scale_figures PUBLIC pogo_latency_figures pogo_service pogo_report nlohmann_json::nlohmann_json)
 
 add_executable(pogo_bench_scale bench_scale.cpp)
 target_link_libraries(pogo_bench_scale PRIVATE pogo_scale_figures pogo_figures CLI11::CLI11)

@@ -39,11 +39,11 @@ void draw(const std::vector<pogo::bench::ScaleFigures>& runs, const std::string&
   }
   std::ostringstream s;
   s << "set terminal pngcairo size 1100,450 font ',10'\nset output '" << png << "'\n"
-    << "set multiplot layout 1,2 title 'PogoDrone graph against the fleet size (emulated, one host, 2 cores; bench_scale.sh)'\n"
+    << "set multiplot layout 1,2 title 'PogoDrone graph against the fleet size (emulated, one host, 2 cores; deploy/pogo bench-scale)'\n"
     << "set key outside bottom center horizontal\nset grid\nset xlabel 'vehicles'\n"
-    << "set ylabel 'CPU [% of one core]'\nset title 'cost: the graph''s processes together'\n"
-    << "plot '" << data << "' using 1:2 with linespoints title 'graph CPU', 100 with lines dashtype 2 title 'one core'\n"
-    << "set ylabel 'latency [ms]'\nset title 'mocap frame at the bridge -> CRTP packet out'\n"
+    << "set ylabel 'CPU [% of one core]'\nset yrange [0:*]\nset title 'cost: the graph''s processes together'\n"
+    << "plot [] [0:200] '" << data << "' using 1:2 with linespoints title 'graph CPU', 100 with lines dashtype 2 title 'one core'\n"
+    << "set ylabel 'latency [ms]'\nset yrange [0:*]\nset title 'mocap frame at the bridge -> CRTP packet out'\n"
     << "plot '" << data << "' using 1:3 with linespoints title 'end to end p50', '' using 1:4 with linespoints title 'end to end p99', "
     << "'' using 1:5 with linespoints title 'last command of a frame p50', '' using 1:6 with linespoints title 'last p99'\n"
     << "unset multiplot\n";

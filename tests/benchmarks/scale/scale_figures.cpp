@@ -1,18 +1,12 @@
 #include "scale_figures.hpp"
 
+#include "latency_figures.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
 namespace pogo::bench {
 namespace {
-
-std::uint32_t us(std::int64_t from_ns, std::int64_t to_ns) {
-  return static_cast<std::uint32_t>(std::clamp<std::int64_t>(to_ns - from_ns, 0, std::int64_t{4'000'000'000'000}) / 1000);
-}
-
-nlohmann::ordered_json latency_json(const report::LatencySummary& l) {
-  return {{"samples", l.samples}, {"p50_us", l.p50_us}, {"p99_us", l.p99_us}, {"max_us", l.max_us}};
-}
 
 report::LatencySummary latency_from(const nlohmann::json& j) {
   return {j.at("samples").get<std::size_t>(), j.at("p50_us").get<double>(), j.at("p99_us").get<double>(), j.at("max_us").get<double>()};
@@ -35,16 +29,16 @@ ScaleFigures scale_figures(const ScaleInput& in, const std::vector<service::HopS
   std::map<graph::VehicleId, std::vector<std::uint32_t>> by_vehicle;
   for (const auto& r : rows) {
     if (r.mocap_ns == 0 || r.kind != graph::CommandKind::kFly || r.mocap_ns < in.from_ns || r.mocap_ns > in.to_ns) continue;
-    e2e.push_back(us(r.mocap_ns, r.sent_ns));
-    pose.push_back(us(r.mocap_ns, r.state_ns));
-    state.push_back(us(r.state_ns, r.command_ns));
-    command.push_back(us(r.command_ns, r.received_ns));
-    send.push_back(us(r.received_ns, r.sent_ns));
+    e2e.push_back(to_us(r.mocap_ns, r.sent_ns));
+    pose.push_back(to_us(r.mocap_ns, r.state_ns));
+    state.push_back(to_us(r.state_ns, r.command_ns));
+    command.push_back(to_us(r.command_ns, r.received_ns));
+    send.push_back(to_us(r.received_ns, r.sent_ns));
     auto [it, fresh] = frames.try_emplace(r.mocap_frame, r.mocap_ns, r.sent_ns);
     if (!fresh) it->second.second = std::max(it->second.second, r.sent_ns);
     by_vehicle[r.vehicle].push_back(r.mocap_frame);
   }
-  for (const auto& [frame, at] : frames) last.push_back(us(at.first, at.second));
+  for (const auto& [frame, at] : frames) last.push_back(to_us(at.first, at.second));
   f.end_to_end = report::summarize_latency(e2e);
   f.pose_hop = report::summarize_latency(pose);
   f.state_hop = report::summarize_latency(state);
@@ -74,12 +68,12 @@ nlohmann::ordered_json to_json(const ScaleFigures& f) {
   j["window_s"] = f.window_s;
   j["graph_cpu_percent"] = f.graph_cpu_percent;
   j["cpu_percent"] = f.cpu_percent;
-  j["end_to_end"] = latency_json(f.end_to_end);
-  j["last_of_frame"] = latency_json(f.last_of_frame);
-  j["pose_hop"] = latency_json(f.pose_hop);
-  j["state_hop"] = latency_json(f.state_hop);
-  j["command_hop"] = latency_json(f.command_hop);
-  j["send"] = latency_json(f.send);
+  j["end_to_end"] = to_json(f.end_to_end);
+  j["last_of_frame"] = to_json(f.last_of_frame);
+  j["pose_hop"] = to_json(f.pose_hop);
+  j["state_hop"] = to_json(f.state_hop);
+  j["command_hop"] = to_json(f.command_hop);
+  j["send"] = to_json(f.send);
   j["min_rate_hz"] = f.min_rate_hz;
   j["median_rate_hz"] = f.median_rate_hz;
   j["lost_commands"] = f.lost_commands;
