@@ -31,7 +31,7 @@ namespace fc = pogo::controller;
 using pogo::graph::VehicleId;
 
 constexpr double kWatchdogS = 0.01;
-constexpr std::int64_t kWatchdogNs = 10'000'000;
+constexpr auto kWatchdogNs = static_cast<std::int64_t>(kWatchdogS * 1e9);
 constexpr std::int64_t kStoreRefreshNs = 1'000'000'000;
 
 std::string id_list(const std::vector<std::uint16_t>& ids) {

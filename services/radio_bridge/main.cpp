@@ -4,7 +4,7 @@
 // its param table and the tools' param reads and writes (param_service.hpp).
 // Trigger: pogo/command/frame (a controller wake's commands in one sample); the poses are read as latest values from
 // pogo/mocap/frame; each vehicle's housekeeping (staleness, the radio's
-// idle polling, downlink, telemetry, link status) runs when it is due: every 10 ms, at its command's stale deadline,
+// idle polling, downlink, telemetry, link status) runs when it is due: every 5 ms, at its command's stale deadline,
 // every 1 ms while it awaits an answer. The wait is until the next vehicle is due.
 #include <map>
 #include <memory>
@@ -35,7 +35,10 @@ namespace dds = pogo::dds;
 namespace rb = pogo::radio_bridge;
 using pogo::graph::VehicleId;
 
-constexpr std::int64_t kSweepNs = 10'000'000;
+// Twice per motors log block (10 ms): a sweep as long as the block's period took two blocks at once now and then, the
+// client kept the newer, and the receipt stamp held the older PWM too long (graph_integration's telemetry-vs-truth
+// energy crept to 2.02 % against its 2 % bound).
+constexpr std::int64_t kSweepNs = 5'000'000;
 // A vehicle awaiting an answer (a TOC or param download, a tool's param) or whose downlink is busy is looked at again
 // this soon, so a connect is not slowed to one packet per sweep.
 constexpr std::int64_t kBusySweepNs = 1'000'000;
@@ -196,7 +199,7 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
     }
     const auto now = dds::graph_now_ns();
     param_service.take_requests(now, client_of, send_to);
-    // Each vehicle's housekeeping when it is due (every 10 ms, at its command's stale deadline, sooner while busy), not
+    // Each vehicle's housekeeping when it is due (every 5 ms, at its command's stale deadline, sooner while busy), not
     // at every wake: the wakes come with every command, and looking at every vehicle at each one made a frame's work
     // grow with the square of the fleet.
     std::int64_t next_due_ns = now + kSweepNs;

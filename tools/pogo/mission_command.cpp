@@ -34,6 +34,15 @@ struct MissionArgs {
   std::string vehicle_params;
 };
 
+flight::SessionOptions mission_session(const MissionArgs& a, int vehicle) {
+  flight::SessionOptions o = flight::session_options(a.vehicle_params, a.source);
+  o.vehicle = vehicle;
+  o.timeout_s = a.timeout_s;
+  o.stall_s = a.stall_s;
+  o.tool = "pogo mission";
+  return o;
+}
+
 std::string report_number(double v) {
   char b[32];
   std::snprintf(b, sizeof(b), "%g", v);
@@ -89,11 +98,7 @@ int fly(const MissionArgs& a) {
   dds::Shutdown::install();
   dds::DdsConfig cfg = dds::tool_config("tool-mission", a.domain);
   dds::Participant participant(cfg);
-  flight::SessionOptions o = flight::session_options(a.vehicle_params, a.source);
-  o.vehicle = a.vehicle;
-  o.timeout_s = a.timeout_s;
-  o.stall_s = a.stall_s;
-  o.tool = "pogo mission";
+  const flight::SessionOptions o = mission_session(a, a.vehicle);
   flight::FlightSession f(participant, o);
   std::cerr << "mission: waiting for vehicle " << a.vehicle << "\n";
   try {
@@ -130,12 +135,7 @@ int fly_fleet(const MissionArgs& a) {
       row.vehicle = vehicles[i];
       const std::string who = "mission: vehicle " + std::to_string(row.vehicle);
       try {
-        flight::SessionOptions o = flight::session_options(a.vehicle_params, a.source);
-        o.vehicle = row.vehicle;
-        o.timeout_s = a.timeout_s;
-        o.stall_s = a.stall_s;
-        o.tool = "pogo mission";
-        flight::FlightSession f(participant, inputs.of(row.vehicle), o);
+        flight::FlightSession f(participant, inputs.of(row.vehicle), mission_session(a, row.vehicle));
         try {
           f.start();
           f.make_ready();

@@ -1,6 +1,6 @@
 #include "pogo/fleet/fleet.hpp"
 
-#include <cstdio>
+#include <charconv>
 #include <limits>
 
 #include "pogo/link/uri.hpp"
@@ -11,7 +11,7 @@ namespace {
 
 using config::Section;
 
-constexpr std::uint64_t kAddressMask = (1ULL << 40) - 1;
+constexpr std::uint64_t kAddressMask = (1ULL << 40) - 1;  // a Crazyradio address has 40 bits
 
 std::string name_for(const std::string& pattern, int id) {
   std::string out = pattern;
@@ -32,23 +32,11 @@ bool plain_name(const std::string& s) {
 std::uint64_t radio_address(Section& s, std::string_view key) {
   const std::string text = s.word(key);
   std::uint64_t v = 0;
-  bool ok = text.size() == 10;
-  for (const char c : text) {
-    int d = -1;
-    if (c >= '0' && c <= '9') d = c - '0';
-    if (c >= 'a' && c <= 'f') d = c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') d = c - 'A' + 10;
-    if (d < 0) ok = false;
-    v = v * 16 + static_cast<std::uint64_t>(d < 0 ? 0 : d);
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v, 16);
+  if (text.size() != 10 || ec != std::errc() || end != text.data() + text.size()) {
+    s.fail(key, "must be 10 hexadecimal digits (a 40-bit radio address), got '" + text + "'");
   }
-  if (!ok) s.fail(key, "must be 10 hexadecimal digits (a 40-bit radio address), got '" + text + "'");
   return v;
-}
-
-std::string hex40(std::uint64_t v) {
-  char b[16];
-  std::snprintf(b, sizeof(b), "%010llX", static_cast<unsigned long long>(v & kAddressMask));
-  return b;
 }
 
 }  // namespace
@@ -87,7 +75,8 @@ Fleet load_fleet(const config::ParamFile& file) {
   f.link = radio.choice("link", {"emulated", "crazyradio"}) == "crazyradio" ? LinkKind::kCrazyradio : LinkKind::kEmulated;
   const std::uint64_t address_base = radio_address(radio, "address_base");
   const int channel = radio.integer_in_range("channel", 0, 125);
-  const std::string rate = radio.choice("rate", {"250K", "1M", "2M"});
+  const std::string rate_name = radio.choice("rate", {"250K", "1M", "2M"});
+  const link::DataRate rate = rate_name == "250K" ? link::DataRate::k250K : rate_name == "1M" ? link::DataRate::k1M : link::DataRate::k2M;
   const int first_device = radio.integer_in_range("first_device", 0, 255);
   if (f.link == LinkKind::kCrazyradio && address_base + static_cast<std::uint64_t>(count) - 1 > kAddressMask) {
     radio.fail("address_base", "the addresses of " + std::to_string(count) + " vehicles go beyond 40 bits");
@@ -117,9 +106,12 @@ Fleet load_fleet(const config::ParamFile& file) {
     }
     v.spot_m = origin + spacing_m * Eigen::Vector2d(i % columns, i / columns);
     if (f.link == LinkKind::kCrazyradio) {
-      v.radio_uri = "radio://" + std::to_string(first_device + i) + "/" + std::to_string(channel) + "/" + rate + "/" +
-                    hex40(address_base + static_cast<std::uint64_t>(i));
-      if (!link::parse_uri(v.radio_uri)) throw config::ParamError(file.name() + ": key 'radio': made the URI '" + v.radio_uri + "', which does not parse");
+      link::RadioUri uri;
+      uri.device = first_device + i;
+      uri.channel = channel;
+      uri.rate = rate;
+      uri.address = address_base + static_cast<std::uint64_t>(i);
+      v.radio_uri = link::to_string(link::Uri{uri});
     }
     f.vehicles.push_back(std::move(v));
   }
