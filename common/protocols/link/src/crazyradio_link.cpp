@@ -1,6 +1,7 @@
 #include "pogo/link/crazyradio_link.hpp"
 
 #include <array>
+#include <utility>
 
 namespace pogo::link {
 namespace {
@@ -8,57 +9,30 @@ namespace {
 using proto::Errc;
 using proto::make_error;
 
-// cflib's values: 0 dBm, ARC 3 hardware retransmissions, ARD sized for a 32-byte ACK payload.
-constexpr std::uint16_t kPower0dBm = 3;
-constexpr std::uint16_t kRetryCount = 3;
-constexpr std::uint16_t kRetryDelayForAckBytes = 0x80 | 32;
 const std::array<std::uint8_t, 3> kSafelinkRequest{0xFF, 0x05, 0x01};
 
 }  // namespace
 
 proto::Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::open(std::unique_ptr<UsbTransport> usb, const RadioUri& uri,
                                                                      const RadioTiming& timing) {
-  if (!usb) return make_error(Errc::kIo, "no USB transport");
-  std::unique_ptr<CrazyradioLink> link(new CrazyradioLink(std::move(usb), uri, timing));
-  if (auto s = link->configure(); !s) return s.error();
+  auto radio = SharedRadio::open(std::move(usb), timing.usb_timeout_ms);
+  if (!radio) return radio.error();
+  return open(std::move(*radio), uri, timing);
+}
+
+proto::Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::open(std::shared_ptr<SharedRadio> radio, const RadioUri& uri,
+                                                                     const RadioTiming& timing) {
+  if (!radio) return make_error(Errc::kIo, "no Crazyradio");
+  if (auto s = radio->tune(uri); !s) return s.error();
+  radio->add_user();
+  std::unique_ptr<CrazyradioLink> link(new CrazyradioLink(std::move(radio), uri, timing));
   if (uri.safelink) link->negotiate_safelink();
   return link;
 }
 
-proto::Status CrazyradioLink::configure() {
-  std::array<std::uint8_t, 5> address{};
-  for (int i = 0; i < 5; ++i) address[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(uri_.address >> (8 * (4 - i)));
-  const auto none = std::span<const std::uint8_t>{};
-  const std::pair<RadioRequest, std::uint16_t> settings[] = {
-      {RadioRequest::kSetDataRate, static_cast<std::uint16_t>(uri_.rate)},
-      {RadioRequest::kSetChannel, static_cast<std::uint16_t>(uri_.channel)},
-      {RadioRequest::kSetPower, kPower0dBm},
-      {RadioRequest::kSetRetryCount, kRetryCount},
-      {RadioRequest::kSetRetryDelay, kRetryDelayForAckBytes},
-      {RadioRequest::kAckEnable, 1},
-  };
-  for (const auto& [request, value] : settings) {
-    if (auto s = usb_->control_out(request, value, none); !s) return s;
-  }
-  return usb_->control_out(RadioRequest::kSetAddress, 0, address);
-}
-
-proto::Result<CrazyradioLink::Ack> CrazyradioLink::exchange(std::span<const std::uint8_t> bytes) {
-  if (auto s = usb_->bulk_out(bytes, timing_.usb_timeout_ms); !s) return s.error();
-  std::array<std::uint8_t, 64> buf{};
-  const auto n = usb_->bulk_in(buf, timing_.usb_timeout_ms);
-  if (!n) return n.error();
-  if (*n == 0) return make_error(Errc::kIo, "empty answer from the Crazyradio");
-  Ack a;
-  a.acked = (buf[0] & 0x01) != 0;
-  a.retries = buf[0] >> 4;
-  a.downlink.assign(buf.begin() + 1, buf.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(*n, buf.size())));
-  return a;
-}
-
 void CrazyradioLink::negotiate_safelink() {
   for (int i = 0; i < timing_.safelink_attempts && !safelink_; ++i) {
-    const auto a = exchange(kSafelinkRequest);
+    const auto a = radio_->exchange(uri_, kSafelinkRequest);
     if (a && a->acked && a->downlink.size() == kSafelinkRequest.size() &&
         std::equal(kSafelinkRequest.begin(), kSafelinkRequest.end(), a->downlink.begin())) {
       safelink_ = true;
@@ -69,9 +43,10 @@ void CrazyradioLink::negotiate_safelink() {
 proto::Status CrazyradioLink::transmit(std::vector<std::uint8_t> bytes) {
   if (stats_.link_lost) return make_error(Errc::kLinkLost, "the radio link is lost");
   ++stats_.sent;
-  while (true) {
+  const int attempts = radio_->users() > 1 ? timing_.shared_attempts_per_send : 0;  // 0: until acknowledged or lost
+  for (int attempt = 1;; ++attempt) {
     if (safelink_) bytes[0] = static_cast<std::uint8_t>((bytes[0] & 0xF3) | (up_toggle_ << 3) | (down_toggle_ << 2));
-    const auto a = exchange(bytes);
+    const auto a = radio_->exchange(uri_, bytes);
     if (!a) return a.error();
     stats_.retries += static_cast<std::uint64_t>(a->retries);
     if (a->acked) {
@@ -99,6 +74,10 @@ proto::Status CrazyradioLink::transmit(std::vector<std::uint8_t> bytes) {
       return make_error(Errc::kLinkLost, "the radio link is lost: " + std::to_string(unacked_in_row_) +
                                              " packets in a row were not acknowledged");
     }
+    if (attempts > 0 && attempt >= attempts) {
+      return make_error(Errc::kTimeout, "a packet was not acknowledged in " + std::to_string(attempts) +
+                                            " transmissions (the radio is shared: given up on, not retransmitted further)");
+    }
     ++stats_.retries;  // the software retransmission below
   }
 }
@@ -106,6 +85,7 @@ proto::Status CrazyradioLink::transmit(std::vector<std::uint8_t> bytes) {
 proto::Status CrazyradioLink::send(const crtp::Packet& packet) {
   auto bytes = crtp::serialize(packet);
   if (!bytes) return bytes.error();
+  sent_since_idle_ = true;
   return transmit(std::move(*bytes));
 }
 
@@ -119,6 +99,9 @@ proto::Result<std::optional<crtp::Packet>> CrazyradioLink::receive(int) {
 
 proto::Status CrazyradioLink::idle(double now_s) {
   const bool backing_off = empty_acks_in_row_ >= timing_.empty_acks_before_backoff;
+  // The packets sent since the last call were polls as well: with setpoints at 60 Hz per vehicle, null packets on top
+  // would double a shared radio's load for nothing.
+  if (std::exchange(sent_since_idle_, false) && backing_off) last_poll_s_ = now_s;
   if (backing_off && now_s - last_poll_s_ < timing_.backoff_poll_s) return proto::ok_status();
   last_poll_s_ = now_s;
   return transmit({0xFF});

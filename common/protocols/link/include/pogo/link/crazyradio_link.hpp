@@ -6,12 +6,21 @@
 // retransmitting an unacknowledged packet until it is acknowledged; after 100 unacknowledged
 // transmissions in a row the link is declared lost, as cflib does. When the host has nothing to send,
 // idle() polls with null packets: at once while the vehicle keeps answering, every 10 ms after 10 empty
-// ACKs in a row. Safelink (toggle bits in the header) drops duplicated packets in both directions.
+// ACKs in a row, and not at all while other packets go out that often (their ACKs carry the downlink as well).
+// Safelink (toggle bits in the header) drops duplicated packets in both directions.
+//
+// Several links may share one dongle (shared_radio.hpp: the dongle is switched to each vehicle's address per packet).
+// On a shared dongle a packet is retransmitted at most shared_attempts_per_send times before send() gives up on it
+// (kTimeout; the link is still lost only after lost_after_unacked in a row): otherwise one vehicle out of range would
+// hold the radio for a hundred transmissions and every other vehicle on it past the firmware's setpoint watchdog. A
+// setpoint given up on is superseded by the next one anyway. With safelink, a packet given up on whose ACK alone was
+// lost costs the next packet (the firmware takes it for a duplicate); that one is retransmitted and gets through.
 
 #include <deque>
 #include <memory>
 
 #include "pogo/link/link.hpp"
+#include "pogo/link/shared_radio.hpp"
 #include "pogo/link/uri.hpp"
 #include "pogo/link/usb_transport.hpp"
 
@@ -23,12 +32,16 @@ struct RadioTiming {
   int empty_acks_before_backoff = 10;
   double backoff_poll_s = 0.010;
   int safelink_attempts = 10;
+  int shared_attempts_per_send = 3;  ///< transmissions of one packet on a dongle shared with other links
 };
 
 class CrazyradioLink final : public Link {
  public:
-  /// Configures the dongle (channel, address, rate, power, retries, ACKs) and negotiates safelink.
+  /// Configures a dongle of its own (channel, address, rate, power, retries, ACKs) and negotiates safelink.
   static proto::Result<std::unique_ptr<CrazyradioLink>> open(std::unique_ptr<UsbTransport> usb, const RadioUri& uri,
+                                                             const RadioTiming& timing = {});
+  /// The same on a dongle that other links may share.
+  static proto::Result<std::unique_ptr<CrazyradioLink>> open(std::shared_ptr<SharedRadio> radio, const RadioUri& uri,
                                                              const RadioTiming& timing = {});
 
   proto::Status send(const crtp::Packet& packet) override;
@@ -39,20 +52,13 @@ class CrazyradioLink final : public Link {
   bool safelink() const { return safelink_; }
 
  private:
-  CrazyradioLink(std::unique_ptr<UsbTransport> usb, const RadioUri& uri, const RadioTiming& timing)
-      : usb_(std::move(usb)), uri_(uri), timing_(timing) {}
+  CrazyradioLink(std::shared_ptr<SharedRadio> radio, const RadioUri& uri, const RadioTiming& timing)
+      : radio_(std::move(radio)), uri_(uri), timing_(timing) {}
 
-  struct Ack {
-    bool acked = false;
-    int retries = 0;
-    std::vector<std::uint8_t> downlink;  ///< header + payload, may be empty
-  };
-  proto::Result<Ack> exchange(std::span<const std::uint8_t> bytes);
-  proto::Status configure();
   void negotiate_safelink();
   proto::Status transmit(std::vector<std::uint8_t> bytes);
 
-  std::unique_ptr<UsbTransport> usb_;
+  std::shared_ptr<SharedRadio> radio_;
   RadioUri uri_;
   RadioTiming timing_;
   LinkStats stats_;
@@ -63,6 +69,7 @@ class CrazyradioLink final : public Link {
   int unacked_in_row_ = 0;
   int empty_acks_in_row_ = 0;
   double last_poll_s_ = -1e300;
+  bool sent_since_idle_ = false;  ///< a packet went out since the last idle(): its ACK was a poll
 };
 
 }  // namespace pogo::link

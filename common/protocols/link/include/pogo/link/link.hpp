@@ -35,7 +35,7 @@ class Link {
   virtual std::string uri() const = 0;
 };
 
-/// Opens the link a URI names (see uri.hpp).
+/// Opens the link a URI names (see uri.hpp) on a dongle of its own (link_opener.hpp shares dongles among links).
 proto::Result<std::unique_ptr<Link>> open_link(std::string_view uri);
 
 }  // namespace pogo::link
