@@ -21,6 +21,9 @@ stale_descent:                  # a vehicle that was flying when its commands we
   pose_timeout_s: 0.1           # older poses do not count
   max_s: 2.0                    # motors off after this long whatever the poses say (the firmware's own limit)
 pose_rate_hz: 100.0             # external poses forwarded at most this often (mocap 60-100 Hz)
+pose_broadcast: false           # true: vehicles on Crazyradios get their poses as packed poses broadcast on their
+                                # dongle's channel, two per packet (mm, compressed quaternion), as Crazyswarm does: for
+                                # several vehicles per radio (pogo fleet sets it); false: one float external pose each
 startup_grace_s: 0.4            # no command yet: no stops for this long after start (a restarted bridge under a
                                 # flying vehicle waits for its controller; the firmware levels it at 0.5 s meanwhile)
 owner_release_s: 0.5            # one controller per vehicle: another writer's commands are refused until the

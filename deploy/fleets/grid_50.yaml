@@ -22,5 +22,6 @@ radio:
   channel: 80
   rate: 2M
   first_device: 0
+  vehicles_per_radio: 1
 mocap:
   server_address: 127.0.0.1     # the emulator

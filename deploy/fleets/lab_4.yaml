@@ -19,5 +19,6 @@ radio:
   channel: 80
   rate: 2M
   first_device: 0
+  vehicles_per_radio: 1
 mocap:
   server_address: 192.168.1.100

@@ -1,5 +1,5 @@
-// pogo-radio-bridge: pogo/command to CRTP over each vehicle's link (udp:// or radio://), mocap poses
-// forwarded as external poses, stop setpoints when commands go stale, link status on pogo/radio/status, and the
+// pogo-radio-bridge: pogo/command to CRTP over each vehicle's link (udp:// or radio://; several vehicles may share a
+// Crazyradio), mocap poses forwarded as external poses (or broadcast packed, pose_broadcast), stop setpoints when commands go stale, link status on pogo/radio/status, and the
 // vehicle's own log blocks on pogo/radio/telemetry (telemetry_client.hpp: TOCs, params, blocks at connect), and
 // its param table and the tools' param reads and writes (param_service.hpp).
 // Trigger: pogo/command/frame (a controller wake's commands in one sample); the poses are read as latest values from
@@ -16,9 +16,12 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/link/link.hpp"
+#include "pogo/link/link_opener.hpp"
 #include "pogo/link/uri.hpp"
 #include "pogo/radio_bridge/command_owner.hpp"
+#include "pogo/radio_bridge/command_schedule.hpp"
 #include "pogo/radio_bridge/params.hpp"
+#include "pogo/radio_bridge/pose_broadcast.hpp"
 #include "pogo/radio_bridge/radio_bridge.hpp"
 #include "pogo/radio_bridge/telemetry_client.hpp"
 #include "param_service.hpp"
@@ -57,6 +60,7 @@ struct Vehicle {
   std::uint64_t landed_seen = 0;          // stale descents that reached the ground, as last logged
   std::uint64_t level_landed_seen = 0;    // the controller's safe levels that reached the ground, as last logged
   std::int64_t due_ns = 0;                // its housekeeping (ticks, downlink, telemetry, status) is due
+  std::optional<std::int64_t> last_sent_ns = std::nullopt;  // its newest command's packets went out
 };
 
 std::string writer_name(const rb::WriterId& w) {
@@ -77,7 +81,9 @@ struct Options {
 int run(pogo::service::ServiceContext& ctx, const Options& options) {
   const rb::Params params = rb::load_params(ctx.params);
   std::map<VehicleId, Vehicle> vehicles;
-  std::map<std::string, int> endpoint_of;  // a link's endpoint (UDP address, radio dongle) -> its vehicle
+  std::map<std::string, int> endpoint_of;  // a link's endpoint (UDP address, radio channel and address) -> its vehicle
+  std::map<VehicleId, pogo::link::RadioUri> radio_of;  // the vehicles on Crazyradios
+  pogo::link::LinkOpener opener;
   for (const auto& spec : options.links) {
     const auto eq = spec.find('=');
     int id = -1;
@@ -86,18 +92,24 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
     } catch (const std::exception&) {
     }
     if (id < 0 || id > 65535) throw std::invalid_argument("--link '" + spec + "' must look like VEHICLE=URI");
-    // Two vehicles on one endpoint would each take the other's packets; a dongle is claimed by one link (one vehicle
-    // per Crazyradio until a shared radio schedules several): refused at start rather than failing on the air.
-    if (const auto uri = pogo::link::parse_uri(spec.substr(eq + 1))) {
-      const std::string where = std::holds_alternative<pogo::link::RadioUri>(*uri)
-                                    ? "Crazyradio " + std::to_string(std::get<pogo::link::RadioUri>(*uri).device)
-                                    : pogo::link::to_string(*uri);
+    // Two vehicles on one endpoint (a UDP address; a radio channel and address, on any dongle) would each take the
+    // other's packets: refused at start rather than failing on the air. Several vehicles on one dongle share it.
+    const auto uri = pogo::link::parse_uri(spec.substr(eq + 1));
+    if (uri) {
+      std::string where = pogo::link::to_string(*uri);
+      if (const auto* r = std::get_if<pogo::link::RadioUri>(&*uri)) {
+        radio_of[static_cast<VehicleId>(id)] = *r;
+        pogo::link::RadioUri air = *r;
+        air.device = 0;
+        air.safelink = true;
+        where = "radio address " + pogo::link::to_string(pogo::link::Uri{air}).substr(std::string("radio://0/").size());
+      }
       if (const auto [at, fresh] = endpoint_of.try_emplace(where, id); !fresh) {
         throw std::invalid_argument("--link '" + spec + "': " + where + " is already vehicle " + std::to_string(at->second) +
-                                    "'s (one link per vehicle, one vehicle per radio)");
+                                    "'s (one link per vehicle)");
       }
     }
-    auto link = pogo::link::open_link(spec.substr(eq + 1));
+    auto link = opener.open(spec.substr(eq + 1));
     if (!link) throw std::runtime_error("vehicle " + std::to_string(id) + ": " + link.error().message);
     if (vehicles.count(static_cast<VehicleId>(id)) != 0) {
       throw std::invalid_argument("--link '" + spec + "': vehicle " + std::to_string(id) + " already has a link");
@@ -109,6 +121,14 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
                              pogo::service::RateLimiter(), pogo::service::RateLimiter(),
                              rb::TelemetryClient(params.telemetry, static_cast<VehicleId>(id))});
   }
+  if (params.pose_broadcast) rb::check_packed_pose_ids(radio_of);
+  for (const auto& [id, uri] : radio_of) {
+    if (const auto users = opener.radio(uri.device)->users(); users > 1) {
+      ctx.log->info("vehicle {}: shares Crazyradio {} with {} other vehicles{}", id, uri.device, users - 1,
+                    params.pose_broadcast ? "; poses broadcast, packed" : "");
+    }
+  }
+  rb::PoseBroadcast broadcast;
   dds::Reader<pogo::msg::CommandFramePubSubType> commands(ctx.participant, dds::kCommandFrameTopic);
   dds::Reader<pogo::msg::MocapFramePubSubType> poses(ctx.participant, dds::kPoseFrameTopic);
   dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, dds::kRadioStatusTopic);
@@ -164,6 +184,8 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
     v.due_ns = 0;  // a tool's request went out: its answer is looked for at once
   };
 
+  std::uint64_t superseded = 0;
+  pogo::service::RateLimiter superseded_log;
   dds::Trigger trigger;
   trigger.attach(commands.data_condition());
   double wait_s = 0.0;
@@ -171,30 +193,62 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
     for (const auto& o : ctx.clock.take(dds::graph_now_ns(), ctx.status)) {
       for (auto& [id, v] : vehicles) v.core.on_clock(o);
     }
+    std::vector<rb::PendingCommand> wake;
     for (const auto& [m, writer] : commands.take_all_with_writers()) {
       ++ctx.status.samples_in;
       for (const auto& mc : m.commands()) {
-        const auto now = dds::graph_now_ns();
         const auto c = pogo::msg::from_msg(mc);
-        const auto it = c ? vehicles.find(c->vehicle_id) : vehicles.end();
-        if (it == vehicles.end()) {
+        if (!c || vehicles.count(c->vehicle_id) == 0) {
           ++ctx.status.rejected;
           continue;
         }
-        if (!owned(it->first, it->second, writer, now)) continue;
-        const auto packets = it->second.core.on_command(*c, now);
-        send(it->second, packets);
-        const auto sent = dds::graph_now_ns();
-        it->second.core.on_sent(*c, sent);
-        if (trace && !packets.empty()) trace->add(pogo::service::hop_stamps(*c, now, sent));
+        wake.push_back({*c, writer});
       }
+    }
+    // More than one frame waiting (a shared radio slower than the frames, a stall): each vehicle's newest, safety first,
+    // the longest-waiting next (command_schedule.hpp).
+    const auto schedule = rb::schedule_commands(wake, [&](VehicleId id) { return vehicles.at(id).last_sent_ns; });
+    if (schedule.superseded > 0) {
+      superseded += schedule.superseded;
+      if (superseded_log.allow(dds::graph_now_ns())) {
+        ctx.log->warn("commands superseded by newer ones before their links could carry them: {} so far (links slower than "
+                      "the frames, or a stall)", superseded);
+      }
+    }
+    for (const auto& [c, writer] : schedule.order) {
+      const auto now = dds::graph_now_ns();
+      const auto it = vehicles.find(c.vehicle_id);
+      if (!owned(it->first, it->second, writer, now)) continue;
+      const auto packets = it->second.core.on_command(c, now);
+      send(it->second, packets);
+      const auto sent = dds::graph_now_ns();
+      it->second.core.on_sent(c, sent);
+      if (!packets.empty()) it->second.last_sent_ns = sent;
+      if (trace && !packets.empty()) trace->add(pogo::service::hop_stamps(c, now, sent));
     }
     for (const auto& m : poses.take_all()) {
       for (const auto& mp : m.poses()) {
         const auto p = pogo::msg::from_msg(mp);
         const auto it = p ? vehicles.find(p->vehicle_id) : vehicles.end();
         if (it == vehicles.end()) continue;
-        if (auto packet = it->second.core.on_pose(*p, dds::graph_now_ns())) send(it->second, {*packet});
+        const auto radio = radio_of.find(it->first);
+        if (params.pose_broadcast && radio != radio_of.end()) {
+          if (auto item = it->second.core.on_pose_item(*p, dds::graph_now_ns(), rb::packed_pose_id(radio->second))) {
+            broadcast.add(radio->second, *item);
+          }
+        } else if (auto packet = it->second.core.on_pose(*p, dds::graph_now_ns())) {
+          send(it->second, {*packet});
+        }
+      }
+      // A frame's poses on each dongle and channel, packed: one broadcast per two vehicles.
+      for (const auto& [on, packet] : broadcast.take()) {
+        const auto bytes = pogo::crtp::serialize(packet);
+        const auto s = bytes ? opener.radio(on.device)->broadcast(on, *bytes) : pogo::proto::Status(bytes.error());
+        if (s) {
+          ++ctx.status.samples_out;
+        } else {
+          ctx.status.error("Crazyradio " + std::to_string(on.device) + ": a pose broadcast failed: " + s.error().message);
+        }
       }
     }
     const auto now = dds::graph_now_ns();

@@ -78,6 +78,7 @@ Params load_params(const config::ParamFile& file) {
     }
     p.command_timeout_s = root.positive("command_timeout_s");
     p.pose_rate_hz = root.positive("pose_rate_hz");
+    p.pose_broadcast = root.boolean("pose_broadcast");
     p.owner_release_s = root.in_range("owner_release_s", 0.01, 10.0);
     p.startup_grace_s = root.in_range("startup_grace_s", 0.0, 1.99);
     {

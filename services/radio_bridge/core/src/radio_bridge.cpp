@@ -35,6 +35,10 @@ bool known(CommandKind k) {
 
 float degrees(double rad) { return static_cast<float>(rad * kDegPerRad); }
 
+crtp::Quaternion wire_quaternion(const Eigen::Quaterniond& q) {
+  return crtp::Quaternion{static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()), static_cast<float>(q.w())};
+}
+
 template <class Message>
 std::optional<crtp::Packet> encoded(const Message& m) {
   auto p = crtp::encode(m);
@@ -202,37 +206,60 @@ bool RadioBridge::seen_down(graph::StampNs now_ns) {
   return *pose_z_m_ <= p_.descent.landed_height_m || rebounded;
 }
 
-std::optional<crtp::Packet> RadioBridge::on_pose(const graph::MocapPose& pose, graph::StampNs now_ns) {
+bool RadioBridge::pose_due(const graph::MocapPose& pose, graph::StampNs now_ns) {
   if (pose.vehicle_id != vehicle_) {
     ++counters_.foreign;
-    return std::nullopt;
+    return false;
   }
   if (!pose.tracking_valid || !pose.position_m.allFinite() || !pose.attitude.coeffs().allFinite()) {
     ++counters_.poses_rejected;
-    return std::nullopt;
+    return false;
   }
   pose_z_m_ = pose.position_m.z();  // for the stale descent: every tracked pose, whatever the rate limit
   pose_ns_ = now_ns;
   const auto slack_ns = static_cast<std::int64_t>(kPoseSlackPeriods * static_cast<double>(pose_period_ns_));
   if (next_pose_due_ns_ && diff_ns(*next_pose_due_ns_, now_ns) > slack_ns) {
     ++counters_.poses_rate_limited;
-    return std::nullopt;
+    return false;
   }
+  return true;
+}
+
+void RadioBridge::pose_sent(graph::StampNs now_ns) {
+  // One period per pose sent keeps the average at or below the limit; after a gap the schedule restarts.
+  const bool on_schedule = next_pose_due_ns_ && diff_ns(now_ns, *next_pose_due_ns_) < pose_period_ns_;
+  next_pose_due_ns_ = on_schedule ? *next_pose_due_ns_ + pose_period_ns_ : now_ns + pose_period_ns_;
+  ++counters_.poses_forwarded;
+}
+
+std::optional<crtp::Packet> RadioBridge::on_pose(const graph::MocapPose& pose, graph::StampNs now_ns) {
+  if (!pose_due(pose, now_ns)) return std::nullopt;
   crtp::ExternalPose m;
   for (int i = 0; i < 3; ++i) m.position_m[static_cast<std::size_t>(i)] = static_cast<float>(pose.position_m[i]);
-  const Eigen::Quaterniond& q = pose.attitude;
-  m.attitude = crtp::Quaternion{static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
-                                static_cast<float>(q.w())};
+  m.attitude = wire_quaternion(pose.attitude);
   auto packet = encoded(m);  // refuses a position beyond float range or a rotation that is not unit
   if (!packet) {
     ++counters_.poses_rejected;
     return std::nullopt;
   }
-  // One period per pose sent keeps the average at or below the limit; after a gap the schedule restarts.
-  const bool on_schedule = next_pose_due_ns_ && diff_ns(now_ns, *next_pose_due_ns_) < pose_period_ns_;
-  next_pose_due_ns_ = on_schedule ? *next_pose_due_ns_ + pose_period_ns_ : now_ns + pose_period_ns_;
-  ++counters_.poses_forwarded;
+  pose_sent(now_ns);
   return packet;
+}
+
+std::optional<crtp::PackedPoseItem> RadioBridge::on_pose_item(const graph::MocapPose& pose, graph::StampNs now_ns,
+                                                              std::uint8_t packed_id) {
+  if (!pose_due(pose, now_ns)) return std::nullopt;
+  crtp::PackedPoseItem item;
+  item.id = packed_id;
+  for (int i = 0; i < 3; ++i) item.position_m[static_cast<std::size_t>(i)] = static_cast<float>(pose.position_m[i]);
+  item.attitude = wire_quaternion(pose.attitude);
+  // The packed form holds millimetres in int16 (+-32.767 m) and a unit quaternion: the encoder is the judge.
+  if (!encoded(crtp::PackedPose{{item}})) {
+    ++counters_.poses_rejected;
+    return std::nullopt;
+  }
+  pose_sent(now_ns);
+  return item;
 }
 
 void RadioBridge::on_sent(const graph::ControlCommand& c, graph::StampNs sent_ns) {

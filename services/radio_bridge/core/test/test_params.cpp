@@ -13,6 +13,7 @@ thrust_floor: {thrust_n: 0.0326, pwm: 10000}
 limits: {max_thrust_n: 0.48, max_angle_rad: 0.6, max_yaw_rate_radps: 3.5}
 command_timeout_s: 0.1
 pose_rate_hz: 100.0
+pose_broadcast: false
 owner_release_s: 0.5
 startup_grace_s: 0.4
 stale_descent: {thrust_n: 0.29, landed_height_m: 0.03, rebound_below_m: 0.1, pose_timeout_s: 0.1, max_s: 2.0}

@@ -78,6 +78,13 @@ Fleet load_fleet(const config::ParamFile& file) {
   const std::string rate_name = radio.choice("rate", {"250K", "1M", "2M"});
   const link::DataRate rate = rate_name == "250K" ? link::DataRate::k250K : rate_name == "1M" ? link::DataRate::k1M : link::DataRate::k2M;
   const int first_device = radio.integer_in_range("first_device", 0, 255);
+  // Bitcraze: Crazyswarm "has been shown to handle at least 15 Crazyflies per radio" (crazyflie-firmware issue 434).
+  const int per_radio = radio.integer_in_range("vehicles_per_radio", 1, 15);
+  f.pose_broadcast = f.link == LinkKind::kCrazyradio && per_radio > 1;
+  if (f.pose_broadcast && count > 256) {
+    radio.fail("vehicles_per_radio", "with shared radios the poses are broadcast under the last byte of each address, and " +
+                                         std::to_string(count) + " consecutive addresses on one channel repeat it: at most 256");
+  }
   if (f.link == LinkKind::kCrazyradio && address_base + static_cast<std::uint64_t>(count) - 1 > kAddressMask) {
     radio.fail("address_base", "the addresses of " + std::to_string(count) + " vehicles go beyond 40 bits");
   }
@@ -107,7 +114,7 @@ Fleet load_fleet(const config::ParamFile& file) {
     v.spot_m = origin + spacing_m * Eigen::Vector2d(i % columns, i / columns);
     if (f.link == LinkKind::kCrazyradio) {
       link::RadioUri uri;
-      uri.device = first_device + i;
+      uri.device = first_device + i / per_radio;
       uri.channel = channel;
       uri.rate = rate;
       uri.address = address_base + static_cast<std::uint64_t>(i);

@@ -96,6 +96,10 @@ std::string launch_file_text(const Fleet& f, const std::string& deploy_dir, cons
   item(o, "pogo-radio-bridge");
   item(o, "--config");
   item(o, deploy_dir + "/radio_bridge.yaml");
+  if (f.pose_broadcast) {
+    item(o, "--set");
+    item(o, "pose_broadcast=true");
+  }
   for (std::size_t i = 0; i < f.vehicles.size(); ++i) {
     const FleetVehicle& v = f.vehicles[i];
     item(o, "--link");

@@ -10,6 +10,7 @@
 #include "pogo/fleet/fleet_launch.hpp"
 #include "pogo/launch/launch_file.hpp"
 #include "pogo/mocap_bridge/pose_mapper.hpp"
+#include "pogo/radio_bridge/params.hpp"
 #include "pogo/test_support/temp_dir.hpp"
 
 namespace pogo::fleet {
@@ -81,6 +82,7 @@ TEST(Fleet, MistakesNameTheKey) {
   EXPECT_NE(error_of("spacing_m: 0.6", "spacing_m: 0.1").find("'layout.spacing_m'"), std::string::npos);
   EXPECT_NE(error_of("origin_m: [0.0, 0.0, 0.1]", "origin_m: [0.0, 0.0, -0.1]").find("'layout.origin_m'"), std::string::npos);
   EXPECT_NE(error_of("address_base: E7E7E7E701", "address_base: E7E7").find("'radio.address_base'"), std::string::npos);
+  EXPECT_NE(error_of("vehicles_per_radio: 1", "vehicles_per_radio: 16").find("'radio.vehicles_per_radio'"), std::string::npos);
   EXPECT_NE(error_of("server_address: 127.0.0.1", "server_address: motive").find("'mocap.server_address'"), std::string::npos);
   EXPECT_NE(error_of("  max_height_m: 2.5\n", "  max_height_m: 2.5\n  floor: 0\n").find("'arena.floor': unknown key"), std::string::npos);
 }
@@ -136,6 +138,25 @@ TEST(FleetLaunch, ALabFleetDrivesItsRadiosWithoutAnEmulator) {
                                       "4=radio://3/80/2M/E7E7E7E704"}));
   config::ParamFile mocap = params_of(*lf.find("mocap-bridge"));
   EXPECT_EQ(mocap.root().section("natnet").word("server_address"), "192.168.1.100");
+}
+
+TEST(FleetLaunch, SharedRadiosCarryFifteenVehiclesEachAndBroadcastThePoses) {
+  const Fleet f = shipped("lab_30.yaml");
+  test_support::TempDir dir;
+  const auto file = dir.path / "lab.launch.yaml";
+  test_support::write_text(file, launch_file_text(f, kDeploy, "lab_30.yaml"));
+  const launch::LaunchFile lf = launch::load_launch_file(file);
+  const auto links = values_of(*lf.find("radio-bridge"), "--link");
+  ASSERT_EQ(links.size(), 30u);
+  EXPECT_EQ(links[0], "1=radio://0/80/2M/E7E7E7E701");
+  EXPECT_EQ(links[14], "15=radio://0/80/2M/E7E7E7E70F");
+  EXPECT_EQ(links[15], "16=radio://1/80/2M/E7E7E7E710");
+  EXPECT_EQ(links[29], "30=radio://1/80/2M/E7E7E7E71E");
+  EXPECT_TRUE(radio_bridge::load_params(params_of(*lf.find("radio-bridge"))).pose_broadcast);
+  // One radio per vehicle: each pose its own acknowledged external pose, as the shipped file says.
+  const Fleet lab4 = shipped("lab_4.yaml");
+  test_support::write_text(file, launch_file_text(lab4, kDeploy, "lab_4.yaml"));
+  EXPECT_FALSE(radio_bridge::load_params(params_of(*launch::load_launch_file(file).find("radio-bridge"))).pose_broadcast);
 }
 
 }  // namespace

@@ -33,6 +33,9 @@ struct Params {
   /// No fresh command for this long: stop setpoints. Also the age beyond which a fly command is refused.
   double command_timeout_s = 0.1;
   double pose_rate_hz = 100.0;  ///< external poses forwarded at most this often on average
+  /// Vehicles on Crazyradios get their poses as packed poses broadcast on their dongle's channel (pose_broadcast.hpp);
+  /// false: one acknowledged external pose per vehicle. Links over UDP are always one pose per vehicle.
+  bool pose_broadcast = false;
   /// A vehicle's commands come from one controller (command_owner.hpp); another writer takes over only
   /// after the owner has been silent this long.
   double owner_release_s = 0.5;

@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "pogo/crtp/localization.hpp"
 #include "pogo/crtp/packet.hpp"
 #include "pogo/graph/samples.hpp"
 #include "pogo/link/link.hpp"
@@ -77,6 +78,10 @@ class RadioBridge {
   void on_clock(const graph::ClockOffset& offset);
   /// An external-pose packet, or nullopt when the pose is refused or inside the rate limit.
   std::optional<crtp::Packet> on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
+  /// The same pose as an item of a packed pose broadcast to several vehicles (pose_broadcast.hpp), under the id the
+  /// firmware knows itself by (the last byte of its radio address); same rate limit and refusals, and refused beyond
+  /// the packed form's +-32.767 m.
+  std::optional<crtp::PackedPoseItem> on_pose_item(const graph::MocapPose& pose, graph::StampNs now_ns, std::uint8_t packed_id);
   /// Stop setpoints while no command is fresh; nothing otherwise.
   std::vector<crtp::Packet> tick(graph::StampNs now_ns);
   /// After a command's packets left the link at sent_ns: its latency from the mocap frame goes into the next
@@ -103,6 +108,9 @@ class RadioBridge {
 
  private:
   bool fresh(graph::StampNs now_ns) const;
+  /// Whether a pose is this vehicle's, tracked and past the rate limit (the stale descent sees every tracked pose).
+  bool pose_due(const graph::MocapPose& pose, graph::StampNs now_ns);
+  void pose_sent(graph::StampNs now_ns);
   std::optional<crtp::Packet> flight_setpoint(const graph::ControlCommand& c, LegacyThrust& thrust);
   /// Whether a fresh pose shows a vehicle in a level descent down: at stale_descent.landed_height_m, or rising
   /// off the spring below rebound_below_m (a touchdown between two mocap frames). Tracks the descent's lowest pose.

@@ -22,7 +22,9 @@
 //     address_base: E7E7E7E701        crazyradio: vehicle i's 40-bit address is this + i (cflib's swarm convention)
 //     channel: 80                     crazyradio: 0 .. 125
 //     rate: 2M                        crazyradio: 250K, 1M, 2M
-//     first_device: 0                 crazyradio: vehicle i uses dongle first_device + i (one vehicle per radio)
+//     first_device: 0                 crazyradio: vehicle i uses dongle first_device + i / vehicles_per_radio
+//     vehicles_per_radio: 1           crazyradio: 1 .. 15 (the most Bitcraze reports one Crazyradio serving, with
+//                                     Crazyswarm); above 1 the radio bridge broadcasts the poses packed (pose_broadcast)
 //   mocap:
 //     server_address: 192.168.1.100   crazyradio: the Motive PC's address (emulated: the emulator on 127.0.0.1)
 
@@ -55,6 +57,7 @@ struct Fleet {
   Eigen::Vector3d arena_min_m = Eigen::Vector3d::Zero();  ///< the controller's goal box
   Eigen::Vector3d arena_max_m = Eigen::Vector3d::Zero();
   std::string mocap_server_address = "127.0.0.1";
+  bool pose_broadcast = false;  ///< several vehicles share a Crazyradio: their poses go out packed, broadcast
 };
 
 /// Reads and checks a fleet description (config::ParamError naming the file and the key).
