@@ -314,7 +314,31 @@ row "100 e-stops (4 tools at a time)" \
     "all 100 acknowledged; motors off and staying off (the e-stop latched in the controller and the emulated firmware)" \
     "$estop_ok of 100 acknowledged; highest rotor force over the next 3 s $motors N" $ok
 
-# ---- 14. the graph dies under a running mission ----
+# ---- 14. the controller stops the vehicle under a running mission ----
+sleep 2.5  # the e-stop's hold
+pogo goal --mode land --wait 10 >/dev/null 2>&1
+sleep 1
+pogo emulator reset --wait 10 >/dev/null 2>&1
+# --stall 5: the stalled estimator's heartbeat gap (2 s) must not be what ends the mission.
+"$bin/pogo" mission --hover-s 40 --bounces 1 --timeout 120 --stall 5 >"$work/mission_stop.out" 2>"$work/mission_stop.log" &
+mission=$!
+sleep 12
+t=$(now_ns)
+victim=$(pid_of estimator)
+kill -STOP "$victim"
+sleep 2
+kill -CONT "$victim"
+wait $mission
+mission_code=$?
+took=$(python3 -c "print('%.1f' % (($(now_ns) - $t) * 1e-9))")
+reason=$(grep -E "error" "$work/mission_stop.log" | tail -1)
+ok=1; [ $mission_code -ne 0 ] && grep -q "the controller stopped vehicle 1 in flight without being asked" "$work/mission_stop.log" \
+  && python3 -c "import sys; sys.exit(0 if $took <= 6 else 1)" && ok=0
+row "the estimator stalled (SIGSTOP) for 2 s under a running pogo mission's hover" \
+    "the controller's safe level lands and stops the vehicle (latched); the mission ends within a few seconds, naming the stop it did not ask for, instead of waiting for its hover to end" \
+    "mission exit $mission_code after $took s: ${reason#pogo: error: }" $ok
+
+# ---- 15. the graph dies under a running mission ----
 sleep 2.5  # the e-stop's hold: a landing released by it stops the motors without the e-stop's latch
 pogo goal --mode land --wait 10 >/dev/null 2>&1
 sleep 1

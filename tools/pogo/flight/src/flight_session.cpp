@@ -145,6 +145,9 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
     throw FlightEnded(r.describe(std::string(graph::goal_mode_name(mode)) + " goal for vehicle " + std::to_string(o_.vehicle)));
   }
   ours_.insert(r.request_id);
+  // From now on a stop the session did not ask for ends the flight, once the controller has flown the goal.
+  flight_expected_ = mode == graph::GoalMode::kHover || mode == graph::GoalMode::kBounce;
+  flown_ = false;
 }
 
 bool FlightSession::poll(double wait_s) {
@@ -208,7 +211,16 @@ void FlightSession::drain_side_topics(const InputBatch& b) {
     if (const auto t = msg::from_msg(m); t && feed_) feed_->on_telemetry(*t);
   }
   for (const auto& c : b.commands) {
-    if (c.vehicle_id() == o_.vehicle) drops_.update(static_cast<control::Phase>(c.phase()));
+    if (c.vehicle_id() != o_.vehicle) continue;
+    drops_.update(static_cast<control::Phase>(c.phase()));
+    if (c.kind() == msg::COMMAND_FLY) flown_ = true;
+    // The controller stops a vehicle on its own (latched) when a safe level runs out or the battery is critical; nothing
+    // the session waits for (a drop, a settled hover) would come then.
+    if (c.kind() == msg::COMMAND_STOP && flight_expected_ && flown_) {
+      flight_expected_ = false;
+      throw FlightEnded("the controller stopped vehicle " + std::to_string(o_.vehicle) + " in flight without being asked (motors "
+                        "off, latched: a safe level that ran out, for stale or invalid states, or a critical battery; see its log)");
+    }
   }
   for (const auto& s : b.radio) {
     if (s.vehicle_id() == o_.vehicle) latency_us_.insert(latency_us_.end(), s.latency_us().begin(), s.latency_us().end());

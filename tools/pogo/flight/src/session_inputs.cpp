@@ -1,5 +1,7 @@
 #include "pogo/flight/session_inputs.hpp"
 
+#include "pogo/dds/frame_topics.hpp"
+
 namespace pogo::flight {
 
 ReaderInputs::ReaderInputs(dds::Participant& p)
@@ -18,13 +20,9 @@ InputBatch ReaderInputs::take(double wait_s) {
   trigger_.wait(wait_s);
   InputBatch b;
   b.truth = truth_.take_all();
-  for (auto& f : states_.take_all()) {
-    for (auto& s : f.states()) b.states.push_back(std::move(s));
-  }
+  dds::unpack_frames<msg::VehicleStatePubSubType>(states_.take_all(), b.states);
   b.telemetry = telemetry_.take_all();
-  for (auto& f : commands_.take_all()) {
-    for (auto& c : f.commands()) b.commands.push_back(std::move(c));
-  }
+  dds::unpack_frames<msg::ControlCommandPubSubType>(commands_.take_all(), b.commands);
   b.radio = radio_.take_all();
   b.status = status_.take_all();
   b.in_force = in_force_.take_all();

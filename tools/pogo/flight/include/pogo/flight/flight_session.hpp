@@ -2,8 +2,9 @@
 // One vehicle's flight through a running graph, for the tools that fly (pogo mission, pogo experiment): goals asked
 // for and acknowledged, the vehicle's samples from the emulator's truth or from the vehicle itself (vehicle_feed.hpp),
 // the drops the controller starts, the radio's latencies, and the graph watched: a service whose heartbeat stops,
-// a source that stalls, a goal in force that is not ours (an e-stop, the controller's own battery landing) end the
-// flight at once with the reason (FlightEnded), so the tool can report what it measured.
+// a source that stalls, a goal in force that is not ours (an e-stop, the controller's own battery landing), a stop the
+// controller makes on its own in flight (a safe level run out) end the flight at once with the reason (FlightEnded), so
+// the tool can report what it measured.
 
 #include <chrono>
 #include <map>
@@ -105,6 +106,8 @@ class FlightSession {
   cli::GoalRequester goals_;
   std::optional<VehicleFeed> feed_;
   bool taken_over_ = false;                    ///< an e-stop or the controller's own landing holds the vehicle
+  bool flight_expected_ = false;               ///< a hover or bounce goal of ours is in force
+  bool flown_ = false;                         ///< the controller has sent kFly since that goal
   std::set<std::uint64_t> ours_;               ///< the goals we asked for (their goals in force are expected)
   std::map<std::string, double> heartbeats_;   ///< when each service's last status came (elapsed s)
   std::optional<double> last_sample_s_;
