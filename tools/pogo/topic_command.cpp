@@ -8,7 +8,10 @@
 #include <optional>
 #include <thread>
 
+#include <sys/resource.h>
+
 #include "commands.hpp"
+#include "vehicle_samples.hpp"
 #include "pogo/topic/key_rates.hpp"
 #include "pogo/topic/topic_census.hpp"
 #include "pogo/dds/endpoints.hpp"
@@ -21,17 +24,20 @@
 namespace pogo::cli {
 namespace {
 
-/// Echoes samples as JSON lines; with `vehicle` (>= 0) only that vehicle's (a per-vehicle topic's vehicle_id).
+// Weight 110 against a service's 1024 under Linux's fair scheduler: about a tenth of a core when both want one.
+constexpr int kWatcherNice = 10;
+
+/// Echoes samples as JSON lines; with `vehicle` (>= 0) only that vehicle's (a per-vehicle topic's vehicle_id). A
+/// fleet's per-vehicle topics are read through their frames (vehicle_samples.hpp).
 template <class PubSub>
 int echo(dds::Participant& p, const dds::Topic<PubSub>& t, int count, double duration_s, int vehicle) {
-  dds::Reader reader(p, t);
-  dds::Trigger trigger;
-  trigger.attach(reader.data_condition());
+  VehicleSamples<PubSub> samples(p, t, false);
   int seen = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
   while ((count <= 0 || seen < count) && (duration_s <= 0 || std::chrono::steady_clock::now() < end)) {
-    if (trigger.wait(0.1) == dds::Trigger::Wake::kShutdown) break;
-    for (const auto& s : reader.take_all()) {
+    const auto batch = samples.take(0.1);
+    if (!batch) break;
+    for (const auto& s : *batch) {
       const auto j = msg::to_json(s);
       if (vehicle >= 0 && j.value("vehicle_id", -1) != vehicle) continue;
       std::cout << j.dump() << "\n" << std::flush;
@@ -55,38 +61,80 @@ bool keyed_by_vehicle(const dds::TopicInfo& t) {
   return schema != nullptr && schema->idl_text.find("@key unsigned short vehicle_id") != std::string_view::npos;
 }
 
-int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
+/// One line a second: the rate, per vehicle for a per-vehicle topic, and the mean sample size.
+class RateLines {
+ public:
+  RateLines(std::string_view topic, bool per_vehicle) : topic_(topic), per_vehicle_(per_vehicle) {}
+  void add(std::size_t bytes, std::optional<std::uint16_t> vehicle) {
+    ++n_;
+    ++total_;
+    bytes_ += bytes;
+    if (per_vehicle_ && vehicle) ++by_vehicle_[*vehicle];
+  }
+  void maybe_print() {
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - window_).count();
+    if (dt < 1.0) return;
+    std::cout << topic_ << ": " << std::fixed << std::setprecision(1) << static_cast<double>(n_) / dt << " Hz";
+    std::cout << topic::format_vehicle_rates(by_vehicle_, dt);
+    std::cout << ", " << (n_ ? bytes_ / n_ : 0) << " B per sample\n" << std::flush;
+    n_ = bytes_ = 0;
+    by_vehicle_.clear();
+    window_ = std::chrono::steady_clock::now();
+  }
+  std::size_t total() const { return total_; }
+
+ private:
+  std::string_view topic_;
+  bool per_vehicle_;
+  std::chrono::steady_clock::time_point window_ = std::chrono::steady_clock::now();
+  std::size_t n_ = 0, bytes_ = 0, total_ = 0;
+  std::map<std::uint16_t, std::size_t> by_vehicle_;
+};
+
+bool running(std::chrono::steady_clock::time_point start, double duration_s) {
+  return duration_s <= 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(duration_s);
+}
+
+int hz_raw(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
   // The recorder's deep-history profile of the class: keep-last 1 would keep one sample of all vehicles
   // between two wakes, and a topic carrying two vehicles at 60 Hz showed 60 Hz.
   dds::RawReader reader(p, std::string(t.name), std::string(t.type), true, "record_" + std::string(t.profile));
   const bool per_vehicle = keyed_by_vehicle(t);
   dds::Trigger trigger;
   trigger.attach(reader.data_condition());
-  const auto start = std::chrono::steady_clock::now();
-  auto window = start;
-  std::size_t n = 0, bytes = 0, total = 0;
-  std::map<std::uint16_t, std::size_t> by_vehicle;
-  while (duration_s <= 0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(duration_s)) {
+  RateLines lines(t.name, per_vehicle);
+  for (const auto start = std::chrono::steady_clock::now(); running(start, duration_s);) {
     if (trigger.wait(0.1) == dds::Trigger::Wake::kShutdown) break;
-    for (const auto& s : reader.take_all()) {
-      ++n;
-      ++total;
-      bytes += s.cdr.size();
-      if (per_vehicle) {
-        if (const auto id = vehicle_of(s.cdr)) ++by_vehicle[*id];
-      }
-    }
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - window).count();
-    if (dt >= 1.0) {
-      std::cout << t.name << ": " << std::fixed << std::setprecision(1) << static_cast<double>(n) / dt << " Hz";
-      std::cout << topic::format_vehicle_rates(by_vehicle, dt);
-      std::cout << ", " << (n ? bytes / n : 0) << " B per sample\n" << std::flush;
-      n = bytes = 0;
-      by_vehicle.clear();
-      window = std::chrono::steady_clock::now();
-    }
+    for (const auto& s : reader.take_all()) lines.add(s.cdr.size(), per_vehicle ? vehicle_of(s.cdr) : std::nullopt);
+    lines.maybe_print();
   }
-  return total > 0 ? 0 : 1;
+  return lines.total() > 0 ? 0 : 1;
+}
+
+/// A per-vehicle topic with a frame topic: its samples unpacked from the frames, each sized as it is on its own topic.
+template <class PubSub>
+int hz_samples(dds::Participant& p, const dds::Topic<PubSub>& t, double duration_s) {
+  VehicleSamples<PubSub> samples(p, t, true);
+  PubSub type;
+  RateLines lines(t.name, true);
+  for (const auto start = std::chrono::steady_clock::now(); running(start, duration_s);) {
+    auto batch = samples.take(0.1);
+    if (!batch) break;
+    for (auto& s : *batch) lines.add(type.getSerializedSizeProvider(&s)(), s.vehicle_id());
+    lines.maybe_print();
+  }
+  return lines.total() > 0 ? 0 : 1;
+}
+
+int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
+  return dds::visit_topic(t.name, [&](const auto& typed) {
+    using PubSub = typename std::decay_t<decltype(typed)>::pubsub_type;
+    if constexpr (dds::HasFrame<PubSub>) {
+      return hz_samples(p, typed, duration_s);
+    } else {
+      return hz_raw(p, t, duration_s);
+    }
+  });
 }
 
 // Discovery callbacks come on Fast DDS's threads; the census is read once the listening time is over.
@@ -177,6 +225,8 @@ Runner add_topic_command(CLI::App& app) {
                                   " has no vehicle_id key)");
     }
     dds::Shutdown::install();
+    // A tool that watches the graph yields the CPU to it: on a loaded machine the services' wakes come first.
+    (void)setpriority(PRIO_PROCESS, 0, kWatcherNice);
     dds::DdsConfig cfg = dds::tool_config("tool-topic", a->domain);
     dds::Participant p(cfg);
     if (a->verb == "hz") return hz(p, t, a->duration_s);
