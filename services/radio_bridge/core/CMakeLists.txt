@@ -1,7 +1,7 @@
 # The radio bridge's core: Commands to CRTP packets (legacy RPYT through the measured thrust curve, stop,
 # emergency stop), mocap poses to external-pose packets, the command watchdog and the link status.
 # Pure: it returns packets and never touches a link or a clock.
-add_library(pogo_radio_bridge_core src/legacy_thrust.cpp src/params.cpp src/link_summary.cpp src/radio_bridge.cpp src/pose_broadcast.cpp src/command_schedule.cpp
+add_library(pogo_radio_bridge_core src/legacy_thrust.cpp src/params.cpp src/link_summary.cpp src/radio_bridge.cpp src/pose_broadcast.cpp src/command_schedule.cpp src/log_clock.cpp
   src/telemetry_client.cpp)
 target_include_directories(pogo_radio_bridge_core PUBLIC include)
 # Only pogo::link::LinkStats (plain data) is used: its header, not the library that drives radios.
@@ -15,6 +15,7 @@ add_executable(pogo_radio_bridge_core_tests
   test/test_pose_and_status.cpp
   test/test_pose_broadcast.cpp
   test/test_command_schedule.cpp
+  test/test_log_clock.cpp
   test/test_command_owner.cpp
   test/test_stale_descent.cpp
   test/test_telemetry_client.cpp)

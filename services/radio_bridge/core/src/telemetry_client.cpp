@@ -80,7 +80,8 @@ std::vector<crtp::Packet> TelemetryClient::start(graph::StampNs now_ns) {
   values_.clear();
   table_changed_ = true;
   have_power_ = false;
-  ready_.reset();
+  ready_.clear();
+  log_clock_.reset();
   return ask(packet_of(crtp::LogReset{}), now_ns);
 }
 
@@ -323,10 +324,15 @@ void TelemetryClient::on_data(const crtp::LogData& d, graph::StampNs now_ns) {
   sample_.yaw_rad = (*v)[6] * kDegToRad;
   sample_.thrust_pwm = (*v)[7];
   sample_.vehicle_id = vehicle_;
-  sample_.stamp_ns = now_ns;
+  sample_.stamp_ns = log_clock_.stamp(d.timestamp_ms, now_ns);
   sample_.log_timestamp_ms = d.timestamp_ms;
   sample_.blocks = blocks_;
-  if (have_power_) ready_ = sample_;
+  if (!have_power_) return;
+  if (ready_.size() >= kMaxQueued) {
+    ready_.pop_front();
+    ++dropped_;
+  }
+  ready_.push_back(sample_);
 }
 
 std::string TelemetryClient::describe(std::uint16_t id) const {
@@ -439,8 +445,9 @@ bool TelemetryClient::take_table_changed() {
 }
 
 std::optional<graph::RadioTelemetry> TelemetryClient::take_sample() {
-  auto out = ready_;
-  ready_.reset();
+  if (ready_.empty()) return std::nullopt;
+  auto out = ready_.front();
+  ready_.pop_front();
   return out;
 }
 

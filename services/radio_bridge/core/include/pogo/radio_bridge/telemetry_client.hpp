@@ -5,7 +5,8 @@
 //   motors: motor.m1..m4 (as uint16), stabilizer.roll/pitch/yaw/thrust (float)   every motors_period_ms (>= 100 Hz)
 //   power:  pm.vbat (float), pm.state (int8), pm.batteryLevel, sys.canfly/isFlying/isTumbled (uint8)
 //           every power_period_ms (>= 10 Hz)
-// and turns their data into RadioTelemetry samples, one per motors block. Between the writes and the blocks it reads
+// and turns their data into RadioTelemetry samples, one per motors block, each stamped with the vehicle's own time of
+// the block on this clock (log_clock.hpp) and queued until taken. Between the writes and the blocks it reads
 // every param's value (as cflib does at connect), so the table of params (param_values()) is the vehicle's; while
 // streaming it reads and writes single params for the tools (request_param()), one at a time, each answered
 // (take_param_answers()) with the value the vehicle reports, and keeps the table up to date, also with the values the
@@ -27,6 +28,7 @@
 #include "pogo/crtp/codec.hpp"
 #include "pogo/crtp/toc_cache.hpp"
 #include "pogo/graph/samples.hpp"
+#include "pogo/radio_bridge/log_clock.hpp"
 
 namespace pogo::radio_bridge {
 
@@ -66,8 +68,11 @@ class TelemetryClient {
   std::vector<crtp::Packet> on_packet(const crtp::Packet& packet, graph::StampNs now_ns);
   /// Resends the outstanding request when its time is up.
   std::vector<crtp::Packet> tick(graph::StampNs now_ns);
-  /// The newest sample not yet taken (one per motors block).
+  /// The oldest sample not yet taken (one per motors block, stamped with the vehicle's own time of it: log_clock.hpp).
+  /// At most kMaxQueued wait; older ones are dropped (counted: dropped_samples()).
   std::optional<graph::RadioTelemetry> take_sample();
+  static constexpr std::size_t kMaxQueued = 64;
+  std::uint64_t dropped_samples() const { return dropped_; }
 
   /// Queues a read or write of one param; done in order while streaming. One that cannot be done (not streaming, no
   /// such param, read-only, a value the type cannot hold) is answered at once, refused.
@@ -136,7 +141,9 @@ class TelemetryClient {
   std::vector<crtp::VarType> motors_types_, power_types_;
   graph::RadioTelemetry sample_{};
   bool have_power_ = false;
-  std::optional<graph::RadioTelemetry> ready_;
+  std::deque<graph::RadioTelemetry> ready_;
+  std::uint64_t dropped_ = 0;
+  LogClock log_clock_;
   std::uint64_t blocks_ = 0;
   std::uint64_t resends_ = 0;
   std::uint64_t reconnects_ = 0;
