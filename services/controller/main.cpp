@@ -6,13 +6,14 @@
 // asked and a restart of this service; refused, the reason goes to the requester and the log. The watchdog
 // timeout makes the core stand in with its safe action when states stop coming. Every change of a
 // vehicle's regime (flying, safe level, stopped, e-stop) is logged once with its reason. The vehicles' telemetry
-// (pogo/radio/telemetry) is read at every wake for the battery rules; a landing the controller decides itself (battery
+// (pogo/radio/frame: pogo/radio/telemetry's samples, a radio bridge sweep's in one) is read at every wake for the battery rules; a landing the controller decides itself (battery
 // low) becomes the goal in force like a requested one, and goes to the status as an error with its reason.
 #include <algorithm>
 #include <map>
 
 #include "goal_store.hpp"
 #include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/frame_topics.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/controller/flight_controller.hpp"
@@ -272,7 +273,7 @@ int run(pogo::service::ServiceContext& ctx) {
   const fc::Params params = fc::load_params(ctx.params);
   dds::Reader<pogo::msg::StateFramePubSubType> states(ctx.participant, dds::kStateFrameTopic);
   dds::Reader<pogo::msg::GoalPubSubType> requests(ctx.participant, dds::kGoalRequestTopic);
-  dds::Reader<pogo::msg::RadioTelemetryPubSubType> telemetry(ctx.participant, dds::kRadioTelemetryTopic);
+  dds::Reader<pogo::msg::TelemetryFramePubSubType> telemetry(ctx.participant, dds::kTelemetryFrameTopic);
   Controllers controllers(ctx, params);
   controllers.restore(dds::graph_now_ns());
 
@@ -285,7 +286,9 @@ int run(pogo::service::ServiceContext& ctx) {
   while (trigger.wait(wait_s) != dds::Trigger::Wake::kShutdown) {
     const auto now = dds::graph_now_ns();
     controllers.on_clock(ctx.clock.take(now, ctx.status));
-    for (const auto& m : telemetry.take_all()) controllers.on_telemetry(m, now);
+    std::vector<pogo::msg::RadioTelemetry> reports;
+    dds::unpack_frames<pogo::msg::RadioTelemetryPubSubType>(telemetry.take_all(), reports);
+    for (const auto& m : reports) controllers.on_telemetry(m, now);
     for (const auto& m : requests.take_all()) controllers.on_request(m, now);
     controllers.persist_requests(now);
     for (const auto& m : states.take_all()) {

@@ -1,6 +1,6 @@
 // pogo-emulator: N emulated Crazyflie 2.1 PogoDrones at 1 kHz, paced to real time, speaking the
 // hardware's protocols: NatNet (as Motive) to the mocap bridge over UDP unicast, CRTP over UDP (one port
-// per vehicle) from the radio bridge. Ground truth goes out on pogo/emulator/truth at the mocap rate;
+// per vehicle) from the radio bridge. Ground truth goes out on pogo/emulator/frame and pogo/emulator/truth at the mocap rate;
 // pogo/emulator/control resets, pushes and injects faults.
 //
 // The trigger here is the 1 ms clock of the simulation; a CRTP datagram wakes it early. NatNet requests
@@ -95,6 +95,7 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
   ctx.log->info("NatNet server on {}:{}", ncfg.bind_address, server->command_port());
 
   dds::Writer<pogo::msg::EmulatorTruthPubSubType> truth(ctx.participant, dds::kTruthTopic);
+  dds::Writer<pogo::msg::TruthFramePubSubType> truth_frames(ctx.participant, dds::kTruthFrameTopic);
   dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, dds::kEmulatorControlTopic);
   pogo::service::Replier replies(ctx.participant, ctx.name, ctx.log);
   pogo::service::require_instances(vehicles.size(), truth.max_instances(), "vehicles");
@@ -134,7 +135,13 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
     for (const auto& frame : mocap.frames_due(now)) {
       if (auto s = server->publish(frame, now_s); !s) ctx.status.error("NatNet: " + s.error().message);
       ++ctx.status.samples_out;
-      for (const auto& t : truths) truth.write(pogo::msg::to_msg(emu::truth_sample(t)));
+      // The frame first (the flying tools' input), then one per vehicle (the recorder's, the other tools').
+      pogo::graph::TruthFrame f;
+      f.source = ctx.instance;
+      f.stamp_ns = now;
+      for (const auto& t : truths) f.truths.push_back(emu::truth_sample(t));
+      (void)truth_frames.write(pogo::msg::to_msg(f));
+      for (const auto& t : f.truths) truth.write(pogo::msg::to_msg(t));
     }
     if (now - last_natnet_poll_ns >= kNatNetPollPeriodNs) {
       if (auto polled = server->poll(now_s, 0); !polled) ctx.status.error("NatNet: " + polled.error().message);
@@ -145,7 +152,7 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
                                            pogo::graph::emulator_action_name(static_cast<pogo::graph::EmulatorAction>(c.action()))};
       if (!replies.answer(r, now, [&] { return apply(c, vehicles, mocap); }).accepted) ++ctx.status.rejected;
     }
-    ctx.status.write_failures = truth.failures() + replies.failures();
+    ctx.status.write_failures = truth.failures() + truth_frames.failures() + replies.failures();
     ctx.clock.take(now, ctx.status);
     ctx.status.maybe_publish(now);
     // Sleep to the next millisecond of the simulation, waking early for a CRTP packet.

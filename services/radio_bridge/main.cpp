@@ -1,6 +1,6 @@
 // pogo-radio-bridge: pogo/command to CRTP over each vehicle's link (udp:// or radio://; several vehicles may share a
 // Crazyradio), mocap poses forwarded as external poses (or broadcast packed, pose_broadcast), stop setpoints when commands go stale, link status on pogo/radio/status, and the
-// vehicle's own log blocks on pogo/radio/telemetry (telemetry_client.hpp: TOCs, params, blocks at connect), and
+// vehicle's own log blocks on pogo/radio/frame and pogo/radio/telemetry (telemetry_client.hpp: TOCs, params, blocks at connect), and
 // its param table and the tools' param reads and writes (param_service.hpp).
 // Trigger: pogo/command/frame (a controller wake's commands in one sample); the poses are read as latest values from
 // pogo/mocap/frame; each vehicle's housekeeping (staleness, the radio's
@@ -47,6 +47,10 @@ constexpr std::int64_t kSweepNs = 5'000'000;
 constexpr std::int64_t kBusySweepNs = 1'000'000;
 constexpr std::uint64_t kBusyPackets = 2;
 constexpr std::int64_t kStatusPeriodNs = 1'000'000'000;
+// Telemetry goes out as a frame every 10 ms (a motors block's period: about one sample per vehicle), at most
+// kFrameSamples to a frame (TelemetryFrame.idl's bound).
+constexpr std::int64_t kTelemetryFrameNs = 10'000'000;
+constexpr std::size_t kFrameSamples = 256;
 
 struct Vehicle {
   std::unique_ptr<pogo::link::Link> link;
@@ -133,6 +137,29 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
   dds::Reader<pogo::msg::MocapFramePubSubType> poses(ctx.participant, dds::kPoseFrameTopic);
   dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, dds::kRadioStatusTopic);
   dds::Writer<pogo::msg::RadioTelemetryPubSubType> telemetry(ctx.participant, dds::kRadioTelemetryTopic);
+  dds::Writer<pogo::msg::TelemetryFramePubSubType> telemetry_frames(ctx.participant, dds::kTelemetryFrameTopic);
+  // The samples the sweeps took since the last frame: whole on pogo/radio/frame (the controller's and the flying tools'
+  // input), at most kFrameSamples to a frame, then one per vehicle on pogo/radio/telemetry (the recorder's, the tools').
+  std::vector<pogo::graph::RadioTelemetry> sweep_telemetry;
+  std::int64_t last_telemetry_ns = 0;
+  const auto publish_telemetry = [&](std::int64_t now) {
+    for (std::size_t at = 0; at < sweep_telemetry.size(); at += kFrameSamples) {
+      pogo::graph::TelemetryFrame f;
+      f.source = ctx.instance;
+      f.stamp_ns = now;
+      f.samples.assign(sweep_telemetry.begin() + static_cast<std::ptrdiff_t>(at),
+                       sweep_telemetry.begin() + static_cast<std::ptrdiff_t>(std::min(sweep_telemetry.size(), at + kFrameSamples)));
+      if (!telemetry_frames.write(pogo::msg::to_msg(f))) ctx.status.error("a frame of " + std::to_string(f.samples.size()) + " telemetry samples could not be written");
+    }
+    for (const auto& sample : sweep_telemetry) {
+      if (telemetry.write(pogo::msg::to_msg(sample))) {
+        ++ctx.status.samples_out;
+      } else {
+        ctx.status.error("vehicle " + std::to_string(sample.vehicle_id) + ": a telemetry sample could not be written");
+      }
+    }
+    sweep_telemetry.clear();
+  };
   pogo::service::require_instances(vehicles.size(), telemetry.max_instances(), "--link");
   pogo::service::require_instances(vehicles.size(), status.max_instances(), "--link");
   std::optional<pogo::service::HopTraceWriter> trace;
@@ -311,13 +338,7 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       if (params.telemetry.enabled) {
         send(v, v.telemetry.tick(now));
         param_service.after(id, v.telemetry, now);
-        while (const auto sample = v.telemetry.take_sample()) {
-          if (telemetry.write(pogo::msg::to_msg(*sample))) {
-            ++ctx.status.samples_out;
-          } else {
-            ctx.status.error("vehicle " + std::to_string(id) + ": a telemetry sample could not be written");
-          }
-        }
+        while (const auto sample = v.telemetry.take_sample()) sweep_telemetry.push_back(*sample);
         const auto phase = v.telemetry.phase();
         if (phase != v.telemetry_phase) {
           v.telemetry_phase = phase;
@@ -339,6 +360,11 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       if (downlink >= kBusyPackets || (params.telemetry.enabled && v.telemetry.awaiting())) v.due_ns = std::min(v.due_ns, now + kBusySweepNs);
       next_due_ns = std::min(next_due_ns, v.due_ns);
     }
+    if (now - last_telemetry_ns >= kTelemetryFrameNs || sweep_telemetry.size() >= kFrameSamples) {
+      publish_telemetry(now);
+      last_telemetry_ns = now;
+    }
+    next_due_ns = std::min(next_due_ns, last_telemetry_ns + kTelemetryFrameNs);
     wait_s = std::max(0.0, static_cast<double>(next_due_ns - now) * 1e-9);
     ctx.status.deadline_misses = commands.deadline_misses();
     ctx.status.write_failures = status.failures();

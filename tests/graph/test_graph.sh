@@ -69,7 +69,9 @@ check_topic pogo/state/frame 1 1    # controller
 check_topic pogo/state 1 1          # recorder
 check_topic pogo/command/frame 1 1  # radio bridge
 check_topic pogo/command 1 1        # recorder
+check_topic pogo/radio/frame 1 1      # controller: a sweep's telemetry in one
 check_topic pogo/radio/telemetry 1 1  # recorder
+check_topic pogo/emulator/frame 1 0   # the flying tools (none now)
 
 # The vehicle's own telemetry (its log blocks through the radio bridge): the cell drained by the flight, the power
 # manager on battery, the motors stopped after the landing.

@@ -5,9 +5,9 @@
 namespace pogo::flight {
 
 ReaderInputs::ReaderInputs(dds::Participant& p)
-    : truth_(p, dds::kTruthTopic),
+    : truth_(p, dds::kTruthFrameTopic),
       states_(p, dds::kStateFrameTopic),
-      telemetry_(p, dds::kRadioTelemetryTopic),
+      telemetry_(p, std::string(dds::kTelemetryFrameTopic.name), "record_" + std::string(dds::kTelemetryFrameTopic.profile)),
       commands_(p, dds::kCommandFrameTopic),
       radio_(p, dds::kRadioStatusTopic),
       status_(p, dds::kStatusTopic),
@@ -19,9 +19,9 @@ ReaderInputs::ReaderInputs(dds::Participant& p)
 InputBatch ReaderInputs::take(double wait_s) {
   trigger_.wait(wait_s);
   InputBatch b;
-  b.truth = truth_.take_all();
+  dds::unpack_frames<msg::EmulatorTruthPubSubType>(truth_.take_all(), b.truth);
   dds::unpack_frames<msg::VehicleStatePubSubType>(states_.take_all(), b.states);
-  b.telemetry = telemetry_.take_all();
+  dds::unpack_frames<msg::RadioTelemetryPubSubType>(telemetry_.take_all(), b.telemetry);
   dds::unpack_frames<msg::ControlCommandPubSubType>(commands_.take_all(), b.commands);
   b.radio = radio_.take_all();
   b.status = status_.take_all();

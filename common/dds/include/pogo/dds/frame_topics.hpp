@@ -1,6 +1,7 @@
 #pragma once
 // The frame topics carry a service wake's per-vehicle samples in one (pogo/mocap/frame: the poses of pogo/mocap/pose,
-// pogo/state/frame: the states of pogo/state, pogo/command/frame: the commands of pogo/command). A reader that wants a
+// pogo/state/frame: the states of pogo/state, pogo/command/frame: the commands of pogo/command, pogo/emulator/frame: the
+// truths of pogo/emulator/truth, pogo/radio/frame: the samples of pogo/radio/telemetry). A reader that wants a
 // fleet's per-vehicle samples takes the frames and unpacks them: one delivery per wake from the publishing service
 // instead of one per vehicle, which at 100 vehicles is what decides whether a tool joining costs the graph anything.
 
@@ -31,6 +32,20 @@ struct FrameOf<msg::ControlCommandPubSubType> {
   using FramePubSub = msg::CommandFramePubSubType;
   static constexpr const Topic<FramePubSub>& kTopic = kCommandFrameTopic;
   static auto& items(msg::CommandFrame& f) { return f.commands(); }
+};
+
+template <>
+struct FrameOf<msg::EmulatorTruthPubSubType> {
+  using FramePubSub = msg::TruthFramePubSubType;
+  static constexpr const Topic<FramePubSub>& kTopic = kTruthFrameTopic;
+  static auto& items(msg::TruthFrame& f) { return f.truths(); }
+};
+
+template <>
+struct FrameOf<msg::RadioTelemetryPubSubType> {
+  using FramePubSub = msg::TelemetryFramePubSubType;
+  static constexpr const Topic<FramePubSub>& kTopic = kTelemetryFrameTopic;
+  static auto& items(msg::TelemetryFrame& f) { return f.samples(); }
 };
 
 template <class PubSubType>

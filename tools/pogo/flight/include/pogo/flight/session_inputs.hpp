@@ -30,18 +30,20 @@ class SessionInputs {
   virtual InputBatch take(double wait_s) = 0;
 };
 
-/// The topics read by this process's own readers. States and commands come from the services' frame topics
-/// (pogo/state/frame, pogo/command/frame: one sample per wake of the estimator and the controller, whatever the fleet),
-/// unpacked: at 100 vehicles the per-vehicle topics were 12,000 samples a second more into this process.
+/// The topics read by this process's own readers. Truths, states, telemetry and commands come from the services' frame
+/// topics (pogo/emulator/frame, pogo/state/frame, pogo/radio/frame, pogo/command/frame: one sample per wake of the
+/// emulator, the estimator, the radio bridge and the controller, whatever the fleet), unpacked: at 100 vehicles the
+/// per-vehicle topics were 28,000 samples a second into this process. The telemetry frames are read with the
+/// recorder's deep history: the energy from the motors' PWM needs every sample.
 class ReaderInputs final : public SessionInputs {
  public:
   explicit ReaderInputs(dds::Participant& p);
   InputBatch take(double wait_s) override;
 
  private:
-  dds::Reader<msg::EmulatorTruthPubSubType> truth_;
+  dds::Reader<msg::TruthFramePubSubType> truth_;
   dds::Reader<msg::StateFramePubSubType> states_;
-  dds::Reader<msg::RadioTelemetryPubSubType> telemetry_;
+  dds::Reader<msg::TelemetryFramePubSubType> telemetry_;
   dds::Reader<msg::CommandFramePubSubType> commands_;
   dds::Reader<msg::RadioLinkStatusPubSubType> radio_;
   dds::Reader<msg::ServiceStatusPubSubType> status_;
