@@ -23,5 +23,6 @@ radio:
   rate: 2M
   first_device: 0
   vehicles_per_radio: 1
+  emulators: 1
 mocap:
   server_address: 127.0.0.1     # the emulator

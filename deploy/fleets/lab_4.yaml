@@ -20,5 +20,6 @@ radio:
   rate: 2M
   first_device: 0
   vehicles_per_radio: 1
+  emulators: 1
 mocap:
   server_address: 192.168.1.100

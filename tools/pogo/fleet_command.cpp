@@ -32,8 +32,11 @@ int generate(const FleetArgs& a) {
     if (!o) throw std::runtime_error("cannot write " + tmp);
   }
   std::filesystem::rename(tmp, out);
+  const std::string kind = f.link == fleet::LinkKind::kCrazyradio ? "Crazyradio"
+                           : f.emulators > 1                      ? "emulated by " + std::to_string(f.emulators) + " emulators"
+                                                                  : "emulated";
   std::printf("%s: the graph of fleet '%s', %zu vehicles (%s); run it with: pogo launch %s\n", out.c_str(), f.name.c_str(),
-              f.vehicles.size(), f.link == fleet::LinkKind::kEmulated ? "emulated" : "Crazyradio", out.c_str());
+              f.vehicles.size(), kind.c_str(), out.c_str());
   return 0;
 }
 
@@ -43,8 +46,9 @@ int list(const FleetArgs& a) {
               f.arena_min_m.x(), f.arena_min_m.y(), f.arena_min_m.z(), f.arena_max_m.x(), f.arena_max_m.y(), f.arena_max_m.z());
   std::printf("%8s  %-16s %8s %8s  %s\n", "vehicle", "rigid body", "x [m]", "y [m]", "link");
   for (const auto& v : f.vehicles) {
+    const std::string emulator = f.emulators > 1 ? "udp:// (emulator " + std::to_string(v.emulator + 1) + ")" : "udp:// (the emulator)";
     std::printf("%8d  %-16s %8.2f %8.2f  %s\n", v.id, v.rigid_body_name.c_str(), v.spot_m.x(), v.spot_m.y(),
-                v.radio_uri.empty() ? "udp:// (the emulator)" : v.radio_uri.c_str());
+                v.radio_uri.empty() ? emulator.c_str() : v.radio_uri.c_str());
   }
   return 0;
 }

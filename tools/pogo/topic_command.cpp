@@ -8,8 +8,6 @@
 #include <optional>
 #include <thread>
 
-#include <sys/resource.h>
-
 #include "commands.hpp"
 #include "vehicle_samples.hpp"
 #include "pogo/topic/key_rates.hpp"
@@ -24,14 +22,11 @@
 namespace pogo::cli {
 namespace {
 
-// Weight 110 against a service's 1024 under Linux's fair scheduler: about a tenth of a core when both want one.
-constexpr int kWatcherNice = 10;
-
 /// Echoes samples as JSON lines; with `vehicle` (>= 0) only that vehicle's (a per-vehicle topic's vehicle_id). A
 /// fleet's per-vehicle topics are read through their frames (vehicle_samples.hpp).
 template <class PubSub>
-int echo(dds::Participant& p, const dds::Topic<PubSub>& t, int count, double duration_s, int vehicle) {
-  VehicleSamples<PubSub> samples(p, t, false);
+int echo(dds::Participant& p, const dds::Topic<PubSub>& t, int count, double duration_s, int vehicle, const WriterCount& writers) {
+  VehicleSamples<PubSub> samples(p, t, false, writers);
   int seen = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
   while ((count <= 0 || seen < count) && (duration_s <= 0 || std::chrono::steady_clock::now() < end)) {
@@ -113,8 +108,8 @@ int hz_raw(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
 
 /// A per-vehicle topic with a frame topic: its samples unpacked from the frames, each sized as it is on its own topic.
 template <class PubSub>
-int hz_samples(dds::Participant& p, const dds::Topic<PubSub>& t, double duration_s) {
-  VehicleSamples<PubSub> samples(p, t, true);
+int hz_samples(dds::Participant& p, const dds::Topic<PubSub>& t, double duration_s, const WriterCount& writers) {
+  VehicleSamples<PubSub> samples(p, t, true, writers);
   PubSub type;
   RateLines lines(t.name, true);
   for (const auto start = std::chrono::steady_clock::now(); running(start, duration_s);) {
@@ -126,11 +121,11 @@ int hz_samples(dds::Participant& p, const dds::Topic<PubSub>& t, double duration
   return lines.total() > 0 ? 0 : 1;
 }
 
-int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
+int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s, const WriterCount& writers) {
   return dds::visit_topic(t.name, [&](const auto& typed) {
     using PubSub = typename std::decay_t<decltype(typed)>::pubsub_type;
     if constexpr (dds::HasFrame<PubSub>) {
-      return hz_samples(p, typed, duration_s);
+      return hz_samples(p, typed, duration_s, writers);
     } else {
       return hz_raw(p, t, duration_s);
     }
@@ -155,6 +150,10 @@ class CensusListener final : public eprosima::fastdds::dds::DomainParticipantLis
   std::vector<TopicCensus::Row> rows() {
     const std::lock_guard<std::mutex> lock(mutex_);
     return census_.rows();
+  }
+  std::size_t writers(const std::string& topic) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return census_.writers(topic);
   }
 
  private:
@@ -225,12 +224,13 @@ Runner add_topic_command(CLI::App& app) {
                                   " has no vehicle_id key)");
     }
     dds::Shutdown::install();
-    // A tool that watches the graph yields the CPU to it: on a loaded machine the services' wakes come first.
-    (void)setpriority(PRIO_PROCESS, 0, kWatcherNice);
+    CensusListener listener;  // which writers exist: whether a per-vehicle topic is to be read through its frames
     dds::DdsConfig cfg = dds::tool_config("tool-topic", a->domain);
+    cfg.discovery_listener = &listener;
     dds::Participant p(cfg);
-    if (a->verb == "hz") return hz(p, t, a->duration_s);
-    return dds::visit_topic(t.name, [&](const auto& typed) { return echo(p, typed, a->count, a->duration_s, a->vehicle); });
+    const WriterCount writers = [&](const std::string& topic) { return listener.writers(topic); };
+    if (a->verb == "hz") return hz(p, t, a->duration_s, writers);
+    return dds::visit_topic(t.name, [&](const auto& typed) { return echo(p, typed, a->count, a->duration_s, a->vehicle, writers); });
   };
 }
 

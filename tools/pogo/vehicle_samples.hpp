@@ -1,11 +1,13 @@
 #pragma once
 // A per-vehicle topic's samples for `pogo topic echo` and `hz`, taken from its frame topic when the graph publishes one
 // (dds/frame_topics.hpp): a tool reading pogo/state at 100 vehicles then costs the estimator one delivery per wake,
-// not one per vehicle (eight such tools had stalled a 100-vehicle fleet). When no frame writer has matched within
-// kFrameWriterWaitS of joining (pogo play republishes recordings, which hold the per-vehicle topics only), the topic
-// itself is read.
+// not one per vehicle (eight such tools had stalled a 100-vehicle fleet). The topic itself is read when discovery has
+// shown a writer of it but, kFrameWriterWaitS later, still none of its frame topic (pogo play republishes
+// recordings, which hold the per-vehicle topics only): a service announces all its writers at once, so a loaded
+// machine's slow discovery delays the choice instead of making it wrong.
 
 #include <chrono>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -18,7 +20,10 @@
 
 namespace pogo::cli {
 
-inline constexpr double kFrameWriterWaitS = 1.0;
+inline constexpr double kFrameWriterWaitS = 0.5;
+
+/// The live writers discovery has reported on a topic (the tool's participant listener).
+using WriterCount = std::function<std::size_t(const std::string& topic)>;
 
 /// The frame reader of a topic that has a frame topic; nothing for one that has not.
 template <class PubSub>
@@ -36,7 +41,8 @@ class VehicleSamples {
   using Sample = typename PubSub::type;
 
   /// deep: the recorder's deep-history profile of each topic's class (every sample, for rates), else the topic's own.
-  VehicleSamples(dds::Participant& p, const dds::Topic<PubSub>& t, bool deep) : p_(p), topic_(t), deep_(deep) {
+  VehicleSamples(dds::Participant& p, const dds::Topic<PubSub>& t, bool deep, WriterCount writers)
+      : p_(p), topic_(t), deep_(deep), writers_(std::move(writers)) {
     if constexpr (dds::HasFrame<PubSub>) {
       const auto& ft = dds::FrameOf<PubSub>::kTopic;
       frames_.emplace(p_, std::string(ft.name), profile(ft.profile));
@@ -50,7 +56,7 @@ class VehicleSamples {
   /// Waits up to wait_s for data; the samples that came, in order. nullopt on shutdown.
   std::optional<std::vector<Sample>> take(double wait_s) {
     if constexpr (dds::HasFrame<PubSub>) {
-      if (frames_ && frames_->matched() == 0 && seconds_since_join() > kFrameWriterWaitS) {
+      if (frames_ && own_writer_alone_for_s() > kFrameWriterWaitS) {
         std::cerr << "pogo: no writer of " << dds::FrameOf<PubSub>::kTopic.name << ": reading " << topic_.name << " itself\n";
         trigger_.reset();  // detached before its reader goes
         frames_.reset();
@@ -75,12 +81,24 @@ class VehicleSamples {
     trigger_.emplace();
     trigger_->attach(own_->data_condition());
   }
-  double seconds_since_join() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - joined_).count(); }
+  /// How long writers of the topic itself have been known while none of its frame topic was (0: not so).
+  double own_writer_alone_for_s() {
+    const bool alone = frames_->matched() == 0 && writers_(std::string(dds::FrameOf<PubSub>::kTopic.name)) == 0 &&
+                       writers_(std::string(topic_.name)) > 0;
+    if (!alone) {
+      alone_since_.reset();
+      return 0.0;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (!alone_since_) alone_since_ = now;
+    return std::chrono::duration<double>(now - *alone_since_).count();
+  }
 
   dds::Participant& p_;
   const dds::Topic<PubSub>& topic_;
   bool deep_;
-  std::chrono::steady_clock::time_point joined_ = std::chrono::steady_clock::now();
+  WriterCount writers_;
+  std::optional<std::chrono::steady_clock::time_point> alone_since_;
   std::optional<typename FrameReaderSlot<PubSub>::type> frames_;
   std::optional<dds::Reader<PubSub>> own_;
   std::optional<dds::Trigger> trigger_;

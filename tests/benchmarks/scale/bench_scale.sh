@@ -6,8 +6,9 @@
 # per size, the fleet's rates and losses, and a figure of cost and latency against N.
 #
 #   tests/benchmarks/latency/in_loopback_netns.sh tests/benchmarks/scale/bench_scale.sh build/bin deploy
-#       [--vehicles 1,10,50,100] [--hover-s 8] [--bounces 5] [--churn] [--out DIR]
+#       [--vehicles 1,10,50,100] [--hover-s 8] [--bounces 5] [--emulators 1] [--churn] [--out DIR]
 #   (deploy/pogo bench-scale runs it so)
+#   --emulators K: each fleet split over K emulators, each with its mocap bridge (radio.emulators of the description).
 #   --churn: while the fleet flies, 8 tools (pogo topic echo) join and leave together, 3 rounds: nothing may starve.
 set -euo pipefail
 bin="$(cd "$1" && pwd)"
@@ -17,6 +18,7 @@ sizes="1,10,50,100"
 hover_s=8
 bounces=5
 churn=0
+emulators=1
 out=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -24,6 +26,7 @@ while [ $# -gt 0 ]; do
     --hover-s) hover_s="$2"; shift 2 ;;
     --bounces) bounces="$2"; shift 2 ;;
     --churn) churn=1; shift ;;
+    --emulators) emulators="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     *) echo "bench_scale: unknown option $1" >&2; exit 2 ;;
   esac
@@ -59,7 +62,7 @@ fleet: scale-$n
 vehicles: {count: $n, first_id: 1, rigid_body_name: "cf{id}"}
 layout: {columns: 10, spacing_m: 0.6, origin_m: [0.0, 0.0, 0.1]}
 arena: {margin_m: 0.5, max_height_m: 2.5}
-radio: {link: emulated, address_base: E7E7E7E701, channel: 80, rate: 2M, first_device: 0, vehicles_per_radio: 1}
+radio: {link: emulated, address_base: E7E7E7E701, channel: 80, rate: 2M, first_device: 0, vehicles_per_radio: 1, emulators: $emulators}
 mocap: {server_address: 127.0.0.1}
 FLEET
   "$bin/pogo" fleet generate "$dir/fleet.yaml" --out "$dir/launch.yaml" >/dev/null

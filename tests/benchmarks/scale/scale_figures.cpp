@@ -25,7 +25,8 @@ ScaleFigures scale_figures(const ScaleInput& in, const std::vector<service::HopS
     if (p.name != in.tool) f.graph_cpu_percent += pct;
   }
   std::vector<std::uint32_t> e2e, pose, state, command, send, last;
-  std::map<std::uint32_t, std::pair<std::int64_t, std::int64_t>> frames;  // frame -> (at the bridge, last sent)
+  // (frame number, its stamp) -> the last command's send: several emulators number their frames alike.
+  std::map<std::pair<std::uint32_t, std::int64_t>, std::int64_t> frames;
   std::map<graph::VehicleId, std::vector<std::uint32_t>> by_vehicle;
   for (const auto& r : rows) {
     if (r.mocap_ns == 0 || r.kind != graph::CommandKind::kFly || r.mocap_ns < in.from_ns || r.mocap_ns > in.to_ns) continue;
@@ -34,11 +35,11 @@ ScaleFigures scale_figures(const ScaleInput& in, const std::vector<service::HopS
     state.push_back(to_us(r.state_ns, r.command_ns));
     command.push_back(to_us(r.command_ns, r.received_ns));
     send.push_back(to_us(r.received_ns, r.sent_ns));
-    auto [it, fresh] = frames.try_emplace(r.mocap_frame, r.mocap_ns, r.sent_ns);
-    if (!fresh) it->second.second = std::max(it->second.second, r.sent_ns);
+    auto [it, fresh] = frames.try_emplace({r.mocap_frame, r.mocap_ns}, r.sent_ns);
+    if (!fresh) it->second = std::max(it->second, r.sent_ns);
     by_vehicle[r.vehicle].push_back(r.mocap_frame);
   }
-  for (const auto& [frame, at] : frames) last.push_back(to_us(at.first, at.second));
+  for (const auto& [frame, sent] : frames) last.push_back(to_us(frame.second, sent));
   f.end_to_end = report::summarize_latency(e2e);
   f.pose_hop = report::summarize_latency(pose);
   f.state_hop = report::summarize_latency(state);

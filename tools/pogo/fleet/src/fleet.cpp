@@ -80,6 +80,9 @@ Fleet load_fleet(const config::ParamFile& file) {
   const int first_device = radio.integer_in_range("first_device", 0, 255);
   // Bitcraze: Crazyswarm "has been shown to handle at least 15 Crazyflies per radio" (crazyflie-firmware issue 434).
   const int per_radio = radio.integer_in_range("vehicles_per_radio", 1, 15);
+  f.emulators = radio.integer_in_range("emulators", 1, kMaxEmulators);
+  if (f.link == LinkKind::kCrazyradio && f.emulators != 1) radio.fail("emulators", "must be 1 for crazyradio links (there is no emulator)");
+  if (f.emulators > count) radio.fail("emulators", "more emulators than vehicles (" + std::to_string(count) + ")");
   f.pose_broadcast = f.link == LinkKind::kCrazyradio && per_radio > 1;
   if (f.pose_broadcast && count > 256) {
     radio.fail("vehicles_per_radio", "with shared radios the poses are broadcast under the last byte of each address, and " +
@@ -112,6 +115,7 @@ Fleet load_fleet(const config::ParamFile& file) {
                                "' must be letters, digits, '_', '-' or '.' (at most 255)");
     }
     v.spot_m = origin + spacing_m * Eigen::Vector2d(i % columns, i / columns);
+    v.emulator = static_cast<int>(static_cast<long>(i) * f.emulators / count);  // consecutive groups, sizes within one
     if (f.link == LinkKind::kCrazyradio) {
       link::RadioUri uri;
       uri.device = first_device + i / per_radio;

@@ -1,5 +1,6 @@
 #include "pogo/fleet/fleet_launch.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -25,13 +26,18 @@ std::string vec(std::initializer_list<double> values) {
 
 // A --set value holding a list, one entry per line: a double-quoted YAML scalar folds its line breaks to spaces.
 template <typename Entry>
-std::string listed(const std::string& key, const Fleet& f, Entry entry) {
+std::string listed(const std::string& key, const std::vector<FleetVehicle>& vehicles, Entry entry) {
   std::string out = "\"" + key + "=[";
-  for (std::size_t i = 0; i < f.vehicles.size(); ++i) {
-    out += "\n          " + entry(f.vehicles[i]) + (i + 1 < f.vehicles.size() ? "," : "");
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    out += "\n          " + entry(vehicles[i]) + (i + 1 < vehicles.size() ? "," : "");
   }
   return out + "]\"";
 }
+
+// Emulator g (0-based) and its mocap bridge: the shipped processes' names for the first, numbered from 2 after.
+std::string numbered(const std::string& name, int g) { return g == 0 ? name : name + "-" + std::to_string(g + 1); }
+
+std::string port(int p) { return "\"$(port " + std::to_string(p) + ")\""; }
 
 void item(std::ostringstream& o, const std::string& text) { o << "      - " << text << "\n"; }
 
@@ -47,39 +53,59 @@ std::string launch_file_text(const Fleet& f, const std::string& deploy_dir, cons
     << "include: " << deploy_dir << "/" << (emulated ? "emulator.yaml" : "lab.yaml") << "\n"
     << "graph: " << f.name << "\n"
     << "processes:\n";
-  if (emulated) {
-    o << "  - name: emulator\n    command:\n";
-    for (const std::string& a : {std::string("pogo-emulator"), std::string("--config"), deploy_dir + "/emulator_params.yaml",
-                                 std::string("--natnet-port"), "\"$(port " + std::to_string(kNatNetCommandPort) + ")\"",
-                                 std::string("--natnet-data-port"), "\"$(port " + std::to_string(kNatNetDataPort) + ")\"",
-                                 std::string("--set"), "\"crtp_base_port=$(port " + std::to_string(kCrtpBasePort) + ")\"",
-                                 std::string("--set")}) {
-      item(o, a);
+  // Per emulator: its vehicles, its two NatNet ports (1510 + 2 g, 1511 + 2 g) and its vehicles' CRTP ports, which stay
+  // 19950 + the vehicle's index in the fleet whichever emulator flies it. The first emulator and mocap bridge replace
+  // the shipped ones; the others are new processes with the shipped ones' supervision.
+  const int groups = emulated ? f.emulators : 1;
+  for (int g = 0; g < groups; ++g) {
+    std::vector<FleetVehicle> mine;
+    std::size_t first = f.vehicles.size();
+    for (std::size_t i = 0; i < f.vehicles.size(); ++i) {
+      if (f.vehicles[i].emulator != g) continue;
+      first = std::min(first, i);
+      mine.push_back(f.vehicles[i]);
     }
-    item(o, listed("vehicles", f, [&](const FleetVehicle& v) {
-           return "{vehicle_id: " + std::to_string(v.id) + ", rigid_body_name: " + v.rigid_body_name +
-                  ", start_m: " + vec({v.spot_m.x(), v.spot_m.y(), f.start_z_m}) + ", start_yaw_rad: 0.0}";
+    const int natnet = kNatNetCommandPort + 2 * g;
+    if (emulated) {
+      o << "  - name: " << numbered("emulator", g) << "\n    command:\n";
+      for (const std::string& a : {std::string("pogo-emulator"), std::string("--config"), deploy_dir + "/emulator_params.yaml",
+                                   std::string("--natnet-port"), port(natnet), std::string("--natnet-data-port"), port(natnet + 1),
+                                   std::string("--set"), "\"crtp_base_port=$(port " + std::to_string(kCrtpBasePort + static_cast<int>(first)) + ")\"",
+                                   std::string("--set")}) {
+        item(o, a);
+      }
+      item(o, listed("vehicles", mine, [&](const FleetVehicle& v) {
+             return "{vehicle_id: " + std::to_string(v.id) + ", rigid_body_name: " + v.rigid_body_name +
+                    ", start_m: " + vec({v.spot_m.x(), v.spot_m.y(), f.start_z_m}) + ", start_yaw_rad: 0.0}";
+           }));
+      if (g > 0) {
+        o << "    required: true\n    ready_line: \"NatNet server on\"\n    start_after: {process: recorder, delay_s: 4}\n";
+      }
+    }
+    o << "  - name: " << numbered("mocap-bridge", g) << "\n    command:\n";
+    item(o, "pogo-mocap-bridge");
+    item(o, "--config");
+    item(o, deploy_dir + "/mocap_bridge.yaml");
+    item(o, "--set");
+    item(o, "natnet.server_address=" + f.mocap_server_address);
+    if (emulated) {
+      item(o, "--set");
+      item(o, "\"natnet.command_port=$(port " + std::to_string(natnet) + ")\"");
+      item(o, "--set");
+      item(o, "\"natnet.data_port=$(port " + std::to_string(natnet + 1) + ")\"");
+    } else {
+      item(o, "--set");
+      item(o, "natnet.local_address=0.0.0.0");
+    }
+    item(o, "--set");
+    item(o, listed("vehicles", mine, [](const FleetVehicle& v) {
+           return "{vehicle_id: " + std::to_string(v.id) + ", rigid_body_name: " + v.rigid_body_name + "}";
          }));
+    if (g > 0) {
+      o << "    required: true\n    restart: on-failure\n    max_restarts: 3\n    start_after: {process: " << numbered("emulator", g)
+        << "}\n";
+    }
   }
-  o << "  - name: mocap-bridge\n    command:\n";
-  item(o, "pogo-mocap-bridge");
-  item(o, "--config");
-  item(o, deploy_dir + "/mocap_bridge.yaml");
-  item(o, "--set");
-  item(o, "natnet.server_address=" + f.mocap_server_address);
-  if (emulated) {
-    item(o, "--set");
-    item(o, "\"natnet.command_port=$(port " + std::to_string(kNatNetCommandPort) + ")\"");
-    item(o, "--set");
-    item(o, "\"natnet.data_port=$(port " + std::to_string(kNatNetDataPort) + ")\"");
-  } else {
-    item(o, "--set");
-    item(o, "natnet.local_address=0.0.0.0");
-  }
-  item(o, "--set");
-  item(o, listed("vehicles", f, [](const FleetVehicle& v) {
-         return "{vehicle_id: " + std::to_string(v.id) + ", rigid_body_name: " + v.rigid_body_name + "}";
-       }));
   o << "  - name: controller\n    command:\n";
   item(o, "pogo-controller");
   item(o, "--config");

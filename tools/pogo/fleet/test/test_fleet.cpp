@@ -83,6 +83,8 @@ TEST(Fleet, MistakesNameTheKey) {
   EXPECT_NE(error_of("origin_m: [0.0, 0.0, 0.1]", "origin_m: [0.0, 0.0, -0.1]").find("'layout.origin_m'"), std::string::npos);
   EXPECT_NE(error_of("address_base: E7E7E7E701", "address_base: E7E7").find("'radio.address_base'"), std::string::npos);
   EXPECT_NE(error_of("vehicles_per_radio: 1", "vehicles_per_radio: 16").find("'radio.vehicles_per_radio'"), std::string::npos);
+  EXPECT_NE(error_of("emulators: 1", "emulators: 9").find("'radio.emulators'"), std::string::npos);
+  EXPECT_NE(error_of("link: emulated", "link: crazyradio").find("no error"), std::string::npos) << "one emulator is fine for radios";
   EXPECT_NE(error_of("server_address: 127.0.0.1", "server_address: motive").find("'mocap.server_address'"), std::string::npos);
   EXPECT_NE(error_of("  max_height_m: 2.5\n", "  max_height_m: 2.5\n  floor: 0\n").find("'arena.floor': unknown key"), std::string::npos);
 }
@@ -138,6 +140,38 @@ TEST(FleetLaunch, ALabFleetDrivesItsRadiosWithoutAnEmulator) {
                                       "4=radio://3/80/2M/E7E7E7E704"}));
   config::ParamFile mocap = params_of(*lf.find("mocap-bridge"));
   EXPECT_EQ(mocap.root().section("natnet").word("server_address"), "192.168.1.100");
+}
+
+TEST(FleetLaunch, TwoEmulatorsShareTheFleetEachWithItsMocapBridge) {
+  std::string text = test_support::read_text(kDeploy + "/fleets/grid_50.yaml");
+  text.replace(text.find("emulators: 1"), 12, "emulators: 2");
+  const Fleet f = load_fleet(config::ParamFile::from_string(text, "grid_50.yaml"));
+  test_support::TempDir dir;
+  const auto file = dir.path / "grid.launch.yaml";
+  test_support::write_text(file, launch_file_text(f, kDeploy, "grid_50.yaml"));
+  launch::LaunchFile lf = launch::load_launch_file(file);
+  launch::apply_identity(lf, 1);
+  std::map<int, int> crtp_port_of;  // vehicle -> its emulator's port for it
+  for (const std::string name : {"emulator", "emulator-2"}) {
+    ASSERT_NE(lf.find(name), nullptr) << name;
+    const auto e = emulator::read_emulator_params(params_of(*lf.find(name)).node(), name, kDeploy);
+    ASSERT_EQ(e.vehicles.size(), 25u) << name;
+    for (const auto& v : e.vehicles) EXPECT_TRUE(crtp_port_of.emplace(v.id, v.crtp_port).second) << "vehicle " << v.id << " twice";
+  }
+  EXPECT_TRUE(lf.find("emulator-2")->required);
+  for (const auto& [name, natnet] : {std::pair{"mocap-bridge", 1510}, std::pair{"mocap-bridge-2", 1512}}) {
+    ASSERT_NE(lf.find(name), nullptr) << name;
+    config::ParamFile mocap_file = params_of(*lf.find(name));
+    config::Section mocap = mocap_file.root();
+    EXPECT_EQ(mocap_bridge::load_bindings(mocap, "vehicles").size(), 25u) << name;
+    EXPECT_EQ(mocap.section("natnet").integer_in_range("command_port", 1, 65535), natnet + launch::kPortsPerDomain) << name;
+  }
+  // The radio bridge's links are where each vehicle's emulator listens.
+  const auto links = values_of(*lf.find("radio-bridge"), "--link");
+  ASSERT_EQ(links.size(), 50u);
+  for (int id = 1; id <= 50; ++id) {
+    EXPECT_EQ(links[static_cast<std::size_t>(id - 1)], std::to_string(id) + "=udp://127.0.0.1:" + std::to_string(crtp_port_of.at(id)));
+  }
 }
 
 TEST(FleetLaunch, SharedRadiosCarryFifteenVehiclesEachAndBroadcastThePoses) {

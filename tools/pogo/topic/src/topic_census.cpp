@@ -18,6 +18,11 @@ void TopicCensus::update(Side side, const std::string& topic, const std::string&
   }
 }
 
+std::size_t TopicCensus::writers(const std::string& topic) const {
+  const auto it = topics_.find(topic);
+  return it == topics_.end() ? 0 : it->second.writers.size();
+}
+
 std::vector<TopicCensus::Row> TopicCensus::rows() const {
   std::vector<Row> out;
   const auto fill = [](Row& r, const Endpoints& e) {

@@ -37,6 +37,10 @@ TEST(TopicCensus, CountsDistinctLiveEndpointsPerSide) {
   EXPECT_EQ(r.writers, 1u);
   EXPECT_EQ(r.readers, 1u);
   EXPECT_EQ(r.profile, "stream");
+  EXPECT_EQ(c.writers("pogo/state"), 1u);
+  EXPECT_EQ(c.writers("pogo/state/frame"), 0u);
+  c.update(TopicCensus::Side::kWriter, "pogo/state", "pogo::msg::VehicleState", kA, false);
+  EXPECT_EQ(c.writers("pogo/state"), 0u);
 }
 
 TEST(TopicCensus, ForeignTopicsFollowAndAMismatchedTypeShows) {

@@ -25,6 +25,8 @@
 //     first_device: 0                 crazyradio: vehicle i uses dongle first_device + i / vehicles_per_radio
 //     vehicles_per_radio: 1           crazyradio: 1 .. 15 (the most Bitcraze reports one Crazyradio serving, with
 //                                     Crazyswarm); above 1 the radio bridge broadcasts the poses packed (pose_broadcast)
+//     emulators: 1                    emulated: 1 .. 8 emulators, each with its own mocap bridge, sharing the vehicles in
+//                                     consecutive groups (an emulator is one thread: two use both cores); crazyradio: 1
 //   mocap:
 //     server_address: 192.168.1.100   crazyradio: the Motive PC's address (emulated: the emulator on 127.0.0.1)
 
@@ -39,6 +41,8 @@ namespace pogo::fleet {
 
 /// The emulated graph's CRTP and NatNet ports are allocated per domain in blocks of this many (launch_file.hpp).
 inline constexpr int kMaxEmulatedVehicles = 128;
+/// Emulators of one graph: each takes two NatNet ports of the domain's block.
+inline constexpr int kMaxEmulators = 8;
 
 enum class LinkKind { kEmulated, kCrazyradio };
 
@@ -47,6 +51,7 @@ struct FleetVehicle {
   std::string rigid_body_name;
   Eigen::Vector2d spot_m = Eigen::Vector2d::Zero();  ///< x, y where it stands and, by default, flies
   std::string radio_uri;                             ///< crazyradio: its radio:// URI; emulated: empty (ports are the launcher's)
+  int emulator = 0;                                  ///< emulated: which emulator (0 .. emulators - 1) flies it
 };
 
 struct Fleet {
@@ -58,6 +63,7 @@ struct Fleet {
   Eigen::Vector3d arena_max_m = Eigen::Vector3d::Zero();
   std::string mocap_server_address = "127.0.0.1";
   bool pose_broadcast = false;  ///< several vehicles share a Crazyradio: their poses go out packed, broadcast
+  int emulators = 1;
 };
 
 /// Reads and checks a fleet description (config::ParamError naming the file and the key).

@@ -31,6 +31,8 @@ class TopicCensus {
   /// The project's topics first, in table order (also those nobody uses now, with 0 and 0), then any
   /// other topic seen, by name.
   std::vector<Row> rows() const;
+  /// The live writers of one topic.
+  std::size_t writers(const std::string& topic) const;
 
  private:
   struct Endpoints {
