@@ -1,7 +1,8 @@
 # Thirty Crazyflies in the lab on two Crazyradios, fifteen each (radio://0/80/2M/E7E7E7E701..0F and
 # radio://1/80/2M/E7E7E7E710..1E), tracked by Motive as cf1..cf30 on a 6 x 5 grid 0.6 m apart. With several vehicles
 # per radio the radio bridge switches each dongle's address per packet, gives a silent vehicle's packet up after
-# 3 transmissions, and broadcasts the poses packed two to a packet (pose_broadcast). Edit the Motive PC's address, then:
+# 3 transmissions, and broadcasts the poses packed two to a packet (pose_broadcast). The bridge drives both dongles from
+# one thread: the second adds a radio, not exchanges per second. Edit the Motive PC's address, then:
 #   pogo fleet generate deploy/fleets/lab_30.yaml --out lab_30.launch.yaml && pogo launch lab_30.launch.yaml
 fleet: lab-30
 vehicles:

@@ -65,6 +65,7 @@ struct Vehicle {
   std::uint64_t level_landed_seen = 0;    // the controller's safe levels that reached the ground, as last logged
   std::int64_t due_ns = 0;                // its housekeeping (ticks, downlink, telemetry, status) is due
   std::optional<std::int64_t> last_sent_ns = std::nullopt;  // its newest command's packets went out
+  std::uint64_t telemetry_dropped_seen = 0;
 };
 
 std::string writer_name(const rb::WriterId& w) {
@@ -164,14 +165,18 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
   pogo::service::require_instances(vehicles.size(), status.max_instances(), "--link");
   std::optional<pogo::service::HopTraceWriter> trace;
   if (!options.hop_trace.empty()) trace.emplace(options.hop_trace);
+  // True when every packet went out (acknowledged, on a radio).
   const auto send = [&](Vehicle& v, const std::vector<pogo::crtp::Packet>& packets) {
+    bool all = true;
     for (const auto& p : packets) {
       if (auto s = v.link->send(p); s) {
         ++ctx.status.samples_out;
       } else {
+        all = false;
         ctx.status.error(v.link->uri() + ": " + s.error().message);
       }
     }
+    return all;
   };
 
   // Whose commands a vehicle takes: one controller only (command_owner.hpp).
@@ -247,11 +252,12 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       const auto it = vehicles.find(c.vehicle_id);
       if (!owned(it->first, it->second, writer, now)) continue;
       const auto packets = it->second.core.on_command(c, now);
-      send(it->second, packets);
+      // Only what went out counts as sent: the schedule's order, the latencies and the hop trace.
+      if (packets.empty() || !send(it->second, packets)) continue;
       const auto sent = dds::graph_now_ns();
       it->second.core.on_sent(c, sent);
-      if (!packets.empty()) it->second.last_sent_ns = sent;
-      if (trace && !packets.empty()) trace->add(pogo::service::hop_stamps(c, now, sent));
+      it->second.last_sent_ns = sent;
+      if (trace) trace->add(pogo::service::hop_stamps(c, now, sent));
     }
     for (const auto& m : poses.take_all()) {
       for (const auto& mp : m.poses()) {
@@ -339,6 +345,11 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
         send(v, v.telemetry.tick(now));
         param_service.after(id, v.telemetry, now);
         while (const auto sample = v.telemetry.take_sample()) sweep_telemetry.push_back(*sample);
+        if (v.telemetry.dropped_samples() != v.telemetry_dropped_seen) {
+          ctx.status.error("vehicle " + std::to_string(id) + ": " + std::to_string(v.telemetry.dropped_samples() - v.telemetry_dropped_seen) +
+                           " telemetry samples dropped (more than " + std::to_string(rb::TelemetryClient::kMaxQueued) + " waited)");
+          v.telemetry_dropped_seen = v.telemetry.dropped_samples();
+        }
         const auto phase = v.telemetry.phase();
         if (phase != v.telemetry_phase) {
           v.telemetry_phase = phase;

@@ -137,7 +137,8 @@ int hz(dds::Participant& p, const dds::TopicInfo& t, double duration_s, const Wr
   });
 }
 
-// Discovery callbacks come on Fast DDS's threads; the census is read once the listening time is over.
+// Discovery callbacks come on Fast DDS's threads; the census is read under its mutex (by `list` once the listening
+// time is over, by echo and hz while they run).
 class CensusListener final : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {

@@ -4,7 +4,8 @@
 // not one per vehicle (eight such tools had stalled a 100-vehicle fleet). The topic itself is read when discovery has
 // shown a writer of it but, kFrameWriterWaitS later, still none of its frame topic (pogo play republishes
 // recordings, which hold the per-vehicle topics only): a service announces all its writers at once, so a loaded
-// machine's slow discovery delays the choice instead of making it wrong.
+// machine's slow discovery delays the choice instead of making it wrong. The choice is made once: a frame writer that
+// appears after it (a live graph started after `pogo play` on the same domain) is not taken up until the tool restarts.
 
 #include <chrono>
 #include <functional>

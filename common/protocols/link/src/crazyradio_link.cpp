@@ -42,6 +42,9 @@ void CrazyradioLink::negotiate_safelink() {
 
 proto::Status CrazyradioLink::transmit(std::vector<std::uint8_t> bytes) {
   if (stats_.link_lost) return make_error(Errc::kLinkLost, "the radio link is lost");
+  if (std::exchange(resync_, false) && safelink_) {
+    if (auto s = transmit({0xFF}); !s) return s;
+  }
   ++stats_.sent;
   const int attempts = radio_->users() > 1 ? timing_.shared_attempts_per_send : 0;  // 0: until acknowledged or lost
   for (int attempt = 1;; ++attempt) {
@@ -75,6 +78,7 @@ proto::Status CrazyradioLink::transmit(std::vector<std::uint8_t> bytes) {
                                              " packets in a row were not acknowledged");
     }
     if (attempts > 0 && attempt >= attempts) {
+      resync_ = true;
       return make_error(Errc::kTimeout, "a packet was not acknowledged in " + std::to_string(attempts) +
                                             " transmissions (the radio is shared: given up on, not retransmitted further)");
     }

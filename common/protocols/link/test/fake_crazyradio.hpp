@@ -18,6 +18,8 @@ struct FakeRadioState {
   std::vector<std::vector<std::uint8_t>> sent;  ///< every bulk OUT, as transmitted
   std::deque<std::vector<std::uint8_t>> downlink;
   int drop_acks = 0;          ///< the next n transmissions go unacknowledged
+  int lose_acks = 0;          ///< the next n transmissions arrive, but their ACK is lost
+  std::vector<std::vector<std::uint8_t>> delivered;  ///< what the firmware took (not a duplicate, not a null packet)
   bool vehicle_present = true;
   bool safelink_capable = true;
   int hardware_retries = 0;
@@ -43,6 +45,11 @@ inline std::vector<std::uint8_t> vehicle_answer(FakeRadioState& s, std::span<con
     }
     return answer;
   }
+  const bool ack_lost = s.lose_acks > 0;
+  if (ack_lost) {
+    --s.lose_acks;
+    answer[0] = static_cast<std::uint8_t>(answer[0] & ~1);  // the vehicle got it; the host does not hear so
+  }
   if (s.safelink_on) {
     const int up = (data[0] >> 3) & 1;
     if (up != s.expected_up) {
@@ -51,6 +58,9 @@ inline std::vector<std::uint8_t> vehicle_answer(FakeRadioState& s, std::span<con
     }
     s.expected_up ^= 1;
   }
+  const bool null_packet = data.size() == 1 && (data[0] & 0xF3) == 0xF3;  // port 15 channel 3, whatever the toggles
+  if (!null_packet) s.delivered.emplace_back(data.begin(), data.end());
+  if (ack_lost) return answer;
   if (!s.downlink.empty()) {
     std::vector<std::uint8_t> p = s.downlink.front();
     s.downlink.pop_front();

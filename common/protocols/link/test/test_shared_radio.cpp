@@ -28,8 +28,9 @@ struct Fleet {
     one.safelink_capable = two.safelink_capable = false;
     air.stations = {{80, 0xE7E7E7E701ULL, &one}, {channel_two, 0xE7E7E7E702ULL, &two}};
   }
-  std::unique_ptr<Link> open(const std::string& uri) {
-    auto l = opener.open(uri + "?safelink=0");  // these vehicles lack it: no negotiation among the counted packets
+  std::unique_ptr<Link> open(const std::string& uri, bool safelink = false) {
+    // Without safelink unless asked: no negotiation among the counted packets.
+    auto l = opener.open(safelink ? uri : uri + "?safelink=0");
     EXPECT_TRUE(l) << l.error().message;
     return l ? std::move(*l) : nullptr;
   }
@@ -104,6 +105,34 @@ TEST(SharedRadio, ASilentVehicleCostsTheOthersAFewTransmissionsPerPacketNotAHund
   EXPECT_TRUE(b->stats().link_lost);
   EXPECT_EQ(b->stats().lost, 100u);
   EXPECT_FALSE(a->stats().link_lost);
+}
+
+TEST(SharedRadio, AfterAPacketGivenUpOnWhoseAckAloneWasLostSafelinkIsInStepAgain) {
+  Fleet f;
+  f.one.safelink_capable = true;
+  auto a = f.open("radio://0/80/2M/E7E7E7E701", true);
+  auto b = f.open("radio://0/80/2M/E7E7E7E702");
+  ASSERT_TRUE(f.one.safelink_on);
+  f.one.lose_acks = 3;  // the packet arrives, its three ACKs are lost: given up on, the firmware's toggle moved on
+  EXPECT_EQ(a->send(crtp::Packet{3, 0, {1}}).error().code, proto::Errc::kTimeout);
+  ASSERT_TRUE(a->send(crtp::Packet{3, 0, {2}}));
+  ASSERT_EQ(f.one.delivered.size(), 2u) << "the next packet must not be taken for a duplicate";
+  EXPECT_EQ(f.one.delivered[0].back(), 1);
+  EXPECT_EQ(f.one.delivered[1].back(), 2);
+  ASSERT_TRUE(a->send(crtp::Packet{3, 0, {3}}));
+  EXPECT_EQ(f.one.delivered.size(), 3u);
+}
+
+TEST(SharedRadio, ALinkClosedLeavesTheDongleToTheOthers) {
+  Fleet f;
+  auto a = f.open("radio://0/80/2M/E7E7E7E701");
+  {
+    auto b = f.open("radio://0/80/2M/E7E7E7E702");
+    EXPECT_EQ(f.opener.radio(0)->users(), 2);
+  }
+  EXPECT_EQ(f.opener.radio(0)->users(), 1) << "alone again: a's packets are retransmitted until acknowledged";
+  f.one.drop_acks = 5;
+  EXPECT_TRUE(a->send(kSetpoint));
 }
 
 TEST(SharedRadio, SetpointsAreThePollsOfABusyVehicle) {

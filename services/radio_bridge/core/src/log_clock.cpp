@@ -6,6 +6,7 @@ namespace pogo::radio_bridge {
 
 void LogClock::reset() {
   last_ms_.reset();
+  last_stamp_ns_.reset();
   wraps_ = 0;
   min_delay_ns_.reset();
 }
@@ -31,7 +32,11 @@ graph::StampNs LogClock::stamp(std::uint32_t timestamp_ms, graph::StampNs receip
     min_delay_ns_ = std::min(delay_ns, *min_delay_ns_ + allowance);
   }
   last_receipt_ns_ = receipt_ns;
-  return vehicle_ns + *min_delay_ns_;
+  // A block setting a new smallest delay is stamped at its receipt; several such read at once (a connection's first,
+  // received late) would share it, and the consumers drop a stamp that is not newer: a nanosecond apart instead.
+  const graph::StampNs stamp = std::max(vehicle_ns + *min_delay_ns_, last_stamp_ns_ ? *last_stamp_ns_ + 1 : graph::StampNs{0});
+  last_stamp_ns_ = stamp;
+  return stamp;
 }
 
 }  // namespace pogo::radio_bridge

@@ -14,7 +14,7 @@ void check_packed_pose_ids(const std::map<graph::VehicleId, link::RadioUri>& veh
     const auto [at, fresh] = owner.try_emplace({uri.channel, uri.rate, packed_pose_id(uri)}, id);
     if (!fresh) {
       throw std::invalid_argument("pose_broadcast: vehicles " + std::to_string(at->second) + " and " + std::to_string(id) +
-                                  " are on channel " + std::to_string(uri.channel) + " and their radio addresses end in the same byte (" +
+                                  " are on channel " + std::to_string(uri.channel) + " at one data rate and their radio addresses end in the same byte (" +
                                   std::to_string(packed_pose_id(uri)) + "): a packed pose could not tell them apart");
     }
   }

@@ -33,6 +33,23 @@ TEST(LogClock, TheSmallestDelaySetsTheOffsetAndAStampIsNeverAfterItsReceipt) {
   }
 }
 
+TEST(LogClock, StampsKeepTheirOrderWhateverTheDelays) {
+  // A first block received late, then bursts and stalls: every stamp at or before its receipt, each after the one before.
+  LogClock c;
+  std::int64_t receipt = kBoot + 45 * kMs;
+  std::int64_t previous = 0;
+  std::uint64_t r = 12345;
+  for (std::uint32_t t = 0; t < 5000; t += 10) {
+    r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+    const std::int64_t made = kBoot + static_cast<std::int64_t>(t) * kMs;
+    receipt = std::max(receipt, made + static_cast<std::int64_t>(1 + (r >> 33) % 40) * kMs);  // 1 .. 40 ms late, in order
+    const auto s = c.stamp(t, receipt);
+    EXPECT_LE(s, receipt + 16) << "block " << t << ": a burst's nanoseconds at most";
+    EXPECT_GT(s, previous) << "block " << t;
+    previous = s;
+  }
+}
+
 TEST(LogClock, FollowsAVehicleClockThatRunsSlow) {
   // The vehicle's clock loses 0.5 % (an emulator behind real time): its delay grows 5 ms a second.
   LogClock c;

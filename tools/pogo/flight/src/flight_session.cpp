@@ -135,6 +135,8 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
   g.stamp_ns = dds::graph_now_ns();
   g.position_m = at_m;
   g.mode = mode;
+  // A landing's own stop may come before its answer: from the ask on, only an accepted hover or bounce expects flight.
+  flight_expected_ = false;
   // The controller's telemetry may match a moment after ours: asked again for as long as the session waits for telemetry.
   const cli::RequestOutcome r = goals_.ask_when_ready(
       g, kGoalAnswerS, kTelemetryWaitS, [this](double s) { run_for(s); },

@@ -6,15 +6,16 @@
 // retransmitting an unacknowledged packet until it is acknowledged; after 100 unacknowledged
 // transmissions in a row the link is declared lost, as cflib does. When the host has nothing to send,
 // idle() polls with null packets: at once while the vehicle keeps answering, every 10 ms after 10 empty
-// ACKs in a row, and not at all while other packets go out that often (their ACKs carry the downlink as well).
-// Safelink (toggle bits in the header) drops duplicated packets in both directions.
+// ACKs in a row; in that back-off the period restarts at each packet sent since the previous call (its ACK was a poll
+// too). Safelink (toggle bits in the header) drops duplicated packets in both directions.
 //
 // Several links may share one dongle (shared_radio.hpp: the dongle is switched to each vehicle's address per packet).
 // On a shared dongle a packet is retransmitted at most shared_attempts_per_send times before send() gives up on it
 // (kTimeout; the link is still lost only after lost_after_unacked in a row): otherwise one vehicle out of range would
 // hold the radio for a hundred transmissions and every other vehicle on it past the firmware's setpoint watchdog. A
-// setpoint given up on is superseded by the next one anyway. With safelink, a packet given up on whose ACK alone was
-// lost costs the next packet (the firmware takes it for a duplicate); that one is retransmitted and gets through.
+// setpoint given up on is superseded by the next one anyway. With safelink, a packet given up on may have arrived with
+// only its ACK lost, and the firmware then expects the other toggle: the next send first sends a null packet, which
+// either lands or is taken for that duplicate, and both ends agree on the toggles again.
 
 #include <deque>
 #include <memory>
@@ -49,6 +50,7 @@ class CrazyradioLink final : public Link {
   proto::Status idle(double now_s) override;
   LinkStats stats() const override { return stats_; }
   std::string uri() const override { return to_string(Uri{uri_}); }
+  ~CrazyradioLink() override { radio_->remove_user(); }
   bool safelink() const { return safelink_; }
 
  private:
@@ -70,6 +72,7 @@ class CrazyradioLink final : public Link {
   int empty_acks_in_row_ = 0;
   double last_poll_s_ = -1e300;
   bool sent_since_idle_ = false;  ///< a packet went out since the last idle(): its ACK was a poll
+  bool resync_ = false;           ///< safelink: a packet was given up on; a null packet goes first
 };
 
 }  // namespace pogo::link

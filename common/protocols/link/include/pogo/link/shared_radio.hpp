@@ -49,6 +49,7 @@ class SharedRadio {
   /// Links opened on this dongle; a dongle with several is shared, and each link bounds its retransmissions per packet.
   int users() const { return users_; }
   void add_user() { ++users_; }
+  void remove_user() { --users_; }
   const SharedRadioCounters& counters() const { return counters_; }
 
  private:

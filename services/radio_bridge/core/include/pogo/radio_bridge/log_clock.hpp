@@ -7,10 +7,10 @@
 // The offset is the smallest receipt delay seen (a block is never received before it is made), allowed to grow by
 // kDriftAllowance of the time passed, so that a vehicle clock slower than this one (crystals differ by tens of ppm; an
 // emulator behind real time by more) is followed, while a block read late by a few periods moves it by microseconds.
-// A stamp is never later than its receipt. While the smallest delay is still being found (a connection's first blocks,
-// the first of them perhaps received late) a stamp can fall before the previous one; consumers drop such a sample. In
-// flight the mapping moves back by at most kDriftAllowance of the time since the smallest delay was seen, less than a
-// block's period for stalls under a second, so the stamps stay in order. Pure: the receipt time is passed in.
+// The stamps increase while the receipts come in order: a block that sets a new smallest delay is stamped at its
+// receipt, any other at the previous mapping plus the allowance, later than the block before it; blocks read at once
+// that each set a new smallest delay (a connection's first, received late) go a nanosecond apart. So a stamp is never
+// later than its receipt but by those nanoseconds. Pure: the receipt time is passed in.
 
 #include <cstdint>
 #include <optional>
@@ -34,6 +34,7 @@ class LogClock {
   std::int64_t wraps_ = 0;
   std::optional<std::int64_t> min_delay_ns_;
   graph::StampNs last_receipt_ns_ = 0;
+  std::optional<graph::StampNs> last_stamp_ns_;
 };
 
 }  // namespace pogo::radio_bridge

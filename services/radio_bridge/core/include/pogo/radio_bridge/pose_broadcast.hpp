@@ -21,7 +21,7 @@ namespace pogo::radio_bridge {
 /// The id a Crazyflie looks for in a packed pose: the last byte of its radio address.
 inline std::uint8_t packed_pose_id(const link::RadioUri& uri) { return static_cast<std::uint8_t>(uri.address & 0xFF); }
 
-/// Refuses (std::invalid_argument naming both vehicles) two vehicles on one channel and rate whose addresses end in
+/// Refuses (std::invalid_argument naming both vehicles) two vehicles on one channel and data rate whose addresses end in
 /// the same byte: each would take the other's pose from a broadcast. Vehicles on other dongles count too, since a
 /// broadcast reaches every Crazyflie on its channel.
 void check_packed_pose_ids(const std::map<graph::VehicleId, link::RadioUri>& vehicles);
