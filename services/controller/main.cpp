@@ -55,7 +55,6 @@ class Controllers {
         params_(params),
         store_path_(pogo::controller::goal_store_path(params.goal_store.path, ctx.domain_id)),
         commands_(ctx.participant, dds::kCommandTopic),
-        command_frames_(ctx.participant, dds::kCommandFrameTopic),
         in_force_(ctx.participant, dds::kGoalTopic),
         replies_(ctx.participant, ctx.name, ctx.log) {
     pogo::service::require_instances(params.vehicle_ids.size(), commands_.max_instances(), "vehicles.ids");
@@ -178,7 +177,7 @@ class Controllers {
     }
     if (log_transitions() || own) persist(now_ns);
     if (now_ns - last_persist_ns_ >= kStoreRefreshNs) persist(now_ns);
-    ctx_.status.write_failures = commands_.failures() + command_frames_.failures() + in_force_.failures() + replies_.failures();
+    ctx_.status.write_failures = commands_.failures() + in_force_.failures() + replies_.failures();
   }
 
  private:
@@ -193,17 +192,12 @@ class Controllers {
     if (f.commands.empty()) return;
     f.source = ctx_.instance;
     f.time = pogo::graph::Provenance{dds::graph_now_ns(), frame.mocap_stamp_ns, frame.mocap_frame, frame.stamp_ns};
-    if (!command_frames_.write(pogo::msg::to_msg(f)) && write_log_.allow(now_ns)) {
-      ctx_.log->error("a frame of {} commands could not be written ({} more since the last report)", f.commands.size(),
-                      write_log_.suppressed());
-    }
-    for (const auto& c : f.commands) {
-      if (commands_.write(pogo::msg::to_msg(c))) {
-        ++ctx_.status.samples_out;
-      } else if (write_log_.allow(now_ns)) {
-        ctx_.log->error("vehicle {}: a command could not be written ({} more since the last report)", c.vehicle_id,
-                        write_log_.suppressed());
-      }
+    auto m = pogo::msg::to_msg(f);
+    const auto w = commands_.write(m);
+    ctx_.status.samples_out += w.items;
+    if ((!w.frame || !w.failed.empty()) && write_log_.allow(now_ns)) {
+      ctx_.log->error("commands could not be written: {}{} of {} vehicles ({} more since the last report)", w.frame ? "" : "the frame, ",
+                      w.failed.size(), f.commands.size(), write_log_.suppressed());
     }
   }
 
@@ -257,8 +251,7 @@ class Controllers {
   pogo::service::ServiceContext& ctx_;
   const fc::Params& params_;
   std::filesystem::path store_path_;
-  dds::Writer<pogo::msg::ControlCommandPubSubType> commands_;
-  dds::Writer<pogo::msg::CommandFramePubSubType> command_frames_;
+  dds::FramedWriter<pogo::msg::ControlCommandPubSubType> commands_;
   std::vector<std::optional<pogo::graph::ControlCommand>> made_;  ///< this wake's commands, published together
   dds::Writer<pogo::msg::GoalPubSubType> in_force_;
   pogo::service::Replier replies_;

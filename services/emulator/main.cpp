@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "pogo/dds/frame_topics.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
@@ -94,8 +95,7 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
   server->set_model_def(emu::model_def(params));
   ctx.log->info("NatNet server on {}:{}", ncfg.bind_address, server->command_port());
 
-  dds::Writer<pogo::msg::EmulatorTruthPubSubType> truth(ctx.participant, dds::kTruthTopic);
-  dds::Writer<pogo::msg::TruthFramePubSubType> truth_frames(ctx.participant, dds::kTruthFrameTopic);
+  dds::FramedWriter<pogo::msg::EmulatorTruthPubSubType> truth(ctx.participant, dds::kTruthTopic);
   dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, dds::kEmulatorControlTopic);
   pogo::service::Replier replies(ctx.participant, ctx.name, ctx.log);
   pogo::service::require_instances(vehicles.size(), truth.max_instances(), "vehicles");
@@ -140,8 +140,8 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
       f.source = ctx.instance;
       f.stamp_ns = now;
       for (const auto& t : truths) f.truths.push_back(emu::truth_sample(t));
-      (void)truth_frames.write(pogo::msg::to_msg(f));
-      for (const auto& t : f.truths) truth.write(pogo::msg::to_msg(t));
+      auto m = pogo::msg::to_msg(f);
+      (void)truth.write(m);  // refusals are counted: write_failures below
     }
     if (now - last_natnet_poll_ns >= kNatNetPollPeriodNs) {
       if (auto polled = server->poll(now_s, 0); !polled) ctx.status.error("NatNet: " + polled.error().message);
@@ -152,7 +152,7 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
                                            pogo::graph::emulator_action_name(static_cast<pogo::graph::EmulatorAction>(c.action()))};
       if (!replies.answer(r, now, [&] { return apply(c, vehicles, mocap); }).accepted) ++ctx.status.rejected;
     }
-    ctx.status.write_failures = truth.failures() + truth_frames.failures() + replies.failures();
+    ctx.status.write_failures = truth.failures() + replies.failures();
     ctx.clock.take(now, ctx.status);
     ctx.status.maybe_publish(now);
     // Sleep to the next millisecond of the simulation, waking early for a CRTP packet.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 
+#include "pogo/dds/frame_topics.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
@@ -31,8 +32,7 @@ int run(pogo::service::ServiceContext& ctx) {
   auto params = pogo::estimator::load_estimator_params(root.section("estimator"));
   root.finish();
   dds::Reader<pogo::msg::MocapFramePubSubType> frames(ctx.participant, dds::kPoseFrameTopic);
-  dds::Writer<pogo::msg::StateFramePubSubType> state_frames(ctx.participant, dds::kStateFrameTopic);
-  dds::Writer<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
+  dds::FramedWriter<pogo::msg::VehicleStatePubSubType> states(ctx.participant, dds::kStateTopic);
   // As many vehicles as a state writer holds instances: the bound the mocap bridge, the controller and the radio
   // bridge check their configured fleets against at start, so a vehicle they fly is never refused here.
   params.max_vehicles = states.max_instances() > 0 ? std::min(states.max_instances(), 65536) : 65536;
@@ -63,16 +63,13 @@ int run(pogo::service::ServiceContext& ctx) {
     f.source = ctx.instance;
     f.time = pogo::graph::Provenance{dds::graph_now_ns(), frame.mocap_stamp_ns, frame.mocap_frame, frame.stamp_ns};
     f.states = made;
-    if (!state_frames.write(pogo::msg::to_msg(f)) && write_log.allow(f.time.stamp_ns)) {
-      ctx.log->error("a frame of {} states could not be written ({} more since the last report)", made.size(), write_log.suppressed());
-    }
-    for (const auto& s : made) {
-      log_validity(s);
-      if (states.write(pogo::msg::to_msg(s))) {
-        ++ctx.status.samples_out;
-      } else if (write_log.allow(s.time.stamp_ns)) {
-        ctx.log->error("vehicle {}: a state could not be written ({} more since the last report)", s.vehicle_id, write_log.suppressed());
-      }
+    for (const auto& s : made) log_validity(s);
+    auto m = pogo::msg::to_msg(f);
+    const auto w = states.write(m);
+    ctx.status.samples_out += w.items;
+    if ((!w.frame || !w.failed.empty()) && write_log.allow(f.time.stamp_ns)) {
+      ctx.log->error("states could not be written: {}{} of {} vehicles ({} more since the last report)", w.frame ? "" : "the frame, ",
+                     w.failed.size(), made.size(), write_log.suppressed());
     }
   };
   // Poses the core refused (beyond max_vehicles, non-finite, not a unit rotation, out of order) and those
@@ -81,7 +78,7 @@ int run(pogo::service::ServiceContext& ctx) {
     const auto c = estimator.counters();
     const std::uint64_t core = c.refused + c.non_finite + c.non_unit + c.out_of_order;
     ctx.status.rejected = decode_refused + core;
-    ctx.status.write_failures = states.failures() + state_frames.failures();
+    ctx.status.write_failures = states.failures();
     if (core != core_refused_seen && refused_log.allow(now)) {
       ctx.log->warn("poses refused so far: {} of vehicles beyond the {} the DDS profile holds, {} non-finite, {} not a unit rotation, {} out of order",
                     c.refused, params.max_vehicles, c.non_finite, c.non_unit, c.out_of_order);

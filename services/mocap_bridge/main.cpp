@@ -5,6 +5,7 @@
 #include <optional>
 #include <thread>
 
+#include "pogo/dds/frame_topics.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
@@ -20,9 +21,6 @@ namespace {
 
 using namespace pogo;
 
-// sequence<MocapPose, 256> in idl/MocapPose.idl.
-constexpr std::size_t kMaxFramePoses = 256;
-
 double steady_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -30,8 +28,7 @@ double steady_s() {
 // Each frame twice: whole, on pogo/mocap/frame, first (the estimator's and the radio bridge's input: one write, one
 // wake each), then one pose per vehicle on pogo/mocap/pose (the tools' and the recorder's, keyed by vehicle).
 struct Publisher {
-  pogo::dds::Writer<msg::MocapFramePubSubType> frames;
-  pogo::dds::Writer<msg::MocapPosePubSubType> writer;
+  pogo::dds::FramedWriter<msg::MocapPosePubSubType> out;
   service::StatusReporter& status;
   std::string source;
   void publish(const std::vector<graph::MocapPose>& poses) {
@@ -42,11 +39,10 @@ struct Publisher {
     f.time.stamp_ns = pogo::dds::graph_now_ns();
     f.time.trigger_stamp_ns = poses.front().time.stamp_ns;
     f.poses = poses;
-    if (frames.write(msg::to_msg(f))) ++status.samples_out;
-    for (const auto& p : poses) {
-      if (writer.write(msg::to_msg(p))) ++status.samples_out;
-    }
-    status.write_failures = writer.failures() + frames.failures();
+    auto m = msg::to_msg(f);
+    const auto w = out.write(m);
+    status.samples_out += (w.frame ? 1 : 0) + w.items;
+    status.write_failures = out.failures();
   }
 };
 
@@ -162,7 +158,7 @@ int run_vrpn(service::ServiceContext& ctx, const proto::Endpoint& server, mocap_
 // The services read the frames, the recorder the per-vehicle poses: the readers of both count.
 void wait_for_subscribers(service::ServiceContext& ctx, const Publisher& out, std::size_t want, double wait_s) {
   if (want == 0) return;
-  const auto matched = [&] { return out.frames.matched() + out.writer.matched(); };
+  const auto matched = [&] { return out.out.matched(); };
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
   while (matched() < want && std::chrono::steady_clock::now() < give_up && !pogo::dds::Shutdown::requested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -188,12 +184,11 @@ int run(service::ServiceContext& ctx) {
   const std::size_t want = mocap_bridge::readers_in_graph(wait.words("readers"), std::getenv("POGO_GRAPH_PROCESSES"));
   const double wait_s = wait.in_range("timeout_s", 0.0, 60.0);
   wait.finish();
-  Publisher out{pogo::dds::Writer<msg::MocapFramePubSubType>(ctx.participant, pogo::dds::kPoseFrameTopic),
-                pogo::dds::Writer<msg::MocapPosePubSubType>(ctx.participant, pogo::dds::kPoseTopic), ctx.status, ctx.instance};
-  service::require_instances(mapper.bindings().size(), out.writer.max_instances(), "vehicles");
-  if (mapper.bindings().size() > kMaxFramePoses) {
+  Publisher out{pogo::dds::FramedWriter<msg::MocapPosePubSubType>(ctx.participant, pogo::dds::kPoseTopic), ctx.status, ctx.instance};
+  service::require_instances(mapper.bindings().size(), out.out.max_instances(), "vehicles");
+  if (mapper.bindings().size() > pogo::dds::kMaxFrameItems) {
     throw std::invalid_argument("vehicles: " + std::to_string(mapper.bindings().size()) + " vehicles, but a frame sample (pogo/mocap/frame) holds " +
-                                std::to_string(kMaxFramePoses) + " poses (idl/MocapPose.idl)");
+                                std::to_string(pogo::dds::kMaxFrameItems) + " poses (idl/MocapFrame.idl)");
   }
   // Both sections are validated whichever source is chosen, so that switching is an edit of one key.
   const natnet::ClientConfig natnet = natnet_config(root.section("natnet"));

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "pogo/dds/frame_topics.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
@@ -38,9 +39,8 @@ namespace dds = pogo::dds;
 namespace rb = pogo::radio_bridge;
 using pogo::graph::VehicleId;
 
-// Twice per motors log block (10 ms): a sweep as long as the block's period took two blocks at once now and then, the
-// client kept the newer, and the receipt stamp held the older PWM too long (graph_integration's telemetry-vs-truth
-// energy crept to 2.02 % against its 2 % bound).
+// Twice per motors log block (10 ms): each block is queued and stamped with the vehicle's own time of it
+// (log_clock.hpp), so the sweep period only bounds how late a block reaches the next telemetry frame.
 constexpr std::int64_t kSweepNs = 5'000'000;
 // A vehicle awaiting an answer (a TOC or param download, a tool's param) or whose downlink is busy is looked at again
 // this soon, so a connect is not slowed to one packet per sweep.
@@ -48,9 +48,8 @@ constexpr std::int64_t kBusySweepNs = 1'000'000;
 constexpr std::uint64_t kBusyPackets = 2;
 constexpr std::int64_t kStatusPeriodNs = 1'000'000'000;
 // Telemetry goes out as a frame every 10 ms (a motors block's period: about one sample per vehicle), at most
-// kFrameSamples to a frame (TelemetryFrame.idl's bound).
+// dds::kMaxFrameItems to a frame.
 constexpr std::int64_t kTelemetryFrameNs = 10'000'000;
-constexpr std::size_t kFrameSamples = 256;
 
 struct Vehicle {
   std::unique_ptr<pogo::link::Link> link;
@@ -86,7 +85,7 @@ struct Options {
 int run(pogo::service::ServiceContext& ctx, const Options& options) {
   const rb::Params params = rb::load_params(ctx.params);
   std::map<VehicleId, Vehicle> vehicles;
-  std::map<std::string, int> endpoint_of;  // a link's endpoint (UDP address, radio channel and address) -> its vehicle
+  std::map<std::string, int> endpoint_of;  // a link's endpoint (its URI; a radio's on dongle 0) -> its vehicle
   std::map<VehicleId, pogo::link::RadioUri> radio_of;  // the vehicles on Crazyradios
   pogo::link::LinkOpener opener;
   for (const auto& spec : options.links) {
@@ -101,17 +100,15 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
     // other's packets: refused at start rather than failing on the air. Several vehicles on one dongle share it.
     const auto uri = pogo::link::parse_uri(spec.substr(eq + 1));
     if (uri) {
-      std::string where = pogo::link::to_string(*uri);
-      if (const auto* r = std::get_if<pogo::link::RadioUri>(&*uri)) {
+      pogo::link::Uri where = *uri;
+      if (auto* r = std::get_if<pogo::link::RadioUri>(&where)) {
         radio_of[static_cast<VehicleId>(id)] = *r;
-        pogo::link::RadioUri air = *r;
-        air.device = 0;
-        air.safelink = true;
-        where = "radio address " + pogo::link::to_string(pogo::link::Uri{air}).substr(std::string("radio://0/").size());
+        r->device = 0;  // the same channel, rate and address on another dongle is the same Crazyflie
+        r->safelink = true;
       }
-      if (const auto [at, fresh] = endpoint_of.try_emplace(where, id); !fresh) {
-        throw std::invalid_argument("--link '" + spec + "': " + where + " is already vehicle " + std::to_string(at->second) +
-                                    "'s (one link per vehicle)");
+      if (const auto [at, fresh] = endpoint_of.try_emplace(pogo::link::to_string(where), id); !fresh) {
+        throw std::invalid_argument("--link '" + spec + "': its endpoint (a UDP address, or a radio channel, rate and address on any "
+                                    "dongle) is already vehicle " + std::to_string(at->second) + "'s (one link per vehicle)");
       }
     }
     auto link = opener.open(spec.substr(eq + 1));
@@ -137,27 +134,23 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
   dds::Reader<pogo::msg::CommandFramePubSubType> commands(ctx.participant, dds::kCommandFrameTopic);
   dds::Reader<pogo::msg::MocapFramePubSubType> poses(ctx.participant, dds::kPoseFrameTopic);
   dds::Writer<pogo::msg::RadioLinkStatusPubSubType> status(ctx.participant, dds::kRadioStatusTopic);
-  dds::Writer<pogo::msg::RadioTelemetryPubSubType> telemetry(ctx.participant, dds::kRadioTelemetryTopic);
-  dds::Writer<pogo::msg::TelemetryFramePubSubType> telemetry_frames(ctx.participant, dds::kTelemetryFrameTopic);
+  dds::FramedWriter<pogo::msg::RadioTelemetryPubSubType> telemetry(ctx.participant, dds::kRadioTelemetryTopic);
   // The samples the sweeps took since the last frame: whole on pogo/radio/frame (the controller's and the flying tools'
-  // input), at most kFrameSamples to a frame, then one per vehicle on pogo/radio/telemetry (the recorder's, the tools').
+  // input), at most dds::kMaxFrameItems to a frame, then each on pogo/radio/telemetry (the recorder's, the tools').
   std::vector<pogo::graph::RadioTelemetry> sweep_telemetry;
   std::int64_t last_telemetry_ns = 0;
   const auto publish_telemetry = [&](std::int64_t now) {
-    for (std::size_t at = 0; at < sweep_telemetry.size(); at += kFrameSamples) {
+    for (std::size_t at = 0; at < sweep_telemetry.size(); at += dds::kMaxFrameItems) {
       pogo::graph::TelemetryFrame f;
       f.source = ctx.instance;
       f.stamp_ns = now;
       f.samples.assign(sweep_telemetry.begin() + static_cast<std::ptrdiff_t>(at),
-                       sweep_telemetry.begin() + static_cast<std::ptrdiff_t>(std::min(sweep_telemetry.size(), at + kFrameSamples)));
-      if (!telemetry_frames.write(pogo::msg::to_msg(f))) ctx.status.error("a frame of " + std::to_string(f.samples.size()) + " telemetry samples could not be written");
-    }
-    for (const auto& sample : sweep_telemetry) {
-      if (telemetry.write(pogo::msg::to_msg(sample))) {
-        ++ctx.status.samples_out;
-      } else {
-        ctx.status.error("vehicle " + std::to_string(sample.vehicle_id) + ": a telemetry sample could not be written");
-      }
+                       sweep_telemetry.begin() + static_cast<std::ptrdiff_t>(std::min(sweep_telemetry.size(), at + dds::kMaxFrameItems)));
+      auto m = pogo::msg::to_msg(f);
+      const auto w = telemetry.write(m);
+      ctx.status.samples_out += w.items;
+      if (!w.frame) ctx.status.error("a frame of " + std::to_string(f.samples.size()) + " telemetry samples could not be written");
+      for (const auto id : w.failed) ctx.status.error("vehicle " + std::to_string(id) + ": a telemetry sample could not be written");
     }
     sweep_telemetry.clear();
   };
@@ -371,14 +364,14 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       if (downlink >= kBusyPackets || (params.telemetry.enabled && v.telemetry.awaiting())) v.due_ns = std::min(v.due_ns, now + kBusySweepNs);
       next_due_ns = std::min(next_due_ns, v.due_ns);
     }
-    if (now - last_telemetry_ns >= kTelemetryFrameNs || sweep_telemetry.size() >= kFrameSamples) {
+    if (now - last_telemetry_ns >= kTelemetryFrameNs || sweep_telemetry.size() >= dds::kMaxFrameItems) {
       publish_telemetry(now);
       last_telemetry_ns = now;
     }
     next_due_ns = std::min(next_due_ns, last_telemetry_ns + kTelemetryFrameNs);
     wait_s = std::max(0.0, static_cast<double>(next_due_ns - now) * 1e-9);
     ctx.status.deadline_misses = commands.deadline_misses();
-    ctx.status.write_failures = status.failures();
+    ctx.status.write_failures = status.failures() + telemetry.failures();
     ctx.status.maybe_publish(now);
   }
   return 0;

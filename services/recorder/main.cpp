@@ -123,7 +123,7 @@ int run(pogo::service::ServiceContext& ctx) {
     const auto* schema = pogo::schemas::find(t.type);
     // The record_* profiles keep a deep history: a burst between two wakes must not overwrite samples.
     auto reader = std::make_unique<dds::RawReader>(ctx.participant, std::string(t.name), std::string(t.type),
-                                                   schema != nullptr && schema->keyed, "record_" + std::string(t.profile));
+                                                   schema != nullptr && schema->keyed, pogo::dds::deep_history_profile(t.profile));
     trigger.attach(reader->data_condition());
     subs.push_back({std::string(t.name), std::string(t.type), std::move(reader)});
   }

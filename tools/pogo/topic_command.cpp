@@ -98,7 +98,7 @@ bool running(std::chrono::steady_clock::time_point start, double duration_s) {
 int hz_raw(dds::Participant& p, const dds::TopicInfo& t, double duration_s) {
   // The recorder's deep-history profile of the class: keep-last 1 would keep one sample of all vehicles
   // between two wakes, and a topic carrying two vehicles at 60 Hz showed 60 Hz.
-  dds::RawReader reader(p, std::string(t.name), std::string(t.type), true, "record_" + std::string(t.profile));
+  dds::RawReader reader(p, std::string(t.name), std::string(t.type), true, dds::deep_history_profile(t.profile));
   const bool per_vehicle = keyed_by_vehicle(t);
   dds::Trigger trigger;
   trigger.attach(reader.data_condition());

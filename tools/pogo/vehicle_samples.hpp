@@ -76,7 +76,7 @@ class VehicleSamples {
   }
 
  private:
-  std::string profile(std::string_view own) const { return deep_ ? "record_" + std::string(own) : std::string(own); }
+  std::string profile(std::string_view own) const { return deep_ ? dds::deep_history_profile(own) : std::string(own); }
   void read_topic() {
     own_.emplace(p_, std::string(topic_.name), profile(topic_.profile));
     trigger_.emplace();

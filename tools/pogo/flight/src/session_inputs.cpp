@@ -7,7 +7,7 @@ namespace pogo::flight {
 ReaderInputs::ReaderInputs(dds::Participant& p)
     : truth_(p, dds::kTruthFrameTopic),
       states_(p, dds::kStateFrameTopic),
-      telemetry_(p, std::string(dds::kTelemetryFrameTopic.name), "record_" + std::string(dds::kTelemetryFrameTopic.profile)),
+      telemetry_(p, std::string(dds::kTelemetryFrameTopic.name), dds::deep_history_profile(dds::kTelemetryFrameTopic.profile)),
       commands_(p, dds::kCommandFrameTopic),
       radio_(p, dds::kRadioStatusTopic),
       status_(p, dds::kStatusTopic),

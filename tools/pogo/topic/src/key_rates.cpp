@@ -39,7 +39,7 @@ std::string format_vehicle_rates(const std::map<std::uint16_t, std::size_t>& cou
     if (++n_slow <= kListedVehicles) slow += " " + std::to_string(id) + " at " + hz(r);
   }
   if (n_slow > 0) {
-    out += "; " + std::to_string(n_slow) + " below 90 % of the median:" + slow + (n_slow > kListedVehicles ? " ..." : "");
+    out += "; " + std::to_string(n_slow) + " below " + std::to_string(static_cast<int>(kSlowShare * 100)) + " % of the median:" + slow + (n_slow > kListedVehicles ? " ..." : "");
   }
   return out + ")";
 }
