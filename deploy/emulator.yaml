@@ -18,7 +18,7 @@ processes:
     ready_line: "recording [0-9]+ topics"
   - name: emulator
     command: [pogo-emulator, --config, ./emulator_params.yaml, --natnet-port, "$(port 1510)", --natnet-data-port, "$(port 1511)",
-              --set, "crtp_base_port=$(port 19950)"]
+              --set, "crtp_base_port=$(port 19950)", --set, "firmware.client_base_port=$(port 19850)"]
     required: true
     ready_line: "NatNet server on"
     start_after: {process: recorder, delay_s: 4}

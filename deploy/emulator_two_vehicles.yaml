@@ -8,7 +8,7 @@ graph: emulator-two-vehicles
 processes:
   - name: emulator
     command: [pogo-emulator, --config, ./two_vehicles/emulator_params.yaml, --natnet-port, "$(port 1510)", --natnet-data-port, "$(port 1511)",
-              --set, "crtp_base_port=$(port 19950)"]
+              --set, "crtp_base_port=$(port 19950)", --set, "firmware.client_base_port=$(port 19850)"]
   - name: mocap-bridge
     command: [pogo-mocap-bridge, --config, ./two_vehicles/mocap_bridge.yaml, --set, natnet.server_address=127.0.0.1,
               --set, "natnet.command_port=$(port 1510)", --set, "natnet.data_port=$(port 1511)"]

@@ -12,6 +12,8 @@ limits:                         # commands beyond are refused (the controller st
   max_angle_rad: 0.6
   max_yaw_rate_radps: 3.5
 command_timeout_s: 0.1          # no fresh command for this long: the stale descent below, or stop setpoints
+stop_period_s: 0.1              # stop setpoints then every 0.1 s: the firmware's watchdog levels a flying vehicle after
+                                # 0.5 s without setpoints and locks it after 2 s; 15 vehicles on one radio send 150 a second
 stale_descent:                  # a vehicle that was flying when its commands went stale (controller dead or stalled);
                                 # its ground rule (landed_height_m, rebound_below_m, pose_timeout_s) also ends the
                                 # controller's safe level: stop setpoints from the first pose at the ground
@@ -36,3 +38,7 @@ telemetry:                      # the vehicle's own log blocks and params, as cf
   request_timeout_s: 0.2        # an unanswered TOC, param or block request is sent again after this
   max_retries: 10
   params: {}                    # group.name: value, written at connect in this order (e.g. powerDist.idleThrust: 0)
+  read_params: [pm.lowVoltage, pm.criticalLowVoltage]  # read at connect, for pogo param list; the rest when asked
+                                # (pogo param get): a vehicle has about 200, and 50 vehicles reading all at a radio's pace take minutes
+  require: []                   # log variables or params the connect fails without (e.g. [pm.vbat]); without them a
+                                # vehicle lacking one streams the rest, named in pogo/radio/status and the log

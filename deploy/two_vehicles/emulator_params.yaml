@@ -31,3 +31,11 @@ battery:                  # the 1S LiPo (services/emulator/core/include/pogo/emu
   low_voltage_v: 3.2      # the firmware's PM_BAT_LOW_VOLTAGE (platform_defaults_cf2.h); param pm.lowVoltage
   critical_voltage_v: 3.0 # PM_BAT_CRITICAL_LOW_VOLTAGE: shut-down after the timeout in lowPower; param pm.criticalLowVoltage
   low_timeout_s: 5.0      # PM_BAT_LOW_TIMEOUT and PM_BAT_CRITICAL_LOW_TIMEOUT
+firmware:                 # what the emulated Crazyflies' firmware serves (services/emulator/core crazyflie.hpp)
+  description_file: ../firmware/crazyflie21.yaml  # its log and param TOCs: crazyflie21 (a stock 2.1), crazyflie_sitl (no
+                                               # power manager, as the CrazySim build), minimal (fast fleet connects)
+  protocol_version: 7     # 7: the 2023-2025 firmware, arming on the platform port; 12: the supervisor port as well
+  auto_arm: true          # a stock Crazyflie 2.1 arms itself; false: a CONFIG_MOTORS_REQUIRE_ARMING build
+  client_base_port: 0     # not 0: vehicle i also answers CRTP on this port + i; cflib's UDP scan looks at 19850..19859
+                          # (deploy/emulator.yaml sets $(port 19850): the demo graph's vehicle is found by cfclient)
+  receive_loss: 0.0       # fault injection: this share of received datagrams is lost (a full receive queue)

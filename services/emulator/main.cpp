@@ -8,6 +8,7 @@
 #include <poll.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 #include <optional>
 #include <vector>
@@ -38,7 +39,9 @@ constexpr std::int64_t kNatNetPollPeriodNs = 10'000'000;
 struct Vehicle {
   emu::VehicleSim sim;
   pogo::proto::UdpSocket crtp;
+  std::optional<pogo::proto::UdpSocket> client;  ///< the port cflib's UDP scan looks at (firmware.client_base_port)
   std::optional<pogo::proto::Endpoint> host;  ///< where its last packet came from: where log data goes
+  pogo::proto::UdpSocket* host_socket = nullptr;  ///< and on which of its sockets
 };
 
 pogo::service::Answer apply(const pogo::msg::EmulatorControl& c, std::vector<Vehicle>& vehicles, emu::MocapEmulator& mocap) {
@@ -82,11 +85,25 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
     const auto& slot = params.vehicles[i];
     auto socket = pogo::proto::UdpSocket::bind(crtp_address, slot.crtp_port);
     if (!socket) throw std::runtime_error("CRTP port " + std::to_string(slot.crtp_port) + ": " + socket.error().message);
-    vehicles.push_back(
-        Vehicle{emu::VehicleSim(emu::vehicle_config(params, i, plant), plant.vehicle, start_ns), std::move(*socket), std::nullopt});
+    std::optional<pogo::proto::UdpSocket> client;
+    if (slot.client_port != 0) {
+      auto c = pogo::proto::UdpSocket::bind(crtp_address, slot.client_port);
+      if (!c) throw std::runtime_error("firmware.client_base_port: port " + std::to_string(slot.client_port) + ": " + c.error().message);
+      client = std::move(*c);
+    }
+    emu::VehicleSim sim(emu::vehicle_config(params, i, plant), plant.vehicle, start_ns);
+    emu::VehicleFaults faults;
+    faults.receive_loss = params.receive_loss;
+    sim.set_faults(faults);
+    vehicles.push_back(Vehicle{std::move(sim), std::move(*socket), std::move(client), std::nullopt, nullptr});
     ids.push_back(slot.id);
-    ctx.log->info("vehicle {} ({}): CRTP on udp://{}:{}", slot.id, slot.rigid_body_name, crtp_address, slot.crtp_port);
+    ctx.log->info("vehicle {} ({}): CRTP on udp://{}:{}{}", slot.id, slot.rigid_body_name, crtp_address, slot.crtp_port,
+                  slot.client_port != 0 ? " and udp://" + crtp_address + ":" + std::to_string(slot.client_port) + " (cflib's scan)" : "");
   }
+  ctx.log->info("firmware: {} (protocol {}, {}), log TOC {} variables, param TOC {} params{}", params.firmware_file.filename().string(),
+                params.firmware.protocol_version, params.firmware.auto_arm ? "arms itself" : "armed by its client",
+                params.firmware.description->log.size(), params.firmware.description->params.size(),
+                params.receive_loss > 0.0 ? "; losing " + std::to_string(std::lround(100.0 * params.receive_loss)) + " % of received datagrams" : "");
   emu::MocapEmulator mocap(params.mocap, ids, start_ns);
   pogo::natnet::ServerConfig ncfg = natnet;
   ncfg.high_res_clock_frequency_hz = params.mocap.clock_hz;
@@ -99,35 +116,47 @@ int run(pogo::service::ServiceContext& ctx, const pogo::natnet::ServerConfig& na
   dds::Reader<pogo::msg::EmulatorControlPubSubType> control(ctx.participant, dds::kEmulatorControlTopic);
   pogo::service::Replier replies(ctx.participant, ctx.name, ctx.log);
   pogo::service::require_instances(vehicles.size(), truth.max_instances(), "vehicles");
+  // Each vehicle's sockets: its CRTP port, then its client port if it has one.
   std::vector<pollfd> fds;
-  for (const auto& v : vehicles) fds.push_back(pollfd{v.crtp.fd(), POLLIN, 0});
+  std::vector<std::pair<std::size_t, pogo::proto::UdpSocket*>> fd_owner;
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    fds.push_back(pollfd{vehicles[i].crtp.fd(), POLLIN, 0});
+    fd_owner.emplace_back(i, &vehicles[i].crtp);
+    if (vehicles[i].client) {
+      fds.push_back(pollfd{vehicles[i].client->fd(), POLLIN, 0});
+      fd_owner.emplace_back(i, &*vehicles[i].client);
+    }
+  }
 
   std::vector<emu::VehicleTruth> truths(vehicles.size());
   std::int64_t last_natnet_poll_ns = 0;
   while (!dds::Shutdown::requested()) {
     const auto now = dds::graph_now_ns();
     const double now_s = static_cast<double>(now) * 1e-9;
-    for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    // Only after the wait said so: a poll per socket and step would be most of the host's system calls.
+    for (std::size_t k = 0; k < fds.size(); ++k) {
+      if ((fds[k].revents & POLLIN) == 0) continue;
+      auto& [i, socket] = fd_owner[k];
       auto& v = vehicles[i];
-      // Only after the wait said so: a poll per socket and step would be most of the host's system calls.
-      if ((fds[i].revents & POLLIN) != 0) {
-        for (auto d = v.crtp.receive(0); d; d = v.crtp.receive(0)) {
-          ++ctx.status.samples_in;
-          const auto packet = pogo::crtp::parse(d->bytes);
-          if (!packet) {
-            ++ctx.status.rejected;
-            continue;
-          }
-          v.host = d->from;
-          for (const auto& reply : v.sim.receive(*packet, now)) {
-            if (const auto bytes = pogo::crtp::serialize(reply); bytes) (void)v.crtp.send_to(*bytes, d->from);
-          }
+      for (auto d = socket->receive(0); d; d = socket->receive(0)) {
+        ++ctx.status.samples_in;
+        const auto packet = pogo::crtp::parse(d->bytes);
+        if (!packet) {
+          ++ctx.status.rejected;
+          continue;
+        }
+        v.host = d->from;
+        v.host_socket = socket;
+        for (const auto& reply : v.sim.receive(*packet, now)) {
+          if (const auto bytes = pogo::crtp::serialize(reply); bytes) (void)socket->send_to(*bytes, d->from);
         }
       }
+    }
+    for (auto& v : vehicles) {
       v.sim.advance_to(now);
       for (const auto& data : v.sim.take_downlink()) {
         if (!v.host) break;  // nobody has connected: like a radio no one listens to
-        if (const auto bytes = pogo::crtp::serialize(data); bytes) (void)v.crtp.send_to(*bytes, *v.host);
+        if (const auto bytes = pogo::crtp::serialize(data); bytes) (void)v.host_socket->send_to(*bytes, *v.host);
       }
     }
     for (std::size_t i = 0; i < vehicles.size(); ++i) truths[i] = vehicles[i].sim.truth();

@@ -59,7 +59,10 @@ struct Vehicle {
   std::uint64_t refused_seen = 0;
   pogo::service::RateLimiter intruder_log, refused_log;
   rb::TelemetryClient telemetry;
-  rb::TelemetryClient::Phase telemetry_phase = rb::TelemetryClient::Phase::kIdle;  // as last logged
+  rb::TelemetryClient::Phase telemetry_phase = rb::TelemetryClient::Phase::kOff;  // as last logged
+  std::string reported_failure = {};  // the connect failure last reported (a repeat is counted, not reported again)
+  std::string reported_missing = {};  // what the vehicle lacks, as last reported
+  std::uint64_t reconnects_seen = 0;   // connects started again after a silence, as last logged
   std::uint64_t landed_seen = 0;          // stale descents that reached the ground, as last logged
   std::uint64_t level_landed_seen = 0;    // the controller's safe levels that reached the ground, as last logged
   std::int64_t due_ns = 0;                // its housekeeping (ticks, downlink, telemetry, status) is due
@@ -198,6 +201,46 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
   if (params.telemetry.enabled) {
     for (auto& [id, v] : vehicles) send(v, v.telemetry.start(dds::graph_now_ns()));
   }
+  // A connect's news once: its streaming (with its time), what the vehicle lacks, a failure; a failure repeated at
+  // every back-off is logged at debug level (pogo/radio/status counts the failures and carries the reason).
+  const auto report_connect = [&](VehicleId id, Vehicle& v) {
+    const auto& t = v.telemetry;
+    if (t.reconnects() != v.reconnects_seen) {
+      v.reconnects_seen = t.reconnects();
+      ctx.log->info("vehicle {}: no log data for {:.1f} s (restarted, or out of reach?): connecting again", id,
+                    rb::TelemetryClient::kSilenceS);
+    }
+    const auto phase = t.phase();
+    if (phase == v.telemetry_phase) return;
+    v.telemetry_phase = phase;
+    if (phase == rb::TelemetryClient::Phase::kStreaming) {
+      ctx.log->info("vehicle {}: telemetry streaming after a connect of {:.2f} s and {} requests (CRTP protocol {}; log TOC {} items{}, "
+                    "param TOC {} items{}; {} params written, {} read)",
+                    id, t.connect_s().value_or(0.0), t.connect_requests(), t.protocol_version().value_or(-1), t.log_toc().items.size(),
+                    t.log_toc_from_cache() ? " from the cache" : "", t.param_toc().items.size(), t.param_toc_from_cache() ? " from the cache" : "",
+                    params.telemetry.params.size(), params.telemetry.read_params.size());
+      v.reported_failure.clear();
+      const std::string lacks = t.problem();
+      if (lacks != v.reported_missing) {
+        v.reported_missing = lacks;
+        if (!lacks.empty()) {
+          ctx.status.error("vehicle " + std::to_string(id) + ": " + lacks);
+          ctx.log->warn("vehicle {}: {}", id, lacks);
+        }
+      }
+    } else if (phase == rb::TelemetryClient::Phase::kFailed) {
+      const double retry_s = static_cast<double>(t.retry_at_ns() - dds::graph_now_ns()) * 1e-9;
+      if (t.failure() != v.reported_failure) {
+        v.reported_failure = t.failure();
+        ctx.status.error("vehicle " + std::to_string(id) + ": telemetry: " + t.failure());
+        ctx.log->error("vehicle {}: telemetry: {}; the connect is tried again in {:.0f} s, then at a growing back-off", id,
+                       t.failure(), retry_s);
+      } else {
+        ctx.log->debug("vehicle {}: telemetry connect failed again ({} so far), the same way; next try in {:.0f} s", id,
+                       t.connect_failures(), retry_s);
+      }
+    }
+  };
   rb::ParamService param_service(ctx);
   const auto client_of = [&](VehicleId id) -> rb::TelemetryClient* {
     const auto it = vehicles.find(id);
@@ -343,21 +386,13 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
                            " telemetry samples dropped (more than " + std::to_string(rb::TelemetryClient::kMaxQueued) + " waited)");
           v.telemetry_dropped_seen = v.telemetry.dropped_samples();
         }
-        const auto phase = v.telemetry.phase();
-        if (phase != v.telemetry_phase) {
-          v.telemetry_phase = phase;
-          const auto& t = v.telemetry;
-          if (phase == rb::TelemetryClient::Phase::kStreaming) {
-            ctx.log->info("vehicle {}: telemetry streaming (log TOC {} items{}, param TOC {} items{}, {} params written)", id,
-                          t.log_toc().items.size(), t.log_toc_from_cache() ? " from the cache" : "", t.param_toc().items.size(),
-                          t.param_toc_from_cache() ? " from the cache" : "", params.telemetry.params.size());
-          } else if (phase == rb::TelemetryClient::Phase::kFailed) {
-            ctx.status.error("vehicle " + std::to_string(id) + ": telemetry: " + t.failure());
-          }
-        }
+        v.core.set_protocol_version(v.telemetry.protocol_version());
+        report_connect(id, v);
       }
       if (now - v.last_status_ns >= kStatusPeriodNs) {
-        if (!status.write(pogo::msg::to_msg(v.core.link_status(now, v.link->stats(), v.link->uri())))) ctx.status.error("vehicle " + std::to_string(id) + ": the link status could not be written");
+        auto link_status = v.core.link_status(now, v.link->stats(), v.link->uri());
+        if (params.telemetry.enabled) v.telemetry.describe_connect(link_status);
+        if (!status.write(pogo::msg::to_msg(link_status))) ctx.status.error("vehicle " + std::to_string(id) + ": the link status could not be written");
         v.last_status_ns = now;
         if (trace) trace->flush();
       }

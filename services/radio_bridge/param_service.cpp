@@ -25,9 +25,10 @@ graph::VehicleParams table_of(graph::VehicleId id, const TelemetryClient& client
   const auto& values = client.param_values();
   for (const crtp::TocItem& item : client.param_toc().items) {
     const auto type = crtp::param_var_type(item.type);
-    // A value the vehicle gave none for is left out: the table holds what the vehicle reported.
-    if (!type || item.id >= values.size() || !std::isfinite(values[item.id])) continue;
-    t.params.push_back({item.full_name(), crtp::var_type_name(*type), (item.type & crtp::param_type::kReadOnly) != 0, values[item.id]});
+    if (!type) continue;  // a type byte no firmware defines: nothing a tool could read or write
+    // A value the vehicle has not reported (or holds as NaN) is listed as not read: the table holds what it reported.
+    const bool read = item.id < values.size() && std::isfinite(values[item.id]);
+    t.params.push_back({item.full_name(), crtp::var_type_name(*type), (item.type & crtp::param_type::kReadOnly) != 0, read, read ? values[item.id] : 0.0});
   }
   for (const crtp::TocItem& item : client.log_toc().items) {
     const auto type = crtp::log_var_type(item.type);

@@ -1,7 +1,8 @@
 // pogo param get|set|list and pogo log list: a vehicle's params and log variables as cfclient shows them, through the
 // radio bridge that holds its link. get and set go to the vehicle and back (exit 0 only when the radio bridge
 // reports the vehicle's answer: the value it holds now); list and log list read the table the radio bridge keeps
-// (pogo/radio/params: every value as read at connect and after every change).
+// (pogo/radio/params: every param of the vehicle's TOC, with the values read at connect, telemetry.read_params, and
+// since, by a get or a set).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -74,10 +75,18 @@ std::optional<graph::VehicleParams> table(const ParamArgs& a) {
 int list_params(const ParamArgs& a) {
   const auto t = table(a);
   if (!t) return 3;
+  std::size_t unread = 0;
   for (const auto& p : t->params) {
-    std::printf("%-40s %-9s %s%.9g\n", p.name.c_str(), p.type.c_str(), p.read_only ? "(read-only) " : "", p.value);
+    if (p.value_read) {
+      std::printf("%-40s %-9s %s%.9g\n", p.name.c_str(), p.type.c_str(), p.read_only ? "(read-only) " : "", p.value);
+    } else {
+      std::printf("%-40s %-9s %s-\n", p.name.c_str(), p.type.c_str(), p.read_only ? "(read-only) " : "");
+      ++unread;
+    }
   }
-  std::fprintf(stderr, "%zu params of vehicle %d (TOC CRC %08X)\n", t->params.size(), a.vehicle, t->param_toc_crc);
+  std::fprintf(stderr, "%zu params of vehicle %d (TOC CRC %08X)", t->params.size(), a.vehicle, t->param_toc_crc);
+  if (unread > 0) std::fprintf(stderr, "; %zu not read yet (-): pogo param get NAME reads one", unread);
+  std::fprintf(stderr, "\n");
   return 0;
 }
 
@@ -105,7 +114,7 @@ Runner add_param_command(CLI::App& app) {
   set->add_option("value", a->value, "the value (checked against the param's type)")->required();
   add_common(*set, *a);
   set->callback([which] { *which = "set"; });
-  CLI::App* list = param->add_subcommand("list", "Every param with its type and value, as read at connect and after every change");
+  CLI::App* list = param->add_subcommand("list", "Every param with its type, and its value where read (at connect: telemetry.read_params; since: by get or set)");
   add_common(*list, *a);
   list->callback([which] { *which = "list"; });
   return [a, which] { return *which == "get" ? ask(*a, false) : *which == "set" ? ask(*a, true) : list_params(*a); };

@@ -13,6 +13,8 @@ add_library(pogo_crtp
   src/log.cpp
   src/param.cpp
   src/platform.cpp
+  src/mem.cpp
+  src/config_block.cpp
   src/codec.cpp)
 target_include_directories(pogo_crtp PUBLIC include)
 find_package(nlohmann_json 3 REQUIRED)
@@ -28,7 +30,8 @@ add_executable(pogo_crtp_tests
   test/test_var_types.cpp
   test/test_toc.cpp
   test/test_log.cpp
-  test/test_param.cpp)
+  test/test_param.cpp
+  test/test_mem_platform.cpp)
 target_link_libraries(pogo_crtp_tests PRIVATE pogo_crtp GTest::gtest_main)
 gtest_discover_tests(pogo_crtp_tests DISCOVERY_TIMEOUT 60)
 

@@ -9,7 +9,9 @@ add_library(pogo_emulator_core
   src/battery.cpp
   src/onboard_log.cpp
   src/onboard_params.cpp
+  src/firmware_description.cpp
   src/firmware_toc.cpp
+  src/onboard_memory.cpp
   src/crazyflie.cpp
   src/vehicle_sim.cpp
   src/mocap.cpp

@@ -85,6 +85,14 @@ const char* var_type_name(VarType t) {
   return "?";
 }
 
+std::optional<VarType> var_type_of_name(std::string_view name) {
+  for (std::uint8_t code = static_cast<std::uint8_t>(VarType::kUint8); code <= static_cast<std::uint8_t>(VarType::kDouble); ++code) {
+    const auto t = static_cast<VarType>(code);
+    if (name == var_type_name(t)) return t;
+  }
+  return std::nullopt;
+}
+
 float half_to_float(std::uint16_t h) {
   const std::uint32_t sign = (h & 0x8000u) << 16;
   const std::uint32_t exponent = (h >> 10) & 0x1Fu;

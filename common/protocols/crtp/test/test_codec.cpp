@@ -61,7 +61,15 @@ std::vector<Uplink> uplink_samples() {
           ParamPersistentClear{1},
           ParamGetDefaultValue{1},
           ParamGetExtendedTypeV2{1},
-          ParamGetDefaultValueV2{1}};
+          ParamGetDefaultValueV2{1},
+          MemCountRequest{},
+          MemDetailsRequest{3},
+          MemReadRequest{0, 16, 5},
+          MemWriteRequest{0, 0, {0x30, 0x78}},
+          PlatformContinuousWave{false},
+          PlatformArmRequest{false},
+          PlatformRecoverRequest{},
+          PlatformUserNotification{true}};
 }
 
 std::vector<Downlink> downlink_samples() {
@@ -99,7 +107,18 @@ std::vector<Downlink> downlink_samples() {
           ParamMiscReply<kParamGetDefaultValue>{1, {5}},
           ParamMiscReply<kParamGetExtendedTypeV2>{1, {0, 1}},
           ParamMiscReply<kParamGetDefaultValueV2>{1, {0, 5}},
-          UnknownPacket{Packet{4, 1, {0x01, 0x02}}}};
+          MemCountReply{4},
+          MemDetailsReply{0, MemDetails{mem_type::kEeprom, 8191, std::vector<std::uint8_t>(8)}},
+          MemDetailsReply{9, std::nullopt},
+          MemReadReply{0, 0, 0, {0x30, 0x78, 0x42, 0x43}},
+          MemReadReply{0, 9000, kMemStatusIo, {}},
+          MemWriteReply{2, 0, 0},
+          PlatformContinuousWave{true},
+          PlatformArmReply{true, std::nullopt},
+          PlatformArmReply{true, false},
+          PlatformRecoverReply{false, std::nullopt},
+          PlatformEmptyReply{},
+          UnknownPacket{Packet{8, 1, {0x01, 0x02}}}};
 }
 
 TEST(Codec, EveryUplinkMessageComesBackAsItself) {
@@ -154,17 +173,20 @@ TEST(Codec, UnknownAndMalformedUplinks) {
   EXPECT_EQ(decode_uplink(test::packet_of({0x3C, 0x00})).error().code, proto::Errc::kTruncated);
   EXPECT_EQ(decode_uplink(test::packet_of({0xFF, 0x07})).error().code, proto::Errc::kOversized)
       << "not a null packet, not Safelink";
-  EXPECT_EQ(decode_uplink(test::packet_of({0x4C, 0x00})).error().code, proto::Errc::kUnknownType) << "the memory port";
+  EXPECT_EQ(decode_uplink(test::packet_of({0x4C, 0x00})).error().code, proto::Errc::kUnknownType)
+      << "the memory port's info version command (no firmware answers it)";
   EXPECT_EQ(decode_uplink(Packet{16, 0, {}}).error().code, proto::Errc::kBadValue);
   EXPECT_EQ(decode_uplink(Packet{3, 4, {}}).error().code, proto::Errc::kBadValue);
   EXPECT_EQ(decode_uplink(Packet{15, 0, Bytes(31, 0)}).error().code, proto::Errc::kOversized);
 }
 
 TEST(Codec, UnmodelledDownlinkIsUnknownButMalformedIsAnError) {
-  const auto mem = decode_downlink(test::packet_of({0x4E, 0x01, 0x02, 0x03}));
-  ASSERT_TRUE(mem.ok());
-  ASSERT_TRUE(std::holds_alternative<UnknownPacket>(*mem));
-  EXPECT_EQ(std::get<UnknownPacket>(*mem).packet, (Packet{4, 2, {0x01, 0x02, 0x03}}));
+  const auto hl = decode_downlink(test::packet_of({0x8C, 0x01, 0x02, 0x03}));
+  ASSERT_TRUE(hl.ok());
+  ASSERT_TRUE(std::holds_alternative<UnknownPacket>(*hl));
+  EXPECT_EQ(std::get<UnknownPacket>(*hl).packet, (Packet{8, 0, {0x01, 0x02, 0x03}})) << "the high-level commander";
+  EXPECT_EQ(decode_downlink(test::packet_of({0x4E, 0x01, 0x02, 0x03})).error().code, proto::Errc::kTruncated)
+      << "the memory port now is modelled: a write reply needs its whole address";
   EXPECT_EQ(decode_downlink(test::packet_of({0x5E, 0x01, 0x02, 0x03})).error().code, proto::Errc::kTruncated)
       << "log data now is modelled: a 2-byte timestamp is malformed";
   EXPECT_EQ(decode_downlink(test::packet_of({0x9D, 0x85, 0x00})).error().code, proto::Errc::kUnknownType);

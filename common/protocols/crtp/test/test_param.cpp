@@ -46,7 +46,8 @@ TEST(Param, MiscGoldenVectors) {
 TEST(Platform, VersionHandshakeGoldenVectors) {
   // cflib: port 15 channel 1 (0xFD), then port 13 channel 1 (0xDD) command 0.
   EXPECT_EQ(test::wire_of(LinkSourceRequest{}), (Bytes{0xFD, 0x00}));
-  const Bytes source{0xFD, 'B', 'i', 't', 'c', 'r', 'a', 'z', 'e', ' ', 'C', 'r', 'a', 'z', 'y', 'f', 'l', 'i', 'e'};
+  Bytes source{0xFD, 'B', 'i', 't', 'c', 'r', 'a', 'z', 'e', ' ', 'C', 'r', 'a', 'z', 'y', 'f', 'l', 'i', 'e'};
+  source.resize(1 + kLinkSourceBytes, 0x00);  // crtpservice.c sends the whole 30-byte buffer
   EXPECT_EQ(test::wire_of(LinkSourceReply{}), source);
   EXPECT_EQ(test::wire_of(ProtocolVersionRequest{}), (Bytes{0xDD, 0x00}));
   EXPECT_EQ(test::wire_of(ProtocolVersionReply{kTocV2ProtocolVersion}), (Bytes{0xDD, 0x00, 0x04, 0x00, 0x00, 0x00}));

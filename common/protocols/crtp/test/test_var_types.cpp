@@ -99,3 +99,18 @@ TEST(VarTypes, ParamTypeBytes) {
 
 }  // namespace
 }  // namespace pogo::crtp
+
+namespace pogo::crtp {
+namespace {
+
+TEST(VarTypes, NamesRoundTrip) {
+  for (std::uint8_t code = 1; code <= 11; ++code) {
+    const auto t = static_cast<VarType>(code);
+    EXPECT_EQ(var_type_of_name(var_type_name(t)), std::optional<VarType>(t)) << var_type_name(t);
+  }
+  EXPECT_FALSE(var_type_of_name("uint8").has_value());
+  EXPECT_FALSE(var_type_of_name("").has_value());
+}
+
+}  // namespace
+}  // namespace pogo::crtp

@@ -37,10 +37,16 @@ BatteryGuard::BatteryGuard(const BatteryParams& p)
     : p_(config::validated(p)), max_age_ns_(graph::to_ns(p_.max_age_s)) {}
 
 void BatteryGuard::on_telemetry(const graph::RadioTelemetry& t, graph::StampNs now_ns) {
+  if (!t.has_vbat) {  // the firmware logs no pm.vbat: a sample, but no reading
+    without_vbat_ = true;
+    arrived_without_ns_ = now_ns;
+    return;
+  }
   if (!std::isfinite(t.vbat_v) || t.vbat_v < 0.0 || (last_ns_ && t.stamp_ns <= *last_ns_)) {
     ++ignored_;
     return;
   }
+  without_vbat_ = false;
   // A first reading, or one after a gap (the link came back), starts the filter afresh rather than from old news.
   if (!last_ns_ || graph::diff_ns(t.stamp_ns, *last_ns_) > max_age_ns_) {
     filtered_v_ = t.vbat_v;
@@ -51,7 +57,7 @@ void BatteryGuard::on_telemetry(const graph::RadioTelemetry& t, graph::StampNs n
   last_ns_ = t.stamp_ns;
   arrived_ns_ = now_ns;
   last_v_ = t.vbat_v;
-  state_ = t.power_state;
+  state_ = t.has_power_state ? t.power_state : graph::PowerState::kBattery;
 }
 
 bool BatteryGuard::fresh(graph::StampNs now_ns) const {
@@ -70,6 +76,10 @@ std::string BatteryGuard::describe() const {
 
 std::string BatteryGuard::takeoff_refusal(graph::StampNs now_ns) const {
   if (!p_.enabled) return {};
+  if (without_vbat_ && arrived_without_ns_ && graph::diff_ns(now_ns, *arrived_without_ns_) <= max_age_ns_) {
+    return std::string(kNoBatteryVoltage) + ": its telemetry has no pm.vbat (a firmware built without the power manager, "
+           "as the CrazySim SITL); to fly it without battery rules set battery.enabled: false in the controller's parameters";
+  }
   if (!fresh(now_ns)) {
     if (!p_.require_telemetry) return {};
     return last_ns_ ? "no battery reading for more than battery.max_age_s (pogo/radio/telemetry stopped)"

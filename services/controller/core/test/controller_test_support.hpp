@@ -37,6 +37,8 @@ inline graph::RadioTelemetry battery_at(double vbat_v, std::int64_t stamp_ns,
   t.vehicle_id = kVehicle;
   t.stamp_ns = stamp_ns;
   t.vbat_v = vbat_v;
+  t.has_vbat = true;
+  t.has_power_state = true;
   t.power_state = state;
   return t;
 }

@@ -27,6 +27,26 @@ const Eigen::Vector3d kAt(0.2, -0.1, 0.3);
 
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
+TEST(BatteryGuard, AVehicleWhoseFirmwareLogsNoVoltageIsRefusedSayingSo) {
+  const BatteryParams p = test::shipped_with_battery().battery;
+  BatteryGuard g(p);
+  graph::RadioTelemetry t = battery_at(0.0, kT0);
+  t.has_vbat = false;
+  t.has_power_state = false;
+  arrives(g, t);
+  const std::string why = g.takeoff_refusal(kT0 + 10 * kMs);
+  EXPECT_TRUE(starts_with(why, kNoBatteryVoltage)) << why;
+  EXPECT_NE(why.find("pm.vbat"), std::string::npos) << why;
+  EXPECT_NE(why.find("battery.enabled: false"), std::string::npos) << why;
+  EXPECT_FALSE(refused_for_now(why)) << "not a reading yet to come: final";
+  EXPECT_EQ(g.in_flight(kT0 + 10 * kMs).action, BatteryVerdict::Action::kNone) << "no rule in flight without a voltage";
+  BatteryParams off = p;
+  off.enabled = false;
+  BatteryGuard disabled(off);
+  arrives(disabled, t);
+  EXPECT_EQ(disabled.takeoff_refusal(kT0 + 10 * kMs), "");
+}
+
 TEST(BatteryGuard, TakeOffNeedsAFreshReadingAboveTheLimit) {
   const BatteryParams p = test::shipped_with_battery().battery;
   BatteryGuard g(p);

@@ -38,31 +38,4 @@ void Commander::stop(StampNs t_ns) {
 
 void Commander::notify_stop() { priority_ = Priority::kLowest; }
 
-WatchdogState Commander::watchdog(StampNs now_ns) const {
-  if (!stamp_ns_) return WatchdogState::kNoSetpoint;
-  const StampNs age = now_ns - *stamp_ns_;
-  if (age > kStopAfterNs) return WatchdogState::kStopped;
-  if (age > kLevelAfterNs) return WatchdogState::kLevelling;
-  return WatchdogState::kFresh;
-}
-
-AttitudeCommand Commander::command(StampNs now_ns) {
-  switch (watchdog(now_ns)) {
-    case WatchdogState::kFresh:
-      return setpoint_;
-    case WatchdogState::kLevelling: {
-      priority_ = Priority::kDisabled;
-      AttitudeCommand level;
-      level.thrust_pwm = setpoint_.thrust_pwm;
-      return level;
-    }
-    case WatchdogState::kStopped:
-      priority_ = Priority::kDisabled;  // it passed through the level-out, ticked or not
-      break;
-    case WatchdogState::kNoSetpoint:
-      break;
-  }
-  return AttitudeCommand{};
-}
-
 }  // namespace pogo::emulator

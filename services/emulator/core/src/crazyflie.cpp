@@ -1,8 +1,9 @@
 #include "pogo/emulator/crazyflie.hpp"
 
-#include <variant>
-
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <variant>
 
 #include "pogo/crtp/codec.hpp"
 #include "pogo/emulator/firmware_toc.hpp"
@@ -23,22 +24,40 @@ void reply(std::vector<crtp::Packet>& out, const crtp::Downlink& message) {
   if (auto packet = crtp::encode_downlink(message)) out.push_back(std::move(*packet));
 }
 
+// The supervisor port's messages: answered from protocol version 12 on, dropped before it.
+template <class T>
+constexpr bool kOnSupervisorPort = T::kRoute.port == crtp::Port::kSupervisor;
+
+// At most 29 characters, as the firmware's version reply carries.
+constexpr const char* kFirmwareVersion = "2024.2+pogo-emulator";
+constexpr const char* kDeviceType = "Crazyflie 2.1";
+constexpr double kRadToDeg = 180.0 / M_PI;
+
 }  // namespace
 
-// The version cflib needs for the v2 log and param commands (4 or later); the firmware string names the emulator.
-constexpr std::int32_t kProtocolVersion = 7;
-constexpr const char* kFirmwareVersion = "pogo-emulator (Crazyflie 2.1 firmware behaviour, protocol 7)";
-constexpr const char* kDeviceType = "Crazyflie 2.1 (emulated)";
+void FirmwareConfig::validate() const {
+  if (!description) throw std::invalid_argument("firmware.description_file: no firmware description");
+  if (protocol_version != 7 && protocol_version != 12) {
+    throw std::invalid_argument("firmware.protocol_version must be 7 (arming on the platform port) or 12 (the supervisor port too)");
+  }
+}
 
-Crazyflie::Crazyflie(const model::QuadParams& vehicle, const AttitudeGains& gains, std::uint64_t seed,
-                     const BatteryParams& battery, StampNs boot_ns)
-    : attitude_(gains, vehicle, seed),
+Crazyflie::Crazyflie(const model::QuadParams& vehicle, const AttitudeGains& gains, std::uint64_t seed, const BatteryParams& battery,
+                     StampNs boot_ns, const FirmwareConfig& firmware, NonVolatile non_volatile)
+    : firmware_((firmware.validate(), firmware)),
+      supervisor_(firmware.auto_arm, boot_ns),
+      attitude_(gains, vehicle, seed),
       power_(vehicle),
       power_model_(vehicle.power),
       battery_(battery),
-      log_(firmware_log_variables()),
-      params_(firmware_params(battery)),
-      boot_ns_(boot_ns) {}
+      log_(firmware_log_variables(*firmware.description)),
+      params_(firmware_params(*firmware.description, battery), std::move(non_volatile.params)),
+      memory_(std::move(non_volatile.eeprom)),
+      gravity_mps2_(vehicle.gravity_mps2),
+      boot_ns_(boot_ns) {
+  specific_force_mps2_ = Eigen::Vector3d(0.0, 0.0, gravity_mps2_);
+  apply_params();  // stored values act from boot
+}
 
 std::vector<crtp::Packet> Crazyflie::take_downlink() {
   std::vector<crtp::Packet> out;
@@ -47,13 +66,16 @@ std::vector<crtp::Packet> Crazyflie::take_downlink() {
 }
 
 void Crazyflie::apply_params() {
-  stopped_by_param_ = params_.value("stabilizer.stop") != 0.0;
-  idle_pwm_ = static_cast<std::uint32_t>(params_.value("powerDist.idleThrust"));
-  const double low = params_.value("pm.lowVoltage");
-  const double critical = params_.value("pm.criticalLowVoltage");
-  if (critical < low) {  // an inconsistent pair is not applied: the power manager keeps the last good one
-    battery_.params().low_voltage_v = low;
-    battery_.params().critical_voltage_v = critical;
+  // The firmware takes whatever is written; a value the emulator cannot act on (a NaN threshold) leaves the last one.
+  const auto finite = [](std::optional<double> v) { return v && std::isfinite(*v) ? v : std::nullopt; };
+  stop_param_ = params_.value("stabilizer.stop").value_or(0.0) != 0.0;
+  idle_pwm_ = static_cast<std::uint32_t>(std::clamp(params_.value("powerDist.idleThrust").value_or(0.0), 0.0, 65535.0));
+  if (const auto t = params_.value("supervisor.landedTimeout")) landed_timeout_ns_ = static_cast<StampNs>(*t) * 1'000'000;
+  if (const auto v = finite(params_.value("pm.lowVoltage"))) battery_.params().low_voltage_v = *v;
+  if (const auto v = finite(params_.value("pm.criticalLowVoltage"))) battery_.params().critical_voltage_v = *v;
+  if (params_.value("memTst.resetW").value_or(0.0) != 0.0) {
+    memory_.reset_tester_errors();
+    (void)params_.set_from_vehicle("memTst.resetW", 0.0);  // a trigger: the firmware clears it without telling
   }
 }
 
@@ -63,22 +85,24 @@ OnboardState Crazyflie::onboard_state() const {
   s.pm_state = static_cast<int>(battery_.state());
   s.battery_level = battery_.battery_level();
   for (std::size_t i = 0; i < 4; ++i) s.motor_pwm[i] = motors_.pwm[i];
-  const Eigen::Vector3d rpy = euler_zyx(attitude_truth_) * (180.0 / M_PI);
+  const Eigen::Vector3d rpy = euler_zyx(truth_.attitude) * kRadToDeg;
   s.roll_deg = rpy.x();
   s.pitch_deg = -rpy.y();  // the firmware's state.attitude.pitch is the legacy, inverted one
   s.yaw_deg = rpy.z();
   s.thrust = command_.thrust_pwm;
-  s.can_fly = !battery_.shut_down();
-  s.is_flying = flying();
+  s.can_fly = !battery_.shut_down() && supervisor_.motors_allowed();
+  s.is_flying = supervisor_.flying();
   s.is_tumbled = supervisor_.tumbled();
-  return s;
-}
-
-bool Crazyflie::flying() const {
-  for (const auto pwm : motors_.pwm) {
-    if (pwm > 0) return true;
+  s.supervisor_info = supervisor_.bitfield();
+  for (int i = 0; i < 3; ++i) {
+    s.position_m[static_cast<std::size_t>(i)] = truth_.position_m[i];
+    s.velocity_mps[static_cast<std::size_t>(i)] = truth_.velocity_mps[i];
+    s.rate_dps[static_cast<std::size_t>(i)] = truth_.angular_velocity_radps[i] * kRadToDeg;
+    s.acc_g[static_cast<std::size_t>(i)] = specific_force_mps2_[i] / gravity_mps2_;
   }
-  return false;
+  s.quaternion_xyzw = {truth_.attitude.x(), truth_.attitude.y(), truth_.attitude.z(), truth_.attitude.w()};
+  s.tester_write_errors = memory_.tester_write_errors();
+  return s;
 }
 
 std::vector<crtp::Packet> Crazyflie::receive(const crtp::Packet& packet, StampNs t_ns) {
@@ -113,32 +137,51 @@ std::vector<crtp::Packet> Crazyflie::receive(const crtp::Packet& packet, StampNs
             supervisor_.emergency_stop();
             ++stats_.supervisor;
           },
-          [&](const crtp::EmergencyStop&) {
-            supervisor_.emergency_stop();
-            ++stats_.supervisor;
-          },
           [&](const crtp::LocalizationEmergencyStopWatchdog&) {
             supervisor_.kick_emergency_watchdog(t_ns);
             ++stats_.supervisor;
           },
-          [&](const crtp::EmergencyStopWatchdog&) {
-            supervisor_.kick_emergency_watchdog(t_ns);
+          [&]<class T>(const T& m)
+            requires kOnSupervisorPort<T>
+          {
+            if (!supervisor_port()) {
+              ++stats_.unsupported;  // no handler on port 9 in this firmware: the packet is dropped
+              return;
+            }
+            ++stats_.supervisor;
+            if constexpr (std::is_same_v<T, crtp::SupervisorArm>) {
+              const bool ok = supervisor_.request_arming(m.arm);
+              reply(out, crtp::SupervisorArmReply{ok, supervisor_.armed()});
+            } else if constexpr (std::is_same_v<T, crtp::SupervisorRecover>) {
+              const bool ok = supervisor_.request_crash_recovery();
+              reply(out, crtp::SupervisorRecoverReply{ok, !supervisor_.crashed()});
+            } else if constexpr (std::is_same_v<T, crtp::EmergencyStop>) {
+              supervisor_.emergency_stop();
+            } else if constexpr (std::is_same_v<T, crtp::EmergencyStopWatchdog>) {
+              supervisor_.kick_emergency_watchdog(t_ns);
+            } else {
+              static_assert(std::is_same_v<T, crtp::SupervisorInfoRequest>);
+              const std::uint16_t bits = supervisor_.bitfield();
+              const bool all = m.query == crtp::SupervisorQuery::kStateBitfield;
+              const auto value = static_cast<std::uint16_t>(all ? bits : (bits & crtp::supervisor_bit(m.query)) != 0);
+              reply(out, crtp::SupervisorInfoReply{m.query, value});
+            }
+          },
+          [&](const crtp::PlatformArmRequest& m) {
+            reply(out, crtp::PlatformArmReply{supervisor_.request_arming(m.arm), std::nullopt});
             ++stats_.supervisor;
           },
-          [&](const crtp::SupervisorArm& m) {
-            reply(out, supervisor_.arm(m.arm));
+          [&](const crtp::PlatformRecoverRequest&) {
+            reply(out, crtp::PlatformRecoverReply{supervisor_.request_crash_recovery(), std::nullopt});
             ++stats_.supervisor;
           },
-          [&](const crtp::SupervisorRecover&) {
-            reply(out, supervisor_.recover());
-            ++stats_.supervisor;
+          [&](const crtp::PlatformUserNotification&) {
+            reply(out, crtp::PlatformEmptyReply{});
+            ++stats_.telemetry;
           },
-          [&](const crtp::SupervisorInfoRequest& m) {
-            const std::uint16_t bits = supervisor_.bitfield(flying());
-            const bool all = m.query == crtp::SupervisorQuery::kStateBitfield;
-            const auto value = static_cast<std::uint16_t>(all ? bits : (bits & crtp::supervisor_bit(m.query)) != 0);
-            reply(out, crtp::SupervisorInfoReply{m.query, value});
-            ++stats_.supervisor;
+          [&](const crtp::PlatformContinuousWave& m) {
+            reply(out, m);  // echoed; the emulated radio has no carrier to switch on
+            ++stats_.telemetry;
           },
           [&](const crtp::LinkEcho& m) {
             reply(out, m);
@@ -154,7 +197,7 @@ std::vector<crtp::Packet> Crazyflie::receive(const crtp::Packet& packet, StampNs
             ++stats_.telemetry;
           },
           [&](const crtp::ProtocolVersionRequest&) {
-            reply(out, crtp::ProtocolVersionReply{kProtocolVersion});
+            reply(out, crtp::ProtocolVersionReply{firmware_.protocol_version});
             ++stats_.telemetry;
           },
           [&](const crtp::FirmwareVersionRequest&) {
@@ -163,6 +206,12 @@ std::vector<crtp::Packet> Crazyflie::receive(const crtp::Packet& packet, StampNs
           },
           [&](const crtp::DeviceTypeRequest&) {
             reply(out, crtp::DeviceTypeReply{kDeviceType});
+            ++stats_.telemetry;
+          },
+          [&]<class T>(const T& m)
+            requires(T::kRoute.port == crtp::Port::kMem)
+          {
+            reply(out, memory_.handle(m));
             ++stats_.telemetry;
           },
           [&]<class T>(const T& m)
@@ -184,17 +233,25 @@ std::vector<crtp::Packet> Crazyflie::receive(const crtp::Packet& packet, StampNs
   return out;
 }
 
-const MotorOutput& Crazyflie::tick(StampNs now_ns, const model::RigidState& truth) {
-  supervisor_.update(now_ns, truth);
-  command_ = commander_.command(now_ns);
-  if (!supervisor_.motors_allowed() || stopped_by_param_ || battery_.shut_down()) command_.thrust_pwm = 0;
+const MotorOutput& Crazyflie::tick(StampNs now_ns, const model::RigidState& truth, const Eigen::Vector3d& specific_force_mps2) {
+  truth_ = truth;
+  specific_force_mps2_ = specific_force_mps2;
+  SupervisorInputs in;
+  in.motors_above_idle = std::any_of(motors_.pwm.begin(), motors_.pwm.end(), [&](auto pwm) { return pwm > idle_pwm_; });
+  in.setpoint_ns = commander_.stamp_ns();
+  in.up_cosine = (truth.attitude * Eigen::Vector3d::UnitZ()).z();
+  in.stop_param = stop_param_;
+  in.landed_timeout_ns = landed_timeout_ns_;
+  supervisor_.update(now_ns, in);
+  command_ = commander_.setpoint();
+  if (supervisor_.levelling()) command_ = AttitudeCommand{0.0, 0.0, 0.0, command_.thrust_pwm};
+  if (!supervisor_.motors_allowed() || battery_.shut_down()) command_ = AttitudeCommand{};
   if (ticks_ % kTicksPerAttitudeUpdate == 0) {
     torque_nm_ = attitude_.update(command_, truth, kTickS * kTicksPerAttitudeUpdate);
   }
   motors_ = power_.distribute(command_.thrust_pwm, torque_nm_, idle_pwm_);
   battery_.draw(power_model_.vehicle_w(motors_.force_n), kTickS);
   battery_.update_power_manager(now_ns);
-  attitude_truth_ = truth.attitude;
   if (log_.any_due(now_ns)) {  // the state for the log is built only when a block goes out, not every tick
     for (const crtp::LogData& d : log_.due(now_ns, boot_ns_, onboard_state())) {
       if (auto p = crtp::encode(d)) downlink_.push_back(std::move(*p));

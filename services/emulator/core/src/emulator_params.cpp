@@ -67,6 +67,22 @@ AttitudeGains read_attitude(Section s) {
   return g;
 }
 
+FirmwareConfig read_firmware(Section s, const std::filesystem::path& base_dir, std::filesystem::path& file,
+                             std::uint16_t& client_base_port, double& receive_loss, std::size_t vehicles) {
+  FirmwareConfig f;
+  const std::filesystem::path described = s.word("description_file");
+  file = described.is_absolute() ? described : base_dir / described;
+  f.protocol_version = std::stoi(s.choice("protocol_version", {"7", "12"}));
+  f.auto_arm = s.boolean("auto_arm");
+  const int client = s.integer_in_range("client_base_port", 0, 65535 - static_cast<int>(vehicles) + 1);
+  if (client != 0 && client < 1024) s.fail("client_base_port", "must be 0 (none) or a port from 1024");
+  client_base_port = static_cast<std::uint16_t>(client);
+  receive_loss = s.in_range("receive_loss", 0.0, 0.99);
+  s.finish();
+  f.description = std::make_shared<const FirmwareDescription>(load_firmware_description(file));
+  return f;
+}
+
 }  // namespace
 
 void EmulatorParams::validate() const {
@@ -81,11 +97,19 @@ void EmulatorParams::validate() const {
       throw std::invalid_argument(who + ".rigid_body_name: '" + v.rigid_body_name + "' is used twice");
     }
     if (v.crtp_port != crtp_base_port + i) throw std::invalid_argument(who + ": CRTP port must be crtp_base_port + " + std::to_string(i));
-    VehicleConfig{v.id, v.start_m, v.start_yaw_rad, start_on_stand, 0, model::Integrator::kRk4, attitude, battery}.validate();
+    if (client_base_port != 0 && v.client_port != client_base_port + i) {
+      throw std::invalid_argument(who + ": client port must be firmware.client_base_port + " + std::to_string(i));
+    }
+    VehicleConfig{v.id, v.start_m, v.start_yaw_rad, start_on_stand, 0, model::Integrator::kRk4, attitude, battery, firmware}.validate();
   }
+  if (client_base_port != 0 && client_base_port < crtp_base_port + vehicles.size() && crtp_base_port < client_base_port + vehicles.size()) {
+    throw std::invalid_argument("firmware.client_base_port: its ports overlap the vehicles' crtp_base_port ports");
+  }
+  if (!(receive_loss >= 0.0 && receive_loss < 1.0)) throw std::invalid_argument("firmware.receive_loss must be in [0, 1)");
   mocap.validate();
   attitude.validate();
   battery.validate();
+  firmware.validate();
   // What NatNet itself can carry: a client fetches every description in one datagram and gets every body's pose in one
   // frame, so a fleet beyond that cannot be streamed at all (about 1,700 bodies with short names).
   natnet::FrameOfData frame;
@@ -119,6 +143,10 @@ EmulatorParams read_emulator_params(const YAML::Node& root, const std::string& f
   out.mocap.seed = derive_seed(out.seed, kMocapStream);
   out.attitude = read_attitude(s.section("attitude_controller"));
   out.battery = read_battery(s.section("battery"));
+  out.firmware = read_firmware(s.section("firmware"), base_dir, out.firmware_file, out.client_base_port, out.receive_loss, list.size());
+  for (std::size_t i = 0; i < out.vehicles.size() && out.client_base_port != 0; ++i) {
+    out.vehicles[i].client_port = static_cast<std::uint16_t>(out.client_base_port + i);
+  }
   s.finish();
   try {
     out.validate();
@@ -149,7 +177,7 @@ VehicleConfig vehicle_config(const EmulatorParams& params, std::size_t index, co
   const VehicleSlot& v = params.vehicles.at(index);
   return VehicleConfig{v.id,           v.start_m,   v.start_yaw_rad,  params.start_on_stand,
                        derive_seed(params.seed, kFirstVehicleStream + index), plant.integrator,
-                       params.attitude, params.battery};
+                       params.attitude, params.battery, params.firmware};
 }
 
 natnet::ModelDef model_def(const EmulatorParams& params) {

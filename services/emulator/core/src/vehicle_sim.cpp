@@ -13,6 +13,7 @@ namespace {
 
 constexpr std::uint64_t kPlantStream = 0;
 constexpr std::uint64_t kFirmwareStream = 1;
+constexpr std::uint64_t kLinkStream = 2;
 constexpr double kStepS = static_cast<double>(VehicleSim::kStepNs) * 1e-9;
 
 }  // namespace
@@ -33,13 +34,15 @@ void VehicleConfig::validate() const {
   if (!std::isfinite(start_yaw_rad)) throw std::invalid_argument(who + "start_yaw_rad must be finite");
   gains.validate();
   battery.validate();
+  firmware.validate();
 }
 
 VehicleSim::VehicleSim(const VehicleConfig& config, const model::QuadParams& vehicle, StampNs start_ns)
     : config_(pogo::config::validated(config)),
       vehicle_(vehicle),
       plant_(vehicle, config.integrator, derive_seed(config.seed, kPlantStream)),
-      crazyflie_(vehicle, config.gains, derive_seed(config.seed, kFirmwareStream), config.battery, start_ns),
+      crazyflie_(vehicle, config.gains, derive_seed(config.seed, kFirmwareStream), config.battery, start_ns, config.firmware),
+      loss_rng_(derive_seed(config.seed, kLinkStream)),
       now_ns_(start_ns),
       on_stand_(config.start_on_stand),
       energy_(vehicle.power) {
@@ -62,9 +65,20 @@ std::vector<crtp::Packet> VehicleSim::receive(const crtp::Packet& packet, StampN
     ++stats_.blacked_out;
     return {};
   }
+  if (faults_.receive_loss > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(loss_rng_) < faults_.receive_loss) {
+    ++stats_.receive_lost;
+    return {};
+  }
   if (t_ns < now_ns_) ++stats_.late_packets;
   advance_to(t_ns);
-  return crazyflie_.receive(packet, now_ns_);
+  auto out = crazyflie_.receive(packet, now_ns_);
+  if (crtp::is_null(packet)) out.push_back(crtp::null_packet());
+  return out;
+}
+
+void VehicleSim::set_faults(const VehicleFaults& faults) {
+  if (!(faults.receive_loss >= 0.0 && faults.receive_loss < 1.0)) throw std::invalid_argument("receive_loss must be in [0, 1)");
+  faults_ = faults;
 }
 
 void VehicleSim::advance_to(StampNs now_ns) {
@@ -73,7 +87,15 @@ void VehicleSim::advance_to(StampNs now_ns) {
 
 void VehicleSim::step() {
   const model::RigidState truth = plant_.state();
-  Eigen::Vector4d command = crazyflie_.tick(now_ns_, truth).force_n;
+  // What the accelerometer feels: every force but gravity, in the body frame (the stand carries the weight).
+  const Eigen::Matrix3d to_body = truth.attitude.conjugate().toRotationMatrix();
+  Eigen::Vector3d specific_force = to_body * Eigen::Vector3d(0.0, 0.0, vehicle_.gravity_mps2);
+  if (!on_stand_) {
+    const model::QuadContact& c = plant_.contact();
+    specific_force = to_body * ((c.ground_force_n + c.drag_n) / vehicle_.mass_kg) +
+                     Eigen::Vector3d(0.0, 0.0, rotor_force_n_.sum() / vehicle_.mass_kg);
+  }
+  Eigen::Vector4d command = crazyflie_.tick(now_ns_, truth, specific_force).force_n;
   for (int i = 0; i < 4; ++i) {
     if (faults_.motor_failed[static_cast<std::size_t>(i)]) command[i] = 0.0;
   }
@@ -91,10 +113,12 @@ void VehicleSim::step() {
 
 void VehicleSim::reset() {
   plant_.reset(start_state());
-  // A power cycle restarts the firmware (its params at their defaults, no log blocks) but not the battery's charge.
+  // A power cycle restarts the firmware (its params at their defaults or stored values, no log blocks, no lock) but
+  // keeps the battery's charge and what the EEPROM holds.
   BatteryParams battery = config_.battery;
   battery.initial_charge = crazyflie_.battery().charge();
-  crazyflie_ = Crazyflie(vehicle_, config_.gains, derive_seed(config_.seed, kFirmwareStream), battery, now_ns_);
+  crazyflie_ = Crazyflie(vehicle_, config_.gains, derive_seed(config_.seed, kFirmwareStream), battery, now_ns_, config_.firmware,
+                         crazyflie_.non_volatile());
   on_stand_ = config_.start_on_stand;
   rotor_force_n_.setZero();
   energy_ = control::EnergyMeter(vehicle_.power);

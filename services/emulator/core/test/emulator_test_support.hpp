@@ -4,10 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
 
 #include "pogo/config/param_file.hpp"
 #include "pogo/crtp/codec.hpp"
+#include "pogo/emulator/crazyflie.hpp"
 #include "pogo/emulator/emulator_params.hpp"
+#include "pogo/emulator/firmware_description.hpp"
+#include "pogo/emulator/vehicle_sim.hpp"
 #include "pogo/emulator/motor_thrust.hpp"
 #include "pogo/sim/study_params.hpp"
 
@@ -30,6 +36,28 @@ inline model::QuadParams airframe(bool noisy = false) {
 inline float hover_pwm(const model::QuadParams& p) {
   return static_cast<float>(std::round(motor_pwm_for(0.25 * p.mass_kg * p.gravity_mps2)));
 }
+
+/// A shipped firmware description (deploy/firmware/), loaded once per file.
+inline std::shared_ptr<const FirmwareDescription> description(const std::string& file = "minimal.yaml") {
+  static std::map<std::string, std::shared_ptr<const FirmwareDescription>> loaded;
+  auto& d = loaded[file];
+  if (!d) d = std::make_shared<const FirmwareDescription>(load_firmware_description(deploy_dir() / "firmware" / file));
+  return d;
+}
+
+inline FirmwareConfig firmware(std::int32_t protocol_version = 7, bool auto_arm = true, const std::string& file = "minimal.yaml") {
+  return FirmwareConfig{description(file), protocol_version, auto_arm};
+}
+
+/// A vehicle's configuration with the shipped minimal firmware.
+inline VehicleConfig vehicle_config() {
+  VehicleConfig c;
+  c.firmware = firmware();
+  return c;
+}
+
+/// What the accelerometer of a vehicle at rest, level, feels.
+inline Eigen::Vector3d at_rest() { return Eigen::Vector3d(0.0, 0.0, 9.81); }
 
 template <class M>
 crtp::Packet packet(const M& message) {

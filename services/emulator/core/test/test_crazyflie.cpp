@@ -1,4 +1,4 @@
-// The emulated Crazyflie: packets in, motors out; supervisor, replies, limits and bad input.
+// The emulated Crazyflie: packets in, motors out; supervisor, platform, replies, limits and bad input.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -10,6 +10,7 @@
 namespace pogo::emulator {
 namespace {
 
+using test::at_rest;
 using test::kMs;
 using test::kS;
 using test::packet;
@@ -18,19 +19,30 @@ using test::rpyt;
 
 struct Flying {
   model::QuadParams vehicle = test::airframe();
-  Crazyflie cf{vehicle, AttitudeGains{}, 1};
+  Crazyflie cf;
   StampNs now = 0;
 
-  Flying() {
-    cf.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
-    cf.receive(rpyt(0.0f, 0.0f, 0.0f, 40000.0f), 0);
+  explicit Flying(std::int32_t protocol = 7, bool auto_arm = true)
+      : cf(vehicle, AttitudeGains{}, 1, BatteryParams{}, 0, test::firmware(protocol, auto_arm)) {
+    fly(0.0f);
+    fly(40000.0f);
   }
+  void fly(float thrust) { cf.receive(rpyt(0.0f, 0.0f, 0.0f, thrust), now); }
   const MotorOutput& tick() {
-    const MotorOutput& m = cf.tick(now, resting());
+    const MotorOutput& m = cf.tick(now, resting(), at_rest());
     now += kMs;
     return m;
   }
   bool spinning() { return tick().force_n.sum() > 0.0; }
+  /// Ticks to `until` with setpoints every 10 ms (or none), true when the motors ran at every tick.
+  bool fly_until(StampNs until, bool send = true) {
+    bool all = true;
+    while (now < until) {
+      if (send && now % (10 * kMs) == 0) fly(40000.0f);
+      all = spinning() && all;
+    }
+    return all;
+  }
 };
 
 template <class Reply>
@@ -48,38 +60,79 @@ TEST(Crazyflie, FliesTheSetpointThroughTheMotors) {
   EXPECT_TRUE(f.spinning());
   for (auto pwm : f.cf.motors().pwm) EXPECT_EQ(pwm, 40000);
   EXPECT_EQ(f.cf.stats().setpoints, 2u);
+  EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kReadyToFly);
+  f.tick();
+  EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kFlying);
 }
 
 TEST(Crazyflie, AttitudeControlRunsAt500Hz) {
   Flying f;
   f.cf.receive(rpyt(10.0f, 0.0f, 0.0f, 40000.0f), 0);
   model::RigidState s = resting();
-  const MotorOutput first = f.cf.tick(0, s);
+  const MotorOutput first = f.cf.tick(0, s, at_rest());
   s.angular_velocity_radps.x() = 1.0;  // the rate changes, but the odd tick holds the torque
-  const MotorOutput held = f.cf.tick(kMs, s);
-  const MotorOutput next = f.cf.tick(2 * kMs, s);
+  const MotorOutput held = f.cf.tick(kMs, s, at_rest());
+  const MotorOutput next = f.cf.tick(2 * kMs, s, at_rest());
   EXPECT_EQ(first.pwm, held.pwm);
   EXPECT_NE(next.pwm, held.pwm);
   EXPECT_GT(first.force_n[2] + first.force_n[3], first.force_n[0] + first.force_n[1]) << "rolls right side down";
 }
 
-TEST(Crazyflie, WatchdogStopsTheMotorsAfter2s) {
+TEST(Crazyflie, InFlightTheWatchdogLevelsAfter500msAndLocksAfter2sUntilAPowerCycle) {
   Flying f;
-  f.now = 1999 * kMs;
-  EXPECT_TRUE(f.spinning());
-  f.now = 2001 * kMs;
+  ASSERT_TRUE(f.fly_until(100 * kMs));
+  f.cf.receive(rpyt(10.0f, 0.0f, 0.0f, 40000.0f), f.now);  // the last setpoint, tilted
+  const StampNs last = f.now;
+  ASSERT_TRUE(f.fly_until(last + 501 * kMs, false));
+  EXPECT_NE(f.cf.command().roll_rad, 0.0) << "500 ms old: still flown";
+  f.tick();
+  EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kWarningLevelOut);
+  EXPECT_EQ(f.cf.command().roll_rad, 0.0) << "levelled";
+  EXPECT_EQ(f.cf.command().thrust_pwm, 40000) << "thrust kept";
+  ASSERT_TRUE(f.fly_until(last + 2000 * kMs, false));
+  f.now = last + 2001 * kMs;
   EXPECT_FALSE(f.spinning());
+  f.tick();
+  EXPECT_TRUE(f.cf.supervisor().locked());
+  // A new setpoint after the shut-off: the firmware stays locked until it is restarted.
+  f.fly(0.0f);
+  EXPECT_FALSE(f.fly_until(f.now + 500 * kMs));
+  EXPECT_TRUE(f.cf.supervisor().locked());
+  const auto bits = f.cf.supervisor().bitfield();
+  EXPECT_TRUE(bits & crtp::supervisor_bit(crtp::SupervisorQuery::kIsLocked));
+  EXPECT_FALSE(bits & crtp::supervisor_bit(crtp::SupervisorQuery::kCanFly));
 }
 
-TEST(Crazyflie, EmergencyStopIsLatched) {
+TEST(Crazyflie, OnTheGroundASilentLinkLocksNothing) {
   Flying f;
+  f.fly(0.0f);  // motors off: after 2 s without running it is landed, then ready again
+  for (int k = 0; k < 8000; ++k) f.tick();
+  EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kReadyToFly);
+  EXPECT_TRUE(f.fly_until(f.now + 200 * kMs) || f.spinning()) << "it takes off on the next setpoints";
+  EXPECT_TRUE(f.spinning());
+}
+
+TEST(Crazyflie, StopSetpointsLandIt) {
+  Flying f;
+  ASSERT_TRUE(f.fly_until(200 * kMs));
+  for (StampNs t = f.now; f.now < t + 6 * kS;) {
+    if (f.now % (100 * kMs) == 0) f.cf.receive(packet(crtp::StopSetpoint{}), f.now);
+    EXPECT_FALSE(f.spinning());
+  }
+  EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kReadyToFly) << "landed, and after landedTimeout ready again";
+  EXPECT_FALSE(f.cf.supervisor().locked());
+}
+
+TEST(Crazyflie, EmergencyStopOnTheSupervisorPortIsLatched) {
+  Flying f(12);
   EXPECT_TRUE(f.spinning());
   f.cf.receive(packet(crtp::EmergencyStop{}), f.now);
   EXPECT_FALSE(f.spinning());
-  f.cf.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), f.now);
-  f.cf.receive(rpyt(0.0f, 0.0f, 0.0f, 40000.0f), f.now);
+  f.fly(0.0f);
+  f.fly(40000.0f);
   EXPECT_FALSE(f.spinning());
-  EXPECT_FALSE(decoded_reply<crtp::SupervisorRecoverReply>(f.cf.receive(packet(crtp::SupervisorRecover{}), f.now)).success);
+  EXPECT_TRUE(decoded_reply<crtp::SupervisorRecoverReply>(f.cf.receive(packet(crtp::SupervisorRecover{}), f.now)).success)
+      << "not crashed: a recovery succeeds, and does not unlock";
   EXPECT_FALSE(decoded_reply<crtp::SupervisorArmReply>(f.cf.receive(packet(crtp::SupervisorArm{true}), f.now)).success);
   for (int k = 0; k < 100; ++k) EXPECT_FALSE(f.spinning());
   const auto info = decoded_reply<crtp::SupervisorInfoReply>(f.cf.receive(packet(crtp::SupervisorInfoRequest{}), f.now));
@@ -87,77 +140,137 @@ TEST(Crazyflie, EmergencyStopIsLatched) {
   EXPECT_FALSE(info.value & crtp::supervisor_bit(crtp::SupervisorQuery::kCanFly));
 }
 
-TEST(Crazyflie, LocalizationRouteEmergencyStopsToo) {
-  Flying f;
+TEST(Crazyflie, BeforeProtocol12TheSupervisorPortIsNotThereButTheLocalizationStopIs) {
+  Flying f(7);
+  const auto unsupported = f.cf.stats().unsupported;
+  EXPECT_TRUE(f.cf.receive(packet(crtp::EmergencyStop{}), f.now).empty());
+  EXPECT_TRUE(f.cf.receive(packet(crtp::SupervisorInfoRequest{}), f.now).empty());
+  EXPECT_EQ(f.cf.stats().unsupported, unsupported + 2);
+  EXPECT_TRUE(f.spinning()) << "an e-stop on a port this firmware has no handler for does nothing";
   f.cf.receive(packet(crtp::LocalizationEmergencyStop{}), f.now);
   EXPECT_FALSE(f.spinning());
+  f.tick();
   EXPECT_TRUE(f.cf.supervisor().locked());
 }
 
 TEST(Crazyflie, EmergencyWatchdogMustBeKeptAlive) {
   Flying f;
-  f.cf.receive(packet(crtp::EmergencyStopWatchdog{}), 0);
-  for (int k = 0; k < 300; ++k) {
-    f.cf.receive(rpyt(0.0f, 0.0f, 0.0f, 40000.0f), f.now);
-    ASSERT_TRUE(f.spinning());
-  }
-  f.cf.receive(packet(crtp::EmergencyStopWatchdog{}), f.now);
-  while (f.now < 1300 * kMs) {
-    f.cf.receive(rpyt(0.0f, 0.0f, 0.0f, 40000.0f), f.now);
-    ASSERT_TRUE(f.spinning()) << f.now;
-  }
-  while (f.now < 1302 * kMs) {
-    f.cf.receive(rpyt(0.0f, 0.0f, 0.0f, 40000.0f), f.now);
-    f.tick();
-  }
+  f.cf.receive(packet(crtp::LocalizationEmergencyStopWatchdog{}), f.now);
+  const StampNs kicked = f.now;
+  ASSERT_TRUE(f.fly_until(kicked + 300 * kMs));
+  f.cf.receive(packet(crtp::LocalizationEmergencyStopWatchdog{}), f.now);
+  const StampNs again = f.now;
+  ASSERT_TRUE(f.fly_until(again + 1000 * kMs));
+  f.fly_until(again + 1003 * kMs);
   EXPECT_TRUE(f.cf.supervisor().locked());
   EXPECT_FALSE(f.spinning());
 }
 
-TEST(Crazyflie, DisarmedMotorsStayOffUntilArmedAgain) {
-  Flying f;
-  const auto off = decoded_reply<crtp::SupervisorArmReply>(f.cf.receive(packet(crtp::SupervisorArm{false}), f.now));
+TEST(Crazyflie, ArmingOnThePlatformPortAsCflibDoesBeforeProtocol12) {
+  Flying f(7);
+  // Disarming a stock (auto-arming) Crazyflie on the ground: it re-arms itself at once, as the firmware does.
+  Flying ground(7);
+  ground.fly(0.0f);
+  for (int k = 0; k < 2100; ++k) ground.tick();
+  const auto off = decoded_reply<crtp::PlatformArmReply>(ground.cf.receive(packet(crtp::PlatformArmRequest{false}), ground.now));
   EXPECT_TRUE(off.success);
-  EXPECT_FALSE(off.is_armed);
-  EXPECT_FALSE(f.spinning());
-  const auto on = decoded_reply<crtp::SupervisorArmReply>(f.cf.receive(packet(crtp::SupervisorArm{true}), f.now));
-  EXPECT_TRUE(on.success && on.is_armed);
-  EXPECT_TRUE(f.spinning());
+  EXPECT_FALSE(off.is_armed.has_value()) << "the firmware's reply is [1, success]";
+  for (int k = 0; k < 5; ++k) ground.tick();
+  EXPECT_TRUE(ground.cf.supervisor().armed());
+  // Disarming in flight: the firmware locks the vehicle, motors off.
+  ASSERT_TRUE(f.fly_until(100 * kMs));
+  EXPECT_TRUE(decoded_reply<crtp::PlatformArmReply>(f.cf.receive(packet(crtp::PlatformArmRequest{false}), f.now)).success);
+  f.tick();
+  f.tick();
+  EXPECT_TRUE(f.cf.supervisor().locked());
+  EXPECT_FALSE(f.fly_until(f.now + 100 * kMs));
+  EXPECT_FALSE(decoded_reply<crtp::PlatformArmReply>(f.cf.receive(packet(crtp::PlatformArmRequest{true}), f.now)).success);
+}
+
+TEST(Crazyflie, AVehicleThatRequiresArmingFliesOnlyOnceArmed) {
+  for (const std::int32_t protocol : {7, 12}) {
+    Flying f(protocol, false);
+    EXPECT_FALSE(f.spinning()) << "not armed";
+    EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kPreFlChecksPassed);
+    if (protocol == 12) {
+      const auto on = decoded_reply<crtp::SupervisorArmReply>(f.cf.receive(packet(crtp::SupervisorArm{true}), f.now));
+      EXPECT_TRUE(on.success && on.is_armed);
+    } else {
+      EXPECT_TRUE(decoded_reply<crtp::PlatformArmReply>(f.cf.receive(packet(crtp::PlatformArmRequest{true}), f.now)).success);
+    }
+    f.tick();
+    EXPECT_TRUE(f.spinning()) << "protocol " << protocol;
+    EXPECT_FALSE(f.cf.supervisor().bitfield() & crtp::supervisor_bit(crtp::SupervisorQuery::kIsAutoArmed));
+  }
 }
 
 TEST(Crazyflie, TumbledVehicleIsCrashedUntilRecoveredUpright) {
   Flying f;
-  model::RigidState upside = resting();
-  upside.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d::UnitX()));
-  for (StampNs t = 0; t <= 1100 * kMs; t += kMs) {
-    f.cf.receive(rpyt(0.0f, 0.0f, 0.0f, 40000.0f), t);
-    f.cf.tick(t, upside);
+  model::RigidState tilted = resting();
+  tilted.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitX()));
+  for (int k = 0; k < 1100; ++k, f.now += kMs) {
+    if (k % 10 == 0) f.fly(40000.0f);
+    f.cf.tick(f.now, tilted, at_rest());
   }
   EXPECT_TRUE(f.cf.supervisor().crashed());
+  EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kCrashed);
   EXPECT_EQ(f.cf.motors().force_n.sum(), 0.0);
-  EXPECT_FALSE(decoded_reply<crtp::SupervisorRecoverReply>(f.cf.receive(packet(crtp::SupervisorRecover{}), 0)).success);
-  f.cf.tick(1101 * kMs, resting());
-  const auto r = decoded_reply<crtp::SupervisorRecoverReply>(f.cf.receive(packet(crtp::SupervisorRecover{}), 1101 * kMs));
-  EXPECT_TRUE(r.success && r.recovered);
-  f.cf.receive(rpyt(0.0f, 0.0f, 0.0f, 40000.0f), 1102 * kMs);
-  EXPECT_GT(f.cf.tick(1102 * kMs, resting()).force_n.sum(), 0.0);
+  EXPECT_FALSE(decoded_reply<crtp::PlatformRecoverReply>(f.cf.receive(packet(crtp::PlatformRecoverRequest{}), f.now)).success);
+  f.tick();
+  EXPECT_TRUE(decoded_reply<crtp::PlatformRecoverReply>(f.cf.receive(packet(crtp::PlatformRecoverRequest{}), f.now)).success);
+  for (int k = 0; k < 5; ++k) f.tick();
+  EXPECT_FALSE(f.cf.supervisor().crashed());
+  EXPECT_TRUE(f.cf.supervisor().motors_allowed()) << supervisor_state_name(f.cf.supervisor().state());
+  f.fly_until(f.now + 20 * kMs);
+  EXPECT_TRUE(f.spinning());
 }
 
-TEST(Crazyflie, AnswersStateQueriesAndEchoes) {
+TEST(Crazyflie, AnUpsideDownVehicleTumblesWithin100ms) {
   Flying f;
+  model::RigidState upside = resting();
+  upside.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitX()));
+  for (int k = 0; k < 102; ++k, f.now += kMs) f.cf.tick(f.now, upside, -at_rest());
+  EXPECT_TRUE(f.cf.supervisor().tumbled());
+}
+
+TEST(Crazyflie, AnswersStateQueriesEchoesAndVersions) {
+  Flying f(12);
   f.tick();
+  f.tick();  // the motors ran a tick ago: flying
   const auto info = decoded_reply<crtp::SupervisorInfoReply>(f.cf.receive(packet(crtp::SupervisorInfoRequest{}), f.now));
   using Q = crtp::SupervisorQuery;
-  for (Q q : {Q::kCanBeArmed, Q::kIsArmed, Q::kIsAutoArmed, Q::kCanFly, Q::kIsFlying}) {
+  for (Q q : {Q::kIsArmed, Q::kIsAutoArmed, Q::kCanFly, Q::kIsFlying}) {
     EXPECT_TRUE(info.value & crtp::supervisor_bit(q)) << static_cast<int>(q);
   }
-  const auto one = decoded_reply<crtp::SupervisorInfoReply>(
-      f.cf.receive(packet(crtp::SupervisorInfoRequest{Q::kIsLocked}), f.now));
+  EXPECT_FALSE(info.value & crtp::supervisor_bit(Q::kCanBeArmed)) << "armed already: only PreFlChecksPassed can arm";
+  const auto one = decoded_reply<crtp::SupervisorInfoReply>(f.cf.receive(packet(crtp::SupervisorInfoRequest{Q::kIsLocked}), f.now));
   EXPECT_EQ(one.query, Q::kIsLocked);
   EXPECT_EQ(one.value, 0);
   const crtp::LinkEcho echo{{1, 2, 3}};
   EXPECT_EQ(decoded_reply<crtp::LinkEcho>(f.cf.receive(packet(echo), f.now)), echo);
-  EXPECT_TRUE(f.cf.receive(crtp::null_packet(), f.now).empty());
+  EXPECT_TRUE(f.cf.receive(crtp::null_packet(), f.now).empty()) << "the firmware never answers a null packet";
+  EXPECT_EQ(decoded_reply<crtp::ProtocolVersionReply>(f.cf.receive(packet(crtp::ProtocolVersionRequest{}), f.now)).version, 12);
+  EXPECT_EQ(decoded_reply<crtp::DeviceTypeReply>(f.cf.receive(packet(crtp::DeviceTypeRequest{}), f.now)).text, "Crazyflie 2.1");
+  EXPECT_LE(decoded_reply<crtp::FirmwareVersionReply>(f.cf.receive(packet(crtp::FirmwareVersionRequest{}), f.now)).text.size(), 29u);
+  EXPECT_EQ(decoded_reply<crtp::LinkSourceReply>(f.cf.receive(packet(crtp::LinkSourceRequest{}), f.now)).text, "Bitcraze Crazyflie");
+  Flying seven(7);
+  EXPECT_EQ(decoded_reply<crtp::ProtocolVersionReply>(seven.cf.receive(packet(crtp::ProtocolVersionRequest{}), 0)).version, 7);
+  EXPECT_EQ(decoded_reply<crtp::PlatformContinuousWave>(seven.cf.receive(packet(crtp::PlatformContinuousWave{false}), 0)).enable, false);
+  const auto note = seven.cf.receive(packet(crtp::PlatformUserNotification{true}), 0);
+  ASSERT_EQ(note.size(), 1u);
+  EXPECT_TRUE(note[0].payload.empty()) << "an empty packet";
+}
+
+TEST(Crazyflie, StabilizerStopIsAnEmergencyStop) {
+  Flying f;
+  const crtp::TocItem* stop = f.cf.params().toc().find("stabilizer.stop");
+  ASSERT_NE(stop, nullptr);
+  f.cf.receive(packet(crtp::ParamWriteRequest{stop->id, {1}}), f.now);
+  f.tick();
+  f.tick();
+  EXPECT_TRUE(f.cf.supervisor().locked());
+  f.cf.receive(packet(crtp::ParamWriteRequest{stop->id, {0}}), f.now);
+  EXPECT_FALSE(f.fly_until(f.now + 50 * kMs)) << "latched until the next boot";
 }
 
 TEST(Crazyflie, MotorLimitsHoldAtFullThrustAndFullTilt) {
@@ -175,17 +288,17 @@ TEST(Crazyflie, MotorLimitsHoldAtFullThrustAndFullTilt) {
 
 TEST(Crazyflie, ExternalPosesAndUnsupportedSetpointsAreCounted) {
   Flying f;
-  f.cf.receive(packet(crtp::ExternalPose{{0.1f, 0.2f, 0.3f}, {0.0f, 0.0f, 0.0f, 1.0f}}), 0);
-  f.cf.receive(packet(crtp::ExternalPosition{{0.1f, 0.2f, 0.3f}}), 0);
-  f.cf.receive(packet(crtp::PositionSetpoint{0.0f, 0.0f, 1.0f, 0.0f}), 0);
-  f.cf.receive(packet(crtp::HoverSetpoint{}), 0);
+  f.cf.receive(packet(crtp::ExternalPose{{0.1f, 0.2f, 0.3f}, {0.0f, 0.0f, 0.0f, 1.0f}}), f.now);
+  f.cf.receive(packet(crtp::ExternalPosition{{0.1f, 0.2f, 0.3f}}), f.now);
+  f.cf.receive(packet(crtp::PositionSetpoint{0.0f, 0.0f, 1.0f, 0.0f}), f.now);
+  f.cf.receive(packet(crtp::HoverSetpoint{}), f.now);
   EXPECT_EQ(f.cf.stats().external_poses, 2u);
   EXPECT_EQ(f.cf.stats().unsupported, 2u);
   EXPECT_TRUE(f.spinning()) << "the RPYT setpoint still flies";
 }
 
 TEST(Crazyflie, BadPacketsAreCountedNeverCrash) {
-  Flying f;
+  Flying f(12);
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> byte(0, 255);
   std::uniform_int_distribution<int> length(0, 40);

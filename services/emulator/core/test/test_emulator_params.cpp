@@ -23,6 +23,7 @@ attitude_controller:
   gyro_noise_radps: 0.01
 battery: {capacity_mah: 250, internal_resistance_ohm: 0.15, initial_charge: 0.5, low_voltage_v: 3.3,
           critical_voltage_v: 3.1, low_timeout_s: 2}
+firmware: {description_file: firmware/minimal.yaml, protocol_version: 12, auto_arm: false, client_base_port: 30000, receive_loss: 0.2}
 )";
 
 EmulatorParams parse(const std::string& yaml) {
@@ -80,6 +81,12 @@ TEST(EmulatorParams, ReadsEveryKey) {
   const PlantSetup plant = load_plant(p);
   EXPECT_DOUBLE_EQ(vehicle_config(p, 1, plant).battery.critical_voltage_v, 3.1);
   EXPECT_NE(vehicle_config(p, 0, plant).seed, vehicle_config(p, 1, plant).seed);
+  EXPECT_EQ(p.firmware.protocol_version, 12);
+  EXPECT_FALSE(p.firmware.auto_arm);
+  EXPECT_EQ(p.firmware.description->log.size(), 16u);
+  EXPECT_EQ(p.vehicles[1].client_port, 30001);
+  EXPECT_DOUBLE_EQ(p.receive_loss, 0.2);
+  EXPECT_EQ(vehicle_config(p, 1, plant).firmware.protocol_version, 12);
   const natnet::ModelDef def = model_def(p);
   ASSERT_EQ(def.rigid_bodies.size(), 2u);
   EXPECT_EQ(def.rigid_bodies[1].name, "pogo two");
@@ -110,7 +117,41 @@ TEST(EmulatorParams, MistakesNameTheFileAndTheKey) {
   expect_error(replaced(good, "start_on_stand: false", "start_on_stand: maybe"), "start_on_stand");
   expect_error(replaced(good, "critical_voltage_v: 3.1", "critical_voltage_v: 3.4"), "battery.critical_voltage_v");
   expect_error(replaced(good, "initial_charge: 0.5", "initial_charge: 1.5"), "battery.initial_charge");
+  expect_error(replaced(good, "protocol_version: 12", "protocol_version: 9"), "firmware.protocol_version");
+  expect_error(replaced(good, "client_base_port: 30000", "client_base_port: 20001"), "client_base_port");
+  expect_error(replaced(good, "client_base_port: 30000", "client_base_port: 80"), "firmware.client_base_port");
+  expect_error(replaced(good, "receive_loss: 0.2", "receive_loss: 1"), "firmware.receive_loss");
+  EXPECT_NE(error_of(replaced(good, "firmware/minimal.yaml", "firmware/none.yaml")).find("none.yaml: cannot open the firmware description"),
+            std::string::npos);
   EXPECT_THROW(load_emulator_params("/nonexistent/emulator.yaml"), config::ParamError);
+}
+
+TEST(FirmwareDescription, TheShippedOnesLoadAndMistakesNameTheFileAndTheItem) {
+  for (const char* f : {"crazyflie21.yaml", "crazyflie_sitl.yaml", "minimal.yaml"}) {
+    const FirmwareDescription d = load_firmware_description(test::deploy_dir() / "firmware" / f);
+    EXPECT_TRUE(d.has_log("motor.m1")) << f;
+    EXPECT_TRUE(d.has_param("stabilizer.stop")) << f;
+  }
+  const auto error = [](const std::string& yaml) {
+    try {
+      read_firmware_description(YAML::Load(yaml), "fw.yaml");
+    } catch (const config::ParamError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string ok = "log: [[pm.vbat, float]]\nparams: [[pm.lowVoltage, float, cp, 3.2]]\n";
+  EXPECT_EQ(error(ok), "no error");
+  EXPECT_EQ(error("log: [[pm.vbat, double]]\nparams: []\n"),
+            "fw.yaml: log[0]: type 'double' is not a log type (uint8_t, uint16_t, uint32_t, int8_t, int16_t, int32_t, float, FP16)");
+  EXPECT_EQ(error("log: [[vbat, float]]\nparams: []\n"), "fw.yaml: log[0]: 'vbat' is not group.name");
+  EXPECT_EQ(error("log: [[pm.vbat, float], [pm.vbat, float]]\nparams: []\n"), "fw.yaml: log[1]: 'pm.vbat' is listed twice");
+  EXPECT_EQ(error("log: []\nparams: [[pm.x, uint8_t, q, 0]]\n"), "fw.yaml: params[0]: flag 'q' does not exist (r read-only, c core, p persistent)");
+  EXPECT_NE(error("log: []\nparams: [[pm.x, uint8_t, '', 300]]\n").find("params[0]"), std::string::npos);
+  EXPECT_EQ(error("log: []\nparams: [[pm.x, uint8_t, '', abc]]\n"), "fw.yaml: params[0]: value 'abc' is not a number");
+  EXPECT_EQ(error("log: []\n"), "fw.yaml: params: missing");
+  EXPECT_EQ(error("log: []\nparams: []\nextra: 1\n"), "fw.yaml: extra: unknown key (log and params are known)");
+  EXPECT_NE(error("log: [[averyveryverylonggroup.andalongname, float]]\nparams: []\n").find("does not fit a TOC item"), std::string::npos);
 }
 
 

@@ -14,7 +14,7 @@ using test::kS;
 using test::rpyt;
 
 VehicleConfig in_the_air(double z_m = 1.0) {
-  VehicleConfig c;
+  VehicleConfig c = test::vehicle_config();
   c.start_m = {0.0, 0.0, z_m};
   c.start_on_stand = false;
   return c;
@@ -91,7 +91,7 @@ TEST(VehicleSim, StepsExactlyOnTheMillisecondGrid) {
 
 TEST(VehicleSim, WaitsOnTheStandUntilTheRotorsLiftIt) {
   const model::QuadParams p = test::airframe();
-  VehicleConfig c;
+  VehicleConfig c = test::vehicle_config();
   c.start_m = {0.3, -0.2, 0.1};
   c.start_yaw_rad = 0.5;
   VehicleSim sim(c, p, 0);
@@ -149,7 +149,8 @@ TEST(VehicleSim, ResetPowerCyclesTheCrazyflieOnTheStartPose) {
   VehicleSim sim(in_the_air(), p, 0);
   sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
   stream(sim, 0, 300 * kMs, 5.0f, 0.0f, 45000.0f);
-  sim.receive(test::packet(crtp::EmergencyStop{}), 300 * kMs);
+  sim.receive(test::packet(crtp::LocalizationEmergencyStop{}), 300 * kMs);
+  sim.advance_to(303 * kMs);
   ASSERT_TRUE(sim.crazyflie().supervisor().locked());
   sim.reset();
   const VehicleTruth t = sim.truth();
@@ -158,7 +159,7 @@ TEST(VehicleSim, ResetPowerCyclesTheCrazyflieOnTheStartPose) {
   EXPECT_EQ(t.energy_sum_newton_s, 0.0);
   EXPECT_FALSE(sim.crazyflie().supervisor().locked());
   EXPECT_TRUE(sim.crazyflie().commander().thrust_locked());
-  EXPECT_EQ(sim.now_ns(), 300 * kMs) << "time goes on";
+  EXPECT_EQ(sim.now_ns(), 303 * kMs) << "time goes on";
 }
 
 TEST(VehicleSim, AResetIsRefusedWhileTheRotorsLiftAVehicleOffItsStand) {
@@ -175,7 +176,7 @@ TEST(VehicleSim, AResetIsRefusedWhileTheRotorsLiftAVehicleOffItsStand) {
   sim.advance_to(600 * kMs);
   EXPECT_EQ(sim.reset_refusal(), "");
 
-  VehicleConfig stand;  // on the launch stand the rotors may spin: it is not flying
+  VehicleConfig stand = test::vehicle_config();  // on the launch stand the rotors may spin: it is not flying
   VehicleSim on_stand(stand, p, 0);
   on_stand.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
   stream(on_stand, 0, 300 * kMs, 0.0f, 0.0f, 20000.0f);
@@ -234,6 +235,27 @@ TEST(VehicleSim, SamePacketsAtTheSameTimesGiveBitIdenticalTruth) {
     differs = differs || a[i].state.position_m != other[i].state.position_m;
   }
   EXPECT_TRUE(differs) << "another seed, other noise";
+}
+
+TEST(VehicleSim, ANullPacketIsAnsweredAsCrazySimsSimulatorDoes) {
+  VehicleSim sim(in_the_air(), test::airframe(), 0);
+  const auto out = sim.receive(crtp::null_packet(), 0);
+  ASSERT_EQ(out.size(), 1u) << "cflib's UDP scan lists a port that answers its 0xFF";
+  EXPECT_TRUE(crtp::is_null(out[0]));
+  EXPECT_TRUE(sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0).empty()) << "a setpoint gets no answer";
+}
+
+TEST(VehicleSim, AReceiveLossDropsThatShareOfPacketsBeforeTheFirmware) {
+  VehicleSim sim(in_the_air(), test::airframe(), 0);
+  VehicleFaults faults;
+  faults.receive_loss = 0.2;
+  sim.set_faults(faults);
+  int answered = 0;
+  for (int k = 0; k < 5000; ++k) answered += !sim.receive(test::packet(crtp::LinkEcho{{1}}), 0).empty();
+  EXPECT_NEAR(answered / 5000.0, 0.8, 0.02);
+  EXPECT_EQ(sim.stats().receive_lost, 5000u - static_cast<unsigned>(answered));
+  faults.receive_loss = 1.0;
+  EXPECT_THROW(sim.set_faults(faults), std::invalid_argument);
 }
 
 }  // namespace

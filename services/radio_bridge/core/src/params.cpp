@@ -39,6 +39,8 @@ void Params::validate() const {
   require(positive(command_timeout_s) && command_timeout_s <= 2.0,
           "command_timeout_s must be in (0, 2] (the firmware itself stops the motors after 2 s)");
   require(positive(pose_rate_hz) && pose_rate_hz <= 1000.0, "pose_rate_hz must be in (0, 1000]");
+  require(positive(stop_period_s) && stop_period_s <= 0.4,
+          "stop_period_s must be in (0, 0.4] s (the firmware levels a flying vehicle 0.5 s after its last setpoint)");
   require(positive(owner_release_s) && owner_release_s <= 10.0, "owner_release_s must be in (0, 10]");
   require(nonneg(startup_grace_s) && startup_grace_s < 2.0,
           "startup_grace_s must be in [0, 2) (the firmware stops the motors after 2 s without setpoints)");
@@ -77,6 +79,7 @@ Params load_params(const config::ParamFile& file) {
       l.finish();
     }
     p.command_timeout_s = root.positive("command_timeout_s");
+    p.stop_period_s = root.in_range("stop_period_s", 0.001, 0.4);
     p.pose_rate_hz = root.positive("pose_rate_hz");
     p.pose_broadcast = root.boolean("pose_broadcast");
     p.owner_release_s = root.in_range("owner_release_s", 0.01, 10.0);
@@ -98,6 +101,8 @@ Params load_params(const config::ParamFile& file) {
       p.telemetry.power_period_ms = t.integer_in_range("power_period_ms", 10, 100);
       p.telemetry.request_timeout_s = t.in_range("request_timeout_s", 0.001, 10.0);
       p.telemetry.max_retries = t.integer_in_range("max_retries", 0, 1000);
+      p.telemetry.read_params = t.words("read_params");
+      p.telemetry.require = t.words("require");
       for (const auto& [name, text] : t.scalar_map("params")) {
         try {
           std::size_t used = 0;

@@ -46,6 +46,19 @@ std::optional<crtp::Packet> encoded(const Message& m) {
   return std::move(p).value();
 }
 
+// A supervisor command on the port the vehicle's firmware takes it on: the supervisor port from protocol 12, the
+// older one (the platform port for arming, localization for the emergency stop) before; both while the version is
+// unknown (a firmware drops a packet for a port it has no handler for, and a second arming or e-stop changes nothing).
+template <class New, class Old>
+std::vector<crtp::Packet> on_its_port(std::optional<std::int32_t> protocol, const New& current, const Old& older) {
+  std::vector<crtp::Packet> out;
+  const bool has_new = !protocol || *protocol >= crtp::kSupervisorPortProtocolVersion;
+  const bool has_old = !protocol || *protocol < crtp::kSupervisorPortProtocolVersion;
+  if (has_new) out.push_back(*encoded(current));  // messages without fields: encoding cannot fail
+  if (has_old) out.push_back(*encoded(older));
+  return out;
+}
+
 }  // namespace
 
 RadioBridge::RadioBridge(const Params& params, graph::VehicleId vehicle)
@@ -53,6 +66,7 @@ RadioBridge::RadioBridge(const Params& params, graph::VehicleId vehicle)
       vehicle_(vehicle),
       curve_(p_.curve),
       timeout_ns_(graph::to_ns(p_.command_timeout_s)),
+      stop_period_ns_(graph::to_ns(p_.stop_period_s)),
       pose_period_ns_(graph::to_ns(1.0 / p_.pose_rate_hz)) {}
 
 bool RadioBridge::fresh(graph::StampNs now_ns) const {
@@ -132,18 +146,18 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
         ++counters_.encode_errors;
         return {};
       }
+      // Armed first: a vehicle that requires arming (the 2.1 Brushless) waits for it; a stock one arms itself and
+      // answers an arming request as done.
+      out = on_its_port(protocol_version_, crtp::SupervisorArm{true}, crtp::PlatformArmRequest{true});
       out.push_back(std::move(*unlock));
       ++counters_.unlocks;
     }
     out.push_back(std::move(*setpoint));
     unlocked_after = true;
+  } else if (c.kind == CommandKind::kEmergencyStop) {
+    out = on_its_port(protocol_version_, crtp::EmergencyStop{}, crtp::LocalizationEmergencyStop{});
   } else {
-    auto stop = c.kind == CommandKind::kEmergencyStop ? encoded(crtp::EmergencyStop{}) : encoded(crtp::StopSetpoint{});
-    if (!stop) {
-      ++counters_.encode_errors;
-      return {};
-    }
-    out.push_back(std::move(*stop));
+    out.push_back(*encoded(crtp::StopSetpoint{}));  // no fields: encoding cannot fail
     if (c.kind == CommandKind::kSafeLevel) ++counters_.safe_level_stops;
   }
   unlocked_ = unlocked_after;
@@ -187,15 +201,13 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
   }
   descent_since_ns_.reset();
   descent_low_m_.reset();
-  stale_ = Stale::kStopping;
-  auto stop = encoded(crtp::StopSetpoint{});
-  if (!stop) {
-    ++counters_.encode_errors;
-    return {};
-  }
   unlocked_ = false;
+  const bool first = stale_ != Stale::kStopping;
+  stale_ = Stale::kStopping;
+  if (!first && last_stop_ns_ && diff_ns(now_ns, *last_stop_ns_) < stop_period_ns_) return {};
+  last_stop_ns_ = now_ns;
   ++counters_.stale_stops;
-  return {std::move(*stop)};
+  return {*encoded(crtp::StopSetpoint{})};  // no fields: encoding cannot fail
 }
 
 bool RadioBridge::seen_down(graph::StampNs now_ns) {

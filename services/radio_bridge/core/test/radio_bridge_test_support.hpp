@@ -61,5 +61,10 @@ inline std::vector<Bytes> wires(const std::vector<crtp::Packet>& packets) {
 inline const Bytes kUnlock{0x3C, 0, 0, 0, 0, 0, 0, 0, 0x80, 0, 0, 0, 0, 0, 0};
 inline const Bytes kStop{0x7C, 0x00};
 inline const Bytes kEmergencyStop{0x9D, 0x03};
+inline const Bytes kLocalizationEmergencyStop{0x6D, 0x03};
+inline const Bytes kSupervisorArm{0x9D, 0x01, 0x01};
+inline const Bytes kPlatformArm{0xDC, 0x01, 0x01};
+/// What a vehicle whose protocol version is not known yet gets: the command on both ports.
+inline const std::vector<Bytes> kEmergencyStops{kEmergencyStop, kLocalizationEmergencyStop};
 
 }  // namespace pogo::radio_bridge::test

@@ -12,13 +12,15 @@ thrust_curve: {grams_per_pwm2: 1.71479058e-9, grams_per_pwm: 8.80284482e-5, offs
 thrust_floor: {thrust_n: 0.0326, pwm: 10000}
 limits: {max_thrust_n: 0.48, max_angle_rad: 0.6, max_yaw_rate_radps: 3.5}
 command_timeout_s: 0.1
+stop_period_s: 0.1
 pose_rate_hz: 100.0
 pose_broadcast: false
 owner_release_s: 0.5
 startup_grace_s: 0.4
 stale_descent: {thrust_n: 0.29, landed_height_m: 0.03, rebound_below_m: 0.1, pose_timeout_s: 0.1, max_s: 2.0}
 telemetry: {enabled: true, toc_cache_dir: ~/toc, motors_period_ms: 10, power_period_ms: 100, request_timeout_s: 0.2,
-            max_retries: 10, params: {powerDist.idleThrust: 1000, pm.lowVoltage: 3.3}}
+            max_retries: 10, params: {powerDist.idleThrust: 1000, pm.lowVoltage: 3.3}, read_params: [pm.criticalLowVoltage],
+            require: [pm.vbat]}
 )";
 
 std::string load_error(const std::string& assignment) {
@@ -51,6 +53,11 @@ TEST(RadioBridgeParams, TelemetryParamsAreReadInOrderAndChecked) {
   EXPECT_EQ(p.telemetry.params[0].first, "powerDist.idleThrust");
   EXPECT_EQ(p.telemetry.params[1].second, 3.3);
   EXPECT_EQ(p.telemetry.toc_cache_dir.rfind("~", 0), std::string::npos) << "~ is the home folder";
+  EXPECT_EQ(p.telemetry.read_params, std::vector<std::string>{"pm.criticalLowVoltage"});
+  EXPECT_EQ(p.telemetry.require, std::vector<std::string>{"pm.vbat"});
+  EXPECT_EQ(p.stop_period_s, 0.1);
+  EXPECT_NE(load_error("stop_period_s=0.5").find("key 'stop_period_s'"), std::string::npos) << "inside the firmware's 0.5 s level-out";
+  EXPECT_NE(load_error("telemetry.require=[vbat]").find("'vbat' is not group.name"), std::string::npos);
   EXPECT_NE(load_error("telemetry.motors_period_ms=20").find("key 'telemetry.motors_period_ms'"), std::string::npos);
   std::string bad = kText;
   bad.replace(bad.find("pm.lowVoltage: 3.3"), 18, "pm.lowVoltage: three");

@@ -33,11 +33,24 @@ TEST_F(Bridge, FlyCommandGivesExactRpytBytesAfterTheUnlock) {
   // roll 5 deg = 0x40A00000; pitch -10 deg goes out as +10 = 0x41200000; yaw rate +45 deg/s (counter-
   // clockwise) goes out as -45 = 0xC2340000; PWM 30000 = 0x7530.
   const Bytes rpyt{0x3C, 0x00, 0x00, 0xA0, 0x40, 0x00, 0x00, 0x20, 0x41, 0x00, 0x00, 0x34, 0xC2, 0x30, 0x75};
-  ASSERT_EQ(out.size(), 2u);
-  EXPECT_EQ(out[0], test::kUnlock);
-  EXPECT_EQ(out[1], rpyt);
+  // Armed first, on both ports while the vehicle's protocol version is unknown, then the thrust lock opened.
+  EXPECT_EQ(out, (std::vector<Bytes>{test::kSupervisorArm, test::kPlatformArm, test::kUnlock, rpyt}));
   EXPECT_EQ(bridge.counters().commands, 1u);
   EXPECT_EQ(bridge.counters().unlocks, 1u);
+}
+
+TEST_F(Bridge, ArmingAndTheEmergencyStopGoToThePortOfTheVehiclesProtocol) {
+  bridge.set_protocol_version(7);
+  auto out = fly(kT0);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0], test::kPlatformArm) << "before protocol 12 cflib arms on the platform port";
+  EXPECT_EQ(send(command(CommandKind::kEmergencyStop, kT0 + kMs), kT0 + kMs), std::vector<Bytes>{test::kLocalizationEmergencyStop});
+  RadioBridge current{test::shipped(), test::kVehicle};
+  current.set_protocol_version(12);
+  out = wires(current.on_command(command(CommandKind::kFly, kT0), kT0));
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0], test::kSupervisorArm);
+  EXPECT_EQ(wires(current.on_command(command(CommandKind::kEmergencyStop, kT0 + kMs), kT0 + kMs)), std::vector<Bytes>{test::kEmergencyStop});
 }
 
 TEST_F(Bridge, YawRateGoesOutWithTheLegacySign) {
@@ -50,18 +63,19 @@ TEST_F(Bridge, YawRateGoesOutWithTheLegacySign) {
 }
 
 TEST_F(Bridge, UnlockPrecedesTheFirstSetpointAfterStartAndAfterEveryStop) {
-  EXPECT_EQ(fly(kT0).size(), 2u);
+  bridge.set_protocol_version(12);
+  EXPECT_EQ(fly(kT0).size(), 3u);
   EXPECT_EQ(fly(kT0 + 10 * kMs).size(), 1u);
   EXPECT_EQ(send(command(CommandKind::kStop, kT0 + 20 * kMs), kT0 + 20 * kMs), std::vector<Bytes>{test::kStop});
   auto again = fly(kT0 + 30 * kMs);
-  ASSERT_EQ(again.size(), 2u);
-  EXPECT_EQ(again[0], test::kUnlock);
+  ASSERT_EQ(again.size(), 3u);
+  EXPECT_EQ(again[1], test::kUnlock);
   EXPECT_EQ(send(command(CommandKind::kEmergencyStop, kT0 + 40 * kMs), kT0 + 40 * kMs),
             std::vector<Bytes>{test::kEmergencyStop});
-  EXPECT_EQ(fly(kT0 + 50 * kMs).size(), 2u);
+  EXPECT_EQ(fly(kT0 + 50 * kMs).size(), 3u);
   (void)bridge.on_pose(test::pose_at({0.0, 0.0, 0.02}, kT0 + 140 * kMs), kT0 + 140 * kMs);  // on the ground: no descent
   EXPECT_EQ(wires(bridge.tick(kT0 + 150 * kMs)), std::vector<Bytes>{test::kStop});
-  EXPECT_EQ(fly(kT0 + 160 * kMs).size(), 2u) << "the watchdog's stop relocks too";
+  EXPECT_EQ(fly(kT0 + 160 * kMs).size(), 3u) << "the watchdog's stop relocks too";
   EXPECT_EQ(bridge.counters().unlocks, 4u);
 }
 
@@ -76,7 +90,7 @@ TEST_F(Bridge, SafeLevelIsLevelRpytAtTheCommandedThrust) {
 
 TEST_F(Bridge, StopAndEmergencyStopAreNeverRefused) {
   graph::ControlCommand estop = command(CommandKind::kEmergencyStop, kT0 - 60'000 * kMs, kNan, kNan, kNan, kNan);
-  EXPECT_EQ(send(estop, kT0), std::vector<Bytes>{test::kEmergencyStop}) << "old and full of NaN: still sent";
+  EXPECT_EQ(send(estop, kT0), test::kEmergencyStops) << "old and full of NaN: still sent";
   graph::ControlCommand stop = command(CommandKind::kStop, kT0 - 60'000 * kMs, kNan);
   EXPECT_EQ(send(stop, kT0), std::vector<Bytes>{test::kStop});
   graph::ControlCommand other = estop;
@@ -142,8 +156,8 @@ TEST_F(Bridge, ACommandsAgeIsJudgedOnThisClockThroughTheControllersOffset) {
 
 TEST_F(Bridge, ThrustClampsAndFloorsAreCounted) {
   auto out = send(command(CommandKind::kFly, kT0, 0.45), kT0);
-  ASSERT_EQ(out.size(), 2u);
-  EXPECT_EQ(Bytes(out[1].end() - 2, out[1].end()), (Bytes{0x60, 0xEA})) << "60000";
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(Bytes(out[3].end() - 2, out[3].end()), (Bytes{0x60, 0xEA})) << "60000";
   out = send(command(CommandKind::kFly, kT0, 0.0326), kT0);
   EXPECT_EQ(Bytes(out[0].end() - 2, out[0].end()), (Bytes{0x10, 0x27})) << "the floor, 10000";
   out = send(command(CommandKind::kFly, kT0, 0.0), kT0);
@@ -152,7 +166,7 @@ TEST_F(Bridge, ThrustClampsAndFloorsAreCounted) {
   EXPECT_EQ(bridge.counters().thrust_floors, 2u);
 }
 
-TEST_F(Bridge, NoFreshCommandFor100MsGivesStopSetpointsEveryTick) {
+TEST_F(Bridge, NoFreshCommandFor100MsGivesStopSetpointsEveryStopPeriod) {
   // No command yet: nothing for startup_grace_s (a restarted bridge may be under a flying vehicle), then stops.
   EXPECT_TRUE(bridge.tick(kT0 - 1000 * kMs).empty()) << "the first tick: the grace begins";
   EXPECT_TRUE(bridge.tick(kT0 - 601 * kMs).empty()) << "inside the 0.4 s grace";
@@ -161,10 +175,11 @@ TEST_F(Bridge, NoFreshCommandFor100MsGivesStopSetpointsEveryTick) {
   (void)bridge.on_pose(test::pose_at({0.0, 0.0, 0.02}, kT0 + 95 * kMs), kT0 + 95 * kMs);  // on the ground: no descent
   EXPECT_TRUE(bridge.tick(kT0 + 50 * kMs).empty());
   EXPECT_TRUE(bridge.tick(kT0 + 99 * kMs).empty());
+  // The first at once, then one every stop_period_s (0.1 s), however often the bridge looks.
   for (std::int64_t t = 100; t <= 300; t += 10) {
-    EXPECT_EQ(wires(bridge.tick(kT0 + t * kMs)), std::vector<Bytes>{test::kStop}) << t << " ms";
+    EXPECT_EQ(wires(bridge.tick(kT0 + t * kMs)), t % 100 == 0 ? std::vector<Bytes>{test::kStop} : std::vector<Bytes>{}) << t << " ms";
   }
-  EXPECT_EQ(bridge.counters().stale_stops, 22u);
+  EXPECT_EQ(bridge.counters().stale_stops, 4u);
   (void)fly(kT0 + 310 * kMs);
   EXPECT_TRUE(bridge.tick(kT0 + 320 * kMs).empty());
 }
@@ -173,7 +188,7 @@ TEST_F(Bridge, ARestartedBridgeTakesTheLinkBackWithoutStoppingAFlyingVehicle) {
   EXPECT_TRUE(bridge.tick(kT0).empty());
   EXPECT_TRUE(bridge.tick(kT0 + 200 * kMs).empty()) << "the controller not discovered yet";
   const auto out = fly(kT0 + 250 * kMs);
-  ASSERT_EQ(out.size(), 2u) << "the unlock, then the setpoint";
+  ASSERT_EQ(out.size(), 4u) << "the arming and the unlock, then the setpoint";
   EXPECT_EQ(bridge.counters().stale_stops, 0u) << "never a stop";
 }
 

@@ -55,9 +55,10 @@ TEST_F(Descent, LevelAtTheDescentThrustUntilThePoseShowsTheGround) {
   EXPECT_EQ(bridge.stale(), RadioBridge::Stale::kStopping);
   EXPECT_EQ(bridge.counters().descent_setpoints, static_cast<std::uint64_t>(level));
   EXPECT_EQ(bridge.counters().descents_landed, 1u);
-  // Latched: stops from now on, though the vehicle bounces back up.
+  // Latched: stops from now on (every stop_period_s), though the vehicle bounces back up.
   (void)bridge.on_pose(pose_at({0.0, 0.0, 0.1}, t + 10 * kMs), t + 10 * kMs);
-  EXPECT_EQ(wires(bridge.tick(t + 10 * kMs)), std::vector<Bytes>{test::kStop});
+  EXPECT_TRUE(bridge.tick(t + 10 * kMs).empty());
+  EXPECT_EQ(wires(bridge.tick(t + 100 * kMs)), std::vector<Bytes>{test::kStop});
 }
 
 TEST_F(Descent, ATouchdownBetweenTwoFramesIsSeenByTheRebound) {
@@ -154,9 +155,9 @@ TEST_F(Descent, FlightResumedAfterASafeLevelUnlocksAndFliesAgain) {
   t += 17 * kMs;
   (void)bridge.on_pose(pose_at({0.0, 0.0, 0.05}, t), t);
   const auto out = bridge.on_command(command(CommandKind::kFly, t), t);
-  ASSERT_EQ(out.size(), 2u) << "the thrust lock is opened again first";
-  EXPECT_EQ(thrust_of(out[0]), 0.0f);
-  EXPECT_GT(thrust_of(out[1]), 10000.0f);
+  ASSERT_EQ(out.size(), 4u) << "armed and the thrust lock opened again first";
+  EXPECT_EQ(thrust_of(out[2]), 0.0f);
+  EXPECT_GT(thrust_of(out[3]), 10000.0f);
   // A new safe level starts a new ground watch: high up it flies level.
   t += 17 * kMs;
   (void)bridge.on_pose(pose_at({0.0, 0.0, 0.3}, t), t);

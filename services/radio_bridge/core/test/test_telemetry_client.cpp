@@ -1,9 +1,12 @@
-// The telemetry client against the emulated Crazyflie's log and param subsystems: the connect sequence, the TOC
-// cache, params written at connect, the two blocks and their samples, and the failures a lab would meet.
+// The telemetry client against the emulated Crazyflie's platform, log and param subsystems, serving each shipped
+// firmware description: the connect sequence, the TOC cache, params written and read at connect, the two blocks and
+// their samples, a vehicle that lacks variables, and the failures a lab would meet, with their back-off.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <random>
+#include <utility>
 #include <unistd.h>
 
 #include "pogo/config/param_file.hpp"
@@ -16,6 +19,7 @@ namespace pogo::radio_bridge {
 namespace {
 
 constexpr graph::StampNs kMs = 1'000'000;
+using Phase = TelemetryClient::Phase;
 
 model::QuadParams airframe() {
   model::QuadParams p = sim::load_quad_study(config::ParamFile::load(std::filesystem::path(POGO_DEPLOY_DIR) / "params" /
@@ -24,20 +28,40 @@ model::QuadParams airframe() {
   return p;
 }
 
-// The vehicle and the client over a perfect link; `drop` loses the client's n-th packet on the way.
+emulator::FirmwareConfig firmware(const std::string& file, std::int32_t protocol = 7) {
+  return {std::make_shared<const emulator::FirmwareDescription>(
+              emulator::load_firmware_description(std::filesystem::path(POGO_DEPLOY_DIR) / "firmware" / file)),
+          protocol, true};
+}
+
+// The vehicle and the client over a perfect link; `drop_at` loses the client's n-th packet on the way, `loss` a share of
+// them drawn at random.
 struct Bench {
-  emulator::Crazyflie cf{airframe(), emulator::AttitudeGains{}, 1};
+  emulator::Crazyflie cf;
   TelemetryClient client;
   graph::StampNs now = 0;
   std::size_t sent = 0;
   std::size_t drop_at = 0;  // 0: none
+  double loss = 0.0;
+  bool one_ms_link = false;  // packets to the vehicle wait for the next millisecond (else delivered at once)
+  std::vector<crtp::Packet> in_flight;
+  std::mt19937 rng{3};
   std::vector<graph::RadioTelemetry> samples;
 
-  explicit Bench(TelemetryParams p) : client(p, 1) {}
+  explicit Bench(TelemetryParams p, const std::string& fw = "crazyflie21.yaml", std::int32_t protocol = 7)
+      : cf(airframe(), emulator::AttitudeGains{}, 1, emulator::BatteryParams{}, 0, firmware(fw, protocol)), client(p, 1) {}
 
   void deliver(const std::vector<crtp::Packet>& to_vehicle) {
+    if (one_ms_link) {
+      in_flight.insert(in_flight.end(), to_vehicle.begin(), to_vehicle.end());
+      return;
+    }
+    carry(to_vehicle);
+  }
+  void carry(const std::vector<crtp::Packet>& to_vehicle) {
     for (const crtp::Packet& p : to_vehicle) {
       if (++sent == drop_at) continue;
+      if (loss > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < loss) continue;
       for (const crtp::Packet& back : cf.receive(p, now)) deliver(client.on_packet(back, now));
     }
   }
@@ -45,12 +69,20 @@ struct Bench {
     for (int k = 0; k < static_cast<int>(seconds * 1000); ++k) {
       model::RigidState s;
       s.position_m.z() = 0.5;
-      cf.tick(now, s);
+      cf.tick(now, s, Eigen::Vector3d(0.0, 0.0, 9.81));
+      carry(std::exchange(in_flight, {}));
       for (const crtp::Packet& d : cf.take_downlink()) deliver(client.on_packet(d, now));
       deliver(client.tick(now));
       while (auto t = client.take_sample()) samples.push_back(*t);
       now += kMs;
     }
+  }
+  /// Runs until streaming (or failed), at most `seconds`; the time it took.
+  double connect(double seconds = 5.0) {
+    deliver(client.start(now));
+    const graph::StampNs from = now;
+    while (client.phase() != Phase::kStreaming && client.phase() != Phase::kFailed && now - from < static_cast<graph::StampNs>(seconds * 1e9)) run(0.001);
+    return static_cast<double>(now - from) * 1e-9;
   }
 };
 
@@ -58,19 +90,22 @@ TelemetryParams params_with(std::string cache_dir = {}) {
   TelemetryParams p;
   p.toc_cache_dir = std::move(cache_dir);
   p.params = {{"powerDist.idleThrust", 1000.0}, {"pm.lowVoltage", 3.3}};
+  p.read_params = {"pm.criticalLowVoltage", "stabilizer.controller"};
   return p;
 }
 
 TEST(TelemetryClient, ConnectsWritesParamsAndStreamsBothBlocks) {
   Bench b(params_with());
-  b.deliver(b.client.start(b.now));
+  b.connect();
   b.run(1.0);
-  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
   EXPECT_EQ(b.cf.params().value("powerDist.idleThrust"), 1000.0) << "written at connect";
   EXPECT_NEAR(b.cf.battery().params().low_voltage_v, 3.3, 1e-6);
-  // 100 Hz samples for the second the blocks ran (the first power block opens them).
+  EXPECT_EQ(b.client.protocol_version(), std::optional<std::int32_t>(7));
+  EXPECT_TRUE(b.client.missing().empty()) << b.client.problem();
+  // 100 Hz samples for the second the blocks ran.
   EXPECT_GE(b.samples.size(), 95u);
-  EXPECT_LE(b.samples.size(), 101u);
+  EXPECT_LE(b.samples.size(), 102u);
   const graph::RadioTelemetry& t = b.samples.back();
   EXPECT_EQ(t.vehicle_id, 1);
   // A full cell with the electronics' idle draw (0.96 W through 0.15 ohm: 35 mV of sag).
@@ -80,15 +115,19 @@ TEST(TelemetryClient, ConnectsWritesParamsAndStreamsBothBlocks) {
   EXPECT_TRUE(t.can_fly);
   EXPECT_FALSE(t.is_flying);
   EXPECT_EQ(t.motor_pwm[0], 0);
+  for (bool has : {t.has_vbat, t.has_power_state, t.has_battery_level, t.has_motors, t.has_attitude, t.has_thrust, t.has_sys_flags,
+                   t.has_supervisor_info}) {
+    EXPECT_TRUE(has);
+  }
+  EXPECT_TRUE(t.supervisor_info & crtp::supervisor_bit(crtp::SupervisorQuery::kIsArmed));
   // Consecutive motor blocks 10 ms apart on the vehicle's clock.
   EXPECT_EQ(b.samples[b.samples.size() - 1].log_timestamp_ms - b.samples[b.samples.size() - 2].log_timestamp_ms, 10u);
 }
 
 TEST(TelemetryClient, TheMotorsAndTheAttitudeAreTheVehicles) {
   Bench b(params_with());
-  b.deliver(b.client.start(b.now));
-  b.run(0.2);
-  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  b.connect();
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
   b.cf.receive(*crtp::encode(crtp::RpytSetpoint{0.0f, 0.0f, 0.0f, 0.0f}), b.now);
   for (int i = 0; i < 5; ++i) {
     b.cf.receive(*crtp::encode(crtp::RpytSetpoint{0.0f, 0.0f, 0.0f, 30000.0f}), b.now);
@@ -101,42 +140,87 @@ TEST(TelemetryClient, TheMotorsAndTheAttitudeAreTheVehicles) {
   EXPECT_LT(t.vbat_v, 4.2) << "the cell sags under the motors";
 }
 
+TEST(TelemetryClient, AVehicleWithoutThePowerManagerStreamsTheRestAndSaysWhatItLacks) {
+  Bench b(params_with(), "crazyflie_sitl.yaml");
+  b.client = TelemetryClient([] {
+    TelemetryParams p;
+    p.read_params = {"pm.lowVoltage"};
+    return p;
+  }(), 1);
+  b.connect();
+  b.run(0.5);
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
+  EXPECT_EQ(b.client.missing(), (std::vector<std::string>{"pm.vbat", "pm.state", "pm.batteryLevel", "pm.lowVoltage"}));
+  EXPECT_EQ(b.client.problem(), "the vehicle lacks pm.vbat, pm.state, pm.batteryLevel, pm.lowVoltage: telemetry goes on without them");
+  ASSERT_FALSE(b.samples.empty());
+  const graph::RadioTelemetry& t = b.samples.back();
+  EXPECT_FALSE(t.has_vbat);
+  EXPECT_FALSE(t.has_power_state);
+  EXPECT_EQ(t.vbat_v, 0.0);
+  EXPECT_TRUE(t.has_motors && t.has_attitude && t.has_sys_flags && t.has_supervisor_info);
+  EXPECT_GE(b.samples.size(), 45u) << "the motors block still at 100 Hz";
+}
+
+TEST(TelemetryClient, WhatIsRequiredFailsTheConnectOnceNamingItAndIsTriedAgainAfterABackOff) {
+  TelemetryParams p;
+  p.require = {"pm.vbat", "pm.state"};
+  Bench b(p, "crazyflie_sitl.yaml");
+  const double took = b.connect();
+  ASSERT_EQ(b.client.phase(), Phase::kFailed);
+  EXPECT_LT(took, 1.0) << "the reason within a second";
+  EXPECT_EQ(b.client.failure().rfind("the vehicle has no pm.vbat, pm.state (required: telemetry.require", 0), 0u) << b.client.failure();
+  EXPECT_EQ(b.client.connect_failures(), 1u);
+  // Tried again after 1 s, then 2 s, then 4 s: not a loop at the radio's pace.
+  b.run(8.0);
+  EXPECT_EQ(b.client.connect_failures(), 4u);
+  EXPECT_EQ(b.client.connect_attempts(), 4u);
+  b.run(20.0);
+  EXPECT_LE(b.client.connect_attempts(), 7u) << "8 s, then 16 s, then 30 s";
+  graph::RadioLinkStatus s;
+  b.client.describe_connect(s);
+  EXPECT_EQ(s.connect_phase, Phase::kFailed);
+  EXPECT_EQ(s.connect_problem, b.client.failure());
+  EXPECT_EQ(s.protocol_version, 7);
+}
+
 TEST(TelemetryClient, ASecondConnectTakesTheTocsFromTheCache) {
   const auto dir = std::filesystem::temp_directory_path() / ("pogo_telemetry_cache_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   {
     Bench first(params_with(dir.string()));
-    first.deliver(first.client.start(first.now));
-    first.run(0.2);
-    ASSERT_EQ(first.client.phase(), TelemetryClient::Phase::kStreaming) << first.client.failure();
+    first.connect();
+    ASSERT_EQ(first.client.phase(), Phase::kStreaming) << first.client.failure();
     EXPECT_FALSE(first.client.log_toc_from_cache());
     EXPECT_TRUE(std::filesystem::exists(crtp::TocCache(dir).file_for(first.client.log_toc().crc)));
   }
   Bench second(params_with(dir.string()));
-  second.deliver(second.client.start(second.now));
-  const std::size_t before = second.sent;
-  second.run(0.2);
-  ASSERT_EQ(second.client.phase(), TelemetryClient::Phase::kStreaming) << second.client.failure();
+  second.connect();
+  ASSERT_EQ(second.client.phase(), Phase::kStreaming) << second.client.failure();
   EXPECT_TRUE(second.client.log_toc_from_cache());
   EXPECT_TRUE(second.client.param_toc_from_cache());
-  // reset + 2 infos + 2 params written + every param read (the TOC's 6) + 4 block commands, no item requests.
-  EXPECT_EQ(second.sent, 15u) << "sent " << second.sent << " (" << before << " at start)";
+  // link source + version + reset + 2 infos + 2 params written + 2 read + 4 block commands, no item requests.
+  EXPECT_EQ(second.sent, 13u);
   std::filesystem::remove_all(dir);
 }
 
-TEST(TelemetryClient, EveryParamsValueIsReadAtConnect) {
+TEST(TelemetryClient, OnlyTheConfiguredParamsAreReadAtConnect) {
   Bench b(params_with());
-  b.deliver(b.client.start(b.now));
-  b.run(0.2);
-  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  b.connect();
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
   EXPECT_TRUE(b.client.take_table_changed());
   EXPECT_FALSE(b.client.take_table_changed()) << "once";
   const crtp::Toc& toc = b.client.param_toc();
   ASSERT_EQ(b.client.param_values().size(), toc.items.size());
+  std::size_t known = 0;
   for (const crtp::TocItem& item : toc.items) {
-    EXPECT_EQ(b.client.param_values()[item.id], b.cf.params().value(item.full_name())) << item.full_name();
+    const double v = b.client.param_values()[item.id];
+    if (std::isnan(v)) continue;
+    ++known;
+    EXPECT_EQ(v, b.cf.params().value(item.full_name())) << item.full_name();
   }
+  EXPECT_EQ(known, 4u) << "the two written and the two read, of " << toc.items.size();
   EXPECT_EQ(b.client.param_values()[toc.find("powerDist.idleThrust")->id], 1000.0) << "as written at connect";
+  EXPECT_EQ(b.client.param_values()[toc.find("stabilizer.controller")->id], 1.0) << "PID, as a booted Crazyflie reads";
 }
 
 TEST(TelemetryClient, ToolsReadAndWriteSingleParamsWhileStreaming) {
@@ -144,9 +228,8 @@ TEST(TelemetryClient, ToolsReadAndWriteSingleParamsWhileStreaming) {
   const auto refused_early = (b.deliver(b.client.request_param({7, true, "stabilizer.stop", 1.0}, b.now)), b.client.take_param_answers());
   ASSERT_EQ(refused_early.size(), 1u);
   EXPECT_FALSE(refused_early[0].accepted);
-  b.deliver(b.client.start(b.now));
-  b.run(0.2);
-  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  b.connect();
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
   (void)b.client.take_table_changed();
 
   b.deliver(b.client.request_param({1, true, "stabilizer.stop", 1.0}, b.now));
@@ -155,9 +238,10 @@ TEST(TelemetryClient, ToolsReadAndWriteSingleParamsWhileStreaming) {
   b.deliver(b.client.request_param({4, false, "no.such", 0.0}, b.now));
   b.deliver(b.client.request_param({5, true, "stabilizer.stop", 300.0}, b.now));      // beyond uint8
   b.deliver(b.client.request_param({6, true, "stabilizer.stop", 0.0}, b.now));
+  b.deliver(b.client.request_param({8, false, "kalman.pNPos", 0.0}, b.now));           // never read before
   b.run(0.1);
   auto answers = b.client.take_param_answers();
-  ASSERT_EQ(answers.size(), 6u);
+  ASSERT_EQ(answers.size(), 7u);
   std::sort(answers.begin(), answers.end(), [](const auto& x, const auto& y) { return x.request_id < y.request_id; });
   EXPECT_TRUE(answers[0].accepted);
   EXPECT_EQ(answers[0].reason, "stabilizer.stop = 1");
@@ -170,6 +254,8 @@ TEST(TelemetryClient, ToolsReadAndWriteSingleParamsWhileStreaming) {
   EXPECT_FALSE(answers[4].accepted);
   EXPECT_NE(answers[4].reason.find("stabilizer.stop"), std::string::npos) << answers[4].reason;
   EXPECT_TRUE(answers[5].accepted);
+  EXPECT_TRUE(answers[6].accepted);
+  EXPECT_EQ(answers[6].reason.rfind("kalman.pNPos = 0", 0), 0u) << answers[6].reason;
   EXPECT_EQ(b.cf.params().value("stabilizer.stop"), 0.0);
   EXPECT_TRUE(b.client.take_table_changed()) << "the writes changed the table";
   EXPECT_EQ(b.client.param_values()[b.client.param_toc().find("stabilizer.stop")->id], 0.0);
@@ -177,9 +263,8 @@ TEST(TelemetryClient, ToolsReadAndWriteSingleParamsWhileStreaming) {
 
 TEST(TelemetryClient, AParamRequestWithNoAnswerIsRefusedAndTheLinkGoesOn) {
   Bench b(params_with());
-  b.deliver(b.client.start(b.now));
-  b.run(0.2);
-  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  b.connect();
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
   // The vehicle hears nothing from here on (its downlink still flows): every try is lost.
   const std::size_t before = b.sent;
   b.drop_at = b.sent + 1;
@@ -194,61 +279,84 @@ TEST(TelemetryClient, AParamRequestWithNoAnswerIsRefusedAndTheLinkGoesOn) {
   EXPECT_FALSE(answers[0].accepted);
   EXPECT_EQ(answers[0].reason, "no answer from the vehicle after 11 tries");
   EXPECT_EQ(b.sent, before + 11) << "the request and its 10 repeats";
-  EXPECT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << "a tool's lost request does not drop the link";
+  EXPECT_EQ(b.client.phase(), Phase::kStreaming) << "a tool's lost request does not drop the link";
 }
 
 TEST(TelemetryClient, ALostRequestIsSentAgain) {
   Bench b(params_with());
-  b.drop_at = 3;  // the first log TOC item request
-  b.deliver(b.client.start(b.now));
-  b.run(1.0);
-  EXPECT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  b.drop_at = 5;  // the first log TOC item request
+  b.connect();
+  EXPECT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
   EXPECT_EQ(b.client.resends(), 1u);
+}
+
+TEST(TelemetryClient, AVehicleThatDropsAFifthOfItsRequestsStillConnects) {
+  Bench b(params_with());
+  b.loss = 0.2;
+  const double took = b.connect(60.0);
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
+  EXPECT_GT(b.client.resends(), 50u);
+  EXPECT_EQ(b.client.connect_failures(), 0u);
+  EXPECT_LT(took, 30.0);
+}
+
+TEST(TelemetryClient, TheConnectsProgressIsReported) {
+  Bench b(params_with());
+  b.one_ms_link = true;
+  b.deliver(b.client.start(b.now));
+  graph::RadioLinkStatus s;
+  bool saw_items = false;
+  for (int k = 0; k < 2000 && b.client.phase() != Phase::kStreaming; ++k) {
+    b.run(0.001);
+    b.client.describe_connect(s);
+    saw_items = saw_items || (s.connect_phase == Phase::kLogToc && s.toc_items > 300 && s.toc_items_read > 0);
+  }
+  EXPECT_TRUE(saw_items) << "the log TOC's items as they are read";
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming);
+  b.client.describe_connect(s);
+  EXPECT_EQ(s.connect_phase, Phase::kStreaming);
+  EXPECT_EQ(s.connect_attempts, 1u);
+  EXPECT_EQ(s.params_read, 2u);
+  EXPECT_EQ(s.params_to_read, 2u);
+  EXPECT_NEAR(s.connect_s, 0.001 * (2 + 1 + 1 + 339 + 1 + 183 + 2 + 2 + 4), 0.002) << "a request a millisecond";
+  EXPECT_EQ(s.connect_problem, "");
 }
 
 TEST(TelemetryClient, FailuresCarryTheirReason) {
   TelemetryParams unknown = params_with();
   unknown.params = {{"pm.noSuchThing", 1.0}};
   Bench a(unknown);
-  a.deliver(a.client.start(a.now));
-  a.run(0.2);
-  EXPECT_EQ(a.client.phase(), TelemetryClient::Phase::kFailed);
-  EXPECT_NE(a.client.failure().find("no param pm.noSuchThing"), std::string::npos) << a.client.failure();
+  a.connect();
+  EXPECT_EQ(a.client.phase(), Phase::kFailed);
+  EXPECT_NE(a.client.failure().find("no pm.noSuchThing"), std::string::npos) << a.client.failure();
 
   TelemetryParams readonly = params_with();
   readonly.params = {{"firmware.revision0", 1.0}};
   Bench r(readonly);
-  r.deliver(r.client.start(r.now));
-  r.run(0.2);
+  r.connect();
   EXPECT_NE(r.client.failure().find("read-only"), std::string::npos) << r.client.failure();
-
-  TelemetryParams refused = params_with();
-  refused.params = {{"stabilizer.stop", 5.0}};  // the vehicle keeps 0..1
-  Bench s(refused);
-  s.deliver(s.client.start(s.now));
-  s.run(0.2);
-  EXPECT_NE(s.client.failure().find("did not take stabilizer.stop"), std::string::npos) << s.client.failure();
 
   // A silent vehicle: every try times out.
   TelemetryParams quick = params_with();
   quick.max_retries = 2;
   TelemetryClient lone(quick, 1);
   (void)lone.start(0);
-  for (graph::StampNs t = 0; t < 2'000 * kMs; t += 10 * kMs) (void)lone.tick(t);
-  EXPECT_EQ(lone.phase(), TelemetryClient::Phase::kFailed);
+  for (graph::StampNs t = 0; t < 900 * kMs; t += 10 * kMs) (void)lone.tick(t);
+  EXPECT_EQ(lone.phase(), Phase::kFailed);
   EXPECT_NE(lone.failure().find("no answer"), std::string::npos) << lone.failure();
+  EXPECT_NE(lone.failure().find("platform"), std::string::npos) << lone.failure();
 }
 
 TEST(TelemetryClient, APowerCycledVehicleIsConnectedAgain) {
   Bench b(params_with());
-  b.deliver(b.client.start(b.now));
+  b.connect();
   b.run(0.5);
-  ASSERT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming);
-  b.cf = emulator::Crazyflie(airframe(), emulator::AttitudeGains{}, 1, emulator::BatteryParams{}, b.now);  // its blocks gone
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming);
+  b.cf = emulator::Crazyflie(airframe(), emulator::AttitudeGains{}, 1, emulator::BatteryParams{}, b.now, firmware("crazyflie21.yaml"));
   const std::size_t before = b.samples.size();
-  b.run(2.0);
+  b.run(3.0);
   EXPECT_EQ(b.client.reconnects(), 1u);
-  EXPECT_EQ(b.client.phase(), TelemetryClient::Phase::kStreaming) << b.client.failure();
+  EXPECT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
   EXPECT_GT(b.samples.size(), before + 50) << "samples again after the silence";
 }
 
@@ -258,6 +366,9 @@ TEST(TelemetryClient, ParamsAreChecked) {
   EXPECT_THROW(TelemetryClient(p, 1), std::invalid_argument) << "motors slower than 100 Hz";
   p = TelemetryParams{};
   p.params = {{"nodot", 1.0}};
+  EXPECT_THROW(TelemetryClient(p, 1), std::invalid_argument);
+  p = TelemetryParams{};
+  p.require = {"vbat"};
   EXPECT_THROW(TelemetryClient(p, 1), std::invalid_argument);
 }
 

@@ -89,6 +89,7 @@ Recorded make_run(const controller::Params& fc_params, std::optional<int> restar
     r.vehicle_id = v;
     r.stamp_ns = t;
     r.vbat_v = vbat_v;
+    r.has_vbat = true;
     run.telemetry.push_back(r);
     ctl.at(v).on_telemetry(r, r.stamp_ns);
   };

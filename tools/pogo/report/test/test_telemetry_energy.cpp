@@ -56,6 +56,8 @@ TEST(TelemetryEnergy, AgreesWithTheEmulatorsTruthWithinOnePercent) {
   model::QuadParams vehicle = sim::load_quad_study(config::ParamFile::load(std::filesystem::path(POGO_DEPLOY_DIR) /
                                                                            "params" / "crazyflie21_pogo.yaml")).vehicle;
   emulator::VehicleConfig config;
+  config.firmware.description = std::make_shared<const emulator::FirmwareDescription>(
+      emulator::load_firmware_description(std::filesystem::path(POGO_DEPLOY_DIR) / "firmware" / "minimal.yaml"));
   config.start_m = {0.0, 0.0, 0.5};
   config.start_on_stand = false;
   emulator::VehicleSim sim(config, vehicle, 0);

@@ -10,6 +10,7 @@
 #include "pogo/crtp/link.hpp"
 #include "pogo/crtp/localization.hpp"
 #include "pogo/crtp/log.hpp"
+#include "pogo/crtp/mem.hpp"
 #include "pogo/crtp/message.hpp"
 #include "pogo/crtp/packet.hpp"
 #include "pogo/crtp/param.hpp"
@@ -29,9 +30,10 @@ using Uplink = std::variant<RpytSetpoint, StopSetpoint, VelocityWorldSetpoint, Z
                             LogStopBlock, LogReset, ParamTocInfoRequest, ParamTocItemRequest, ParamReadRequest,
                             ParamWriteRequest, ParamSetByName, ParamGetExtendedType, ParamPersistentStore,
                             ParamPersistentGetState, ParamPersistentClear, ParamGetDefaultValue, ParamGetExtendedTypeV2,
-                            ParamGetDefaultValueV2>;
+                            ParamGetDefaultValueV2, MemCountRequest, MemDetailsRequest, MemReadRequest, MemWriteRequest,
+                            PlatformContinuousWave, PlatformArmRequest, PlatformRecoverRequest, PlatformUserNotification>;
 
-/// A well-formed packet on a port or channel this library does not model (memory, the high-level commander, ...).
+/// A well-formed packet on a port or channel this library does not model (the high-level commander, ...).
 struct UnknownPacket {
   Packet packet;
   bool operator==(const UnknownPacket&) const = default;
@@ -45,7 +47,8 @@ using Downlink = std::variant<ConsoleText, LinkEcho, RadioLinkStatus, SafelinkRe
                               ParamMiscReply<kParamPersistentStore>, ParamMiscReply<kParamPersistentGetState>,
                               ParamMiscReply<kParamPersistentClear>, ParamMiscReply<kParamGetDefaultValue>,
                               ParamMiscReply<kParamGetExtendedTypeV2>, ParamMiscReply<kParamGetDefaultValueV2>,
-                              UnknownPacket>;
+                              MemCountReply, MemDetailsReply, MemReadReply, MemWriteReply, PlatformContinuousWave,
+                              PlatformArmReply, PlatformRecoverReply, PlatformEmptyReply, UnknownPacket>;
 
 /// Any packet that is not exactly one Uplink message fails (kUnknownType for a port, channel or type
 /// byte no message uses), including traffic this library does not model: the emulator logs and drops it.

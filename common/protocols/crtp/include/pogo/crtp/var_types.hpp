@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pogo/protocols/result.hpp"
@@ -31,6 +32,8 @@ enum class VarType : std::uint8_t {
 std::optional<VarType> log_var_type(std::uint8_t code);
 std::size_t var_size(VarType t);
 const char* var_type_name(VarType t);  ///< as cflib names them: uint8_t, ..., float, FP16
+/// The type var_type_name() names; nothing for another name.
+std::optional<VarType> var_type_of_name(std::string_view name);
 
 /// IEEE binary16 to float, exact for every input (subnormals, infinities, NaN).
 float half_to_float(std::uint16_t h);

@@ -10,11 +10,13 @@
 //
 //   take-off  refused when the filtered voltage is below takeoff_min_v (read at rest, motors off: close to the cell's
 //             open-circuit voltage), when the firmware reports low power, shut-down or the charger, or, with
-//             require_telemetry, when there is no reading younger than max_age_s.
+//             require_telemetry, when there is no reading younger than max_age_s, or when the vehicle's telemetry
+//             comes without a voltage (its firmware logs no pm.vbat: a build without the power manager), saying so.
 //   land      airborne, the filtered voltage at or below land_below_v, or the firmware in low power: land now.
 //   stop      airborne, the filtered voltage at or below stop_below_v, or the firmware shutting down: motors off now
 //             (a fall from the height the landing had reached beats a cell driven flat in the air).
-// No reading (telemetry off, a lost link) leaves the flight rules silent: the link's own watchdogs act on a lost link.
+// No reading (telemetry off, a lost link, a firmware without pm.vbat) leaves the flight rules silent: the link's own
+// watchdogs act on a lost link.
 
 #include <optional>
 #include <string>
@@ -27,6 +29,8 @@ namespace pogo::controller {
 /// How a take-off refusal for want of a first reading begins: a controller that has just started, or whose telemetry
 /// reader matched its radio bridge's writer a moment after the tool's did, refuses with it; a tool may ask again.
 inline constexpr const char* kNoBatteryReadingYet = "no battery reading yet";
+/// How a take-off refusal for a vehicle whose firmware logs no battery voltage begins: final, not worth asking again.
+inline constexpr const char* kNoBatteryVoltage = "the vehicle reports no battery voltage";
 
 struct BatteryParams {
   bool enabled = true;            ///< false: no rule applies (a graph without the vehicle's telemetry)
@@ -72,8 +76,10 @@ class BatteryGuard {
   std::int64_t max_age_ns_;
   std::optional<graph::StampNs> last_ns_;      ///< the last reading's stamp (the radio bridge's clock)
   std::optional<graph::StampNs> arrived_ns_;   ///< when it arrived (this process's clock)
+  std::optional<graph::StampNs> arrived_without_ns_;  ///< when the newest sample without pm.vbat arrived
   double filtered_v_ = 0.0;
   double last_v_ = 0.0;
+  bool without_vbat_ = false;  ///< the newest sample came without pm.vbat
   graph::PowerState state_ = graph::PowerState::kBattery;
   std::uint64_t ignored_ = 0;
 };

@@ -4,8 +4,9 @@
 // missing or out-of-range key is a pogo::config::ParamError naming the file and the key.
 //
 // vehicles is a list, as in the mocap bridge's file; its i-th entry takes CRTP datagrams on UDP port
-// crtp_base_port + i. Its vehicle_id is both its graph vehicle id and its NatNet rigid-body streaming
-// id. plant_params_file is relative to the folder of the emulator file.
+// crtp_base_port + i and, when firmware.client_base_port is not 0, on client_base_port + i as well (where cflib's UDP
+// scan looks: 19850..19859). Its vehicle_id is both its graph vehicle id and its NatNet rigid-body streaming id.
+// plant_params_file and firmware.description_file are relative to the folder of the emulator file.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -28,6 +29,7 @@ struct VehicleSlot {
   Eigen::Vector3d start_m{0.0, 0.0, 0.1};
   double start_yaw_rad = 0.0;
   std::uint16_t crtp_port = 19950;
+  std::uint16_t client_port = 0;  ///< 0: none
 };
 
 struct EmulatorParams {
@@ -39,6 +41,10 @@ struct EmulatorParams {
   MocapParams mocap;
   AttitudeGains attitude;
   BatteryParams battery;  ///< every vehicle's
+  FirmwareConfig firmware;  ///< every vehicle's
+  std::filesystem::path firmware_file;
+  std::uint16_t client_base_port = 0;
+  double receive_loss = 0.0;  ///< every vehicle's VehicleFaults::receive_loss
   /// Ids, names and ports unique, at least one vehicle, ports from the base, the model definitions and a frame of every
   /// vehicle each within one NatNet datagram (the protocol's own bound); throws invalid_argument. The graph's bound,
   /// the DDS profiles' instances per endpoint, is the service's to check (it owns the endpoints).

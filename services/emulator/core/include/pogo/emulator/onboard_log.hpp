@@ -20,7 +20,8 @@ namespace pogo::emulator {
 
 using graph::StampNs;
 
-/// What the firmware's log variables read, refreshed by the vehicle every tick.
+/// What the firmware's log variables read, built by the vehicle when a block falls due. The state estimate is the
+/// plant's truth: the emulated firmware flies on it (attitude_controller.hpp).
 struct OnboardState {
   double vbat_v = 0.0;
   int pm_state = 0;       ///< PmState
@@ -33,14 +34,27 @@ struct OnboardState {
   bool can_fly = true;
   bool is_flying = false;
   bool is_tumbled = false;
+  std::uint16_t supervisor_info = 0;          ///< the supervisor's state bitfield (supervisor.hpp)
+  std::array<double, 3> position_m{};         ///< world, z up
+  std::array<double, 3> velocity_mps{};       ///< world
+  std::array<double, 4> quaternion_xyzw{0.0, 0.0, 0.0, 1.0};  ///< body to world
+  std::array<double, 3> rate_dps{};           ///< body, as gyro.x/y/z
+  std::array<double, 3> acc_g{0.0, 0.0, 1.0}; ///< the specific force in the body frame, in g, as acc.x/y/z
+  double tester_write_errors = 0.0;           ///< memTst.errCntW
 };
+
+using LogReader = double (*)(const OnboardState&);
 
 struct LogVariableDef {
   std::string group;
   std::string name;
   crtp::VarType type;  ///< its storage type, as the TOC reports it
-  double (*read)(const OnboardState&) = nullptr;
+  LogReader read = nullptr;
 };
+
+/// What a log variable of the firmware reads here: a reader of OnboardState for those the emulator simulates, nullptr
+/// for the rest (they read 0, as a variable the firmware's code never sets).
+LogReader simulated_log_reader(const std::string& full_name);
 
 class OnboardLog {
  public:

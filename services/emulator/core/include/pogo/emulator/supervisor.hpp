@@ -1,23 +1,35 @@
 #pragma once
-// The firmware supervisor of the emulated Crazyflie (supervisor.c, crtp_supervisor.c), as far as a
-// host can see it:
-// - Arming: a Crazyflie 2.1 with the stock build auto-arms once its start-up checks pass, so the
-//   emulated one starts armed (is_auto_armed set). Disarm and arm requests are honoured; arming fails
-//   only when the vehicle is locked. Disarmed, the motors stay off whatever the setpoints say.
-// - Emergency stop (supervisor or the older localization route): motors off and latched ("locked")
-//   until the vehicle is restarted; arm and recover do not clear it.
-// - Emergency-stop watchdog: after the first kick it must repeat at least every 1 s, or the supervisor
-//   makes the emergency stop itself.
-// - Crash: tilted more than 60 deg (body z axis below half of up) for more than 1 s is "tumbled", which
-//   marks the vehicle crashed: motors off until a recover request succeeds, which it does once the
-//   vehicle is upright again.
+// The firmware supervisor of the emulated Crazyflie (supervisor.c, supervisor_state_machine.c): a state machine
+// evaluated every stabilizer tick, the first matching transition taken.
+//
+//   PreFlChecksNotPassed -> PreFlChecksPassed        not tumbled
+//   PreFlChecksPassed    -> ReadyToFly               armed (auto-arming arms on entering PreFlChecksPassed)
+//   ReadyToFly           -> PreFlChecksNotPassed     tumbled or disarmed;   -> Flying   the motors run
+//   Flying               -> ExceptFreeFall           setpoint older than 2 s, emergency stop, or disarmed
+//                        -> Crashed                  tumbled
+//                        -> WarningLevelOut          setpoint older than 500 ms (level attitude, thrust kept)
+//                        -> Landed                   the motors have not run above idle for 2 s
+//   WarningLevelOut      -> ExceptFreeFall           older than 2 s, tumbled, emergency stop or disarmed
+//                        -> Flying                   a fresh setpoint
+//   Landed               -> Reset after supervisor.landedTimeout (3 s) -> PreFlChecksNotPassed; -> Flying the motors run
+//   ExceptFreeFall       -> Locked                   the motors stop; Locked is left only by a power cycle
+//   Crashed              -> PreFlChecksNotPassed     recovered (a recovery request succeeds once no longer tumbled)
+//                        -> Locked                   emergency stop
+// Every pre-flight state, PreFlChecksNotPassed through PreFlChecksPassed, and from any state an emergency stop,
+// leads to ExceptFreeFall; every state but ReadyToFly, Flying, WarningLevelOut and Landed disarms, and only in those
+// four may the motors run. An emergency stop is the supervisor's or the localization's command, an expired
+// emergency-stop watchdog (1 s after its first kick), or the param stabilizer.stop set.
+// Arming: a request to the state it is in succeeds and changes nothing; arming succeeds only in PreFlChecksPassed;
+// disarming always (in flight it locks the vehicle). A stock Crazyflie 2.1 arms itself (auto_arm); a build with
+// CONFIG_MOTORS_REQUIRE_ARMING (the 2.1 Brushless) waits for a client to arm it.
+// Tumbled: the body's up axis below 60 degrees of tilt for more than 1 s, or upside down (past about 102 degrees)
+// for more than 100 ms; the firmware reads the accelerometer's z, the emulator the true attitude.
 
 #include <cstdint>
 #include <optional>
 
 #include "pogo/crtp/supervisor.hpp"
 #include "pogo/graph/samples.hpp"
-#include "pogo/model/quad_plant.hpp"
 
 namespace pogo::emulator {
 
@@ -25,33 +37,78 @@ using graph::StampNs;
 
 inline constexpr StampNs kEmergencyWatchdogNs = 1'000'000'000;
 inline constexpr StampNs kTumbleNs = 1'000'000'000;
+inline constexpr StampNs kUpsideDownNs = 100'000'000;
+inline constexpr StampNs kWdtWarningNs = 500'000'000;
+inline constexpr StampNs kWdtTimeoutNs = 2'000'000'000;
+inline constexpr StampNs kIsFlyingHysteresisNs = 2'000'000'000;
+
+enum class SupervisorState : std::uint8_t {
+  kNotInitialized,
+  kPreFlChecksNotPassed,
+  kPreFlChecksPassed,
+  kReadyToFly,
+  kFlying,
+  kLanded,
+  kReset,
+  kWarningLevelOut,
+  kExceptFreeFall,
+  kLocked,
+  kCrashed,
+};
+const char* supervisor_state_name(SupervisorState s);
+
+/// What the supervisor looks at on each tick.
+struct SupervisorInputs {
+  bool motors_above_idle = false;        ///< a motor ran above powerDist.idleThrust this tick
+  std::optional<StampNs> setpoint_ns;    ///< when the newest setpoint arrived (none since boot: the age runs from boot)
+  double up_cosine = 1.0;                ///< the body z axis's component along world up
+  bool stop_param = false;               ///< stabilizer.stop is non-zero
+  StampNs landed_timeout_ns = 3'000'000'000;  ///< supervisor.landedTimeout
+};
 
 class Supervisor {
  public:
-  crtp::SupervisorArmReply arm(bool arm);
-  crtp::SupervisorRecoverReply recover();
-  void emergency_stop() { locked_ = true; }
+  /// Booted: its start-up checks passed, in PreFlChecksPassed, or ReadyToFly when it arms itself.
+  Supervisor(bool auto_arm, StampNs boot_ns);
+
+  bool request_arming(bool arm);
+  bool request_crash_recovery();
+  void emergency_stop() { emergency_stop_ = true; }
   void kick_emergency_watchdog(StampNs t_ns) { watchdog_kick_ns_ = t_ns; }
 
-  /// Once per stabilizer tick: the watchdog and the tumble check.
-  void update(StampNs now_ns, const model::RigidState& truth);
+  void update(StampNs now_ns, const SupervisorInputs& in);
 
-  bool motors_allowed() const { return armed_ && !locked_ && !crashed_; }
+  SupervisorState state() const { return state_; }
+  bool motors_allowed() const;
+  /// WarningLevelOut: the setpoint's attitude is replaced by level, its thrust kept.
+  bool levelling() const { return state_ == SupervisorState::kWarningLevelOut; }
   bool armed() const { return armed_; }
-  bool locked() const { return locked_; }
+  bool locked() const { return state_ == SupervisorState::kLocked; }
   bool crashed() const { return crashed_; }
   bool tumbled() const { return tumbled_; }
+  bool flying() const { return is_flying_; }
 
-  /// The state bitfield of SupervisorQuery::kStateBitfield; `flying` = the motors are running.
-  std::uint16_t bitfield(bool flying) const;
+  /// The state bitfield of SupervisorQuery::kStateBitfield and the log variable supervisor.info.
+  std::uint16_t bitfield() const;
 
  private:
-  bool armed_ = true;
-  bool locked_ = false;
+  SupervisorState next(const SupervisorInputs& in, StampNs now_ns) const;
+  void enter(SupervisorState s, StampNs now_ns);
+
+  bool auto_arm_;
+  StampNs boot_ns_;
+  SupervisorState state_ = SupervisorState::kNotInitialized;
+  bool armed_ = false;
   bool crashed_ = false;
   bool tumbled_ = false;
+  bool is_flying_ = false;
+  bool emergency_stop_ = false;
+  bool emergency_ = false;  // this tick's emergency-stop condition
   std::optional<StampNs> watchdog_kick_ns_;
   std::optional<StampNs> tilted_since_ns_;
+  std::optional<StampNs> upside_down_since_ns_;
+  std::optional<StampNs> above_idle_ns_;
+  StampNs landed_ns_ = 0;
 };
 
 }  // namespace pogo::emulator

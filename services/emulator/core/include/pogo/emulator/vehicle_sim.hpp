@@ -11,10 +11,16 @@
 // Launch stand (optional): until its rotors first lift more than its weight the vehicle sits still at
 // its start pose, as on a stand, instead of falling onto its pogo stick and tipping over with its
 // motors off (an unpowered pogo stick cannot stand).
+//
+// The link: a null packet is answered with a null packet, as the CrazySim simulator answers its UDP clients (cflib's
+// scan looks for that answer; the firmware itself never answers one). A configured share of received packets is lost
+// before the firmware sees it (faults.receive_loss: the firmware's 5-datagram receive queue overflowing), drawn
+// from the vehicle's own seeded stream.
 
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -37,6 +43,7 @@ struct VehicleConfig {
   model::Integrator integrator = model::Integrator::kRk4;
   AttitudeGains gains;
   BatteryParams battery;
+  FirmwareConfig firmware;
   void validate() const;
 };
 
@@ -44,6 +51,7 @@ struct VehicleConfig {
 struct VehicleFaults {
   std::array<bool, 4> motor_failed{};  ///< M1..M4 produce no thrust whatever they are commanded
   bool radio_blackout = false;         ///< every packet is lost (counted), nothing comes back
+  double receive_loss = 0.0;           ///< this share of received packets is lost (counted), in [0, 1)
   bool operator==(const VehicleFaults&) const = default;
 };
 
@@ -71,6 +79,7 @@ graph::EmulatorTruth truth_sample(const VehicleTruth& t);
 struct VehicleStats {
   std::uint64_t late_packets = 0;  ///< stamped before the simulation's time
   std::uint64_t blacked_out = 0;   ///< lost to VehicleFaults::radio_blackout
+  std::uint64_t receive_lost = 0;  ///< lost to VehicleFaults::receive_loss
   std::uint64_t resets = 0;
   std::uint64_t pushes = 0;
 };
@@ -87,7 +96,8 @@ class VehicleSim {
   void advance_to(StampNs now_ns);
 
   /// Back to the start pose at rest (on the stand if configured), with a freshly started Crazyflie
-  /// (as after a power cycle: thrust locked, no emergency stop) and the energy meters at zero.
+  /// (as after a power cycle: thrust locked, no emergency stop, no lock; its EEPROM and stored params kept) and the
+  /// energy meters at zero.
   void reset();
   /// Why a reset must not be applied now, or empty: a vehicle off its stand whose rotors still lift is flying
   /// under some controller, which would go on commanding it from the start pose (the lab's equivalent is
@@ -96,7 +106,8 @@ class VehicleSim {
   std::string reset_refusal() const;
   /// A push disturbance, now (see QuadPlant::apply_impulse). Throws on non-finite input.
   void push(const Eigen::Vector3d& delta_v_mps_world, const Eigen::Vector3d& delta_w_radps_body);
-  void set_faults(const VehicleFaults& faults) { faults_ = faults; }
+  /// Throws std::invalid_argument for a receive_loss outside [0, 1).
+  void set_faults(const VehicleFaults& faults);
 
   VehicleTruth truth() const;
   StampNs now_ns() const { return now_ns_; }
@@ -113,6 +124,7 @@ class VehicleSim {
   model::QuadParams vehicle_;
   model::QuadPlant plant_;
   Crazyflie crazyflie_;
+  std::mt19937_64 loss_rng_;
   StampNs now_ns_;
   bool on_stand_;
   Eigen::Vector4d rotor_force_n_ = Eigen::Vector4d::Zero();

@@ -32,6 +32,10 @@ struct Params {
   double max_yaw_rate_radps = 3.5;
   /// No fresh command for this long: stop setpoints. Also the age beyond which a fly command is refused.
   double command_timeout_s = 0.1;
+  /// The stop setpoints' period while no command is fresh (the first goes out at once): often enough for the
+  /// firmware's watchdog (a vehicle still flying is levelled 0.5 s after its last setpoint and locked at 2 s), and no
+  /// more, as fifteen vehicles may share one radio.
+  double stop_period_s = 0.1;
   double pose_rate_hz = 100.0;  ///< external poses forwarded at most this often on average
   /// Vehicles on Crazyradios get their poses as packed poses broadcast on their dongle's channel (pose_broadcast.hpp);
   /// false: one acknowledged external pose per vehicle. Links over UDP are always one pose per vehicle.

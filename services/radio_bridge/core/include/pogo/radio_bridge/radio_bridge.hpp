@@ -12,10 +12,12 @@
 //                  arrives, stop setpoints. So the controller's safe level (its state lost, the mocap still here)
 //                  ends with the motors off at touchdown instead of flying the spring's rebound.
 //   kStop          the generic stop setpoint.
-//   kEmergencyStop the supervisor's emergency stop.
+//   kEmergencyStop the supervisor's emergency stop, on the port the vehicle's firmware takes it on (protocol_version:
+//                  the supervisor port from CRTP protocol 12, the localization port's before; both until it is known).
 //
-// The firmware ignores legacy thrust until one setpoint with thrust 0 arrives, and locks again when its
-// commander stops; so the first RPYT after start-up and after any stop is preceded by a zero-thrust one.
+// The firmware ignores legacy thrust until one setpoint with thrust 0 arrives (older firmware also locked it again when
+// its commander stopped); so the first RPYT after start-up and after any stop is preceded by an arming request (on the
+// vehicle's port, as the e-stop) and a zero-thrust one.
 // A stop or an e-stop is never refused over its unused fields or its age; a fly or safe-level command is
 // refused (nothing sent, counted) when it is non-finite, outside the limits, or older than the timeout on arrival
 // (judged once the controller's clock offset is known).
@@ -23,7 +25,7 @@
 // flying (last command kFly or kSafeLevel) gets the stale descent, level at stale_descent.thrust_n, until a
 // fresh pose shows it at stale_descent.landed_height_m, or rising off the spring below rebound_below_m (a
 // touchdown between two mocap frames), or max_s has passed; then, and for a vehicle that was
-// not flying, a stop setpoint every call. So a dead controller's vehicle sinks and stops on the ground instead
+// not flying, stop setpoints: the first at once, then every stop_period_s. So a dead controller's vehicle sinks and stops on the ground instead
 // of falling from its hover height. One ground rule serves both level descents (seen_down()). A bridge that has had
 // no command yet sends nothing for startup_grace_s from its first tick (a restarted bridge under a flying vehicle
 // waits for its controller's commands instead of stopping it).
@@ -55,7 +57,7 @@ struct Counters {
   std::uint64_t rejected_stale = 0;      ///< stamped further than command_timeout_s from now
   std::uint64_t thrust_clamps = 0;       ///< sent as kRpytMaxThrust
   std::uint64_t thrust_floors = 0;       ///< at or below the floor thrust: sent as the floor PWM
-  std::uint64_t unlocks = 0;             ///< zero-thrust setpoints sent to open the thrust lock
+  std::uint64_t unlocks = 0;             ///< arming and zero-thrust setpoints sent to open the thrust lock
   std::uint64_t stale_stops = 0;         ///< stop setpoints tick() sent for want of a fresh command
   std::uint64_t descent_setpoints = 0;   ///< level setpoints of the stale descent
   std::uint64_t descents_landed = 0;     ///< stale descents ended by a pose at the ground
@@ -76,13 +78,15 @@ class RadioBridge {
   /// A measure of another service's clock against this one's (pogo/clock/offset): the controller's and the mocap
   /// bridge's are kept.
   void on_clock(const graph::ClockOffset& offset);
+  /// The vehicle's CRTP protocol version, once its telemetry connect has asked (none: unknown).
+  void set_protocol_version(std::optional<std::int32_t> v) { protocol_version_ = v; }
   /// An external-pose packet, or nullopt when the pose is refused or inside the rate limit.
   std::optional<crtp::Packet> on_pose(const graph::MocapPose& pose, graph::StampNs now_ns);
   /// The same pose as an item of a packed pose broadcast to several vehicles (pose_broadcast.hpp), under the id the
   /// firmware knows itself by (the last byte of its radio address); same rate limit and refusals, and refused beyond
   /// the packed form's +-32.767 m.
   std::optional<crtp::PackedPoseItem> on_pose_item(const graph::MocapPose& pose, graph::StampNs now_ns, std::uint8_t packed_id);
-  /// Stop setpoints while no command is fresh; nothing otherwise.
+  /// Stop setpoints while no command is fresh (at once, then every stop_period_s); nothing otherwise.
   std::vector<crtp::Packet> tick(graph::StampNs now_ns);
   /// After a command's packets left the link at sent_ns: its latency from the mocap frame goes into the next
   /// link_status.
@@ -120,6 +124,9 @@ class RadioBridge {
   graph::VehicleId vehicle_;
   ThrustCurve curve_;
   std::int64_t timeout_ns_;
+  std::int64_t stop_period_ns_;
+  std::optional<std::int32_t> protocol_version_;
+  std::optional<graph::StampNs> last_stop_ns_;
   std::int64_t pose_period_ns_;
   bool unlocked_ = false;
   std::optional<graph::StampNs> last_command_ns_;
