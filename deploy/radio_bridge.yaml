@@ -35,7 +35,7 @@ telemetry:                      # the vehicle's own log blocks and params, as cf
   toc_cache_dir: ~/.cache/pogodrone/toc   # log and param TOCs by CRC, cflib's file format (share it with cfclient)
   motors_period_ms: 10          # motor.m1..m4 and stabilizer.roll/pitch/yaw/thrust at 100 Hz
   power_period_ms: 100          # pm.vbat, pm.state, pm.batteryLevel, sys.* at 10 Hz
-  request_timeout_s: 0.2        # an unanswered TOC, param or block request is sent again after this
+  request_timeout_s: 0.2        # an unanswered TOC, param or block request is sent again after 8 round trips, at most this
   max_retries: 10
   params: {}                    # group.name: value, written at connect in this order (e.g. powerDist.idleThrust: 0)
   read_params: [pm.lowVoltage, pm.criticalLowVoltage]  # read at connect, for pogo param list; the rest when asked

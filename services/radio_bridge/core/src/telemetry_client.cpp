@@ -117,6 +117,22 @@ std::vector<crtp::Packet> TelemetryClient::ask(crtp::Packet p, graph::StampNs no
   return {std::move(p)};
 }
 
+void TelemetryClient::answered(graph::StampNs now_ns) {
+  // Karn's rule: only a request answered at its first try times the link (an answer to a resend may be the first's).
+  if (pending_ && pending_->retries == 0) {
+    const double rtt_s = static_cast<double>(now_ns - pending_->sent_ns) * 1e-9;
+    srtt_s_ = srtt_s_ ? 0.875 * *srtt_s_ + 0.125 * rtt_s : rtt_s;
+  }
+  pending_.reset();
+}
+
+graph::StampNs TelemetryClient::timeout_ns() const {
+  // Eight round trips, at least 20 ms, at most request_timeout_s: a lost request on a fast link is sent again in
+  // milliseconds, not at a radio's pace, while a slow link is never asked twice for one answer on its way.
+  const double t = srtt_s_ ? std::clamp(8.0 * *srtt_s_, kShortestTimeoutS, p_.request_timeout_s) : p_.request_timeout_s;
+  return static_cast<graph::StampNs>(t * 1e9);
+}
+
 std::vector<crtp::Packet> TelemetryClient::fail(std::string why, graph::StampNs now_ns) {
   if (op_) answer_op(false, "the link to the vehicle failed: " + why);
   phase_ = Phase::kFailed;
@@ -161,8 +177,7 @@ std::vector<crtp::Packet> TelemetryClient::tick(graph::StampNs now_ns) {
   }
   if (phase_ == Phase::kFailed && now_ns >= retry_at_ns_) return start(now_ns);
   if (!pending_) return {};
-  const auto timeout_ns = static_cast<graph::StampNs>(p_.request_timeout_s * 1e9);
-  if (now_ns - pending_->sent_ns < timeout_ns) return {};
+  if (now_ns - pending_->sent_ns < timeout_ns()) return {};
   if (pending_->retries >= p_.max_retries && phase_ == Phase::kStreaming && op_) {
     pending_.reset();
     answer_op(false, "no answer from the vehicle after " + std::to_string(p_.max_retries + 1) + " tries");
@@ -198,14 +213,14 @@ std::string TelemetryClient::progress() const {
 std::vector<crtp::Packet> TelemetryClient::on_platform(const crtp::Downlink& down, graph::StampNs now_ns) {
   if (!pending_) return {};
   if (const auto* source = std::get_if<crtp::LinkSourceReply>(&down); source != nullptr && pending_->packet.port == 15) {
-    pending_.reset();
+    answered(now_ns);
     if (source->text.rfind("Bitcraze Crazyflie", 0) != 0) {
       return fail("the vehicle's link source is '" + source->text + "', not \"Bitcraze Crazyflie\": a firmware before CRTP protocol 1", now_ns);
     }
     return ask(packet_of(crtp::ProtocolVersionRequest{}), now_ns);
   }
   if (const auto* v = std::get_if<crtp::ProtocolVersionReply>(&down); v != nullptr && pending_->packet.port == 13) {
-    pending_.reset();
+    answered(now_ns);
     protocol_version_ = v->version;
     if (v->version < crtp::kTocV2ProtocolVersion) {
       return fail("the vehicle speaks CRTP protocol " + std::to_string(v->version) + ", below the 4 of the log and param TOC v2 "
@@ -253,7 +268,7 @@ std::vector<crtp::Packet> TelemetryClient::on_toc_item(crtp::TocKind kind, const
                 now_ns);
   }
   if (item->id != toc.items.size()) return {};  // an answer to an earlier try: wait for the one asked for
-  pending_.reset();
+  answered(now_ns);
   toc.items.push_back(*item);
   return next_toc_item(kind, now_ns);
 }
@@ -263,7 +278,7 @@ std::vector<crtp::Packet> TelemetryClient::on_toc_answer(crtp::TocKind kind, con
   const crtp::Toc& toc = kind == crtp::TocKind::kLog ? log_toc_ : param_toc_;
   // The info answers the one-byte info request; an item while the download runs.
   if (const auto* info = std::get_if<Info>(&down); info != nullptr && toc.items.empty() && pending_ && pending_->packet.payload.size() == 1) {
-    pending_.reset();
+    answered(now_ns);
     return on_toc_info(kind, info->count, info->crc, now_ns);
   }
   if (const auto* item = std::get_if<Item>(&down)) return on_toc_item(kind, item->item, now_ns);
@@ -396,7 +411,7 @@ std::vector<crtp::Packet> TelemetryClient::on_packet(const crtp::Packet& packet,
     case Phase::kReadingParams:
       if (const auto* r = std::get_if<crtp::ParamReadReply>(&*down);
           r != nullptr && pending_ && next_read_ < to_read_.size() && r->id == to_read_[next_read_]) {
-        pending_.reset();
+        answered(now_ns);
         if (r->status == crtp::errc::kOk) (void)store_value(r->id, r->value);
         ++next_read_;
         return next_read(now_ns);
@@ -418,7 +433,7 @@ std::vector<crtp::Packet> TelemetryClient::on_packet(const crtp::Packet& packet,
         if (!crtp::write_accepted(*request, *w)) {
           return fail("telemetry.params: the vehicle did not take " + p_.params[next_param_].first, now_ns);
         }
-        pending_.reset();
+        answered(now_ns);
         (void)store_value(w->id, w->bytes);
         ++next_param_;
         return next_param(now_ns);
@@ -428,12 +443,14 @@ std::vector<crtp::Packet> TelemetryClient::on_packet(const crtp::Packet& packet,
       if (const auto* r = std::get_if<crtp::LogControlReply>(&*down); r != nullptr && pending_) {
         const std::uint8_t asked = pending_->packet.payload.at(0);
         if (r->command != asked) break;
-        if (r->error != crtp::errc::kOk) {
+        // A create sent again because its answer, not the request, was lost finds its block made: done all the same.
+        const bool made_before = r->error == crtp::errc::kExists && pending_->retries > 0;
+        if (r->error != crtp::errc::kOk && !made_before) {
           return fail("the vehicle refused log command " + std::to_string(asked) + " for block " + std::to_string(r->block) +
                           " (errno " + std::to_string(r->error) + ")",
                       now_ns);
         }
-        pending_.reset();
+        answered(now_ns);
         ++next_block_command_;
         return next_block_command(now_ns);
       }
@@ -548,7 +565,7 @@ std::vector<crtp::Packet> TelemetryClient::on_param_answer(const crtp::Downlink&
   if (const auto* r = std::get_if<crtp::ParamReadReply>(&down); r != nullptr && !op_->write) {
     const auto asked = crtp::decode<crtp::ParamReadRequest>(pending_->packet);
     if (!asked || asked->id != r->id) return {};
-    pending_.reset();
+    answered(now_ns);
     if (r->status != crtp::errc::kOk || !store_value(r->id, r->value)) {
       answer_op(false, "the vehicle has no value for " + op_->name + " (errno " + std::to_string(r->status) + ")");
     } else {
@@ -559,7 +576,7 @@ std::vector<crtp::Packet> TelemetryClient::on_param_answer(const crtp::Downlink&
   if (const auto* w = std::get_if<crtp::ParamWriteReply>(&down); w != nullptr && op_->write) {
     const auto request = crtp::decode<crtp::ParamWriteRequest>(pending_->packet);
     if (!request || w->id != request->id) return {};
-    pending_.reset();
+    answered(now_ns);
     if (crtp::write_accepted(*request, *w)) {
       (void)store_value(w->id, w->bytes);
       answer_op(true, describe(w->id));

@@ -41,7 +41,8 @@ struct Bench {
   TelemetryClient client;
   graph::StampNs now = 0;
   std::size_t sent = 0;
-  std::size_t drop_at = 0;  // 0: none
+  std::size_t drop_at = 0;        // 0: none
+  std::size_t drop_reply_at = 0;  // the vehicle takes the n-th packet, its answer is lost; 0: none
   double loss = 0.0;
   bool one_ms_link = false;  // packets to the vehicle wait for the next millisecond (else delivered at once)
   std::vector<crtp::Packet> in_flight;
@@ -62,7 +63,9 @@ struct Bench {
     for (const crtp::Packet& p : to_vehicle) {
       if (++sent == drop_at) continue;
       if (loss > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < loss) continue;
-      for (const crtp::Packet& back : cf.receive(p, now)) deliver(client.on_packet(back, now));
+      const auto replies = cf.receive(p, now);
+      if (sent == drop_reply_at) continue;
+      for (const crtp::Packet& back : replies) deliver(client.on_packet(back, now));
     }
   }
   void run(double seconds) {
@@ -270,9 +273,9 @@ TEST(TelemetryClient, AParamRequestWithNoAnswerIsRefusedAndTheLinkGoesOn) {
   b.drop_at = b.sent + 1;
   b.deliver(b.client.request_param({9, false, "stabilizer.stop", 0.0}, b.now));
   std::vector<TelemetryClient::ParamAnswer> answers;
-  for (int k = 0; k < 40 && answers.empty(); ++k) {
+  for (int k = 0; k < 4000 && answers.empty(); ++k) {
     b.drop_at = b.sent + 1;
-    b.run(0.1);
+    b.run(0.001);
     answers = b.client.take_param_answers();
   }
   ASSERT_EQ(answers.size(), 1u);
@@ -292,12 +295,24 @@ TEST(TelemetryClient, ALostRequestIsSentAgain) {
 
 TEST(TelemetryClient, AVehicleThatDropsAFifthOfItsRequestsStillConnects) {
   Bench b(params_with());
+  b.one_ms_link = true;  // a round trip of a millisecond: a lost request is sent again after 20 ms, not 0.2 s
   b.loss = 0.2;
   const double took = b.connect(60.0);
   ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
   EXPECT_GT(b.client.resends(), 50u);
   EXPECT_EQ(b.client.connect_failures(), 0u);
-  EXPECT_LT(took, 30.0);
+  EXPECT_LT(took, 0.533 + 0.032 * static_cast<double>(b.client.resends())) << "each loss costs about the shortest timeout (20 ms), not 0.2 s";
+}
+
+TEST(TelemetryClient, ABlockMadeByARequestWhoseAnswerWasLostIsNotARefusal) {
+  Bench b(params_with());
+  // The vehicle takes the motors block's create (the 532nd request: 2 platform, reset, 340 and 184 for the TOCs, 2
+  // writes, 2 reads) but its answer is lost: the create sent again finds the block made (EEXIST).
+  b.drop_reply_at = 532;
+  b.connect();
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
+  EXPECT_EQ(b.client.resends(), 1u);
+  EXPECT_EQ(b.cf.log().blocks(), 2u);
 }
 
 TEST(TelemetryClient, TheConnectsProgressIsReported) {
