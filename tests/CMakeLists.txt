@@ -29,6 +29,9 @@ pogo_graph_test(graph_clocks test_clocks.sh 300)
 # DDS Security tried as an attacker would: no identity, identities without the grant, tampered and expired documents;
 # the secured graph flies, records and replays.
 pogo_graph_test(graph_security test_security.sh 400)
+# The radio bridge against a firmware without the power manager (the CrazySim SITL's TOCs): what it lacks named once,
+# pogo param and pogo mission refusing with the reason, a required variable failing the connect at a back-off.
+pogo_graph_test(graph_firmware test_firmware.sh 300)
 # pogo experiment heights at reduced size (the graph it launches itself).
 pogo_graph_test(graph_experiment test_experiment.sh 400)
 

@@ -283,6 +283,35 @@ ok=1; [ $code -eq 0 ] && [ $oh -eq 0 ] && [ $fh -eq 0 ] && ok=0
 row "a second graph beside the first: pogo launch --domain $other (ports + 128 x $other)" \
     "both graphs fly at once, each its own vehicle" "second: goal exit $code, $other_hover; first: $first_hover" $ok
 
+# ---- 11b. a vehicle that drops a fifth of the datagrams it is sent ----
+# As a firmware whose 5-datagram receive queue overflows (measured on the CrazySim SITL): the radio bridge's requests
+# are sent again until answered, so its connect (from scratch: a fresh TOC cache) completes, and the vehicle flies.
+lossy=$((domain + 50))
+POGO_STATE_DIR="$work/state_lossy" "$bin/pogo" launch "$deploy/emulator.yaml" --domain "$lossy" --skip recorder --color never \
+  --set "emulator.args+=--set" --set "emulator.args+=firmware.receive_loss=0.2" \
+  --set "radio-bridge.args+=--set" --set "radio-bridge.args+=telemetry.toc_cache_dir=$work/toc_lossy" >"$work/graph_lossy.log" 2>&1 &
+graph_l=$!
+pids+=($graph_l)
+connected=""
+for i in $(seq 1 120); do
+  connected=$(grep -o "telemetry streaming after a connect of [0-9.]* s" "$work/graph_lossy.log" | head -1)
+  [ -n "$connected" ] && break
+  sleep 0.5
+done
+answer=$(POGO_DOMAIN=$lossy pogo goal --mode hover --z 0.4 --wait 15 2>&1)
+code=$?
+sleep 6
+POGO_DOMAIN=$lossy pogo topic echo pogo/emulator/truth --duration 4 >"$work/lossy.json" 2>/dev/null
+lossy_hover=$(check hover "$work/lossy.json" 0.4)
+lh=$?
+failed_connects=$(grep -c "telemetry: " "$work/graph_lossy.log")
+kill -INT "$graph_l"
+wait "$graph_l"
+ok=1; [ -n "$connected" ] && [ "$failed_connects" -eq 0 ] && [ $code -eq 0 ] && [ $lh -eq 0 ] && ok=0
+row "a vehicle losing a fifth of the datagrams it is sent (firmware.receive_loss 0.2), its TOCs not cached" \
+    "the radio bridge's requests are sent again until answered: it connects without a failed attempt; the vehicle takes off and hovers" \
+    "${connected:-no connect}; $failed_connects failed connects; goal exit $code, $lossy_hover" $ok
+
 # ---- 12. tools joining and leaving together ----
 for round in 1 2 3; do
   tools=()

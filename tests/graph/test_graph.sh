@@ -104,7 +104,7 @@ set -e
 [ "$code" -eq 1 ] && grep -q "firmware.revision0 is read-only on the vehicle" "$work/param_ro.out" \
   || fail "a read-only param was not refused with its reason (exit $code): $(cat "$work/param_ro.out")"
 "$bin/pogo" log list --domain "$domain" --wait 15 >"$work/log_list.out" 2>&1 || fail "pogo log list: $(cat "$work/log_list.out")"
-grep -Eq "^motor.m1 +uint32_t" "$work/log_list.out" || fail "pogo log list lacks motor.m1: $(cat "$work/log_list.out")"
+grep -Eq "^motor.m1 +uint16_t" "$work/log_list.out" || fail "pogo log list lacks motor.m1 (uint16_t, as the firmware logs it): $(cat "$work/log_list.out")"
 
 # 2. The recording of that flight: intact, and bit-identical through the cores built now.
 kill -INT "$pid_pogo_recorder"

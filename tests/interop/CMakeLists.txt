@@ -10,3 +10,14 @@ add_test(NAME mcap_interop
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh $<TARGET_FILE:make_interop_mcap> ${CMAKE_CURRENT_BINARY_DIR})
 # The first run downloads the packages.
 set_tests_properties(mcap_interop PROPERTIES TIMEOUT 600 DEPENDS graph_integration)
+
+# ctest cflib_interop: the emulated Crazyflie against a client written from cflib's documented behaviour
+# (cflib_client.py, Python's standard library only), under the loopback guard when there is one; alone on the
+# machine (RUN_SERIAL: it times the firmware's watchdog and arming in real time, and takes cflib's scan ports).
+set(cflib_cmd bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cflib.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/deploy)
+if(POGO_LOOPBACK_GUARD)
+  add_test(NAME cflib_interop COMMAND ${POGO_LOOPBACK_GUARD} -- ${cflib_cmd})
+else()
+  add_test(NAME cflib_interop COMMAND ${cflib_cmd})
+endif()
+set_tests_properties(cflib_interop PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
