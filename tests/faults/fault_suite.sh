@@ -182,7 +182,7 @@ kill_scenario estimator "pogo-estimator killed (SIGKILL) in hover" \
 kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) in hover" \
   "the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at its predicted touchdown (below 5 cm, by 1.4 s); restarted" 1400
 kill_scenario radio-bridge "pogo-radio-bridge killed (SIGKILL) in hover" \
-  "the emulated firmware's setpoint watchdog levels at 0.5 s and stops the motors at 2 s, unless the bridge, restarted after 1 s, takes the link back first and the vehicle hovers on" 2300 relink
+  "the emulated firmware's supervisor levels it at 0.5 s and locks it at 2 s (motors off until a power cycle), unless the bridge, restarted after 1 s, takes the link back first and the vehicle hovers on" 2300 relink
 
 # The controller restarted after the kill resumed the stored goal only if the vehicle was still flying.
 resumed=$(grep -c "resumed goal " "$work/graph.log")
@@ -262,18 +262,25 @@ else
   row "a second pogo launch of the same graph" "-" "could not hover first" 1
 fi
 
+# hover_in DOMAIN NAME: the graph on DOMAIN asked for a hover at 0.4 m; 5 s later 4 s of its truth in $work/NAME.json,
+# checked: goal_code (the goal tool's exit), hover_result and hover_code (the check's).
+hover_in() {
+  POGO_DOMAIN=$1 pogo goal --mode hover --z 0.4 --wait 15 >/dev/null 2>&1
+  goal_code=$?
+  sleep 5
+  POGO_DOMAIN=$1 pogo topic echo pogo/emulator/truth --duration 4 >"$work/$2.json" 2>/dev/null
+  hover_result=$(check hover "$work/$2.json" 0.4)
+  hover_code=$?
+}
+
 # ---- 11. a second graph beside it, on its own domain ----
 other=$((domain + 100))
 launch_graph "$work/graph_c.log" "$other"
 graph_c=$graph_pid
 for i in $(seq 1 60); do grep -q "NatNet server on" "$work/graph_c.log" && break; sleep 0.5; done
 sleep 3
-answer=$(POGO_DOMAIN=$other pogo goal --mode hover --z 0.4 --wait 10 2>&1)
-code=$?
-sleep 5
-POGO_DOMAIN=$other pogo topic echo pogo/emulator/truth --duration 4 >"$work/other.json" 2>/dev/null
-other_hover=$(check hover "$work/other.json" 0.4)
-oh=$?
+hover_in "$other" other
+code=$goal_code other_hover=$hover_result oh=$hover_code
 pogo topic echo pogo/emulator/truth --duration 4 >"$work/first.json" 2>/dev/null
 first_hover=$(check hover "$work/first.json" 0.3)
 fh=$?
@@ -298,12 +305,8 @@ for i in $(seq 1 120); do
   [ -n "$connected" ] && break
   sleep 0.5
 done
-answer=$(POGO_DOMAIN=$lossy pogo goal --mode hover --z 0.4 --wait 15 2>&1)
-code=$?
-sleep 6
-POGO_DOMAIN=$lossy pogo topic echo pogo/emulator/truth --duration 4 >"$work/lossy.json" 2>/dev/null
-lossy_hover=$(check hover "$work/lossy.json" 0.4)
-lh=$?
+hover_in "$lossy" lossy
+code=$goal_code lossy_hover=$hover_result lh=$hover_code
 failed_connects=$(grep -c "telemetry: " "$work/graph_lossy.log")
 kill -INT "$graph_l"
 wait "$graph_l"

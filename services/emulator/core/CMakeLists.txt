@@ -23,6 +23,7 @@ target_link_libraries(pogo_emulator_core PUBLIC pogo_crazyflie
 add_executable(pogo_emulator_core_tests
   test/test_thrust_and_motors.cpp
   test/test_commander.cpp
+  test/test_supervisor.cpp
   test/test_crazyflie.cpp
   test/test_battery.cpp
   test/test_onboard_telemetry.cpp

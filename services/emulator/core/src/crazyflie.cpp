@@ -28,6 +28,21 @@ void reply(std::vector<crtp::Packet>& out, const crtp::Downlink& message) {
 template <class T>
 constexpr bool kOnSupervisorPort = T::kRoute.port == crtp::Port::kSupervisor;
 
+template <class T>
+constexpr bool kParamMiscV2 = std::is_same_v<T, crtp::ParamGetExtendedTypeV2> || std::is_same_v<T, crtp::ParamGetDefaultValueV2>;
+
+// The emulator's battery thresholds (battery: in its parameters) as a lab's vehicle holds its own: stored values of the
+// persistent pm params, over the firmware's defaults, unless the vehicle has stored others itself.
+StoredParams with_battery_thresholds(StoredParams stored, const FirmwareDescription& firmware, const BatteryParams& battery) {
+  for (const auto& p : firmware.params) {
+    const std::string name = p.full_name();
+    const double v = name == "pm.lowVoltage" ? battery.low_voltage_v : name == "pm.criticalLowVoltage" ? battery.critical_voltage_v : p.value;
+    if (v == p.value || stored.count(name) != 0) continue;
+    if (auto bytes = crtp::encode_var(p.type, v, name)) stored[name] = *bytes;
+  }
+  return stored;
+}
+
 // At most 29 characters, as the firmware's version reply carries.
 constexpr const char* kFirmwareVersion = "2024.2+pogo-emulator";
 constexpr const char* kDeviceType = "Crazyflie 2.1";
@@ -51,7 +66,7 @@ Crazyflie::Crazyflie(const model::QuadParams& vehicle, const AttitudeGains& gain
       power_model_(vehicle.power),
       battery_(battery),
       log_(firmware_log_variables(*firmware.description)),
-      params_(firmware_params(*firmware.description, battery), std::move(non_volatile.params)),
+      params_(firmware_params(*firmware.description), with_battery_thresholds(std::move(non_volatile.params), *firmware.description, battery)),
       memory_(std::move(non_volatile.eeprom)),
       gravity_mps2_(vehicle.gravity_mps2),
       boot_ns_(boot_ns) {
@@ -66,11 +81,16 @@ std::vector<crtp::Packet> Crazyflie::take_downlink() {
 }
 
 void Crazyflie::apply_params() {
-  // The firmware takes whatever is written; a value the emulator cannot act on (a NaN threshold) leaves the last one.
+  // The firmware takes whatever is written; a value the emulator cannot act on (NaN, or beyond what its variable holds,
+  // for a description that gives these params another type) leaves the last one.
   const auto finite = [](std::optional<double> v) { return v && std::isfinite(*v) ? v : std::nullopt; };
-  stop_param_ = params_.value("stabilizer.stop").value_or(0.0) != 0.0;
-  idle_pwm_ = static_cast<std::uint32_t>(std::clamp(params_.value("powerDist.idleThrust").value_or(0.0), 0.0, 65535.0));
-  if (const auto t = params_.value("supervisor.landedTimeout")) landed_timeout_ns_ = static_cast<StampNs>(*t) * 1'000'000;
+  const auto within = [&](std::optional<double> v, double hi) { return finite(v) && *v >= 0.0 && *v <= hi ? v : std::nullopt; };
+  stop_param_ = params_.value("stabilizer.stop").value_or(0.0) != 0.0;  // NaN is non-zero: a stop, as the firmware's test
+  // The firmware forces the idle thrust to 0 unless the build requires arming, and truncates it to the motors' 16 bits.
+  if (const auto idle = within(params_.value("powerDist.idleThrust"), 4294967295.0)) {
+    idle_pwm_ = firmware_.auto_arm ? 0u : static_cast<std::uint32_t>(*idle) & 0xFFFFu;
+  }
+  if (const auto t = within(params_.value("supervisor.landedTimeout"), 65535.0)) landed_timeout_ns_ = static_cast<StampNs>(*t) * 1'000'000;
   if (const auto v = finite(params_.value("pm.lowVoltage"))) battery_.params().low_voltage_v = *v;
   if (const auto v = finite(params_.value("pm.criticalLowVoltage"))) battery_.params().critical_voltage_v = *v;
   if (params_.value("memTst.resetW").value_or(0.0) != 0.0) {
@@ -223,6 +243,12 @@ std::vector<crtp::Packet> Crazyflie::receive(const crtp::Packet& packet, StampNs
           [&]<class T>(const T& m)
             requires(T::kRoute.port == crtp::Port::kParam)
           {
+            if constexpr (kParamMiscV2<T>) {
+              if (!param_misc_v2()) {
+                ++stats_.unsupported;  // no handler for it in this firmware's param task: no answer
+                return;
+              }
+            }
             if (const auto r = params_.handle(m)) reply(out, *r);
             // Only a write changes what the vehicle does.
             if constexpr (std::is_same_v<T, crtp::ParamWriteRequest> || std::is_same_v<T, crtp::ParamSetByName>) apply_params();

@@ -54,20 +54,6 @@ YAML::Node list_of(const YAML::Node& root, const char* key, const std::string& f
 
 }  // namespace
 
-bool FirmwareDescription::has_log(const std::string& full_name) const {
-  for (const auto& i : log) {
-    if (i.full_name() == full_name) return true;
-  }
-  return false;
-}
-
-bool FirmwareDescription::has_param(const std::string& full_name) const {
-  for (const auto& i : params) {
-    if (i.full_name() == full_name) return true;
-  }
-  return false;
-}
-
 FirmwareDescription read_firmware_description(const YAML::Node& root, const std::string& file) {
   if (!root.IsMap()) throw ParamError(file + ": must be a mapping with log: and params:");
   for (const auto& kv : root) {

@@ -74,15 +74,10 @@ std::vector<LogVariableDef> firmware_log_variables(const FirmwareDescription& fi
   return out;
 }
 
-std::vector<ParamDef> firmware_params(const FirmwareDescription& firmware, const BatteryParams& battery) {
+std::vector<ParamDef> firmware_params(const FirmwareDescription& firmware) {
   std::vector<ParamDef> out;
   out.reserve(firmware.params.size());
-  for (const FirmwareParamItem& p : firmware.params) {
-    double value = p.value;
-    if (p.full_name() == "pm.lowVoltage") value = battery.low_voltage_v;
-    if (p.full_name() == "pm.criticalLowVoltage") value = battery.critical_voltage_v;
-    out.push_back({p.group, p.name, p.type, value, p.read_only, p.core, p.persistent});
-  }
+  for (const FirmwareParamItem& p : firmware.params) out.push_back({p.group, p.name, p.type, p.value, p.read_only, p.core, p.persistent});
   return out;
 }
 

@@ -132,8 +132,8 @@ std::uint16_t Supervisor::bitfield() const {
   set(Q::kCanBeArmed, state_ == SupervisorState::kPreFlChecksPassed);
   set(Q::kIsArmed, armed_);
   set(Q::kIsAutoArmed, auto_arm_);
-  set(Q::kCanFly, state_ == SupervisorState::kReadyToFly || state_ == SupervisorState::kFlying || state_ == SupervisorState::kLanded);
-  set(Q::kIsFlying, is_flying_);
+  set(Q::kCanFly, motors_allowed());
+  set(Q::kIsFlying, flying());
   set(Q::kIsTumbled, tumbled_);
   set(Q::kIsLocked, state_ == SupervisorState::kLocked);
   set(Q::kIsCrashed, crashed_);

@@ -105,11 +105,27 @@ TEST(Crazyflie, InFlightTheWatchdogLevelsAfter500msAndLocksAfter2sUntilAPowerCyc
 
 TEST(Crazyflie, OnTheGroundASilentLinkLocksNothing) {
   Flying f;
-  f.fly(0.0f);  // motors off: after 2 s without running it is landed, then ready again
-  for (int k = 0; k < 8000; ++k) f.tick();
+  ASSERT_TRUE(f.fly_until(200 * kMs));
+  // Motors off with setpoints going on until the supervisor no longer counts it as flying (2 s), as cflib's landings
+  // do: the firmware locks a vehicle whose setpoints stop while it still counts as flying.
+  for (const StampNs until = f.now + 2500 * kMs; f.now < until;) {
+    if (f.now % (100 * kMs) == 0) f.fly(0.0f);
+    EXPECT_FALSE(f.spinning());
+  }
+  EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kLanded);
+  for (int k = 0; k < 5000; ++k) f.tick();  // then nothing for 5 s: ready again after landedTimeout, never locked
   EXPECT_EQ(f.cf.supervisor().state(), SupervisorState::kReadyToFly);
-  EXPECT_TRUE(f.fly_until(f.now + 200 * kMs) || f.spinning()) << "it takes off on the next setpoints";
-  EXPECT_TRUE(f.spinning());
+  f.fly(40000.0f);
+  f.tick();
+  EXPECT_TRUE(f.spinning()) << "it takes off on the next setpoint";
+}
+
+TEST(Crazyflie, SetpointsThatStopWithTheMotorsWhileItStillCountsAsFlyingLockIt) {
+  Flying f;
+  ASSERT_TRUE(f.fly_until(200 * kMs));
+  f.fly(0.0f);  // motors off, and the link silent at once: flying (its 2 s hysteresis), so the watchdog locks it
+  for (int k = 0; k < 2500; ++k) f.tick();
+  EXPECT_TRUE(f.cf.supervisor().locked());
 }
 
 TEST(Crazyflie, StopSetpointsLandIt) {

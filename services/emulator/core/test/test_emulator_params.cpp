@@ -1,6 +1,7 @@
 // The emulator's parameter file: the shipped one loads, and mistakes name the file and the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "emulator_test_support.hpp"
@@ -129,8 +130,8 @@ TEST(EmulatorParams, MistakesNameTheFileAndTheKey) {
 TEST(FirmwareDescription, TheShippedOnesLoadAndMistakesNameTheFileAndTheItem) {
   for (const char* f : {"crazyflie21.yaml", "crazyflie_sitl.yaml", "minimal.yaml"}) {
     const FirmwareDescription d = load_firmware_description(test::deploy_dir() / "firmware" / f);
-    EXPECT_TRUE(d.has_log("motor.m1")) << f;
-    EXPECT_TRUE(d.has_param("stabilizer.stop")) << f;
+    EXPECT_TRUE(std::any_of(d.log.begin(), d.log.end(), [](const auto& i) { return i.full_name() == "motor.m1"; })) << f;
+    EXPECT_TRUE(std::any_of(d.params.begin(), d.params.end(), [](const auto& i) { return i.full_name() == "stabilizer.stop"; })) << f;
   }
   const auto error = [](const std::string& yaml) {
     try {

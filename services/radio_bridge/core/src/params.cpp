@@ -39,8 +39,9 @@ void Params::validate() const {
   require(positive(command_timeout_s) && command_timeout_s <= 2.0,
           "command_timeout_s must be in (0, 2] (the firmware itself stops the motors after 2 s)");
   require(positive(pose_rate_hz) && pose_rate_hz <= 1000.0, "pose_rate_hz must be in (0, 1000]");
-  require(positive(stop_period_s) && stop_period_s <= 0.4,
-          "stop_period_s must be in (0, 0.4] s (the firmware levels a flying vehicle 0.5 s after its last setpoint)");
+  require(positive(stop_period_s) && stop_period_s <= 0.25,
+          "stop_period_s must be in (0, 0.25] s (the firmware levels a flying vehicle 0.5 s after its last setpoint: one stop "
+          "lost must not make a gap that long)");
   require(positive(owner_release_s) && owner_release_s <= 10.0, "owner_release_s must be in (0, 10]");
   require(nonneg(startup_grace_s) && startup_grace_s < 2.0,
           "startup_grace_s must be in [0, 2) (the firmware stops the motors after 2 s without setpoints)");
@@ -79,7 +80,7 @@ Params load_params(const config::ParamFile& file) {
       l.finish();
     }
     p.command_timeout_s = root.positive("command_timeout_s");
-    p.stop_period_s = root.in_range("stop_period_s", 0.001, 0.4);
+    p.stop_period_s = root.in_range("stop_period_s", 0.001, 0.25);
     p.pose_rate_hz = root.positive("pose_rate_hz");
     p.pose_broadcast = root.boolean("pose_broadcast");
     p.owner_release_s = root.in_range("owner_release_s", 0.01, 10.0);
@@ -99,7 +100,7 @@ Params load_params(const config::ParamFile& file) {
       p.telemetry.toc_cache_dir = expand_home(t.optional_word("toc_cache_dir").value_or(""));
       p.telemetry.motors_period_ms = t.integer_in_range("motors_period_ms", 1, 10);
       p.telemetry.power_period_ms = t.integer_in_range("power_period_ms", 10, 100);
-      p.telemetry.request_timeout_s = t.in_range("request_timeout_s", 0.001, 10.0);
+      p.telemetry.request_timeout_s = t.in_range("request_timeout_s", TelemetryClient::kShortestTimeoutS, 10.0);
       p.telemetry.max_retries = t.integer_in_range("max_retries", 0, 1000);
       p.telemetry.read_params = t.words("read_params");
       p.telemetry.require = t.words("require");

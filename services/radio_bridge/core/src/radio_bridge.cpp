@@ -46,16 +46,23 @@ std::optional<crtp::Packet> encoded(const Message& m) {
   return std::move(p).value();
 }
 
-// A supervisor command on the port the vehicle's firmware takes it on: the supervisor port from protocol 12, the
-// older one (the platform port for arming, localization for the emergency stop) before; both while the version is
-// unknown (a firmware drops a packet for a port it has no handler for, and a second arming or e-stop changes nothing).
-template <class New, class Old>
-std::vector<crtp::Packet> on_its_port(std::optional<std::int32_t> protocol, const New& current, const Old& older) {
+// Arming on the port the vehicle's firmware takes it on: the supervisor port from protocol 12, the platform port
+// before (and, forwarded, in later 12s); both while the version is unknown (a firmware drops a packet for a port it
+// has no handler for, and a second arming changes nothing).
+std::vector<crtp::Packet> arming(std::optional<std::int32_t> protocol) {
   std::vector<crtp::Packet> out;
-  const bool has_new = !protocol || *protocol >= crtp::kSupervisorPortProtocolVersion;
-  const bool has_old = !protocol || *protocol < crtp::kSupervisorPortProtocolVersion;
-  if (has_new) out.push_back(*encoded(current));  // messages without fields: encoding cannot fail
-  if (has_old) out.push_back(*encoded(older));
+  if (!protocol || *protocol >= crtp::kSupervisorPortProtocolVersion) out.push_back(*encoded(crtp::SupervisorArm{true}));
+  if (!protocol || *protocol < crtp::kSupervisorPortProtocolVersion) out.push_back(*encoded(crtp::PlatformArmRequest{true}));
+  return out;  // messages of constant fields: encoding cannot fail
+}
+
+// The emergency stop on the localization port always (every supervisor-era firmware takes it there, and the first
+// protocol-12 builds handled only arming on the supervisor port), and on the supervisor port too unless the vehicle is
+// known to be older: the e-stop latches, a second one changes nothing.
+std::vector<crtp::Packet> emergency_stop(std::optional<std::int32_t> protocol) {
+  std::vector<crtp::Packet> out;
+  if (!protocol || *protocol >= crtp::kSupervisorPortProtocolVersion) out.push_back(*encoded(crtp::EmergencyStop{}));
+  out.push_back(*encoded(crtp::LocalizationEmergencyStop{}));
   return out;
 }
 
@@ -146,16 +153,17 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
         ++counters_.encode_errors;
         return {};
       }
-      // Armed first: a vehicle that requires arming (the 2.1 Brushless) waits for it; a stock one arms itself and
-      // answers an arming request as done.
-      out = on_its_port(protocol_version_, crtp::SupervisorArm{true}, crtp::PlatformArmRequest{true});
+      // A fly command arms first: a vehicle that requires arming (the 2.1 Brushless) waits for it; a stock one arms
+      // itself and answers an arming request as done. A safe level never arms: a vehicle that disarmed itself on the
+      // ground, its mocap perhaps the thing lost, is not to be spun up by it.
+      if (c.kind == CommandKind::kFly) out = arming(protocol_version_);
       out.push_back(std::move(*unlock));
       ++counters_.unlocks;
     }
     out.push_back(std::move(*setpoint));
     unlocked_after = true;
   } else if (c.kind == CommandKind::kEmergencyStop) {
-    out = on_its_port(protocol_version_, crtp::EmergencyStop{}, crtp::LocalizationEmergencyStop{});
+    out = emergency_stop(protocol_version_);
   } else {
     out.push_back(*encoded(crtp::StopSetpoint{}));  // no fields: encoding cannot fail
     if (c.kind == CommandKind::kSafeLevel) ++counters_.safe_level_stops;

@@ -89,7 +89,9 @@ std::string joined(const std::vector<std::string>& names) {
 void TelemetryParams::validate() const {
   if (motors_period_ms < 1 || motors_period_ms > 10) throw std::invalid_argument("telemetry.motors_period_ms must be 1..10 ms (>= 100 Hz)");
   if (power_period_ms < 10 || power_period_ms > 100) throw std::invalid_argument("telemetry.power_period_ms must be 10..100 ms (>= 10 Hz)");
-  if (!(request_timeout_s > 0.0 && request_timeout_s <= 10.0)) throw std::invalid_argument("telemetry.request_timeout_s must be in (0, 10] s");
+  if (!(request_timeout_s >= TelemetryClient::kShortestTimeoutS && request_timeout_s <= 10.0)) {
+    throw std::invalid_argument("telemetry.request_timeout_s must be in [0.02, 10] s");
+  }
   if (max_retries < 0 || max_retries > 1000) throw std::invalid_argument("telemetry.max_retries must be 0..1000");
   const auto dotted = [](const std::string& key, const std::string& name) {
     const auto dot = name.find('.');
@@ -126,22 +128,29 @@ void TelemetryClient::answered(graph::StampNs now_ns) {
   pending_.reset();
 }
 
-graph::StampNs TelemetryClient::timeout_ns() const {
-  // Eight round trips, at least 20 ms, at most request_timeout_s: a lost request on a fast link is sent again in
-  // milliseconds, not at a radio's pace, while a slow link is never asked twice for one answer on its way.
-  const double t = srtt_s_ ? std::clamp(8.0 * *srtt_s_, kShortestTimeoutS, p_.request_timeout_s) : p_.request_timeout_s;
+graph::StampNs TelemetryClient::timeout_ns(int retries) const {
+  // Eight round trips, at least 20 ms, doubled at every try of one request, at most request_timeout_s: a lost request
+  // on a fast link is sent again in milliseconds, not at a radio's pace, and a link slower than the estimate (whose
+  // answers all come after a resend, so it cannot learn from them) still gets its answer within a few tries.
+  const double base = srtt_s_ ? std::max(8.0 * *srtt_s_, kShortestTimeoutS) : p_.request_timeout_s;
+  const double t = std::min(base * std::pow(2.0, std::min(retries, 16)), p_.request_timeout_s);
   return static_cast<graph::StampNs>(t * 1e9);
 }
 
-std::vector<crtp::Packet> TelemetryClient::fail(std::string why, graph::StampNs now_ns) {
+std::vector<crtp::Packet> TelemetryClient::fail(std::string why, graph::StampNs now_ns, Failure kind) {
   if (op_) answer_op(false, "the link to the vehicle failed: " + why);
   phase_ = Phase::kFailed;
   failure_ = std::move(why);
   pending_.reset();
   ++failures_;
-  ++failures_in_a_row_;
-  // 1 s, 2 s, 4 s, ... 30 s: a vehicle that is off or lacks what is required is not asked again at the radio's pace.
-  const double wait_s = std::min(kLongestRetryS, kFirstRetryS * std::pow(2.0, static_cast<double>(std::min<std::uint64_t>(failures_in_a_row_ - 1, 16))));
+  // A vehicle that lacks what is required or refuses it will do so again: 1 s, 2 s, 4 s, ... 30 s, not at the radio's
+  // pace. One that did not answer may be back in a moment (a radio shadow, a reboot): every second, so that its
+  // telemetry, and the battery rules on it, return with it.
+  double wait_s = kFirstRetryS;
+  if (kind == Failure::kPermanent) {
+    ++failures_in_a_row_;
+    wait_s = std::min(kLongestRetryS, kFirstRetryS * std::pow(2.0, static_cast<double>(std::min<std::uint64_t>(failures_in_a_row_ - 1, 16))));
+  }
   retry_at_ns_ = now_ns + static_cast<graph::StampNs>(wait_s * 1e9);
   return {};
 }
@@ -159,9 +168,13 @@ std::vector<crtp::Packet> TelemetryClient::start(graph::StampNs now_ns) {
   started_ns_ = now_ns;
   failure_.clear();
   protocol_version_.reset();
-  log_toc_.items.clear();
-  param_toc_.items.clear();
+  srtt_s_.reset();  // the link may have changed (another radio, a vehicle further away)
+  log_toc_ = crtp::Toc{crtp::TocKind::kLog, 0, {}};
+  param_toc_ = crtp::Toc{crtp::TocKind::kParam, 0, {}};
   toc_count_ = 0;
+  missing_.clear();
+  to_read_.clear();
+  next_read_ = 0;
   values_.clear();
   table_changed_ = true;
   have_power_ = false;
@@ -177,7 +190,7 @@ std::vector<crtp::Packet> TelemetryClient::tick(graph::StampNs now_ns) {
   }
   if (phase_ == Phase::kFailed && now_ns >= retry_at_ns_) return start(now_ns);
   if (!pending_) return {};
-  if (now_ns - pending_->sent_ns < timeout_ns()) return {};
+  if (now_ns - pending_->sent_ns < timeout_ns(pending_->retries)) return {};
   if (pending_->retries >= p_.max_retries && phase_ == Phase::kStreaming && op_) {
     pending_.reset();
     answer_op(false, "no answer from the vehicle after " + std::to_string(p_.max_retries + 1) + " tries");
@@ -188,7 +201,7 @@ std::vector<crtp::Packet> TelemetryClient::tick(graph::StampNs now_ns) {
     const char* what = p.port == 5 ? "log" : p.port == 2 ? "param" : "platform";
     return fail(std::string("no answer from the vehicle to a ") + what + " request (port " + std::to_string(p.port) + ", " +
                     progress() + ") after " + std::to_string(p_.max_retries + 1) + " tries",
-                now_ns);
+                now_ns, Failure::kNoAnswer);
   }
   ++pending_->retries;
   ++resends_;
@@ -420,6 +433,7 @@ std::vector<crtp::Packet> TelemetryClient::on_packet(const crtp::Packet& packet,
     case Phase::kStreaming: return on_param_answer(*down, now_ns);
     case Phase::kResetting:
       if (const auto* r = std::get_if<crtp::LogControlReply>(&*down); r != nullptr && r->command == crtp::LogReset::kRoute.type) {
+        answered(now_ns);
         phase_ = Phase::kLogToc;
         return ask(packet_of(crtp::LogTocInfoRequest{}), now_ns);
       }
@@ -441,8 +455,9 @@ std::vector<crtp::Packet> TelemetryClient::on_packet(const crtp::Packet& packet,
       break;
     case Phase::kCreatingBlocks:
       if (const auto* r = std::get_if<crtp::LogControlReply>(&*down); r != nullptr && pending_) {
+        // The command and its block: a late answer to an earlier try (another block's create, a start) is not this one's.
         const std::uint8_t asked = pending_->packet.payload.at(0);
-        if (r->command != asked) break;
+        if (r->command != asked || r->block != pending_->packet.payload.at(1)) break;
         // A create sent again because its answer, not the request, was lost finds its block made: done all the same.
         const bool made_before = r->error == crtp::errc::kExists && pending_->retries > 0;
         if (r->error != crtp::errc::kOk && !made_before) {
@@ -580,11 +595,8 @@ std::vector<crtp::Packet> TelemetryClient::on_param_answer(const crtp::Downlink&
     if (crtp::write_accepted(*request, *w)) {
       (void)store_value(w->id, w->bytes);
       answer_op(true, describe(w->id));
-    } else if (w->bytes.size() == request->value.size() && store_value(w->id, w->bytes)) {
-      // A firmware of another build may echo the value it kept rather than the one asked for.
-      answer_op(false, "the vehicle kept " + describe(w->id));
     } else {
-      answer_op(false, "the vehicle did not take " + op_->name);
+      answer_op(false, "the vehicle did not take " + op_->name + " (its answer is not the write's echo)");
     }
     return next_op(now_ns);
   }

@@ -56,7 +56,8 @@ TEST(RadioBridgeParams, TelemetryParamsAreReadInOrderAndChecked) {
   EXPECT_EQ(p.telemetry.read_params, std::vector<std::string>{"pm.criticalLowVoltage"});
   EXPECT_EQ(p.telemetry.require, std::vector<std::string>{"pm.vbat"});
   EXPECT_EQ(p.stop_period_s, 0.1);
-  EXPECT_NE(load_error("stop_period_s=0.5").find("key 'stop_period_s'"), std::string::npos) << "inside the firmware's 0.5 s level-out";
+  EXPECT_NE(load_error("stop_period_s=0.3").find("key 'stop_period_s'"), std::string::npos) << "one lost stop inside the 0.5 s level-out";
+  EXPECT_NE(load_error("telemetry.request_timeout_s=0.01").find("key 'telemetry.request_timeout_s'"), std::string::npos);
   EXPECT_NE(load_error("telemetry.require=[vbat]").find("'vbat' is not group.name"), std::string::npos);
   EXPECT_NE(load_error("telemetry.motors_period_ms=20").find("key 'telemetry.motors_period_ms'"), std::string::npos);
   std::string bad = kText;

@@ -50,7 +50,16 @@ TEST_F(Bridge, ArmingAndTheEmergencyStopGoToThePortOfTheVehiclesProtocol) {
   out = wires(current.on_command(command(CommandKind::kFly, kT0), kT0));
   ASSERT_EQ(out.size(), 3u);
   EXPECT_EQ(out[0], test::kSupervisorArm);
-  EXPECT_EQ(wires(current.on_command(command(CommandKind::kEmergencyStop, kT0 + kMs), kT0 + kMs)), std::vector<Bytes>{test::kEmergencyStop});
+  EXPECT_EQ(wires(current.on_command(command(CommandKind::kEmergencyStop, kT0 + kMs), kT0 + kMs)), test::kEmergencyStops)
+      << "the localization port's too: the first protocol-12 builds took only arming on the supervisor port";
+}
+
+TEST_F(Bridge, ASafeLevelAfterAStopOpensTheThrustLockButNeverArms) {
+  bridge.set_protocol_version(7);
+  (void)send(command(CommandKind::kStop, kT0), kT0);
+  const auto out = send(command(CommandKind::kSafeLevel, kT0 + 10 * kMs, 0.29), kT0 + 10 * kMs);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0], test::kUnlock) << "a vehicle that disarmed itself on the ground is not armed by a safe level";
 }
 
 TEST_F(Bridge, YawRateGoesOutWithTheLegacySign) {
@@ -70,8 +79,7 @@ TEST_F(Bridge, UnlockPrecedesTheFirstSetpointAfterStartAndAfterEveryStop) {
   auto again = fly(kT0 + 30 * kMs);
   ASSERT_EQ(again.size(), 3u);
   EXPECT_EQ(again[1], test::kUnlock);
-  EXPECT_EQ(send(command(CommandKind::kEmergencyStop, kT0 + 40 * kMs), kT0 + 40 * kMs),
-            std::vector<Bytes>{test::kEmergencyStop});
+  EXPECT_EQ(send(command(CommandKind::kEmergencyStop, kT0 + 40 * kMs), kT0 + 40 * kMs), test::kEmergencyStops);
   EXPECT_EQ(fly(kT0 + 50 * kMs).size(), 3u);
   (void)bridge.on_pose(test::pose_at({0.0, 0.0, 0.02}, kT0 + 140 * kMs), kT0 + 140 * kMs);  // on the ground: no descent
   EXPECT_EQ(wires(bridge.tick(kT0 + 150 * kMs)), std::vector<Bytes>{test::kStop});

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <filesystem>
 #include <random>
 #include <utility>
@@ -43,6 +44,10 @@ struct Bench {
   std::size_t sent = 0;
   std::size_t drop_at = 0;        // 0: none
   std::size_t drop_reply_at = 0;  // the vehicle takes the n-th packet, its answer is lost; 0: none
+  std::function<bool(const crtp::Packet&)> drop_reply_to;  // the first packet to the vehicle it is true for: its answer lost
+  std::function<void(crtp::Packet&)> alter_reply;          // changes every answer on its way back
+  std::function<bool(const crtp::Packet&)> hold_reply_to;  // the answers to the packets it is true for are held back
+  std::vector<crtp::Packet> held_replies;
   double loss = 0.0;
   bool one_ms_link = false;  // packets to the vehicle wait for the next millisecond (else delivered at once)
   std::vector<crtp::Packet> in_flight;
@@ -63,9 +68,21 @@ struct Bench {
     for (const crtp::Packet& p : to_vehicle) {
       if (++sent == drop_at) continue;
       if (loss > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < loss) continue;
-      const auto replies = cf.receive(p, now);
+      auto replies = cf.receive(p, now);
       if (sent == drop_reply_at) continue;
-      for (const crtp::Packet& back : replies) deliver(client.on_packet(back, now));
+      if (drop_reply_to && drop_reply_to(p)) {
+        drop_reply_to = nullptr;
+        continue;
+      }
+      const bool hold = hold_reply_to && hold_reply_to(p);
+      for (crtp::Packet& back : replies) {
+        if (alter_reply) alter_reply(back);
+        if (hold) {
+          held_replies.push_back(back);
+        } else {
+          deliver(client.on_packet(back, now));
+        }
+      }
     }
   }
   void run(double seconds) {
@@ -173,12 +190,12 @@ TEST(TelemetryClient, WhatIsRequiredFailsTheConnectOnceNamingItAndIsTriedAgainAf
   EXPECT_LT(took, 1.0) << "the reason within a second";
   EXPECT_EQ(b.client.failure().rfind("the vehicle has no pm.vbat, pm.state (required: telemetry.require", 0), 0u) << b.client.failure();
   EXPECT_EQ(b.client.connect_failures(), 1u);
-  // Tried again after 1 s, then 2 s, then 4 s: not a loop at the radio's pace.
+  // Tried again after 1 s, then 2 s, then 4 s, then 8 s: not a loop at the radio's pace.
   b.run(8.0);
   EXPECT_EQ(b.client.connect_failures(), 4u);
-  EXPECT_EQ(b.client.connect_attempts(), 4u);
+  EXPECT_EQ(b.client.connect_attempts(), 4u) << "at 0, 1, 3 and 7 s";
   b.run(20.0);
-  EXPECT_LE(b.client.connect_attempts(), 7u) << "8 s, then 16 s, then 30 s";
+  EXPECT_EQ(b.client.connect_attempts(), 5u) << "at 15 s; the next at 31 s";
   graph::RadioLinkStatus s;
   b.client.describe_connect(s);
   EXPECT_EQ(s.connect_phase, Phase::kFailed);
@@ -306,13 +323,38 @@ TEST(TelemetryClient, AVehicleThatDropsAFifthOfItsRequestsStillConnects) {
 
 TEST(TelemetryClient, ABlockMadeByARequestWhoseAnswerWasLostIsNotARefusal) {
   Bench b(params_with());
-  // The vehicle takes the motors block's create (the 532nd request: 2 platform, reset, 340 and 184 for the TOCs, 2
-  // writes, 2 reads) but its answer is lost: the create sent again finds the block made (EEXIST).
-  b.drop_reply_at = 532;
+  // The vehicle takes the motors block's create but its answer is lost: the create sent again finds the block made.
+  const auto is_create = [](const crtp::Packet& p) { return p.port == 5 && p.channel == 1 && !p.payload.empty() && p.payload[0] == 6; };
+  b.drop_reply_to = is_create;
+  int exists = 0;
+  b.alter_reply = [&](crtp::Packet& p) {
+    const auto r = crtp::decode<crtp::LogControlReply>(p);
+    exists += r.ok() && r->error == crtp::errc::kExists;
+  };
   b.connect();
   ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
+  EXPECT_EQ(exists, 1) << "the resend was answered EEXIST";
   EXPECT_EQ(b.client.resends(), 1u);
   EXPECT_EQ(b.cf.log().blocks(), 2u);
+}
+
+TEST(TelemetryClient, ALateAnswerToAnotherBlocksCommandIsNotThisOnes) {
+  // The motors block's create is sent again before its answer comes; both answers come late, the first (done) as the
+  // answer, the second (EEXIST, block 1) while the power block's create is outstanding: not that one's refusal.
+  Bench b(params_with());
+  b.one_ms_link = true;
+  b.hold_reply_to = [](const crtp::Packet& p) { return p.port == 5 && p.channel == 1 && p.payload.size() > 1 && p.payload[0] == 6 && p.payload[1] == 1; };
+  b.deliver(b.client.start(b.now));
+  for (int k = 0; k < 3000 && b.held_replies.size() < 2; ++k) b.run(0.001);
+  ASSERT_EQ(b.held_replies.size(), 2u) << "the create and its repeat answered, both held";
+  b.hold_reply_to = nullptr;
+  const auto held = std::exchange(b.held_replies, {});
+  b.deliver(b.client.on_packet(held[0], b.now));  // done: the power block's create goes out
+  b.deliver(b.client.on_packet(held[1], b.now));  // the repeat's EEXIST for block 1, late
+  b.run(0.1);
+  ASSERT_EQ(b.client.phase(), Phase::kStreaming) << b.client.failure();
+  EXPECT_EQ(b.cf.log().blocks(), 2u);
+  EXPECT_EQ(b.client.connect_failures(), 0u);
 }
 
 TEST(TelemetryClient, TheConnectsProgressIsReported) {
@@ -350,6 +392,15 @@ TEST(TelemetryClient, FailuresCarryTheirReason) {
   Bench r(readonly);
   r.connect();
   EXPECT_NE(r.client.failure().find("read-only"), std::string::npos) << r.client.failure();
+
+  // An answer to a write that is not its echo: refused, not taken.
+  Bench d(params_with());
+  d.alter_reply = [](crtp::Packet& p) {
+    if (p.port == 2 && p.channel == 2 && p.payload.size() > 2) p.payload.back() ^= 0x01;
+  };
+  d.connect();
+  EXPECT_EQ(d.client.phase(), Phase::kFailed);
+  EXPECT_NE(d.client.failure().find("did not take powerDist.idleThrust"), std::string::npos) << d.client.failure();
 
   // A silent vehicle: every try times out.
   TelemetryParams quick = params_with();

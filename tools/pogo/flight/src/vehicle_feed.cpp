@@ -38,7 +38,9 @@ std::optional<FlightSample> VehicleFeed::on_state(const graph::VehicleState& st)
   s.r_m = st.position_m;
   s.v_mps = st.velocity_mps;
   s.body_up = body_up(st.attitude);
-  s.motors_off = telemetry_ && std::all_of(telemetry_->motor_pwm.begin(), telemetry_->motor_pwm.end(), [](auto p) { return p == 0; });
+  // A vehicle that logs no motors (has_motors false) says nothing of them: never taken as stopped.
+  s.motors_off = telemetry_ && telemetry_->has_motors &&
+                 std::all_of(telemetry_->motor_pwm.begin(), telemetry_->motor_pwm.end(), [](auto p) { return p == 0; });
   s.energy = energy_.reading();
   if (telemetry_) s.telemetry_energy = s.energy;
   return s;
@@ -49,8 +51,9 @@ void VehicleFeed::on_telemetry(const graph::RadioTelemetry& t) {
   energy_.add(t);
   if (telemetry_ && t.stamp_ns <= telemetry_->stamp_ns) return;
   telemetry_ = t;
+  if (!t.has_vbat) return;  // a firmware without the power manager: no battery reading (not 0 V)
   battery_.last_v = t.vbat_v;
-  battery_.state = t.power_state;
+  battery_.state = t.has_power_state ? t.power_state : graph::PowerState::kBattery;
   ++battery_.readings;
   if (std::any_of(t.motor_pwm.begin(), t.motor_pwm.end(), [](auto p) { return p > 0; })) {
     battery_.min_loaded_v = std::min(battery_.min_loaded_v, t.vbat_v);

@@ -16,6 +16,7 @@ graph::RadioTelemetry telemetry(std::int64_t t_ns, std::uint16_t pwm, double vba
   r.stamp_ns = t_ns;
   r.motor_pwm = {pwm, pwm, pwm, pwm};
   r.vbat_v = vbat_v;
+  r.has_vbat = r.has_power_state = r.has_motors = true;
   return r;
 }
 

@@ -11,6 +11,10 @@ TelemetryEnergy::TelemetryEnergy(const crazyflie::ThrustCurve& curve, const mode
 }
 
 void TelemetryEnergy::add(const graph::RadioTelemetry& t) {
+  if (!t.has_motors) {  // a vehicle that logs no motors: no energy to read from it (not zero)
+    ++without_motors_;
+    return;
+  }
   if (last_ns_ && t.stamp_ns <= *last_ns_) {
     ++out_of_order_;
     return;

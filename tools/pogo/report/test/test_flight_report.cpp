@@ -148,6 +148,7 @@ TEST(FlightReport, WithoutTruthTheVehiclesMotorPwmGivesTheEnergy) {
     t.stamp_ns = at(0.01 * i);
     const std::uint16_t pwm = i < 1000 ? hover_pwm : i < 1710 ? bounce_pwm : 0;
     t.motor_pwm = {pwm, pwm, pwm, pwm};
+    t.has_motors = true;
     rec.telemetry.push_back(t);
   }
   EXPECT_FALSE(analyze(rec).vehicles.at(0).headline) << "no telemetry model: no energy";

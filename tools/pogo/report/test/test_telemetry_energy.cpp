@@ -20,6 +20,7 @@ graph::RadioTelemetry at(std::int64_t stamp_ns, std::uint16_t pwm) {
   t.vehicle_id = 1;
   t.stamp_ns = stamp_ns;
   t.motor_pwm = {pwm, pwm, pwm, pwm};
+  t.has_motors = true;
   return t;
 }
 
@@ -46,6 +47,11 @@ TEST(TelemetryEnergy, GapsAndOldSamplesAreNotIntegrated) {
   EXPECT_EQ(e.out_of_order(), 1u);
   EXPECT_NEAR(e.reading().energy_sum_newton_s, 4.0 * crazyflie::ThrustCurve{}.motor_thrust_n(30000) * 0.01, 1e-12);
   EXPECT_THROW(TelemetryEnergy(crazyflie::ThrustCurve{}, model::RotorPowerParams{}, 0.0), std::invalid_argument);
+  graph::RadioTelemetry none = at(600 * kMs, 30000);
+  none.has_motors = false;  // a firmware that logs no motor.*: its zeros are no reading
+  e.add(none);
+  EXPECT_EQ(e.without_motors(), 1u);
+  EXPECT_NEAR(e.reading().energy_sum_newton_s, 4.0 * crazyflie::ThrustCurve{}.motor_thrust_n(30000) * 0.01, 1e-12);
 }
 
 TEST(TelemetryEnergy, AgreesWithTheEmulatorsTruthWithinOnePercent) {
@@ -74,6 +80,7 @@ TEST(TelemetryEnergy, AgreesWithTheEmulatorsTruthWithinOnePercent) {
       s.vehicle_id = 1;
       s.stamp_ns = t;
       for (std::size_t i = 0; i < 4; ++i) s.motor_pwm[i] = sim.crazyflie().motors().pwm[i];
+      s.has_motors = true;
       e.add(s);
       if (t == 0) {
         truth_sum_start = sim.truth().energy_sum_newton_s;

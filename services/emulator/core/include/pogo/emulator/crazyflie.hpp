@@ -107,6 +107,9 @@ class Crazyflie {
 
  private:
   bool supervisor_port() const { return firmware_.protocol_version >= 12; }
+  /// The param misc commands 7 and 8 (the v2 extended type and default value), which the firmware of protocol 7 does
+  /// not answer (its param task answers 0 and 2 to 6 only).
+  bool param_misc_v2() const { return firmware_.protocol_version >= 12; }
   void apply_params();
 
   FirmwareConfig firmware_;

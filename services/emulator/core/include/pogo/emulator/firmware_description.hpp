@@ -43,8 +43,6 @@ struct FirmwareParamItem {
 struct FirmwareDescription {
   std::vector<FirmwareLogItem> log;
   std::vector<FirmwareParamItem> params;
-  bool has_log(const std::string& full_name) const;
-  bool has_param(const std::string& full_name) const;
 };
 
 FirmwareDescription read_firmware_description(const YAML::Node& root, const std::string& file_name);

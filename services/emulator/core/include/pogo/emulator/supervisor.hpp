@@ -15,15 +15,19 @@
 //   ExceptFreeFall       -> Locked                   the motors stop; Locked is left only by a power cycle
 //   Crashed              -> PreFlChecksNotPassed     recovered (a recovery request succeeds once no longer tumbled)
 //                        -> Locked                   emergency stop
-// Every pre-flight state, PreFlChecksNotPassed through PreFlChecksPassed, and from any state an emergency stop,
-// leads to ExceptFreeFall; every state but ReadyToFly, Flying, WarningLevelOut and Landed disarms, and only in those
-// four may the motors run. An emergency stop is the supervisor's or the localization's command, an expired
-// emergency-stop watchdog (1 s after its first kick), or the param stabilizer.stop set.
+// An emergency stop leads the pre-flight states, ReadyToFly, Flying and WarningLevelOut to ExceptFreeFall, and Crashed
+// to Locked; Landed meets it once landedTimeout has brought it back to the pre-flight checks (its motors may not run
+// meanwhile without it flying, and Flying meets it). Every state but ReadyToFly, Flying, WarningLevelOut and Landed
+// disarms, and only in those four may the motors run. An emergency stop is the supervisor's or the localization's
+// command, an expired emergency-stop watchdog (1 s after its first kick), or the param stabilizer.stop set.
 // Arming: a request to the state it is in succeeds and changes nothing; arming succeeds only in PreFlChecksPassed;
 // disarming always (in flight it locks the vehicle). A stock Crazyflie 2.1 arms itself (auto_arm); a build with
 // CONFIG_MOTORS_REQUIRE_ARMING (the 2.1 Brushless) waits for a client to arm it.
 // Tumbled: the body's up axis below 60 degrees of tilt for more than 1 s, or upside down (past about 102 degrees)
-// for more than 100 ms; the firmware reads the accelerometer's z, the emulator the true attitude.
+// for more than 100 ms; the firmware reads the accelerometer's z, the emulator the true attitude (a long phase of low
+// thrust, which the firmware's accelerometer would also read as a tilt, is not one here). Not modelled: newer
+// firmware's preflight timeout (supervisor.prefltTimeout, which the shipped descriptions do not have). The state
+// bitfield as supervisor.c's: can fly while the motors may run, flying in Flying and WarningLevelOut.
 
 #include <cstdint>
 #include <optional>
@@ -86,7 +90,8 @@ class Supervisor {
   bool locked() const { return state_ == SupervisorState::kLocked; }
   bool crashed() const { return crashed_; }
   bool tumbled() const { return tumbled_; }
-  bool flying() const { return is_flying_; }
+  /// Flying or WarningLevelOut: sys.isFlying and the state bitfield's bit.
+  bool flying() const { return state_ == SupervisorState::kFlying || state_ == SupervisorState::kWarningLevelOut; }
 
   /// The state bitfield of SupervisorQuery::kStateBitfield and the log variable supervisor.info.
   std::uint16_t bitfield() const;

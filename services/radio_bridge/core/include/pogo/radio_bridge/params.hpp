@@ -45,7 +45,7 @@ struct Params {
   double owner_release_s = 0.5;
   /// A bridge that has not yet had a command waits this long from its first tick before it sends stops: it may
   /// have been restarted under a vehicle in flight whose controller it has not discovered yet (DDS discovery takes
-  /// a few hundred ms), and the firmware's own watchdog levels the vehicle at 0.5 s and stops it at 2 s meanwhile.
+  /// a few hundred ms), and the firmware's own watchdog levels the vehicle at 0.5 s meanwhile (and locks it at 2 s).
   double startup_grace_s = 0.4;
   StaleDescent descent;
   TelemetryParams telemetry;

@@ -12,12 +12,13 @@
 //                  arrives, stop setpoints. So the controller's safe level (its state lost, the mocap still here)
 //                  ends with the motors off at touchdown instead of flying the spring's rebound.
 //   kStop          the generic stop setpoint.
-//   kEmergencyStop the supervisor's emergency stop, on the port the vehicle's firmware takes it on (protocol_version:
-//                  the supervisor port from CRTP protocol 12, the localization port's before; both until it is known).
+//   kEmergencyStop the emergency stop on the localization port, which every supervisor-era firmware takes, and on the
+//                  supervisor port unless the vehicle is known to speak a CRTP protocol before 12 (protocol_version).
 //
 // The firmware ignores legacy thrust until one setpoint with thrust 0 arrives (older firmware also locked it again when
-// its commander stopped); so the first RPYT after start-up and after any stop is preceded by an arming request (on the
-// vehicle's port, as the e-stop) and a zero-thrust one.
+// its commander stopped); so the first RPYT after start-up and after any stop is preceded by a zero-thrust one, and, for
+// a fly command, by an arming request on the vehicle's port (the supervisor port from protocol 12, the platform port
+// before; both until known).
 // A stop or an e-stop is never refused over its unused fields or its age; a fly or safe-level command is
 // refused (nothing sent, counted) when it is non-finite, outside the limits, or older than the timeout on arrival
 // (judged once the controller's clock offset is known).

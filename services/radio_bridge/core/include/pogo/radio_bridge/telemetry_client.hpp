@@ -22,12 +22,13 @@
 // (log_clock.hpp) and queued until taken.
 //
 // Pure: time is the now_ns argument, the caller owns the link and sends what every call returns. One request is
-// outstanding at a time; a request with no answer within eight smoothed round trips (at least 20 ms, at most
-// request_timeout_s) is sent again, up to max_retries times (a firmware's 5-datagram receive queue drops requests when
-// full, a radio loses packets), and then the connect fails with the reason
-// (failure()), as it does for what the vehicle lacks or refuses. A failed connect is tried again after a back-off of
-// 1 s doubling to 30 s (connect_failures() counts them); streaming with no log data for kSilenceS (a vehicle
-// power-cycled, its blocks gone) starts the sequence again at once.
+// outstanding at a time; a request with no answer within eight smoothed round trips (at least 20 ms, doubled at each
+// try, at most request_timeout_s) is sent again, up to max_retries times (a firmware's 5-datagram receive queue drops
+// requests when full, a radio loses packets), and then the connect fails with the reason
+// (failure()), as it does for what the vehicle lacks or refuses. A connect that failed on what the vehicle lacks or
+// refuses is tried again after a back-off of 1 s doubling to 30 s, one that got no answer every second
+// (connect_failures() counts both); streaming with no log data for kSilenceS (a vehicle power-cycled, its blocks gone)
+// starts the sequence again at once.
 
 #include <cstdint>
 #include <deque>
@@ -123,8 +124,9 @@ class TelemetryClient {
   /// When a failed connect is tried again.
   graph::StampNs retry_at_ns() const { return retry_at_ns_; }
 
-  /// 50 motors blocks missed: the vehicle restarted (its blocks gone) or is out of reach. Below the controller's
-  /// battery.max_age_s with the connect from the cache after it, so a take-off right after a power cycle finds a reading.
+  /// 50 motors blocks missed (5 power blocks for a vehicle without motors variables): the vehicle restarted (its
+  /// blocks gone) or is out of reach. With the connect from the cache after it, below the controller's
+  /// battery.max_age_s, so a take-off right after a power cycle finds a reading.
   static constexpr double kSilenceS = 0.5;
   static constexpr double kShortestTimeoutS = 0.02;
   static constexpr double kFirstRetryS = 1.0;
@@ -147,8 +149,9 @@ class TelemetryClient {
   std::vector<crtp::Packet> ask(crtp::Packet p, graph::StampNs now_ns);
   /// The outstanding request's answer came at now_ns: its round trip times the link.
   void answered(graph::StampNs now_ns);
-  graph::StampNs timeout_ns() const;
-  std::vector<crtp::Packet> fail(std::string why, graph::StampNs now_ns);
+  graph::StampNs timeout_ns(int retries) const;
+  enum class Failure { kPermanent, kNoAnswer };
+  std::vector<crtp::Packet> fail(std::string why, graph::StampNs now_ns, Failure kind = Failure::kPermanent);
   std::vector<crtp::Packet> on_platform(const crtp::Downlink& down, graph::StampNs now_ns);
   std::vector<crtp::Packet> next_toc_item(crtp::TocKind kind, graph::StampNs now_ns);
   std::vector<crtp::Packet> toc_done(crtp::TocKind kind, graph::StampNs now_ns);

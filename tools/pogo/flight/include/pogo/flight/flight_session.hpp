@@ -31,7 +31,7 @@ class FlightEnded : public std::runtime_error {
   enum class Graph { kAlive, kDead };
   explicit FlightEnded(const std::string& why, Graph graph = Graph::kAlive) : std::runtime_error(why), graph_(graph) {}
   /// kDead: a service or the vehicle's samples fell silent; nobody would answer a landing (the graph's own safety
-  /// rules, and the firmware's watchdog, land the vehicle).
+  /// rules land the vehicle, and the firmware's watchdog levels it and then locks it with its motors off).
   Graph graph() const { return graph_; }
 
  private:

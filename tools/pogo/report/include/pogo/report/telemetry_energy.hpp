@@ -21,7 +21,8 @@ class TelemetryEnergy {
   /// Throws std::invalid_argument for a bad power model or a max_gap_s not in (0, 10].
   TelemetryEnergy(const crazyflie::ThrustCurve& curve, const model::RotorPowerParams& power, double max_gap_s = 0.1);
 
-  /// The next sample of one vehicle, in stamp order (an older or repeated stamp is ignored and counted).
+  /// The next sample of one vehicle, in stamp order (an older or repeated stamp is ignored and counted, as is a sample
+  /// of a vehicle that logs no motors).
   void add(const graph::RadioTelemetry& t);
 
   /// The meters so far, at the newest sample.
@@ -29,6 +30,7 @@ class TelemetryEnergy {
   Eigen::Vector4d forces_n() const { return forces_n_; }  ///< what the newest sample's PWM makes
   std::uint64_t gaps() const { return gaps_; }
   std::uint64_t out_of_order() const { return out_of_order_; }
+  std::uint64_t without_motors() const { return without_motors_; }
 
  private:
   crazyflie::ThrustCurve curve_;
@@ -39,6 +41,7 @@ class TelemetryEnergy {
   Eigen::Vector4d forces_n_ = Eigen::Vector4d::Zero();
   std::uint64_t gaps_ = 0;
   std::uint64_t out_of_order_ = 0;
+  std::uint64_t without_motors_ = 0;
 };
 
 }  // namespace pogo::report
