@@ -47,6 +47,12 @@ battery:                        # from the vehicle's telemetry (pm.vbat, pm.stat
   takeoff_min_v: 3.8            # at rest: ~10 % left by the firmware's discharge table (3.78 V at 10 %)
   land_below_v: 3.3             # under load: the controller lands the vehicle itself (hover sags ~0.3 V)
   stop_below_v: 3.1             # under load: motors off (the firmware's own low/critical: 3.2 V / 3.0 V for 5 s)
+takeoff:                        # what a take-off must find, and must do (vehicle_condition.hpp)
+  max_tilt_rad: 1.05            # ~60 deg: a vehicle lying on its side (a stopped pogo stick falls to 87-90 deg) is refused
+  max_age_s: 0.3                # the vehicle's telemetry (its supervisor's locked, crashed, tumbled; 10 Hz) older than this
+                                # says nothing: a vehicle just power-cycled is not refused on the state it had before
+  liftoff_within_s: 3.0         # an accepted take-off that has not risen liftoff_rise_m by then is stopped, reported failed
+  liftoff_rise_m: 0.03
 clock:                          # the estimator's clock against this one's (pogo/clock/offset; README "Clocks")
   require_offset: true          # no take-off before the offset is measured (a few hundred ms after discovery)
   max_offset_s: 0.02            # no take-off beyond it: hosts more than 20 ms apart are not synchronised (chrony

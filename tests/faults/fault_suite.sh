@@ -236,6 +236,22 @@ mocap_scenario() {  # ACTION WHAT
 }
 mocap_scenario freeze-mocap "mocap frozen (the same pose repeated) in hover"
 mocap_scenario drop-mocap "mocap dropped (the body untracked) in hover"
+
+# ---- 9b. a take-off for the vehicle the dropped mocap left on its side ----
+# Without a reset: the controller's state (mocap back) shows it lying; the goal must be refused, naming why and
+# what to do, not accepted while the rotors stay at 0 N.
+sleep 1.5
+echo_truth 3 "$work/lying.json"
+wait $echo_pid
+lying=$(check after "$work/lying.json" 0)
+lying_tilt=$(python3 -c "import json; print(json.loads('$lying').get('end_tilt_deg', 0))")
+answer=$(pogo goal --mode hover --z 0.3 --wait 10 2>&1)
+code=$?
+ok=1; [ $code -eq 1 ] && echo "$answer" | grep -q "lies on its side" && echo "$answer" | grep -q "pogo emulator reset" && ok=0
+python3 -c "import sys; sys.exit(0 if $lying_tilt > 60 else 1)" || ok=1
+row "a hover goal for the vehicle the dropped mocap left on its side (no reset)" \
+    "refused with the reason and what to do (set it upright: pogo emulator reset), exit 1" \
+    "vehicle tilted ${lying_tilt} deg; goal exit $code: $(echo "$answer" | tail -1)" $ok
 invalid_logged=$(grep -c "state invalid (no usable pose)" "$work/graph.log")
 safe_logged=$(grep -c "safe-level: " "$work/graph.log")
 ok=1; [ "$invalid_logged" -ge 2 ] && [ "$safe_logged" -ge 2 ] && ok=0

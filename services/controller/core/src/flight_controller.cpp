@@ -73,7 +73,8 @@ FlightController::FlightController(const Params& params, graph::VehicleId vehicl
       max_state_age_ns_(to_ns(p_.safety.max_state_age_s)),
       safe_level_ns_(to_ns(p_.safety.safe_level_s)),
       estop_hold_ns_(to_ns(p_.safety.estop_hold_s)),
-      battery_(p_.battery) {}
+      battery_(p_.battery),
+      condition_(p_.takeoff) {}
 
 const char* regime_name(Regime r) {
   switch (r) {
@@ -198,6 +199,12 @@ GoalDecision FlightController::on_goal(const graph::Goal& request, StampNs now_n
       ++stats_.clock_refusals;
       return {false, "take-off refused: " + why};
     }
+    if (std::string why = is_takeoff(g) ? condition_.takeoff_refusal(now_ns) : std::string(); !why.empty()) {
+      ++stats_.condition_refusals;
+      return {false, "take-off refused: " + why};
+    }
+    takeoff_pending_ = is_takeoff(g);
+    if (g.mode == GoalMode::kLand) liftoff_.reset();
     if (hold_ == Hold::kEmergencyStop) hold_ = Hold::kNone;
     if (hold_ == Hold::kStopped && g.mode != GoalMode::kLand && diff_ns(g.stamp_ns, hold_since_ns_) > 0) {
       hold_ = Hold::kNone;
@@ -218,6 +225,7 @@ void FlightController::on_telemetry(const graph::RadioTelemetry& t, StampNs now_
     return;
   }
   battery_.on_telemetry(t, now_ns);
+  condition_.on_telemetry(t, now_ns);
 }
 
 std::optional<graph::Goal> FlightController::take_own_goal() {
@@ -286,7 +294,10 @@ std::optional<ControlCommand> FlightController::on_state(const graph::VehicleSta
     ++stats_.out_of_order_states;
     return std::nullopt;
   }
-  if (usable) last_state_stamp_ns_ = s.time.stamp_ns;
+  if (usable) {
+    last_state_stamp_ns_ = s.time.stamp_ns;
+    condition_.on_state(s, now_ns);
+  }
   last_answer_ns_ = now_ns;
   ++stats_.states;
   if (hold_ != Hold::kNone) return held(now_ns, s.time);
@@ -340,6 +351,8 @@ ControlCommand FlightController::held(StampNs now_ns, const graph::Provenance& f
 
 ControlCommand FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance& from, std::string reason) {
   enter(Regime::kStopped, std::move(reason));
+  takeoff_pending_ = false;
+  liftoff_.reset();
   hold_ = Hold::kStopped;
   hold_since_ns_ = now_ns;
   airborne_ = false;
@@ -422,6 +435,28 @@ ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_n
   }
   const double limited = std::clamp(thrust_n, p_.limits.min_thrust_n, p_.limits.max_thrust_n);
   if (limited != thrust_n) ++stats_.thrust_limited;
+
+  // A take-off must lift the vehicle: one that has not risen in time (its firmware holding the motors, a stand that
+  // does not let go, motors too weak) is stopped and said so, not left "flying" on the floor.
+  if (takeoff_pending_) {
+    takeoff_pending_ = false;
+    liftoff_ = Liftoff{now_ns, s.position_m.z()};
+  }
+  if (liftoff_) {
+    const double rose_m = s.position_m.z() - liftoff_->start_z_m;
+    // Risen, or already at the goal's height (a take-off of a vehicle held up at it has nothing to rise).
+    if (rose_m >= p_.takeoff.liftoff_rise_m || std::abs(s.position_m.z() - target.z()) < p_.takeoff.liftoff_rise_m) {
+      liftoff_.reset();
+    } else if (diff_ns(now_ns, liftoff_->since_ns) > to_ns(p_.takeoff.liftoff_within_s)) {
+      ++stats_.failed_takeoffs;
+      const std::string motors = condition_.motors_report(now_ns);
+      return stop_and_latch(now_ns, s.time,
+                            fmt("take-off failed: the vehicle rose %.3f m in takeoff.liftoff_within_s %g s (less than takeoff.liftoff_rise_m "
+                                "%g m)%s; stopped: check its motors, its stand, its firmware's supervisor",
+                                rose_m, p_.takeoff.liftoff_within_s, p_.takeoff.liftoff_rise_m,
+                                motors.empty() ? "" : (" (" + motors + ")").c_str()));
+    }
+  }
 
   const double heading = heading_rad(r);
   const RollPitch rp = roll_pitch_at_heading(b3_desired, heading, p_.limits.max_tilt_rad);

@@ -52,6 +52,7 @@ void Params::validate() const {
   require(nonneg(safety.safe_level_s) && safety.safe_level_s <= 10.0, "safety.safe_level_s must be in [0, 10] s");
   require(nonneg(safety.estop_hold_s) && safety.estop_hold_s <= 60.0, "safety.estop_hold_s must be in [0, 60] s");
   battery.validate();
+  takeoff.validate();
   require(positive(clock.max_offset_s) && clock.max_offset_s <= 1.0, "clock.max_offset_s must be in (0, 1] s");
 }
 
@@ -123,6 +124,14 @@ Params load_params(const config::ParamFile& file) {
       p.battery.land_below_v = b.in_range("land_below_v", 2.5, 4.35);
       p.battery.stop_below_v = b.in_range("stop_below_v", 2.5, 4.35);
       b.finish();
+    }
+    {
+      Section t = root.section("takeoff");
+      p.takeoff.max_tilt_rad = t.in_range("max_tilt_rad", 0.1, 1.5);
+      p.takeoff.max_age_s = t.in_range("max_age_s", 1e-3, 10.0);
+      p.takeoff.liftoff_within_s = t.in_range("liftoff_within_s", 0.5, 30.0);
+      p.takeoff.liftoff_rise_m = t.in_range("liftoff_rise_m", 0.001, 0.5);
+      t.finish();
     }
     {
       Section c = root.section("clock");

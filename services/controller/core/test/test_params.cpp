@@ -23,6 +23,7 @@ vehicles: {ids: [1, 2]}
 goal_store: {path: auto, resume_within_s: 10}
 battery: {enabled: true, require_telemetry: true, max_age_s: 1.0, filter_s: 1.0, takeoff_min_v: 3.8, land_below_v: 3.3,
           stop_below_v: 3.1}
+takeoff: {max_tilt_rad: 1.05, max_age_s: 0.3, liftoff_within_s: 3.0, liftoff_rise_m: 0.03}
 clock: {require_offset: true, max_offset_s: 0.02}
 )";
 }

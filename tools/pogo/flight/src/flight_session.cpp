@@ -101,10 +101,16 @@ void FlightSession::land(const Eigen::Vector3d& at_m, double within_s) {
   }
 }
 
+bool FlightSession::upright(const FlightSample& s) const {
+  const auto state_up = feed_->state_body_up();
+  return s.body_up >= kMinUprightCos && (!state_up || *state_up >= kMinUprightCos);
+}
+
 void FlightSession::make_ready(double wait_upright_s) {
   const FlightSample s = next();
-  if (s.body_up >= kMinUprightCos) return;
-  const double tilt_deg = std::acos(std::clamp(s.body_up, -1.0, 1.0)) * 180.0 / M_PI;
+  if (upright(s)) return;
+  const double up = std::min(s.body_up, feed_->state_body_up().value_or(1.0));  // the worse of the truth and the states
+  const double tilt_deg = std::acos(std::clamp(up, -1.0, 1.0)) * 180.0 / M_PI;
   // An emulator sets its vehicle upright when asked; in a lab none answers, and the operator must.
   msg::EmulatorControl c;
   c.vehicle_id(static_cast<std::uint16_t>(o_.vehicle));
@@ -124,8 +130,11 @@ void FlightSession::make_ready(double wait_upright_s) {
                       (r.kind == cli::RequestOutcome::Kind::kNoAnswer ? std::string("no emulator answered: set it upright")
                                                                       : r.describe("the emulator reset")));
   }
-  while (next().body_up < kMinUprightCos) {
-    if (elapsed() > until) throw FlightEnded("the vehicle is still on its side");
+  while (!upright(next())) {
+    if (elapsed() > until) {
+      throw FlightEnded(next().body_up < kMinUprightCos ? "the vehicle is still on its side"
+                                                        : "the vehicle is upright but its states still show it on its side");
+    }
   }
 }
 

@@ -31,8 +31,10 @@ std::optional<FlightSample> VehicleFeed::on_truth(const graph::EmulatorTruth& t)
 }
 
 std::optional<FlightSample> VehicleFeed::on_state(const graph::VehicleState& st) {
-  if (st.vehicle_id != vehicle_ || source_ != Source::kVehicle) return std::nullopt;
+  if (st.vehicle_id != vehicle_) return std::nullopt;
   if (st.validity != graph::StateValidity::kValid && st.validity != graph::StateValidity::kPredicting) return std::nullopt;
+  state_body_up_ = body_up(st.attitude);
+  if (source_ != Source::kVehicle) return std::nullopt;
   FlightSample s;
   s.t_s = 1e-9 * static_cast<double>(st.time.stamp_ns);
   s.r_m = st.position_m;

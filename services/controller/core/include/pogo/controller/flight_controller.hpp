@@ -30,6 +30,11 @@
 //              for a vehicle not flying) is refused when the battery may not fly; a restored goal is not a take-off.
 //   clock      a take-off is refused while the estimator's clock offset is unknown, beyond clock.max_offset_s, or
 //              measured less precisely than that: the states' ages would not be worth checking.
+//   condition  (vehicle_condition.hpp) a take-off is refused for a vehicle lying on its side, or one whose firmware
+//              reports it locked, crashed or tumbled, saying what to do; an accepted take-off that has neither risen
+//              takeoff.liftoff_rise_m nor come within it of the goal's height in takeoff.liftoff_within_s is stopped
+//              (latched) and reported failed, with
+//              what the vehicle's telemetry says of its motors, instead of being left flying.
 //   land       the height setpoint falls at land.speed_mps from where the vehicle was when the landing
 //              began, at the goal's x and y; at or below landed_height_m: kStop (latched). A vehicle not
 //              flown since the last stop (on the ground or a stand, after an e-stop) is stopped at once.
@@ -54,6 +59,7 @@
 #include "pogo/control/geometric_controller.hpp"
 #include "pogo/controller/params.hpp"
 #include "pogo/controller/touchdown.hpp"
+#include "pogo/controller/vehicle_condition.hpp"
 #include "pogo/graph/samples.hpp"
 #include "pogo/graph/service_names.hpp"
 
@@ -78,6 +84,8 @@ struct Stats {
   std::uint64_t battery_landings = 0;
   std::uint64_t battery_stops = 0;
   std::uint64_t clock_refusals = 0;     ///< take-offs refused for the estimator's clock offset
+  std::uint64_t condition_refusals = 0; ///< take-offs refused for the vehicle's condition (on its side, locked, ...)
+  std::uint64_t failed_takeoffs = 0;    ///< accepted take-offs that did not lift the vehicle in time
 };
 
 /// The answer to a goal: accepted as the goal in force, or refused with the reason (which limit was
@@ -153,6 +161,11 @@ class FlightController {
     graph::StampNs start_ns;
     double start_z_m;
   };
+  /// A take-off on its way: from where it started, until the vehicle has risen.
+  struct Liftoff {
+    graph::StampNs since_ns;
+    double start_z_m;
+  };
 
   std::string goal_refusal(const graph::Goal& goal) const;
   std::string battery_refusal(const graph::Goal& goal) const;
@@ -189,6 +202,9 @@ class FlightController {
   std::optional<graph::StampNs> last_answer_ns_;
   std::optional<LandRamp> ramp_;
   BatteryGuard battery_;
+  VehicleCondition condition_;
+  bool takeoff_pending_ = false;    ///< an accepted take-off whose first flight command is still to come
+  std::optional<Liftoff> liftoff_;
   std::optional<graph::ClockOffset> state_clock_;  ///< the estimator's clock against this one's
   bool own_goal_ = false;          ///< the goal in force is the controller's own (a battery landing)
   bool own_goal_unread_ = false;   ///< not yet taken by take_own_goal()

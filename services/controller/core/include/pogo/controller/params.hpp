@@ -11,6 +11,7 @@
 #include "pogo/config/param_file.hpp"
 #include "pogo/control/bounce_hover_logic.hpp"
 #include "pogo/controller/battery_guard.hpp"
+#include "pogo/controller/vehicle_condition.hpp"
 
 namespace pogo::controller {
 
@@ -72,6 +73,7 @@ struct Params {
   LandParams land;
   SafetyParams safety;
   BatteryParams battery;
+  TakeoffParams takeoff;
   ClockParams clock;
   void validate() const;
 };

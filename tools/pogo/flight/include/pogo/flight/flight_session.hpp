@@ -96,6 +96,8 @@ class FlightSession {
 
  private:
   bool poll(double wait_s);
+  /// The sample's body axis and the states' within 30 degrees of up.
+  bool upright(const FlightSample& s) const;
   void drain_side_topics(const InputBatch& b);
   void check_graph_alive(const InputBatch& b);
 

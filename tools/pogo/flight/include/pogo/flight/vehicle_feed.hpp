@@ -59,6 +59,10 @@ class VehicleFeed {
   void restart_battery_min() { battery_.min_loaded_v = std::numeric_limits<double>::infinity(); }
   bool has_telemetry() const { return telemetry_.has_value(); }
   const report::TelemetryEnergy& telemetry_energy() const { return energy_; }
+  /// The body axis (cosine from up) of the vehicle's latest state the controller flies on (valid or predicted),
+  /// whatever the source: a take-off waits for the states to show what the truth shows (a reset vehicle is upright
+  /// in the truth a frame before the estimator's prediction over the reset's gap ends).
+  std::optional<double> state_body_up() const { return state_body_up_; }
 
  private:
   graph::VehicleId vehicle_;
@@ -66,6 +70,7 @@ class VehicleFeed {
   report::TelemetryEnergy energy_;
   std::optional<graph::RadioTelemetry> telemetry_;
   BatteryRecord battery_;
+  std::optional<double> state_body_up_;
 };
 
 }  // namespace pogo::flight
