@@ -25,8 +25,11 @@ bool ClockOffsets::add(const std::string& peer, const ClockExchange& e) {
     return false;
   }
   auto& w = peers_[peer].window;
-  // A peer that moved to or from this host (restarted elsewhere): its old exchanges say nothing of its clock now.
-  if (!w.empty() && w.back().same_host_offset_ns.has_value() != e.same_host_offset_ns.has_value()) w.clear();
+  // A restarted peer, or one that moved to or from this host: its old exchanges say nothing of its clock now.
+  if (!w.empty() && (w.back().peer_instance != e.peer_instance ||
+                     w.back().same_host_offset_ns.has_value() != e.same_host_offset_ns.has_value())) {
+    w.clear();
+  }
   w.push_back(e);
   while (w.size() > kWindow) w.pop_front();
   return true;

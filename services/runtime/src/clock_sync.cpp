@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <deque>
 #include <fstream>
+#include <random>
 #include <utility>
 
 #include "pogo/dds/endpoints.hpp"
@@ -77,6 +78,7 @@ void ClockSync::run() {
   std::int64_t next_probe_ns = dds::graph_now_ns();
   const std::string host = host_identity();
   const std::int64_t anchor = dds::graph_clock_anchor_ns();
+  const std::uint64_t instance = (static_cast<std::uint64_t>(std::random_device{}()) << 32) ^ std::random_device{}();
   while (!e.stop.get_trigger_value()) {
     const std::int64_t wait_ns = std::max<std::int64_t>(0, next_probe_ns - dds::graph_now_ns());
     if (e.trigger.wait(static_cast<double>(wait_ns) * 1e-9) == dds::Trigger::Wake::kShutdown) break;
@@ -86,6 +88,7 @@ void ClockSync::run() {
       probe.responder(service_);
       probe.responder_host(host);
       probe.responder_anchor_ns(anchor);
+      probe.responder_instance(instance);
       probe.responder_received_ns(t1);
       const std::int64_t t2 = dds::graph_now_ns();
       probe.responder_sent_ns(t2);
@@ -98,7 +101,8 @@ void ClockSync::run() {
       bool ours = false;
       for (const auto& [seq, t0] : sent) ours = ours || (seq == echo.probe_number() && t0 == echo.requester_sent_ns());
       if (!ours) continue;
-      ClockExchange x{echo.requester_sent_ns(), echo.responder_received_ns(), echo.responder_sent_ns(), t3, std::nullopt};
+      ClockExchange x{echo.requester_sent_ns(), echo.responder_received_ns(), echo.responder_sent_ns(), t3, std::nullopt,
+                      echo.responder_instance()};
       if (!host.empty() && echo.responder_host().to_string() == host) x.same_host_offset_ns = echo.responder_anchor_ns() - anchor;
       const std::lock_guard<std::mutex> lock(mutex_);
       const std::string responder = echo.responder().to_string();

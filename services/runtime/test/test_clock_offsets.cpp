@@ -60,6 +60,23 @@ TEST(ClockOffsets, TheShortestRoundTripOfTheWindowWins) {
   EXPECT_EQ(offsets.estimate("peer", 118 * kS)->round_trip_ns, 100'000 + 20 * kMs);
 }
 
+TEST(ClockOffsets, ARestartedPeerStartsANewWindow) {
+  // A controller 300 ms ahead, restarted 8 ms ahead: its predecessor's quick exchanges must not outlive it.
+  ClockOffsets offsets;
+  for (int i = 0; i < 8; ++i) {
+    auto e = exchange((100 + i) * kS, 300 * kMs, 100'000, 100'000);
+    e.peer_instance = 11;
+    offsets.add("pogo-controller", e);
+  }
+  auto e = exchange(110 * kS, 8 * kMs, 2 * kMs, 2 * kMs);  // slower than every one before it
+  e.peer_instance = 12;
+  offsets.add("pogo-controller", e);
+  const auto est = offsets.estimate("pogo-controller", 110 * kS + 5 * kMs);
+  ASSERT_TRUE(est);
+  EXPECT_EQ(est->offset_ns, 8 * kMs);
+  EXPECT_EQ(est->exchanges, 1u);
+}
+
 TEST(ClockOffsets, APeerNotHeardFromIsForgotten) {
   ClockOffsets offsets;
   offsets.add("a", exchange(100 * kS, 0, kMs, kMs));

@@ -5,7 +5,9 @@
 // For each peer the last kWindow exchanges are kept and the estimate is the offset of the one with the shortest round
 // trip: its error is at most half that round trip, and a delayed probe or echo (a busy responder, a queue in the
 // network) only lengthens its own round trip, so it is passed over instead of biasing the estimate, as NTP's clock
-// filter does. A peer on this host gives its offset exactly (the anchors' difference) with each echo. A peer not heard from for kForgetAfterNs gives no estimate (it stopped or left the graph).
+// filter does. A restarted peer (another instance) starts a new window: its predecessor's exchanges, with their
+// shorter round trips, had kept its old clock's offset for up to kWindow probes (a controller restarted 292 ms from
+// its predecessor's clock had its commands refused as stale by the radio bridge for 3 s). A peer on this host gives its offset exactly (the anchors' difference) with each echo. A peer not heard from for kForgetAfterNs gives no estimate (it stopped or left the graph).
 
 #include <cstdint>
 #include <deque>
@@ -24,6 +26,7 @@ struct ClockExchange {
   std::int64_t peer_sent_ns = 0;      ///< t2
   std::int64_t received_ns = 0;       ///< t3
   std::optional<std::int64_t> same_host_offset_ns;
+  std::uint64_t peer_instance = 0;    ///< drawn at the peer's start: another value is a restarted peer
 
   /// The peer's clock minus this one's.
   std::int64_t offset_ns() const;
