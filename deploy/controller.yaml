@@ -3,7 +3,7 @@
 vehicles:
   ids: [1]                      # the vehicles this controller flies: goals and states of any other are refused
 goal_store:                     # the goals in force survive the tool that asked and a restart of this controller
-  path: auto                    # auto: $POGO_STATE_DIR, else /tmp/pogo-state-<uid>; one file per DDS domain
+  path: auto                    # auto: $POGO_STATE_DIR, else /tmp/pogo-state-<uid>; one file per graph (domain, pogo launch run, network namespace)
   resume_within_s: 10           # a restarted controller resumes goals that were in force this recently
 vehicle:
   mass_kg: 0.033                # 29 g Crazyflie 2.1 with battery + 4 g pogo stick

@@ -3,7 +3,7 @@ add_subdirectory(core)
 # The goal store is the service's own file I/O, kept apart from main so it is tested directly.
 add_library(pogo_controller_store goal_store.cpp)
 target_include_directories(pogo_controller_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pogo_controller_store PUBLIC pogo_graph_types pogo_protocols_core PRIVATE pogo_config yaml-cpp)
+target_link_libraries(pogo_controller_store PUBLIC pogo_graph_types pogo_protocols_core pogo_config PRIVATE yaml-cpp)
 
 add_executable(pogo-controller main.cpp)
 target_link_libraries(pogo-controller PRIVATE pogo_service pogo_controller_core pogo_controller_store)

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +19,8 @@ namespace {
 
 using proto::Errc;
 using proto::make_error;
+
+constexpr std::string_view kStorePrefix = "controller-goals-";
 
 // Doubles with 17 significant digits read back to the same bits.
 std::string exact(double v) {
@@ -42,14 +45,29 @@ proto::Result<graph::GoalMode> mode_of(const std::string& name) {
 
 }  // namespace
 
-std::filesystem::path goal_store_path(const std::string& configured, int domain_id) {
+std::filesystem::path goal_store_path(const std::string& configured, const config::GraphIdentity& graph) {
   if (configured != "auto") return configured;
-  return config::state_dir() / ("controller-goals-domain-" + std::to_string(domain_id) + ".yaml");
+  return config::state_dir() / (std::string(kStorePrefix) + graph.key() + ".yaml");
+}
+
+std::vector<OtherStore> other_stores(const std::filesystem::path& own) {
+  std::vector<OtherStore> out;
+  std::error_code ec;
+  const std::filesystem::path dir = own.has_parent_path() ? own.parent_path() : std::filesystem::path(".");
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(kStorePrefix, 0) != 0 || entry.path().extension() != ".yaml" || entry.path() == own) continue;
+    out.push_back({entry.path(), load_goals(entry.path())});
+  }
+  std::sort(out.begin(), out.end(), [](const OtherStore& a, const OtherStore& b) { return a.file < b.file; });
+  return out;
 }
 
 proto::Status save_goals(const std::filesystem::path& file, const StoredGoals& stored) {
   std::ostringstream out;
   out << "# pogo-controller: the goals in force, for a restarted controller to resume (goal_store in controller.yaml)\n";
+  out << "graph: {domain: " << stored.writer.domain << ", graph_id: " << quoted(stored.writer.graph_id)
+      << ", netns: " << stored.writer.netns << "}\n";
   out << "written_ns: " << stored.written_ns << "\n";
   out << "goals:" << (stored.goals.empty() ? " []\n" : "\n");
   for (const auto& [id, g] : stored.goals) {
@@ -82,6 +100,13 @@ proto::Result<StoredGoals> load_goals(const std::filesystem::path& file) {
     if (!root.IsMap() || !root["written_ns"] || !root["goals"] || !root["goals"].IsSequence()) {
       return make_error(Errc::kBadValue, file.string() + ": not a goal store (needs written_ns and goals)");
     }
+    const YAML::Node writer = root["graph"];
+    if (!writer || !writer.IsMap() || !writer["domain"] || !writer["graph_id"] || !writer["netns"]) {
+      return make_error(Errc::kBadValue, file.string() + ": does not name the graph that wrote it (an older pogo-controller's)");
+    }
+    out.writer.domain = writer["domain"].as<int>();
+    out.writer.graph_id = writer["graph_id"].as<std::string>();
+    out.writer.netns = writer["netns"].as<std::uint64_t>();
     out.written_ns = root["written_ns"].as<graph::StampNs>();
     for (const auto& n : root["goals"]) {
       graph::Goal g;

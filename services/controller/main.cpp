@@ -53,7 +53,8 @@ class Controllers {
   Controllers(pogo::service::ServiceContext& ctx, const fc::Params& params)
       : ctx_(ctx),
         params_(params),
-        store_path_(pogo::controller::goal_store_path(params.goal_store.path, ctx.domain_id)),
+        graph_(pogo::config::this_graph(ctx.domain_id)),
+        store_path_(pogo::controller::goal_store_path(params.goal_store.path, graph_)),
         commands_(ctx.participant, dds::kCommandTopic),
         in_force_(ctx.participant, dds::kGoalTopic),
         replies_(ctx.participant, ctx.name, ctx.log) {
@@ -62,14 +63,21 @@ class Controllers {
       controllers_.emplace(id, fc::FlightController(params, id));
       transitions_[id] = 0;
     }
-    ctx.log->info("flying vehicles {}; goal store {}", id_list(params.vehicle_ids), store_path_.string());
+    ctx.log->info("flying vehicles {}; goal store {} ({})", id_list(params.vehicle_ids), store_path_.string(), graph_.describe());
   }
 
   /// Resumes the goals that were in force before a restart, when the store is recent enough.
   void restore(std::int64_t now_ns) {
+    name_other_stores(now_ns);
     const auto stored = pogo::controller::load_goals(store_path_);
     if (!stored) {
       ctx_.log->info("no goals to resume ({})", stored.error().message);
+      return;
+    }
+    if (!(stored->writer == graph_)) {
+      // A goal store path set by hand and shared: another graph's goals are never this graph's to fly.
+      ctx_.log->warn("goals in {} not resumed: written by another graph ({}; this is {})", store_path_.string(),
+                     stored->writer.describe(), graph_.describe());
       return;
     }
     const double age_s = static_cast<double>(now_ns - stored->written_ns) * 1e-9;
@@ -94,6 +102,35 @@ class Controllers {
       ctx_.log->info("vehicle {}: resumed {} from {} (stored {:.1f} s ago)", id, describe(pogo::msg::to_msg(g)), g.requester, age_s);
     }
     persist(now_ns);
+  }
+
+  /// At a clean exit (the graph stopped): a store that holds no flight is spent, and removed, so that the state folder
+  /// does not gather one file per run of the graph; one that holds a flight stays for a restart to resume.
+  void retire() {
+    if (params_.goal_store.path != "auto") return;
+    if (!flights().empty()) return;
+    std::error_code ec;
+    std::filesystem::remove(store_path_, ec);
+    if (ec) ctx_.log->warn("goal store {} not removed: {}", store_path_.string(), ec.message());
+  }
+
+  /// Names, once at start, the goal stores of other graphs beside this one's, none of which this controller resumes: a
+  /// user looking for why a goal was not resumed sees where the others are and who wrote them.
+  void name_other_stores(std::int64_t now_ns) {
+    if (params_.goal_store.path != "auto") return;
+    const auto others = pogo::controller::other_stores(store_path_);
+    if (others.empty()) return;
+    constexpr std::size_t kNamed = 3;
+    for (std::size_t i = 0; i < others.size() && i < kNamed; ++i) {
+      const auto& o = others[i];
+      if (!o.goals) {
+        ctx_.log->info("ignored goal store {}: {}", o.file.string(), o.goals.error().message);
+        continue;
+      }
+      ctx_.log->info("ignored goal store {}: another graph's ({}), written {:.1f} s ago, {} goals", o.file.string(),
+                     o.goals->writer.describe(), static_cast<double>(now_ns - o.goals->written_ns) * 1e-9, o.goals->goals.size());
+    }
+    if (others.size() > kNamed) ctx_.log->info("ignored {} more goal stores of other graphs in {}", others.size() - kNamed, store_path_.parent_path().string());
   }
 
   void on_request(const pogo::msg::Goal& m, std::int64_t now_ns) {
@@ -215,15 +252,22 @@ class Controllers {
     if (!in_force_.write(pogo::msg::to_msg(g))) ctx_.log->error("vehicle {}: the goal in force could not be published", g.vehicle_id);
   }
 
+  /// What a restart must carry on: a flight (resumed if its vehicle is still in the air) or an e-stop's hold. A landed or
+  /// idle vehicle's goal is spent: a restarted controller must not take it up again (a restored land goal would spin the
+  /// motors of a vehicle waiting on its stand).
+  std::map<VehicleId, pogo::graph::Goal> flights() const {
+    std::map<VehicleId, pogo::graph::Goal> out;
+    for (const auto& [id, c] : controllers_) {
+      if (c.goal() && fc::holds_a_flight(c.regime())) out[id] = *c.goal();
+    }
+    return out;
+  }
+
   void persist(std::int64_t now_ns) {
     pogo::controller::StoredGoals s;
+    s.writer = graph_;
     s.written_ns = now_ns;
-    for (const auto& [id, c] : controllers_) {
-      // Only what a restart must carry on: a flight (resumed if its vehicle is still in the air) or an e-stop's hold.
-      // A landed or idle vehicle's goal is spent: a new graph started soon after must not take it up again (a restored
-      // land goal would spin the motors of a vehicle waiting on its stand).
-      if (c.goal() && fc::holds_a_flight(c.regime())) s.goals[id] = *c.goal();
-    }
+    s.goals = flights();
     last_persist_ns_ = now_ns;
     store_dirty_ = false;
     if (auto saved = pogo::controller::save_goals(store_path_, s); !saved) {
@@ -250,6 +294,7 @@ class Controllers {
 
   pogo::service::ServiceContext& ctx_;
   const fc::Params& params_;
+  pogo::config::GraphIdentity graph_;
   std::filesystem::path store_path_;
   dds::FramedWriter<pogo::msg::ControlCommandPubSubType> commands_;
   std::vector<std::optional<pogo::graph::ControlCommand>> made_;  ///< this wake's commands, published together
@@ -296,6 +341,7 @@ int run(pogo::service::ServiceContext& ctx) {
     ctx.status.deadline_misses = states.deadline_misses();
     ctx.status.maybe_publish(now);
   }
+  controllers.retire();
   return 0;
 }
 

@@ -262,18 +262,22 @@ row "safety transitions in the logs" "every invalid state and safe level logged 
 if ready_hover; then
   echo_truth 14 "$work/second.json"
   t=$(now_ns)
-  POGO_STATE_DIR="$work/state_b" timeout 40 "$bin/pogo" launch "$deploy/emulator.yaml" --domain "$domain" --skip recorder \
+  # The same state folder as the first (the default a user has): the first graph's goal store, holding its hover, is
+  # beside the second's, and must be named and left alone.
+  timeout 40 "$bin/pogo" launch "$deploy/emulator.yaml" --domain "$domain" --skip recorder \
     --color never >"$work/graph_b.log" 2>&1
   code=$?
   wait $echo_pid
   held=$(grep -c "another process holds this port" "$work/graph_b.log")
   intruder=$(grep -c "commands from a second controller" "$work/graph.log")
+  taken=$(grep -c "resumed goal" "$work/graph_b.log")
+  named=$(grep -c "ignored goal store .*another graph's" "$work/graph_b.log")
   hovering=$(check hover "$work/second.json" 0.3)
   hov=$?
-  ok=1; [ $code -eq 1 ] && [ "$held" -ge 1 ] && [ $hov -eq 0 ] && ok=0
-  row "a second pogo launch of the same graph (same domain and ports)" \
-      "the second graph fails at once (port already bound) and stops; any command its controller sent is refused by the first graph's radio bridge; the first vehicle keeps hovering" \
-      "second launch exit $code, bind refused: $([ "$held" -ge 1 ] && echo yes || echo no); $intruder refusals of a second controller logged; first vehicle $hovering" $ok
+  ok=1; [ $code -eq 1 ] && [ "$held" -ge 1 ] && [ $hov -eq 0 ] && [ "$taken" -eq 0 ] && [ "$named" -ge 1 ] && ok=0
+  row "a second pogo launch of the same graph (same domain, ports and state folder)" \
+      "the second graph fails at once (port already bound) and stops; its controller never resumes the first graph's goal (it names the first graph's store and ignores it); any command it sent is refused by the first graph's radio bridge; the first vehicle keeps hovering" \
+      "second launch exit $code, bind refused: $([ "$held" -ge 1 ] && echo yes || echo no); goals resumed by its controller: $taken, the first graph's store named: $([ "$named" -ge 1 ] && echo yes || echo no); $intruder refusals of a second controller logged; first vehicle $hovering" $ok
 else
   row "a second pogo launch of the same graph" "-" "could not hover first" 1
 fi

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "pogo/config/graph_identity.hpp"
 #include "pogo/config/install_paths.hpp"
 #include "pogo/dds/participant.hpp"
 #include "pogo/launch/host_profile.hpp"
@@ -128,10 +129,18 @@ Runner add_launch_command(CLI::App& app) {
       }
     }
     launch::Graph graph = launch::select_graph(file, args->only, args->skip, config::executable_dir(), args->host);
+    // A new id for every run: a graph started after this one, or beside it in another network namespace, never takes
+    // up the state this one leaves (the controller's goal store, a discovery server's database).
+    graph.id = config::new_graph_id(graph.name);
+    for (auto& p : graph.processes) p.env.emplace_back(launch::kGraphIdVariable, graph.id);
     if (!args->host.empty()) {
       // The host's discovery server first (clients retry until it answers, so nothing waits for it), then every
       // process of the host on the host's profiles.
-      auto servers = launch::discovery_server_processes(file, args->host, domain, profiles, config::state_dir() / "dds");
+      // A BACKUP server keeps its database in its working folder: this run's own, so that a later run of the graph
+      // does not start from the participants of this one.
+      const std::filesystem::path databases = config::state_dir() / "dds" / graph.id;
+      std::filesystem::create_directories(databases);
+      auto servers = launch::discovery_server_processes(file, args->host, domain, profiles, databases);
       for (auto& p : servers) {
         p.command[0] = launch::resolve_executable(p.command[0], config::executable_dir());
         if (p.command[0].empty()) throw std::runtime_error("fast-discovery-server not found in PATH (Debian package fastdds-tools)");

@@ -363,6 +363,7 @@ class ProcessSupervisor {
   void begin(Clock::time_point t0) {
     std::string msg = "graph '" + graph_.name + "' (" + graph_.file + "): " + std::to_string(procs_.size()) +
                       (procs_.size() == 1 ? " process" : " processes");
+    if (!graph_.id.empty()) msg += "; graph id " + graph_.id;
     if (!graph_.not_started.empty()) {
       msg += "; not started:";
       for (const auto& n : graph_.not_started) msg += " " + n;

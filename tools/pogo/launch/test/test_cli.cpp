@@ -1,7 +1,9 @@
 // `pogo launch` as a user meets it: the real binary, its exit codes and its one-line errors.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,7 @@ CliRun pogo(const std::vector<std::string>& args, const TempDir& d,
 
 const char* const kGraph = R"(graph: cli
 processes:
-  - {name: echo, command: [sh, -c, 'echo "$0 $1 from $PWD_OK"; exec sleep 30', zero], env: {PWD_OK: here}}
+  - {name: echo, command: [sh, -c, 'echo "$0 $1 from $PWD_OK in $POGO_GRAPH_ID"; exec sleep 30', zero], env: {PWD_OK: here}}
   - {name: other, command: [sh, -c, 'echo other; exec sleep 30']}
   - {name: recorder, command: [pogo_recorder_not_built_yet], enabled: false}
 )";
@@ -32,10 +34,12 @@ TEST(Cli, RunsTheGraphForADurationWithOnlyAndSet) {
   write_text(d.file("g.yaml"), kGraph);
   const CliRun r = pogo({"launch", d.file("g.yaml"), "--duration", "0.3", "--only", "echo", "--set", "echo.args+=one"}, d);
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.out, "[echo]   zero one from here\n");
-  EXPECT_NE(r.err.find("[launch] graph 'cli' (" + d.file("g.yaml") + "): 1 process; not started: other recorder"),
-            std::string::npos)
+  // The run's graph id, in the log and in every process's environment (the key of the state it leaves on disk).
+  std::smatch id;
+  ASSERT_TRUE(std::regex_search(r.err, id, std::regex("\\[launch\\] graph 'cli' \\(" + d.file("g.yaml") +
+                                                      "\\): 1 process; graph id (cli-[0-9a-f]{16}); not started: other recorder")))
       << r.err;
+  EXPECT_EQ(r.out, "[echo]   zero one from here in " + id[1].str() + "\n");
 }
 
 TEST(Cli, SigintGivesExit130) {

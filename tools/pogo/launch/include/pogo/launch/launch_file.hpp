@@ -180,6 +180,7 @@ void apply_set(LaunchFile& file, std::string_view assignment);
 /// The graph that is actually started: the selected processes with their executables resolved.
 struct Graph {
   std::string name;
+  std::string id;  ///< this run's graph id (kGraphIdVariable of every process), for the log; empty when not given
   std::string file;
   double grace_period_s = 5.0;
   std::vector<ProcessSpec> processes;
@@ -188,6 +189,9 @@ struct Graph {
 
 /// Set in every started process's environment: the names of the processes the graph starts, space-separated.
 inline constexpr std::string_view kGraphProcessesVariable = "POGO_GRAPH_PROCESSES";
+/// Set by pogo launch in every started process's environment, the same across restarts: the run of the graph, which keys
+/// the state its processes leave on disk (config::GraphIdentity).
+inline constexpr std::string_view kGraphIdVariable = "POGO_GRAPH_ID";
 /// Set in every started process's environment: its own name in the launch file (the services' status instance).
 inline constexpr std::string_view kProcessNameVariable = "POGO_PROCESS_NAME";
 
