@@ -12,6 +12,7 @@ add_subdirectory(flight)
 add_subdirectory(experiment)
 add_subdirectory(security)
 add_subdirectory(fleet)
+add_subdirectory(clock)
 
 # One file per verb: each wires its options to the libraries above.
 add_library(pogo_cli STATIC
@@ -33,7 +34,7 @@ add_library(pogo_cli STATIC
   replay_command.cpp)
 target_include_directories(pogo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pogo_cli PUBLIC pogo_request_client pogo_flight pogo_experiment pogo_info_report pogo_player pogo_replay pogo_mcap pogo_report
-                      pogo_report_io pogo_figures pogo_sweep_report pogo_topic_census pogo_sim pogo_launch pogo_service pogo_security pogo_fleet
+                      pogo_report_io pogo_figures pogo_sweep_report pogo_topic_census pogo_sim pogo_launch pogo_service pogo_security pogo_fleet pogo_clock_table
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(pogo main.cpp)

@@ -3,13 +3,13 @@
 // hosts' time synchronisation: exit 0 when every offset is within --max-offset-s, 1 when one is not, 3 when nothing
 // was heard within --duration.
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <utility>
 
 #include "commands.hpp"
+#include "pogo/clock/clock_table.hpp"
 #include "pogo/dds/endpoints.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
@@ -41,24 +41,10 @@ int run_clock(const ClockArgs& a) {
     std::fprintf(stderr, "pogo clock: no pogo/clock/offset within %g s (is a graph running on this domain?)\n", a.duration_s);
     return 3;
   }
-  int beyond = 0;
-  std::printf("%-20s %-20s %12s %12s  %s\n", "service", "its measure of", "offset ms", "+- ms", "");
-  for (const auto& [key, o] : latest) {
-    const double offset_ms = 1e-6 * static_cast<double>(o.offset_ns);
-    // Processes on one host differ only by a step of its clock between their starts, exactly known: not a sync problem.
-    const bool out = !o.same_host && std::abs(offset_ms) > 1e3 * a.max_offset_s;
-    beyond += out ? 1 : 0;
-    std::printf("%-20s %-20s %+12.3f %12.3f  %s%s\n", key.first.c_str(), key.second.c_str(), offset_ms,
-                0.5e-6 * static_cast<double>(o.round_trip_ns), o.same_host ? "same host (exact)" : "measured by exchange",
-                out ? "  BEYOND THE BOUND" : "");
-  }
-  if (beyond > 0) {
-    std::fprintf(stderr, "pogo clock: %d offsets beyond --max-offset-s %g s: synchronise the hosts' clocks (chrony, PTP)\n", beyond,
-                 a.max_offset_s);
-    return 1;
-  }
-  std::printf("every offset within %g ms\n", 1e3 * a.max_offset_s);
-  return 0;
+  const clock::ClockTable t = clock::clock_table(latest, a.max_offset_s);
+  std::fputs(t.rows.c_str(), stdout);
+  std::fprintf(t.exit_code == 0 ? stdout : stderr, "%s%s\n", t.exit_code == 0 ? "" : "pogo clock: ", t.summary.c_str());
+  return t.exit_code;
 }
 
 }  // namespace
@@ -73,7 +59,8 @@ Runner add_clock_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("--domain", a->domain, "DDS domain id (default: $POGO_DOMAIN, else 0)")->check(CLI::Range(0, 232));
-  sub->footer("Exit codes: 0 every offset within the bound, 1 one beyond it, 3 nothing heard.");
+  sub->footer("Exit codes: 0 every offset between hosts within the bound, 1 one beyond it, 3 nothing heard. Offsets between\n"
+              "processes of one host are exact and reported apart: non-zero only after a step of the host's clock.");
   return [a] { return run_clock(*a); };
 }
 
