@@ -23,7 +23,7 @@ Runner add_info_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("info", "Summarize an MCAP recording (like `mcap info`); exit 1 if it is cut or damaged");
   sub->add_option("FILE", args->file, "the .mcap file")->required();
   sub->add_flag("--json", args->json, "print one JSON object instead of text");
-  sub->add_flag("--verify", args->verify, "also decompress and CRC-check every chunk (reads the whole file)");
+  sub->add_flag("--verify", args->verify, "also decompress and CRC-check every chunk and walk every record (reads the whole file)");
 
   return [args] {
     auto reader = pogo::mcap::Reader::open(args->file);
@@ -32,7 +32,7 @@ Runner add_info_command(CLI::App& app) {
       return 1;
     }
     InfoInput in{args->file, reader->info(), std::nullopt};
-    if (args->verify) in.verification = reader->damaged_chunks();
+    if (args->verify) in.verification = reader->verify();
     if (args->json) {
       std::cout << info_json(in).dump() << std::endl;
     } else {

@@ -357,4 +357,23 @@ void scan_file(std::span<const std::uint8_t> bytes, const std::string& file,
   scan.finish_statistics();
 }
 
+std::optional<pogo::proto::Error> check_layout(std::span<const std::uint8_t> bytes, const std::string& file,
+                                               std::uint64_t summary_start) {
+  FileInfo walked;
+  walked.file_size = bytes.size();
+  std::vector<std::uint64_t> loose;
+  Scan scan(bytes, file, walked, loose);
+  const auto data_end = scan.data_section();
+  if (!data_end) return walked.scan_stop ? walked.scan_stop : walked.damage;
+  if (summary_start != 0 && *data_end != summary_start) {
+    return read_error(R::kBadRecord, file, "the data section's records end at byte " + std::to_string(*data_end) +
+                                               ", but the Footer puts the summary at byte " + std::to_string(summary_start) +
+                                               ": a record's length in between is wrong");
+  }
+  scan.summary_section(*data_end, std::nullopt);
+  if (walked.scan_stop) return walked.scan_stop;
+  if (walked.damage && walked.skipped_chunks.empty()) return walked.damage;  // the data section's CRC
+  return std::nullopt;
+}
+
 }  // namespace pogo::mcap::detail

@@ -28,6 +28,12 @@ void scan_file(std::span<const std::uint8_t> bytes, const std::string& file,
                const std::optional<pogo::proto::Error>& summary_problem, FileInfo& info,
                std::vector<std::uint64_t>& loose_messages);
 
+/// Walks every record from the Header to the Footer as a scan does, for what an indexed read steps over: the first
+/// record that does not fit the file, a data section that does not end at `summary_start` (when not 0), or a data
+/// section that does not match DataEnd's CRC. Damaged chunks the walk can step over are left to damaged_chunks.
+std::optional<pogo::proto::Error> check_layout(std::span<const std::uint8_t> bytes, const std::string& file,
+                                               std::uint64_t summary_start);
+
 /// for_each_message over the chunks of info.chunk_indexes and the loose messages; the chunks found
 /// damaged (and left out) are added to `damaged` when it is given.
 pogo::proto::Status deliver_messages(std::span<const std::uint8_t> bytes, const std::string& file,

@@ -131,4 +131,11 @@ std::vector<DamagedChunk> Reader::damaged_chunks() const {
   return out;
 }
 
+Reader::Verification Reader::verify() const {
+  Verification v;
+  v.chunks = damaged_chunks();
+  v.layout = detail::check_layout(impl_->bytes, impl_->file, impl_->info.has_summary ? impl_->info.summary_start : 0);
+  return v;
+}
+
 }  // namespace pogo::mcap

@@ -138,6 +138,7 @@ std::optional<pogo::proto::Error> read_summary(std::span<const std::uint8_t> byt
     b.uncompressed += c.uncompressed_size;
   }
   out.has_summary = true;
+  out.summary_start = footer->summary_start;
   out.complete = true;
   out.readable_bytes = size;
   info = std::move(out);

@@ -28,7 +28,8 @@ std::string compression_label(const std::string& name) { return name.empty() ? "
 /// "" when the file is intact; otherwise the problem that ends the account.
 std::optional<pogo::proto::Error> problem(const InfoInput& in) {
   if (in.info.damage) return in.info.damage;
-  if (in.verification && !in.verification->empty()) return in.verification->front().error;
+  if (in.verification && !in.verification->chunks.empty()) return in.verification->chunks.front().error;
+  if (in.verification && in.verification->layout) return in.verification->layout;
   return std::nullopt;
 }
 
@@ -40,7 +41,9 @@ std::string info_status_line(const InfoInput& in) {
   const FileInfo& info = in.info;
   const auto p = problem(in);
   if (!p) {
-    if (info.has_summary) return in.verification ? "complete (summary intact; every chunk verified)" : "complete (summary intact)";
+    if (info.has_summary) {
+      return in.verification ? "complete (summary intact; every chunk and every record verified)" : "complete (summary intact)";
+    }
     return "complete (no summary section: " + std::to_string(info.statistics.message_count) + " messages in " +
            std::to_string(info.statistics.chunk_count) + " chunks found by scanning)";
   }
@@ -51,7 +54,9 @@ std::string info_status_line(const InfoInput& in) {
            damaged.front().error.message + ")";
   };
   if (info.has_summary) {
-    // The summary is intact but chunks it indexes are not (found by --verify); reading leaves them out.
+    // The summary is intact but chunks it indexes are not (found by --verify); reading leaves them out. Or a record
+    // outside the chunks is damaged, which an indexed read never looks at.
+    if (damaged.empty()) return "summary intact, but the file is damaged: " + p->message;
     return "summary intact, but " + damaged_account() + " left out of reading";
   }
   std::string lead = "summary missing";
@@ -68,7 +73,7 @@ std::string info_status_line(const InfoInput& in) {
 }
 
 const std::vector<mcap::DamagedChunk>& damaged_chunks(const InfoInput& in) {
-  return in.verification ? *in.verification : in.info.skipped_chunks;
+  return in.verification ? in.verification->chunks : in.info.skipped_chunks;
 }
 
 std::uint64_t indexed_messages_lost(const std::vector<mcap::DamagedChunk>& chunks) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 
 #include "pogo/info/info_report.hpp"
 #include "pogo/mcap/writer.hpp"
@@ -42,7 +43,7 @@ class InfoReport : public ::testing::Test {
     auto r = mcap::Reader::from_bytes(std::move(bytes), "rec.mcap");
     EXPECT_TRUE(r.ok());
     InfoInput in{"rec.mcap", r->info(), std::nullopt};
-    if (verify) in.verification = r->damaged_chunks();
+    if (verify) in.verification = r->verify();
     return in;
   }
 
@@ -54,7 +55,7 @@ TEST_F(InfoReport, AnIntactRecordingLikeMcapInfo) {
   const InfoInput in = input(bytes_, true);
   EXPECT_EQ(info_exit_code(in), 0);
   const std::string text = format_info_text(in);
-  EXPECT_NE(text.find("status:      complete (summary intact; every chunk verified)"), std::string::npos) << text;
+  EXPECT_NE(text.find("status:      complete (summary intact; every chunk and every record verified)"), std::string::npos) << text;
   EXPECT_NE(text.find("library:     pogodrone"), std::string::npos);
   EXPECT_NE(text.find("messages:    612"), std::string::npos);
   EXPECT_NE(text.find("duration:    10.000000000 s"), std::string::npos) << text;
@@ -93,6 +94,43 @@ TEST_F(InfoReport, ACutRecordingSaysWhatWasRecoveredAndWhatStoppedIt) {
   EXPECT_NE(format_info_text(in).find("status:      summary missing: recovered"), std::string::npos);
 }
 
+// Every record of the file with its length set to 2^62, one at a time (the fault campaign's damage): an indexed read
+// steps over the MessageIndex, Metadata and DataEnd records, so only --verify's walk of every record sees them.
+TEST_F(InfoReport, VerifyFailsAFileWithAnyRecordsLengthDamaged) {
+  std::map<std::uint8_t, int> damaged_by_opcode;
+  for (std::uint64_t pos = 8; pos + 9 <= bytes_.size() - 8;) {
+    const std::uint8_t opcode = bytes_[pos];
+    std::uint64_t length = 0;
+    for (int i = 7; i >= 0; --i) length = (length << 8) | bytes_[pos + 1 + static_cast<std::uint64_t>(i)];
+    auto bytes = bytes_;
+    const std::uint64_t huge = 1ull << 62;
+    for (int i = 0; i < 8; ++i) bytes[pos + 1 + static_cast<std::uint64_t>(i)] = static_cast<std::uint8_t>(huge >> (8 * i));
+    const InfoInput verified = input(bytes, true);
+    EXPECT_EQ(info_exit_code(verified), 1) << "opcode " << int(opcode) << " at byte " << pos << ": " << info_status_line(verified);
+    ++damaged_by_opcode[opcode];
+    pos += 9 + length;
+  }
+  for (const int op : {0x01, 0x03, 0x04, 0x06, 0x07, 0x08, 0x0b, 0x0c, 0x0d, 0x0e, 0x0f, 0x02}) {
+    EXPECT_GT(damaged_by_opcode[static_cast<std::uint8_t>(op)], 0) << "the recording has no record of opcode " << op;
+  }
+  // The MessageIndex after the first chunk: named with its place.
+  std::uint64_t pos = 8;
+  while (bytes_[pos] != 0x07) {
+    std::uint64_t length = 0;
+    for (int i = 7; i >= 0; --i) length = (length << 8) | bytes_[pos + 1 + static_cast<std::uint64_t>(i)];
+    pos += 9 + length;
+  }
+  auto bytes = bytes_;
+  bytes[pos + 8] = 0x40;
+  const InfoInput verified = input(bytes, true);
+  EXPECT_EQ(info_exit_code(input(bytes)), 0) << "the summary alone cannot tell";
+  EXPECT_NE(info_status_line(verified).find("summary intact, but the file is damaged: truncated: rec.mcap: the file ends at byte " +
+                                            std::to_string(bytes.size()) + " inside the record (opcode 0x07) at byte " +
+                                            std::to_string(pos)),
+            std::string::npos)
+      << info_status_line(verified);
+}
+
 TEST_F(InfoReport, VerifyFindsADamagedChunkBehindAnIntactSummary) {
   auto bytes = bytes_;
   bytes[bytes.size() / 3] ^= 0x01;  // inside a chunk's records
@@ -100,14 +138,14 @@ TEST_F(InfoReport, VerifyFindsADamagedChunkBehindAnIntactSummary) {
   EXPECT_EQ(info_exit_code(unverified), 0);  // the summary alone cannot tell
   const InfoInput verified = input(bytes, true);
   EXPECT_EQ(info_exit_code(verified), 1);
-  ASSERT_EQ(verified.verification->size(), 1u);
-  const std::uint64_t lost = indexed_messages_lost(*verified.verification);
+  ASSERT_EQ(verified.verification->chunks.size(), 1u);
+  const std::uint64_t lost = indexed_messages_lost(verified.verification->chunks);
   EXPECT_GT(lost, 10u);
   EXPECT_NE(info_status_line(verified).find("summary intact, but 1 damaged chunk (" + std::to_string(lost) +
                                             " messages by their indexes; first: bad-crc: rec.mcap: Chunk record at byte"),
             std::string::npos)
       << info_status_line(verified);
-  EXPECT_NE(format_info_text(verified).find("    damaged chunk at byte " + std::to_string(verified.verification->front().offset)),
+  EXPECT_NE(format_info_text(verified).find("    damaged chunk at byte " + std::to_string(verified.verification->chunks.front().offset)),
             std::string::npos);
   EXPECT_EQ(info_json(verified)["damage"]["problem"], "bad-crc");
   EXPECT_EQ(info_json(verified)["damaged_chunks"].size(), 1u);

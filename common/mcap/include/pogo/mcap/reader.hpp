@@ -94,6 +94,7 @@ struct FileInfo {
   std::map<std::string, ChunkBytes> compression_bytes;
 
   bool has_summary = false;  ///< the summary was read (Footer intact, summary CRC checked) and used
+  std::uint64_t summary_start = 0;  ///< where the Footer puts the summary section (when has_summary)
   bool complete = false;     ///< the whole file was read or indexed without finding damage
   /// Where reading stopped: the whole file when complete, else where the scan stopped (the chunks in
   /// skipped_chunks lie before it and were not read).
@@ -151,6 +152,17 @@ class Reader {
   /// order, with the messages their MessageIndex records list: for an indexed file what the summary
   /// cannot tell, for a scanned one the chunks the scan stepped over.
   std::vector<DamagedChunk> damaged_chunks() const;
+
+  /// What reading the whole file finds: the damaged chunks (damaged_chunks), and the first record anywhere in the
+  /// file whose length does not fit it, or the data section not ending where the Footer's summary_start says, or
+  /// the data section not matching DataEnd's CRC (an indexed file is read by its summary, which points past every
+  /// record but the chunks: a MessageIndex, a Metadata or the DataEnd declaring 2^62 bytes went unseen).
+  struct Verification {
+    std::vector<DamagedChunk> chunks;
+    std::optional<pogo::proto::Error> layout;
+    bool ok() const { return chunks.empty() && !layout; }
+  };
+  Verification verify() const;
 
  private:
   struct Impl;

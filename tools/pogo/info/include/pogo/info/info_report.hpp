@@ -16,12 +16,12 @@ namespace pogo::cli {
 struct InfoInput {
   std::string path;
   pogo::mcap::FileInfo info;
-  /// The damaged chunks reading every chunk found (pogo info --verify, Reader::damaged_chunks);
-  /// nullopt when not verified.
-  std::optional<std::vector<pogo::mcap::DamagedChunk>> verification;
+  /// What reading the whole file found (pogo info --verify, Reader::verify): the damaged chunks and the first record
+  /// out of place; nullopt when not verified.
+  std::optional<pogo::mcap::Reader::Verification> verification;
 };
 
-/// 0 for an intact file (and, if verified, every chunk checked out), 1 otherwise.
+/// 0 for an intact file (and, if verified, every chunk and every record's length checked out), 1 otherwise.
 int info_exit_code(const InfoInput& in);
 
 /// One line: "complete (summary intact)", or "summary missing: recovered N messages in K chunks up to
