@@ -108,7 +108,7 @@ print('clock: controller 8 ms ahead flew; measured %+.2f ms' % (-r['offset_ns']/
 
 "$bin/pogo" clock --domain "$domain" --duration 6 >"$work/clock2.out" 2>&1 \
   || fail "pogo clock with the controller 8 ms ahead: $(cat "$work/clock2.out")"
-grep -q "every offset within 20 ms" "$work/clock2.out" || fail "pogo clock did not say the clocks are within the bound"
+grep -Eq "all [0-9]+ offsets between hosts within 20 ms" "$work/clock2.out" || fail "pogo clock did not say the clocks between hosts are within the bound: $(cat "$work/clock2.out")"
 
 # 3. A step of the controller's host clock in mid-hover: logged, not followed, the flight goes on.
 stop_controller
