@@ -13,6 +13,7 @@
 #include "pogo/mocap_bridge/readers.hpp"
 #include "pogo/natnet/client.hpp"
 #include "pogo/msg/convert.hpp"
+#include "pogo/service/rate_limiter.hpp"
 #include "pogo/service/service.hpp"
 #include "pogo/vrpn/tracker_client.hpp"
 #include "pogo/graph/service_names.hpp"
@@ -20,6 +21,9 @@
 namespace {
 
 using namespace pogo;
+
+constexpr double kUnansweredWarnS = 2.0;
+constexpr std::int64_t kUnansweredAgainNs = 10'000'000'000;
 
 double steady_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -72,15 +76,39 @@ int run_natnet(service::ServiceContext& ctx, natnet::ClientConfig cfg, mocap_bri
                double silence_s) {
   auto client = natnet::Client::open(cfg);
   if (!client) throw std::runtime_error("NatNet: " + client.error().message);
+  const std::string endpoint = cfg.server_address + ":" + std::to_string(cfg.command_port);
   double last_frame_s = steady_s();
   double last_start_s = -1e9;
   const natnet::ModelDef* model_seen = nullptr;
+  // A server that never answers (UDP: nothing fails, the CONNECTs just go unanswered) is said within kUnansweredWarnS,
+  // in the log and the status, and again every kUnansweredAgainS while it lasts.
+  double unanswered_since_s = steady_s();
+  std::uint64_t connects = 0;
+  bool warned = false;
+  service::RateLimiter unanswered_log(kUnansweredAgainNs);
   while (!pogo::dds::Shutdown::requested()) {
     const double now_s = steady_s();
+    if (client->ready()) {
+      if (warned) ctx.log->info("NatNet {}: the server answered after {:.1f} s", endpoint, now_s - unanswered_since_s);
+      warned = false;
+      unanswered_since_s = now_s;
+      connects = 0;
+      unanswered_log = service::RateLimiter(kUnansweredAgainNs);  // a later silence is said at once again
+    } else if (now_s - unanswered_since_s > kUnansweredWarnS && unanswered_log.allow(pogo::dds::graph_now_ns())) {
+      const std::string what =
+          "NatNet " + endpoint + ": no answer for " + std::to_string(static_cast<int>(now_s - unanswered_since_s)) + " s (" +
+          std::to_string(connects) + " CONNECTs, " + (client->server_info() ? "SERVERINFO but no MODELDEF" : "no SERVERINFO") +
+          "): is the server streaming (Motive: Broadcast Frame Data), are natnet.server_address and command_port right?";
+      ctx.log->warn("{}", what);
+      ctx.status.error(what);
+      warned = true;
+    }
     if (!client->ready() || now_s - last_frame_s > silence_s) {
       if (now_s - last_start_s > silence_s) {
         if (client->ready()) ctx.log->warn("no mocap frame for {:.1f} s: reconnecting to {}", now_s - last_frame_s, cfg.server_address);
+        if (client->ready()) unanswered_since_s = now_s;  // from the reconnect on, the handshake must come again
         if (auto s = client->start(now_s); !s) ctx.status.error("NatNet CONNECT: " + s.error().message);
+        ++connects;
         last_start_s = now_s;
       }
     } else if (auto s = client->keep_alive(now_s); !s) {

@@ -310,6 +310,31 @@ ok=1; [ $code -eq 0 ] && [ $oh -eq 0 ] && [ $fh -eq 0 ] && ok=0
 row "a second graph beside the first: pogo launch --domain $other (ports + 128 x $other)" \
     "both graphs fly at once, each its own vehicle" "second: goal exit $code, $other_hover; first: $first_hover" $ok
 
+# ---- 11a. the mocap bridge pointed at a NatNet server that never answers ----
+# UDP: the CONNECTs go out and nothing fails; the bridge must say so within a few seconds, in its log and its status.
+silent=$((domain + 70))
+"$bin/pogo-mocap-bridge" --domain "$silent" --set natnet.command_port=9 --set wait_for_subscribers.timeout_s=0 \
+  >"$work/silent_natnet.log" 2>&1 &
+silent_pid=$!
+pids+=($silent_pid)
+POGO_DOMAIN=$silent pogo topic echo pogo/status --duration 6 >"$work/silent_status.json" 2>/dev/null
+kill -INT $silent_pid; wait $silent_pid 2>/dev/null
+warned_at=$(python3 -c "
+import re
+t = [l for l in open('$work/silent_natnet.log')]
+s = next((l for l in t if ' started ' in l), None)
+w = next((l for l in t if 'no answer for' in l), None)
+sec = lambda l: sum(float(x) * m for x, m in zip(re.search(r'(\d\d):(\d\d):(\d\d\.\d+)', l).groups(), (3600, 60, 1)))
+print('%.1f' % (sec(w) - sec(s)) if s and w else -1)")
+status_error=$(python3 -c "
+import json
+rows = [json.loads(l) for l in open('$work/silent_status.json') if l.strip()]
+print(sum(1 for r in rows if r['service'] == 'pogo-mocap-bridge' and 'no answer for' in r['last_error']))")
+ok=1; python3 -c "import sys; sys.exit(0 if 0 <= $warned_at <= 4 else 1)" && [ "$status_error" -ge 1 ] && ok=0
+row "the mocap bridge pointed at a NatNet server that never answers (natnet.command_port 9 on 127.0.0.1)" \
+    "a warning naming the server and what to check within a few seconds, and the same as an error in its status" \
+    "warned $warned_at s after its start: $(grep -m1 -o 'NatNet 127.0.0.1:9: no answer for [^(]*([^)]*)' "$work/silent_natnet.log"); $status_error status samples carry it" $ok
+
 # ---- 11b. a vehicle that drops a fifth of the datagrams it is sent ----
 # As a firmware whose 5-datagram receive queue overflows (measured on the CrazySim SITL): the radio bridge's requests
 # are sent again until answered, so its connect (from scratch: a fresh TOC cache) completes, and the vehicle flies.
