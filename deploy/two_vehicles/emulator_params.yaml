@@ -3,15 +3,19 @@
 seed: 1                                          # every random stream of the emulator derives from it
 plant_params_file: ../params/crazyflie21_pogo.yaml  # vehicle, pogo stick, noise, integrator; relative to this file
 crtp_base_port: 19950       # the i-th vehicle below takes CRTP datagrams (udp://) on crtp_base_port + i
-start_on_stand: true        # held at the start pose until the rotors lift more than the weight
+stand:                      # a stand under each vehicle's start pose, as the lab's (vehicle_sim.hpp): a cup on a post,
+  enabled: true             # its rim where the foot is at start_m; the vehicle starts held in it and lands back in it
+  capture_radius_m: 0.015   # a foot coming down this close to the cup's centre is caught (its funnel's reach)
+  max_arrival_speed_mps: 0.3  # a foot arriving faster bounces out of the cup
+  restitution: 0.3          # of its downward speed, for a foot that bounces out
 vehicles:                   # one entry per vehicle, as in the mocap bridge's file
   - vehicle_id: 1           # graph vehicle id and NatNet rigid-body streaming id
     rigid_body_name: cf1
-    start_m: [0.0, 0.0, 0.1]
+    start_m: [0.0, -0.3, 0.1]  # on its stand, beside the spot the tools fly above
     start_yaw_rad: 0.0
   - vehicle_id: 2
     rigid_body_name: cf2
-    start_m: [0.6, 0.0, 0.1]
+    start_m: [0.6, -0.3, 0.1]
     start_yaw_rad: 0.0
 mocap:
   rate_hz: 60.0

@@ -65,6 +65,21 @@ void QuadPlant::reset(const RigidState& s) {
   contact_.spring_length_m = p_.pogo.rest_length_m;
 }
 
+void QuadPlant::place(const RigidState& s) {
+  if (in_contact_ || crashed_) throw std::logic_error("QuadPlant::place: only a vehicle in flight can be moved");
+  const int touchdowns = touchdowns_, hard_stops = hard_stops_;
+  const double touchdown_speed = touchdown_speed_mps_, stop_speed = stop_speed_mps_;
+  const Rotors rotors = rotors_;
+  const HeldRotorNoise<4> noise = rotor_noise_;
+  reset(s);
+  touchdowns_ = touchdowns;
+  hard_stops_ = hard_stops;
+  touchdown_speed_mps_ = touchdown_speed;
+  stop_speed_mps_ = stop_speed;
+  rotors_ = rotors;
+  rotor_noise_ = noise;
+}
+
 QuadPlant::Input QuadPlant::input_of(const Rotors& rotors_n) const {
   const Eigen::Vector4d wrench = mix_ * rotors_n;
   double speeds = 0.0;

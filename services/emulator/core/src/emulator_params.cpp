@@ -45,6 +45,16 @@ MocapParams read_mocap(Section s) {
   return m;
 }
 
+StandParams read_stand(Section s) {
+  StandParams t;
+  t.enabled = s.boolean("enabled");
+  t.capture_radius_m = s.in_range("capture_radius_m", 1e-3, 0.2);
+  t.max_arrival_speed_mps = s.in_range("max_arrival_speed_mps", 0.01, 5.0);
+  t.restitution = s.in_range("restitution", 0.0, 1.0);
+  s.finish();
+  return t;
+}
+
 BatteryParams read_battery(Section s) {
   BatteryParams b;
   b.capacity_mah = s.in_range("capacity_mah", 10.0, 10000.0);
@@ -100,7 +110,7 @@ void EmulatorParams::validate() const {
     if (client_base_port != 0 && v.client_port != client_base_port + i) {
       throw std::invalid_argument(who + ": client port must be firmware.client_base_port + " + std::to_string(i));
     }
-    VehicleConfig{v.id, v.start_m, v.start_yaw_rad, start_on_stand, 0, model::Integrator::kRk4, attitude, battery, firmware}.validate();
+    VehicleConfig{v.id, v.start_m, v.start_yaw_rad, stand, 0, model::Integrator::kRk4, attitude, battery, firmware}.validate();
   }
   if (client_base_port != 0 && client_base_port < crtp_base_port + vehicles.size() && crtp_base_port < client_base_port + vehicles.size()) {
     throw std::invalid_argument("firmware.client_base_port: its ports overlap the vehicles' crtp_base_port ports");
@@ -133,7 +143,7 @@ EmulatorParams read_emulator_params(const YAML::Node& root, const std::string& f
   const std::vector<Section> list = s.sections("vehicles");
   out.crtp_base_port = static_cast<std::uint16_t>(
       s.integer_in_range("crtp_base_port", 1024, 65535 - static_cast<int>(list.size()) + 1));
-  out.start_on_stand = s.boolean("start_on_stand");
+  out.stand = read_stand(s.section("stand"));
   for (std::size_t i = 0; i < list.size(); ++i) {
     VehicleSlot v = read_vehicle(list[i]);
     v.crtp_port = static_cast<std::uint16_t>(out.crtp_base_port + i);
@@ -175,7 +185,7 @@ PlantSetup load_plant(const EmulatorParams& params) {
 
 VehicleConfig vehicle_config(const EmulatorParams& params, std::size_t index, const PlantSetup& plant) {
   const VehicleSlot& v = params.vehicles.at(index);
-  return VehicleConfig{v.id,           v.start_m,   v.start_yaw_rad,  params.start_on_stand,
+  return VehicleConfig{v.id,           v.start_m,   v.start_yaw_rad,  params.stand,
                        derive_seed(params.seed, kFirstVehicleStream + index), plant.integrator,
                        params.attitude, params.battery, params.firmware};
 }

@@ -26,12 +26,27 @@ std::vector<crtp::Packet> VehicleSim::take_downlink() {
   return crazyflie_.take_downlink();
 }
 
+void StandParams::validate() const {
+  if (!(std::isfinite(capture_radius_m) && capture_radius_m > 0.0 && capture_radius_m <= 0.2)) {
+    throw std::invalid_argument("stand.capture_radius_m must be in (0, 0.2] m");
+  }
+  if (!(std::isfinite(max_arrival_speed_mps) && max_arrival_speed_mps > 0.0 && max_arrival_speed_mps <= 5.0)) {
+    throw std::invalid_argument("stand.max_arrival_speed_mps must be in (0, 5] m/s");
+  }
+  if (!(restitution >= 0.0 && restitution <= 1.0)) throw std::invalid_argument("stand.restitution must be in [0, 1]");
+}
+
 void VehicleConfig::validate() const {
   const std::string who = "vehicle " + std::to_string(id) + ": ";
   if (!start_m.allFinite() || !(start_m.z() > 0.0)) {
     throw std::invalid_argument(who + "start_m must be finite and above the ground");
   }
   if (!std::isfinite(start_yaw_rad)) throw std::invalid_argument(who + "start_yaw_rad must be finite");
+  try {
+    stand.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who + e.what());
+  }
   gains.validate();
   battery.validate();
   firmware.validate();
@@ -44,7 +59,7 @@ VehicleSim::VehicleSim(const VehicleConfig& config, const model::QuadParams& veh
       crazyflie_(vehicle, config.gains, derive_seed(config.seed, kFirmwareStream), config.battery, start_ns, config.firmware),
       loss_rng_(derive_seed(config.seed, kLinkStream)),
       now_ns_(start_ns),
-      on_stand_(config.start_on_stand),
+      on_stand_(config.stand.enabled),
       energy_(vehicle.power) {
   try {
     plant_.reset(start_state());
@@ -106,9 +121,43 @@ void VehicleSim::step() {
   } else {
     plant_.step(command, kStepS);
     rotor_force_n_ = plant_.rotor_forces_n();
+    if (config_.stand.enabled) meet_stand(truth);
   }
   energy_.add(rotor_force_n_, kStepS);
   now_ns_ += kStepNs;
+}
+
+double VehicleSim::foot_z_m(const model::RigidState& s) const {
+  return s.position_m.z() - vehicle_.pogo.rest_length_m * (s.attitude * Eigen::Vector3d::UnitZ()).z();
+}
+
+void VehicleSim::meet_stand(const model::RigidState& before) {
+  if (plant_.contact().in_contact || plant_.crashed()) return;
+  const double rim_z = config_.start_m.z() - vehicle_.pogo.rest_length_m;
+  const model::RigidState now = plant_.state();
+  if (!(foot_z_m(before) > rim_z && foot_z_m(now) <= rim_z)) return;
+  const Eigen::Vector3d b3 = now.attitude * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d foot = now.position_m - vehicle_.pogo.rest_length_m * b3;
+  const double off_centre_m = (foot.head<2>() - config_.start_m.head<2>()).norm();
+  if (off_centre_m > config_.stand.capture_radius_m || b3.z() < std::cos(kMaxCaptureTilt)) {
+    ++stats_.stand_misses;
+    return;
+  }
+  const double arrival_mps = -now.velocity_mps.z();
+  model::RigidState next = now;
+  if (arrival_mps > config_.stand.max_arrival_speed_mps) {
+    ++stats_.stand_bounces;
+    next.velocity_mps.z() = config_.stand.restitution * arrival_mps;
+    next.position_m.z() = rim_z + vehicle_.pogo.rest_length_m * b3.z();  // the foot back on the rim, going up
+    plant_.place(next);
+    return;
+  }
+  ++stats_.stand_captures;
+  const Eigen::Vector3d heading = now.attitude * Eigen::Vector3d::UnitX();
+  next = start_state();
+  next.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(heading.y(), heading.x()), Eigen::Vector3d::UnitZ()));
+  plant_.place(next);
+  on_stand_ = true;
 }
 
 void VehicleSim::reset() {
@@ -119,7 +168,7 @@ void VehicleSim::reset() {
   battery.initial_charge = crazyflie_.battery().charge();
   crazyflie_ = Crazyflie(vehicle_, config_.gains, derive_seed(config_.seed, kFirmwareStream), battery, now_ns_, config_.firmware,
                          crazyflie_.non_volatile());
-  on_stand_ = config_.start_on_stand;
+  on_stand_ = config_.stand.enabled;
   rotor_force_n_.setZero();
   energy_ = control::EnergyMeter(vehicle_.power);
   ++stats_.resets;
@@ -177,6 +226,7 @@ graph::EmulatorTruth truth_sample(const VehicleTruth& t) {
   m.energy_j = t.energy_j;
   m.touchdowns = static_cast<std::uint32_t>(t.touchdowns);
   m.hard_stops = static_cast<std::uint32_t>(t.hard_stops);
+  m.on_stand = t.on_stand;
   return m;
 }
 

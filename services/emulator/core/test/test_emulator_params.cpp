@@ -13,7 +13,7 @@ const char* const kGood = R"(
 seed: 7
 plant_params_file: params/crazyflie21_pogo.yaml
 crtp_base_port: 20000
-start_on_stand: false
+stand: {enabled: false, capture_radius_m: 0.02, max_arrival_speed_mps: 0.5, restitution: 0.2}
 vehicles:
   - {vehicle_id: 1, rigid_body_name: cf1, start_m: [0.0, 0.0, 0.1], start_yaw_rad: 0.0}
   - {vehicle_id: 5, rigid_body_name: "pogo two", start_m: [1.0, 0.0, 0.1], start_yaw_rad: 1.5}
@@ -70,7 +70,10 @@ TEST(EmulatorParams, ReadsEveryKey) {
   EXPECT_EQ(p.vehicles[1].rigid_body_name, "pogo two");
   EXPECT_EQ(p.vehicles[1].crtp_port, 20001);
   EXPECT_DOUBLE_EQ(p.vehicles[1].start_yaw_rad, 1.5);
-  EXPECT_FALSE(p.start_on_stand);
+  EXPECT_FALSE(p.stand.enabled);
+  EXPECT_DOUBLE_EQ(p.stand.capture_radius_m, 0.02);
+  EXPECT_DOUBLE_EQ(p.stand.max_arrival_speed_mps, 0.5);
+  EXPECT_DOUBLE_EQ(p.stand.restitution, 0.2);
   EXPECT_EQ(p.plant_params_file, test::deploy_dir() / "params/crazyflie21_pogo.yaml");
   EXPECT_TRUE(p.mocap.y_up);
   EXPECT_EQ(p.mocap.rate_hz, 120.0);
@@ -115,7 +118,10 @@ TEST(EmulatorParams, MistakesNameTheFileAndTheKey) {
   expect_error(replaced(good, "gyro_noise_radps: 0.01", "gyro_noise_radps: .nan"), "gyro_noise_radps");
   expect_error(replaced(good, "k_rot_nmprad: [0.007, 0.007, 0.008]", "k_rot_nmprad: [0.007, 0.0, 0.008]"),
                "k_rot_nmprad");
-  expect_error(replaced(good, "start_on_stand: false", "start_on_stand: maybe"), "start_on_stand");
+  expect_error(replaced(good, "enabled: false", "enabled: maybe"), "stand.enabled");
+  expect_error(replaced(good, "capture_radius_m: 0.02", "capture_radius_m: 0.5"), "stand.capture_radius_m");
+  expect_error(replaced(good, "restitution: 0.2", "restitution: -1"), "stand.restitution");
+  expect_error(replaced(good, ", restitution: 0.2", ""), "stand.restitution");
   expect_error(replaced(good, "critical_voltage_v: 3.1", "critical_voltage_v: 3.4"), "battery.critical_voltage_v");
   expect_error(replaced(good, "initial_charge: 0.5", "initial_charge: 1.5"), "battery.initial_charge");
   expect_error(replaced(good, "protocol_version: 12", "protocol_version: 9"), "firmware.protocol_version");

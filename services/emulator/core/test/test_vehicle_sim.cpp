@@ -16,7 +16,7 @@ using test::rpyt;
 VehicleConfig in_the_air(double z_m = 1.0) {
   VehicleConfig c = test::vehicle_config();
   c.start_m = {0.0, 0.0, z_m};
-  c.start_on_stand = false;
+  c.stand.enabled = false;
   return c;
 }
 
@@ -105,6 +105,44 @@ TEST(VehicleSim, WaitsOnTheStandUntilTheRotorsLiftIt) {
   stream(sim, 2 * kS, 2500 * kMs, 0.0f, 0.0f, 55000.0f);
   EXPECT_FALSE(sim.truth().on_stand);
   EXPECT_GT(sim.truth().state.position_m.z(), c.start_m.z() + 0.05);
+}
+
+/// Lifted off its stand to about 0.2 m, then sent down at `velocity_mps` (set with a push) on hover thrust.
+VehicleSim coming_down_to_its_stand(const Eigen::Vector3d& velocity_mps) {
+  const model::QuadParams p = test::airframe();
+  VehicleSim sim(test::vehicle_config(), p, 0);
+  sim.receive(rpyt(0.0f, 0.0f, 0.0f, 0.0f), 0);
+  stream(sim, 0, 300 * kMs, 0.0f, 0.0f, 55000.0f);
+  const float hover = test::hover_pwm(p);
+  StampNs t = 300 * kMs;
+  for (; sim.truth().state.position_m.z() < 0.2; t += 10 * kMs) sim.receive(rpyt(0.0f, 0.0f, 0.0f, hover), t);
+  sim.push(velocity_mps - sim.truth().state.velocity_mps, -sim.truth().state.angular_velocity_radps);
+  stream(sim, t, t + 3 * kS, 0.0f, 0.0f, hover);
+  return sim;
+}
+
+TEST(VehicleSim, AFootComingDownSlowlyIntoTheCupIsHeldUpright) {
+  const VehicleSim sim = coming_down_to_its_stand({0.0, 0.0, -0.1});
+  const VehicleTruth t = sim.truth();
+  EXPECT_TRUE(t.on_stand);
+  EXPECT_EQ(sim.stats().stand_captures, 1u);
+  EXPECT_TRUE(t.state.position_m.isApprox(test::vehicle_config().start_m, 1e-9)) << t.state.position_m.transpose();
+  EXPECT_NEAR(test::tilt_rad(t.state), 0.0, 1e-9);
+  EXPECT_EQ(t.state.velocity_mps.norm(), 0.0);
+  EXPECT_EQ(t.touchdowns, 0) << "the foot never reached the floor";
+}
+
+TEST(VehicleSim, AFootArrivingTooFastBouncesOutOfTheCup) {
+  const VehicleSim sim = coming_down_to_its_stand({0.0, 0.0, -0.6});
+  EXPECT_GE(sim.stats().stand_bounces, 1u);
+}
+
+TEST(VehicleSim, AFootOffTheCupsCentrePassesBesideItToTheFloor) {
+  const VehicleSim sim = coming_down_to_its_stand({0.1, 0.0, -0.1});
+  EXPECT_EQ(sim.stats().stand_captures, 0u);
+  EXPECT_EQ(sim.stats().stand_misses, 1u);
+  EXPECT_FALSE(sim.truth().on_stand);
+  EXPECT_GE(sim.truth().touchdowns, 1) << "on the floor";
 }
 
 TEST(VehicleSim, WithoutAStandItFallsOntoItsPogoStick) {

@@ -65,7 +65,7 @@ TEST(TelemetryEnergy, AgreesWithTheEmulatorsTruthWithinOnePercent) {
   config.firmware.description = std::make_shared<const emulator::FirmwareDescription>(
       emulator::load_firmware_description(std::filesystem::path(POGO_DEPLOY_DIR) / "firmware" / "minimal.yaml"));
   config.start_m = {0.0, 0.0, 0.5};
-  config.start_on_stand = false;
+  config.stand.enabled = false;
   emulator::VehicleSim sim(config, vehicle, 0);
   const auto rpyt = [](float thrust) { return *crtp::encode(crtp::RpytSetpoint{0.0f, 0.0f, 0.0f, thrust}); };
   sim.receive(rpyt(0.0f), 0);

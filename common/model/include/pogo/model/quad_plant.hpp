@@ -45,6 +45,10 @@ class QuadPlant {
   QuadPlant(const QuadParams& params, Integrator integrator, std::uint64_t seed);
 
   void reset(const RigidState& state);
+  /// Moves the body in flight as a support outside the model does (a stand catching or knocking its foot): flight
+  /// goes on from `state`, with the counters, the motors' lag and the ground's noise kept. Throws std::logic_error in
+  /// contact or crashed, and std::invalid_argument as reset() does.
+  void place(const RigidState& state);
   void step(const Rotors& command_n, double dt_s);
   /// A push: adds delta_v_mps (world) to the velocity and delta_w_radps (body) to the angular velocity
   /// at once. In contact the foot keeps its pin and ground-noise angle and the impulse is resolved as a

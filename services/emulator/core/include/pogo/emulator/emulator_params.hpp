@@ -35,7 +35,7 @@ struct VehicleSlot {
 struct EmulatorParams {
   std::vector<VehicleSlot> vehicles;
   std::uint16_t crtp_base_port = 19950;
-  bool start_on_stand = true;
+  StandParams stand;  ///< every vehicle's, under its start pose
   std::filesystem::path plant_params_file;
   std::uint64_t seed = 1;
   MocapParams mocap;

@@ -8,9 +8,14 @@
 // simulation is applied at the simulation's time and counted as late. Nothing here reads a clock:
 // the same packets at the same times give bit-identical truth.
 //
-// Launch stand (optional): until its rotors first lift more than its weight the vehicle sits still at
-// its start pose, as on a stand, instead of falling onto its pogo stick and tipping over with its
-// motors off (an unpowered pogo stick cannot stand).
+// Stand (optional; an unpowered pogo stick cannot stand, so without one every landing ends on the vehicle's side): a
+// cup on a thin post under the start pose, its rim where the foot is when the vehicle sits at start_m (start_m less the
+// spring's free length along the body axis). The vehicle starts held in it. Held, it sits still, upright, until its
+// rotors lift more than its weight. A foot coming down through the rim's height within capture_radius_m of the cup's
+// centre, at most max_arrival_speed_mps fast and with the body within kMaxCaptureTilt of upright, is caught: the funnel
+// guides it to the centre and the vehicle is held again (at its heading of the moment). Faster, it bounces out (its
+// downward speed reversed, times restitution). Farther off centre, or tilted more, the foot passes beside the cup and
+// the vehicle comes down on the floor. Only the foot meets the stand (the post is thinner than the cup).
 //
 // The link: a null packet is answered with a null packet, as the CrazySim simulator answers its UDP clients (cflib's
 // scan looks for that answer; the firmware itself never answers one). A configured share of received packets is lost
@@ -34,11 +39,19 @@ namespace pogo::emulator {
 
 using graph::VehicleId;
 
+struct StandParams {
+  bool enabled = true;                 ///< false: no stands, the vehicles start in the air at start_m
+  double capture_radius_m = 0.015;     ///< the funnel's reach around the cup's centre, at the rim's height
+  double max_arrival_speed_mps = 0.3;  ///< a foot arriving faster bounces out
+  double restitution = 0.3;            ///< of the downward speed, for a foot that bounces out
+  void validate() const;
+};
+
 struct VehicleConfig {
   VehicleId id = 1;
   Eigen::Vector3d start_m{0.0, 0.0, 0.1};
   double start_yaw_rad = 0.0;
-  bool start_on_stand = true;
+  StandParams stand;
   std::uint64_t seed = 1;
   model::Integrator integrator = model::Integrator::kRk4;
   AttitudeGains gains;
@@ -82,11 +95,17 @@ struct VehicleStats {
   std::uint64_t receive_lost = 0;  ///< lost to VehicleFaults::receive_loss
   std::uint64_t resets = 0;
   std::uint64_t pushes = 0;
+  std::uint64_t stand_captures = 0;  ///< feet caught by the stand (not counting the start on it)
+  std::uint64_t stand_bounces = 0;   ///< feet that came too fast and bounced out
+  std::uint64_t stand_misses = 0;    ///< feet that passed beside the cup
 };
 
 class VehicleSim {
  public:
   static constexpr StampNs kStepNs = 1'000'000;
+  /// The most the body may lean for the funnel to catch its foot [rad] (30 deg: beyond, the stick meets the rim
+  /// sideways).
+  static constexpr double kMaxCaptureTilt = 0.5236;
 
   VehicleSim(const VehicleConfig& config, const model::QuadParams& vehicle, StampNs start_ns);
 
@@ -118,7 +137,10 @@ class VehicleSim {
 
  private:
   void step();
+  /// What the stand does to a foot that came down through its rim's height in the step that began at `before`.
+  void meet_stand(const model::RigidState& before);
   model::RigidState start_state() const;
+  double foot_z_m(const model::RigidState& s) const;
 
   VehicleConfig config_;
   model::QuadParams vehicle_;
