@@ -28,9 +28,21 @@ limits:
   max_thrust_n: 0.48            # 4 x 0.12 N
   goal_min_m: [-3.0, -3.0, 0.05]  # goals outside this box are rejected (land checks x and y only)
   goal_max_m: [3.0, 3.0, 2.5]
-land:
-  speed_mps: 0.2                # the height setpoint falls at this speed
-  landed_height_m: 0.03         # centre of mass this low (spring touches at 0.018 m): motors off
+land:                           # onto the vehicle's stand, or gently onto the floor (landing.hpp)
+  speed_mps: 0.2                # the setpoint falls (and goes to above the stand) at this speed
+  landed_height_m: 0.03         # centre of mass this low (the spring touches at 0.018 m): the vehicle is down
+  foot_loaded_height_m: 0.0175  # a floor landing, this low: the spring (free at 0.01788 m) carries part of the weight,
+                                # motors off; a pogo stick cannot stand, so it then falls on its side
+  touch_height_m: 0.06          # this high above the floor or the stand, the setpoint slows to touch_speed_mps
+  touch_speed_mps: 0.05         # the last centimetres onto the foot or into the stand's cup (the emulated cup
+                                # catches a foot up to 0.3 m/s)
+  approach_height_m: 0.1        # a stand is approached from this far above it
+  approach_settle_s: 3.0        # the most the approach waits above the stand for the vehicle to settle over it
+  stand_tolerance_m: 0.01       # held: within this of the stand's position (and slower than 0.05 m/s) ...
+  held_s: 0.2                   # ... for this long: motors off. This far below the stand: missed it, onto the floor
+stands:                         # where each vehicle's stand holds it: its centre of mass there, as mocap shows it sitting
+                                # on it ([] for none: every landing ends on the vehicle's side, said at take-off)
+  - {vehicle_id: 1, position_m: [0.0, -0.3, 0.1]}  # the emulator's vehicle 1 starts on its stand there (emulator_params.yaml)
 safety:
   max_state_age_s: 0.05         # three mocap frames at 60 Hz; at most 1 s
   safe_thrust_n: 0.29           # level, ~0.9 of the weight (0.324 N): sinks at ~1 m/s^2; must be below the weight

@@ -13,6 +13,7 @@ processes:
     command: [pogo-mocap-bridge, --config, ./two_vehicles/mocap_bridge.yaml, --set, natnet.server_address=127.0.0.1,
               --set, "natnet.command_port=$(port 1510)", --set, "natnet.data_port=$(port 1511)"]
   - name: controller
-    command: [pogo-controller, --config, ./controller.yaml, --set, "vehicles.ids=[1, 2]"]
+    command: [pogo-controller, --config, ./controller.yaml, --set, "vehicles.ids=[1, 2]", --set,
+              "stands=[{vehicle_id: 1, position_m: [0.0, -0.3, 0.1]}, {vehicle_id: 2, position_m: [0.6, -0.3, 0.1]}]"]
   - name: radio-bridge
     command: [pogo-radio-bridge, --config, ./radio_bridge.yaml, --link, "1=udp://127.0.0.1:$(port 19950)", --link, "2=udp://127.0.0.1:$(port 19951)"]

@@ -149,7 +149,9 @@ class Controllers {
       publish_in_force(*it->second.goal());
       store_dirty_ = true;  // written once after this wake's requests (persist_requests): a fleet asks 100 at once
       log_transitions();
-      return {true, "in force"};
+      if (d.reason.empty()) return {true, "in force"};
+      ctx_.log->warn("vehicle {}: {}", m.vehicle_id(), d.reason);
+      return {true, "in force; " + d.reason};
     });
     if (!answer.accepted) ++ctx_.status.rejected;
   }
@@ -211,6 +213,9 @@ class Controllers {
         ctx_.status.error("vehicle " + std::to_string(id) + ": landing: " + g->requester);
         own = true;
       }
+    }
+    for (auto& [id, c] : controllers_) {
+      if (const auto n = c.take_notice()) ctx_.log->warn("{}", *n);
     }
     if (log_transitions() || own) persist(now_ns);
     if (now_ns - last_persist_ns_ >= kStoreRefreshNs) persist(now_ns);
@@ -285,7 +290,9 @@ class Controllers {
       if (c.stats().transitions == seen) continue;
       seen = c.stats().transitions;
       any = true;
-      const bool safety = c.regime() != fc::Regime::kFlying && c.regime() != fc::Regime::kIdle;
+      // A landing's own stop is the flight ending as asked, not a safety action.
+      const bool landed = c.regime() == fc::Regime::kStopped && c.regime_reason().starts_with("landed");
+      const bool safety = c.regime() != fc::Regime::kFlying && c.regime() != fc::Regime::kIdle && !landed;
       (safety ? ctx_.log->warn("vehicle {}: {}: {}", id, fc::regime_name(c.regime()), c.regime_reason())
               : ctx_.log->info("vehicle {}: {}: {}", id, fc::regime_name(c.regime()), c.regime_reason()));
     }

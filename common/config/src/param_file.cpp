@@ -97,13 +97,17 @@ std::vector<int> Section::distinct_integers_in_range(std::string_view key, int l
   return out;
 }
 
-Eigen::Vector3d Section::vec3(std::string_view key) {
+Eigen::VectorXd Section::numbers(std::string_view key, int count) {
   const YAML::Node n = require(key);
-  if (!n.IsSequence() || n.size() != 3) fail(key, "must be a list of 3 numbers");
-  Eigen::Vector3d out;
-  for (int i = 0; i < 3; ++i) out[i] = scalar(key, n[static_cast<std::size_t>(i)]);
+  if (!n.IsSequence() || n.size() != static_cast<std::size_t>(count)) fail(key, "must be a list of " + std::to_string(count) + " numbers");
+  Eigen::VectorXd out(count);
+  for (int i = 0; i < count; ++i) out[i] = scalar(key, n[static_cast<std::size_t>(i)]);
   return out;
 }
+
+Eigen::Vector3d Section::vec3(std::string_view key) { return numbers(key, 3); }
+
+Eigen::Vector2d Section::vec2(std::string_view key) { return numbers(key, 2); }
 
 Eigen::Vector3d Section::vec3_positive(std::string_view key) {
   const Eigen::Vector3d v = vec3(key);
@@ -147,6 +151,12 @@ Section Section::section(std::string_view key) {
 std::vector<Section> Section::sections(std::string_view key) {
   const YAML::Node n = require(key);
   if (!n.IsSequence() || n.size() == 0) fail(key, "must be a non-empty list");
+  return sections_or_none(key);
+}
+
+std::vector<Section> Section::sections_or_none(std::string_view key) {
+  const YAML::Node n = require(key);
+  if (!n.IsSequence()) fail(key, "must be a list ([] for none)");
   std::vector<Section> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string name = full(key) + "[" + std::to_string(i) + "]";

@@ -1,6 +1,6 @@
 # The off-board controller's core: Bounce-Hover Controller over the geometric position law, ending in
 # legacy roll/pitch/yaw-rate/thrust commands. Pure: no DDS, no clock.
-add_library(pogo_controller_core src/params.cpp src/battery_guard.cpp src/vehicle_condition.cpp src/attitude_setpoint.cpp src/flight_controller.cpp src/touchdown.cpp)
+add_library(pogo_controller_core src/params.cpp src/battery_guard.cpp src/vehicle_condition.cpp src/attitude_setpoint.cpp src/flight_controller.cpp src/touchdown.cpp src/landing.cpp)
 target_include_directories(pogo_controller_core PUBLIC include)
 target_link_libraries(pogo_controller_core PUBLIC pogo_control pogo_graph_types pogo_config Eigen3::Eigen)
 
@@ -14,7 +14,8 @@ add_executable(pogo_controller_core_tests
   test/test_safe_descent.cpp
   test/test_battery.cpp
   test/test_takeoff.cpp
-  test/test_clock.cpp)
+  test/test_clock.cpp
+  test/test_landing.cpp)
 target_link_libraries(pogo_controller_core_tests PRIVATE pogo_controller_core pogo_sim GTest::gtest_main)
 target_compile_definitions(pogo_controller_core_tests PRIVATE POGO_DEPLOY_DIR="${CMAKE_SOURCE_DIR}/deploy")
 gtest_discover_tests(pogo_controller_core_tests DISCOVERY_TIMEOUT 60)

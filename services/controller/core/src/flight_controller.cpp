@@ -74,7 +74,21 @@ FlightController::FlightController(const Params& params, graph::VehicleId vehicl
       safe_level_ns_(to_ns(p_.safety.safe_level_s)),
       estop_hold_ns_(to_ns(p_.safety.estop_hold_s)),
       battery_(p_.battery),
-      condition_(p_.takeoff) {}
+      condition_(p_.takeoff) {
+  p_.land.stand_m = stand_of(p_, vehicle_);
+}
+
+bool FlightController::down(const graph::VehicleState& s) const {
+  if (s.position_m.z() <= p_.land.landed_height_m) return true;
+  return p_.land.stand_m && (s.position_m - *p_.land.stand_m).norm() <= p_.land.stand_tolerance_m &&
+         s.velocity_mps.norm() <= Landing::kHeldSpeedMps;
+}
+
+std::optional<std::string> FlightController::take_notice() {
+  std::optional<std::string> n;
+  n.swap(notice_);
+  return n;
+}
 
 const char* regime_name(Regime r) {
   switch (r) {
@@ -180,7 +194,8 @@ GoalDecision FlightController::on_goal(const graph::Goal& request, StampNs now_n
       fallback_since_ns_.reset();
       last_flight_.reset();
       touchdown_ns_.reset();
-      ramp_.reset();
+      landing_.reset();
+      departure_m_.reset();
       logic_.reset();
       enter(Regime::kEmergencyStop, "emergency stop goal");
     }
@@ -209,14 +224,18 @@ GoalDecision FlightController::on_goal(const graph::Goal& request, StampNs now_n
     if (hold_ == Hold::kStopped && g.mode != GoalMode::kLand && diff_ns(g.stamp_ns, hold_since_ns_) > 0) {
       hold_ = Hold::kNone;
     }
-    if (g.mode != GoalMode::kLand) ramp_.reset();
+    if (g.mode != GoalMode::kLand) landing_.reset();
   }
+  // Said at every take-off, not only at the landing: the operator may still put a stand there first.
+  std::string note = takeoff_pending_ && !p_.land.stand_m
+                         ? fmt("vehicle %u has no stand (stands:): its landing will end on its side", vehicle_)
+                         : std::string();
   goal_ = g;
   own_goal_ = g.origin == graph::GoalOrigin::kSafety;
   own_goal_unread_ = false;
   resume_check_ = g.origin == graph::GoalOrigin::kRestored;
   ++stats_.goals;
-  return {true, {}};
+  return {true, std::move(note)};
 }
 
 void FlightController::on_telemetry(const graph::RadioTelemetry& t, StampNs now_ns) {
@@ -253,7 +272,7 @@ std::optional<ControlCommand> FlightController::battery_action(const graph::Vehi
     goal_ = land;
     own_goal_ = true;
     own_goal_unread_ = true;
-    ramp_.reset();
+    landing_.reset();
     enter(Regime::kSafetyLanding, v.reason);
   }
   return std::nullopt;
@@ -309,10 +328,10 @@ std::optional<ControlCommand> FlightController::on_state(const graph::VehicleSta
   if (!usable) return fallback(now_ns, s.time, problem);
   if (resume_check_) {
     resume_check_ = false;
-    if (s.position_m.z() <= p_.land.landed_height_m) {
+    if (down(s)) {
       return stop_and_latch(now_ns, s.time,
-                            fmt("restored goal not resumed: the vehicle is on the ground (z %.3f m); send a new goal to fly",
-                                s.position_m.z()));
+                            fmt("restored goal not resumed: the vehicle is %s (z %.3f m); send a new goal to fly",
+                                s.position_m.z() <= p_.land.landed_height_m ? "on the ground" : "on its stand", s.position_m.z()));
     }
     airborne_ = true;  // still flying after the restart: a loss from here on gets the safe level
   }
@@ -359,7 +378,8 @@ ControlCommand FlightController::stop_and_latch(StampNs now_ns, const graph::Pro
   fallback_since_ns_.reset();
   last_flight_.reset();
   touchdown_ns_.reset();
-  ramp_.reset();
+  landing_.reset();
+  departure_m_.reset();
   logic_.reset();
   return make(CommandKind::kStop, now_ns, from);
 }
@@ -395,20 +415,31 @@ ControlCommand FlightController::fallback(StampNs now_ns, const graph::Provenanc
 }
 
 ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_ns) {
-  if (fallback_since_ns_ && s.position_m.z() <= p_.land.landed_height_m) {
+  if (fallback_since_ns_ && down(s)) {
     return stop_and_latch(now_ns, s.time, fmt("safe level: the state is back and shows the vehicle down (z %.3f m)", s.position_m.z()));
   }
   fallback_since_ns_.reset();
   const graph::Goal& g = *goal_;
   Eigen::Vector3d target = g.position_m;
   if (g.mode == GoalMode::kLand) {
-    if (s.position_m.z() <= p_.land.landed_height_m) return stop_and_latch(now_ns, s.time, "landed");
     // Not flown since the last stop (on the ground, on a stand, after an e-stop): nothing to land.
     if (!airborne_) return stop_and_latch(now_ns, s.time, "land: the vehicle is not flying");
-    if (!ramp_) ramp_ = LandRamp{s.time.stamp_ns, s.position_m.z()};
-    // The ramp runs on below the ground so that a mass error cannot leave the vehicle hovering short.
-    target.z() = ramp_->start_z_m - p_.land.speed_mps * 1e-9 * static_cast<double>(diff_ns(s.time.stamp_ns, ramp_->start_ns));
+    if (!landing_) landing_.emplace(p_.land, s, g.position_m);
+    const LandStep step = landing_->step(s);
+    if (auto missed = landing_->take_missed()) notice_ = "vehicle " + std::to_string(vehicle_) + ": " + *missed;
+    if (step.landed) return stop_and_latch(now_ns, s.time, "landed " + *step.landed);
+    target = step.target_m;
   }
+
+  // Out of the stand's cup straight up first: a foot dragged sideways out of it would catch its rim.
+  if (takeoff_pending_ && g.mode != GoalMode::kLand && p_.land.stand_m &&
+      (s.position_m - *p_.land.stand_m).norm() <= p_.land.stand_tolerance_m) {
+    departure_m_ = *p_.land.stand_m + Eigen::Vector3d(0.0, 0.0, p_.land.approach_height_m);
+  }
+  if (departure_m_ && (g.mode == GoalMode::kLand || s.position_m.z() >= departure_m_->z() - p_.land.stand_tolerance_m)) {
+    departure_m_.reset();
+  }
+  if (departure_m_) target = *departure_m_;
 
   model::RigidState rs;
   rs.position_m = s.position_m;
@@ -423,7 +454,7 @@ ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_n
   obs.body_axis_up = r(2, 2);
   obs.rate_norm_radps = rs.angular_velocity_radps.norm();
   const int drops_before = logic_.drops();
-  const control::Decision d = logic_.update(obs, target, g.mode == GoalMode::kBounce);
+  const control::Decision d = logic_.update(obs, target, g.mode == GoalMode::kBounce && !departure_m_);
   if (logic_.drops() > drops_before) ++stats_.drops;
 
   double thrust_n = p_.bhc.descend_thrust_n;

@@ -1,5 +1,6 @@
 #include "pogo/controller/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -40,8 +41,18 @@ void Params::validate() const {
           "limits.goal_min_m must be below limits.goal_max_m in every axis");
   require(bhc.descend_thrust_n >= limits.min_thrust_n && bhc.descend_thrust_n <= limits.max_thrust_n,
           "bhc.descend_thrust_n must be inside the thrust limits");
-  require(positive(land.speed_mps), "land.speed_mps must be positive and finite");
-  require(positive(land.landed_height_m), "land.landed_height_m must be positive and finite");
+  land.validate();
+  for (std::size_t i = 0; i < stands.size(); ++i) {
+    const std::string who = "stands[" + std::to_string(i) + "]";
+    require(std::find(vehicle_ids.begin(), vehicle_ids.end(), stands[i].vehicle_id) != vehicle_ids.end(),
+            who + ".vehicle_id " + std::to_string(stands[i].vehicle_id) + " is not in vehicles.ids");
+    for (std::size_t j = 0; j < i; ++j) {
+      require(stands[j].vehicle_id != stands[i].vehicle_id,
+              who + ".vehicle_id: vehicle " + std::to_string(stands[i].vehicle_id) + " has two stands");
+    }
+    require(stands[i].position_m.allFinite() && stands[i].position_m.z() > land.landed_height_m,
+            who + ".position_m must be finite and above land.landed_height_m");
+  }
   require(positive(safety.max_state_age_s) && safety.max_state_age_s <= 1.0, "safety.max_state_age_s must be in (0, 1] s");
   require(std::isfinite(safety.safe_thrust_n) && safety.safe_thrust_n >= limits.min_thrust_n &&
               safety.safe_thrust_n <= limits.max_thrust_n,
@@ -101,9 +112,23 @@ Params load_params(const config::ParamFile& file) {
     }
     {
       Section l = root.section("land");
-      p.land.speed_mps = l.positive("speed_mps");
-      p.land.landed_height_m = l.positive("landed_height_m");
+      p.land.speed_mps = l.in_range("speed_mps", 0.01, 2.0);
+      p.land.landed_height_m = l.in_range("landed_height_m", 1e-3, 0.5);
+      p.land.foot_loaded_height_m = l.in_range("foot_loaded_height_m", 1e-3, 0.5);
+      p.land.touch_height_m = l.in_range("touch_height_m", 1e-3, 1.0);
+      p.land.touch_speed_mps = l.in_range("touch_speed_mps", 0.005, 2.0);
+      p.land.approach_height_m = l.in_range("approach_height_m", 0.01, 1.0);
+      p.land.approach_settle_s = l.in_range("approach_settle_s", 0.1, 30.0);
+      p.land.stand_tolerance_m = l.in_range("stand_tolerance_m", 1e-3, 0.1);
+      p.land.held_s = l.in_range("held_s", 0.02, 5.0);
       l.finish();
+    }
+    for (Section st : root.sections_or_none("stands")) {
+      Stand stand;
+      stand.vehicle_id = static_cast<std::uint16_t>(st.integer_in_range("vehicle_id", 0, 65535));
+      stand.position_m = st.vec3("position_m");
+      st.finish();
+      p.stands.push_back(stand);
     }
     {
       Section s = root.section("safety");
@@ -157,6 +182,13 @@ Params load_params(const config::ParamFile& file) {
   } catch (const std::invalid_argument& e) {
     throw config::ParamError(file.name() + ": " + e.what());
   }
+}
+
+std::optional<Eigen::Vector3d> stand_of(const Params& p, std::uint16_t vehicle) {
+  for (const Stand& s : p.stands) {
+    if (s.vehicle_id == vehicle) return s.position_m;
+  }
+  return std::nullopt;
 }
 
 }  // namespace pogo::controller

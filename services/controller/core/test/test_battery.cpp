@@ -183,7 +183,7 @@ TEST_F(Powered, LowUnderLoadLandsTheVehicleOnItsOwnGoal) {
   EXPECT_LT(c.thrust_n, fc.params().mass_kg * fc.params().gravity_mps2) << "descending";
 
   // Down: stopped, and a take-off on the recovered (but still low) cell is refused.
-  EXPECT_EQ(step(3.4, Eigen::Vector3d(0.25, -0.05, 0.02)).kind, CommandKind::kStop);
+  EXPECT_EQ(step(3.4, Eigen::Vector3d(0.25, -0.05, 0.017)).kind, CommandKind::kStop);
   EXPECT_EQ(fc.regime(), Regime::kStopped);
   EXPECT_FALSE(arrives(fc, goal_at(kAt, GoalMode::kHover, t + kMs)));
 }

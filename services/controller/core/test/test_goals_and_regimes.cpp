@@ -38,7 +38,7 @@ TEST(GoalDecision, ARefusalNamesTheLimitAndTheValue) {
 
   const auto ok = arrives(fc, goal_at(kAt, GoalMode::kHover, kT0));
   EXPECT_TRUE(ok);
-  EXPECT_TRUE(ok.reason.empty());
+  EXPECT_EQ(ok.reason, "vehicle 7 has no stand (stands:): its landing will end on its side");
   ASSERT_TRUE(fc.goal());
   EXPECT_EQ(fc.goal()->stamp_ns, kT0);
 }

@@ -17,7 +17,9 @@ bhc: {sphere_radius_m: 0.1, max_rate_radps: 0.5, max_speed_mps: 0.1, rest_length
 heading: {yaw_gain_1ps: 2.0, max_yaw_rate_radps: 1.5}
 limits: {max_tilt_rad: 0.35, min_thrust_n: 0.0, max_thrust_n: 0.48, goal_min_m: [-3, -3, 0.05],
          goal_max_m: [3, 3, 2.5]}
-land: {speed_mps: 0.2, landed_height_m: 0.03}
+land: {speed_mps: 0.2, landed_height_m: 0.03, foot_loaded_height_m: 0.0175, touch_height_m: 0.06, touch_speed_mps: 0.05,
+       approach_height_m: 0.1, approach_settle_s: 3.0, stand_tolerance_m: 0.01, held_s: 0.2}
+stands: [{vehicle_id: 2, position_m: [0.5, 0.0, 0.1]}]
 safety: {max_state_age_s: 0.05, safe_thrust_n: 0.29, touchdown_delay_s: 0.01, safe_level_s: 3.0, estop_hold_s: 2.0}
 vehicles: {ids: [1, 2]}
 goal_store: {path: auto, resume_within_s: 10}
@@ -58,7 +60,19 @@ TEST(FlightControlParams, ShippedFileMatchesTheVehicleParameterSet) {
 }
 
 TEST(FlightControlParams, ErrorsNameTheFileAndTheKey) {
-  EXPECT_EQ(load_error("land.speed_mps=-1"), "controller.yaml: key 'land.speed_mps': must be positive, got -1");
+  EXPECT_EQ(load_error("land.speed_mps=-1"), "controller.yaml: key 'land.speed_mps': must be in [0.01, 2], got -1");
+  EXPECT_NE(load_error("land.touch_speed_mps=0.3").find("controller.yaml: land.touch_speed_mps must be positive and at most land.speed_mps"),
+            std::string::npos);
+  EXPECT_NE(load_error("land.foot_loaded_height_m=0.04").find("land.foot_loaded_height_m must be positive and at most"),
+            std::string::npos);
+  EXPECT_NE(load_error("stands=[{vehicle_id: 3, position_m: [0, 0, 0.1]}]").find("stands[0].vehicle_id 3 is not in vehicles.ids"),
+            std::string::npos);
+  EXPECT_NE(load_error("stands=[{vehicle_id: 2, position_m: [0, 0, 0.1]}, {vehicle_id: 2, position_m: [1, 0, 0.1]}]")
+                .find("stands[1].vehicle_id: vehicle 2 has two stands"),
+            std::string::npos);
+  EXPECT_NE(load_error("stands=[{vehicle_id: 2, position_m: [0, 0.1]}]").find("key 'stands[0].position_m'"), std::string::npos);
+  EXPECT_NE(load_error("stands=[{vehicle_id: 2}]").find("key 'stands[0].position_m': missing"), std::string::npos);
+  EXPECT_EQ(load_error("stands=[]"), "");
   EXPECT_NE(load_error("clock.max_offset_s=2").find("key 'clock.max_offset_s'"), std::string::npos);
   EXPECT_NE(load_error("bhc.reengage=sideways").find("key 'bhc.reengage': must be one of rebound, touchdown"),
             std::string::npos);

@@ -9,13 +9,7 @@ namespace {
 
 using graph::CommandKind;
 using graph::GoalMode;
-using test::arrives;
-using test::goal_at;
-using test::kMs;
-using test::kS;
-using test::kT0;
-using test::kVehicle;
-using test::state_at;
+using namespace test;  // the flight-control tests' sample builders and constants
 
 const Eigen::Vector3d kGoal(0.0, 0.0, 0.3);
 const Eigen::Vector3d kOnStand(0.0, 0.0, 0.1);

@@ -36,6 +36,7 @@ class Section {
   /// A non-empty list of distinct whole numbers, each in [lo, hi].
   std::vector<int> distinct_integers_in_range(std::string_view key, int lo, int hi);
   Eigen::Vector3d vec3(std::string_view key);
+  Eigen::Vector2d vec2(std::string_view key);
   Eigen::Vector3d vec3_positive(std::string_view key);
   Eigen::Vector3d vec3_nonneg(std::string_view key);
   std::string choice(std::string_view key, const std::vector<std::string>& allowed);
@@ -44,6 +45,8 @@ class Section {
   Section section(std::string_view key);
   /// A non-empty list of mappings, each read as its own Section named key[i].
   std::vector<Section> sections(std::string_view key);
+  /// A required list of mappings that may be empty ([]).
+  std::vector<Section> sections_or_none(std::string_view key);
   /// A required non-empty string.
   std::string word(std::string_view key);
   /// An optional word: nullopt when the key is absent.
@@ -68,6 +71,7 @@ class Section {
 
  private:
   YAML::Node require(std::string_view key);
+  Eigen::VectorXd numbers(std::string_view key, int count);
   std::vector<std::string> word_list(std::string_view key, bool allow_empty, std::string_view what);
   double scalar(std::string_view key, const YAML::Node& n);
   std::string full(std::string_view key) const;

@@ -22,7 +22,7 @@
 //              off with the spring compressed, not in the air after its rebound. A vehicle that is not
 //              airborne gets kStop at once, so motors do not spin up on the ground at start-up. A good
 //              sample inside the safe level resumes flight, with the BHC restarted in HOVER, unless it
-//              shows the vehicle down (at or below land.landed_height_m): then kStop, latched.
+//              shows the vehicle down (at or below land.landed_height_m, or held by its stand): then kStop, latched.
 //   battery    (battery_guard.hpp, from pogo/radio/telemetry) an airborne vehicle whose battery is critical is
 //              stopped, latched; one whose battery is low gets the controller's own land goal (GoalOrigin::kSafety,
 //              at its x and y, readable once through take_own_goal() so the service publishes it as the goal in
@@ -35,14 +35,18 @@
 //              takeoff.liftoff_rise_m nor come within it of the goal's height in takeoff.liftoff_within_s is stopped
 //              (latched) and reported failed, with
 //              what the vehicle's telemetry says of its motors, instead of being left flying.
-//   land       the height setpoint falls at land.speed_mps from where the vehicle was when the landing
-//              began, at the goal's x and y; at or below landed_height_m: kStop (latched). A vehicle not
-//              flown since the last stop (on the ground or a stand, after an e-stop) is stopped at once.
-//   hover / bounce  kFly from the BHC (bounce only in kBounce).
+//   land       (landing.hpp) onto the vehicle's stand (stands:) when it has one, down at land.touch_speed_mps into it
+//              and kStop (latched) once the states show it held; else (or when it misses the stand) onto the floor
+//              at the goal's x and y, the last centimetres at land.touch_speed_mps, kStop once the foot carries it (at
+//              or below landed_height_m). A take-off of a vehicle without a stand is accepted with the note that its
+//              landing will end on its side. A vehicle not flown since the last stop (on the ground or a stand, after
+//              an e-stop) is stopped at once.
+//   hover / bounce  kFly from the BHC (bounce only in kBounce). A take-off from the vehicle's stand climbs straight up
+//              to land.approach_height_m above it first (out of the cup), then goes to the goal.
 //
 // A restored goal (GoalOrigin::kRestored: the goal in force before the controller service restarted) is
 // taken like any other, but the first usable state decides whether it resumes: a vehicle still in the air
-// flies on; one at or below landed_height_m is stopped and latched, so a vehicle that fell while the
+// flies on; one down (at or below landed_height_m, or on its stand) is stopped and latched, so a vehicle that fell while the
 // controller was down waits for a new goal instead of taking off on its own.
 //
 // Every goal gets a decision with its reason (the service sends it to the requester and the log), and the
@@ -57,6 +61,7 @@
 
 #include "pogo/control/bounce_hover_logic.hpp"
 #include "pogo/control/geometric_controller.hpp"
+#include "pogo/controller/landing.hpp"
 #include "pogo/controller/params.hpp"
 #include "pogo/controller/touchdown.hpp"
 #include "pogo/controller/vehicle_condition.hpp"
@@ -139,6 +144,10 @@ class FlightController {
   /// The goal the controller set itself since the last call (a battery landing), to publish as the goal in force.
   std::optional<graph::Goal> take_own_goal();
 
+  /// Since the last call, what the service should log as a warning that is no change of regime (a landing that
+  /// missed its stand goes on to the floor).
+  std::optional<std::string> take_notice();
+
   /// The command for this state, stamped now_ns.
   std::optional<graph::ControlCommand> on_state(const graph::VehicleState& state, graph::StampNs now_ns);
 
@@ -157,16 +166,14 @@ class FlightController {
 
  private:
   enum class Hold : std::uint8_t { kNone, kStopped, kEmergencyStop };
-  struct LandRamp {
-    graph::StampNs start_ns;
-    double start_z_m;
-  };
   /// A take-off on its way: from where it started, until the vehicle has risen.
   struct Liftoff {
     graph::StampNs since_ns;
     double start_z_m;
   };
 
+  /// Down: on the floor (at or below land.landed_height_m) or held by its stand.
+  bool down(const graph::VehicleState& s) const;
   std::string goal_refusal(const graph::Goal& goal) const;
   std::string battery_refusal(const graph::Goal& goal) const;
   std::string clock_refusal() const;
@@ -200,7 +207,9 @@ class FlightController {
   bool airborne_ = false;
   std::optional<graph::StampNs> last_state_stamp_ns_;
   std::optional<graph::StampNs> last_answer_ns_;
-  std::optional<LandRamp> ramp_;
+  std::optional<Landing> landing_;
+  std::optional<Eigen::Vector3d> departure_m_;  ///< a take-off from the stand climbs to here first
+  std::optional<std::string> notice_;  ///< for take_notice()
   BatteryGuard battery_;
   VehicleCondition condition_;
   bool takeoff_pending_ = false;    ///< an accepted take-off whose first flight command is still to come

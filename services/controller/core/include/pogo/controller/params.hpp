@@ -5,12 +5,14 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pogo/config/param_file.hpp"
 #include "pogo/control/bounce_hover_logic.hpp"
 #include "pogo/controller/battery_guard.hpp"
+#include "pogo/controller/landing.hpp"
 #include "pogo/controller/vehicle_condition.hpp"
 
 namespace pogo::controller {
@@ -35,9 +37,10 @@ struct LimitParams {
   Eigen::Vector3d goal_max_m{3.0, 3.0, 2.5};
 };
 
-struct LandParams {
-  double speed_mps = 0.2;                ///< the height setpoint falls at this speed
-  double landed_height_m = 0.03;         ///< at or below: motors off
+/// Where a vehicle's stand holds it: its centre of mass there, as mocap shows the vehicle sitting on it (landing.hpp).
+struct Stand {
+  std::uint16_t vehicle_id = 1;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
 };
 
 struct SafetyParams {
@@ -57,7 +60,7 @@ struct ClockParams {
 /// Where the service keeps the goals in force so that a restarted controller resumes them. Read by the
 /// service main (the core never touches files); kept here so that one loader checks every key of the file.
 struct GoalStoreParams {
-  std::string path = "auto";       ///< auto: $POGO_STATE_DIR, else /tmp/pogo-state-<uid>, one file per DDS domain
+  std::string path = "auto";       ///< auto: $POGO_STATE_DIR, else /tmp/pogo-state-<uid>, one file per graph
   double resume_within_s = 10.0;   ///< stored goals older than this (the controller was down longer) are not resumed
 };
 
@@ -70,7 +73,8 @@ struct Params {
   control::BounceHoverParams bhc;
   HeadingParams heading;
   LimitParams limits;
-  LandParams land;
+  LandParams land;           ///< its stand_m is each vehicle's own, from stands (FlightController)
+  std::vector<Stand> stands;  ///< vehicles without one land on the floor, and end on their side
   SafetyParams safety;
   BatteryParams battery;
   TakeoffParams takeoff;
@@ -79,5 +83,7 @@ struct Params {
 };
 
 Params load_params(const config::ParamFile& file);
+/// The stand of `vehicle` in p.stands, if it has one.
+std::optional<Eigen::Vector3d> stand_of(const Params& p, std::uint16_t vehicle);
 
 }  // namespace pogo::controller
