@@ -13,6 +13,7 @@ layout:
   columns: 10
   spacing_m: 0.6
   origin_m: [0.0, 0.0, 0.1]     # vehicle 1's spot; z: the emulated stand's height
+  stand_offset_m: [0.0, -0.3]  # each vehicle's stand, from its spot: it starts and lands there
 arena:
   margin_m: 0.5                 # the controller's goal box: the grid's spots and this much around them
   max_height_m: 2.5

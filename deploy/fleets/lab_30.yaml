@@ -13,6 +13,7 @@ layout:
   columns: 6
   spacing_m: 0.6
   origin_m: [-1.5, -1.2, 0.1]
+  stand_offset_m: [0.0, -0.3]  # each vehicle's stand, from its spot: it starts and lands there
 arena:
   margin_m: 0.5
   max_height_m: 2.0

@@ -10,6 +10,7 @@ layout:
   columns: 2
   spacing_m: 1.0
   origin_m: [-0.5, -0.5, 0.1]
+  stand_offset_m: [0.0, -0.3]  # each vehicle's stand, from its spot: it starts and lands there
 arena:
   margin_m: 0.5
   max_height_m: 2.0

@@ -60,7 +60,7 @@ for n in "${list[@]}"; do
   cat >"$dir/fleet.yaml" <<FLEET
 fleet: scale-$n
 vehicles: {count: $n, first_id: 1, rigid_body_name: "cf{id}"}
-layout: {columns: 10, spacing_m: 0.6, origin_m: [0.0, 0.0, 0.1]}
+layout: {columns: 10, spacing_m: 0.6, origin_m: [0.0, 0.0, 0.1], stand_offset_m: [0.0, -0.3]}
 arena: {margin_m: 0.5, max_height_m: 2.5}
 radio: {link: emulated, address_base: E7E7E7E701, channel: 80, rate: 2M, first_device: 0, vehicles_per_radio: 1, emulators: $emulators}
 mocap: {server_address: 127.0.0.1}

@@ -64,6 +64,10 @@ Fleet load_fleet(const config::ParamFile& file) {
   if (first.z() < 0.02 || first.z() > 1.0) layout.fail("origin_m", "its z, the starting height, must be in [0.02, 1] m");
   const Eigen::Vector2d origin = first.head<2>();
   f.start_z_m = first.z();
+  const Eigen::Vector2d stand_offset = layout.vec2("stand_offset_m");
+  if (!stand_offset.allFinite() || stand_offset.norm() < 0.15 || stand_offset.norm() > 10.0) {
+    layout.fail("stand_offset_m", "must be 0.15 .. 10 m from the spot (a bounce above the stand would hit it)");
+  }
   layout.finish();
 
   Section arena = root.section("arena");
@@ -115,6 +119,7 @@ Fleet load_fleet(const config::ParamFile& file) {
                                "' must be letters, digits, '_', '-' or '.' (at most 255)");
     }
     v.spot_m = origin + spacing_m * Eigen::Vector2d(i % columns, i / columns);
+    v.stand_m = v.spot_m + stand_offset;
     v.emulator = static_cast<int>(static_cast<long>(i) * f.emulators / count);  // consecutive groups, sizes within one
     if (f.link == LinkKind::kCrazyradio) {
       link::RadioUri uri;
@@ -128,8 +133,8 @@ Fleet load_fleet(const config::ParamFile& file) {
   }
   Eigen::Vector2d lo = f.vehicles.front().spot_m, hi = lo;
   for (const auto& v : f.vehicles) {
-    lo = lo.cwiseMin(v.spot_m);
-    hi = hi.cwiseMax(v.spot_m);
+    lo = lo.cwiseMin(v.spot_m).cwiseMin(v.stand_m);
+    hi = hi.cwiseMax(v.spot_m).cwiseMax(v.stand_m);
   }
   f.arena_min_m = Eigen::Vector3d(lo.x() - margin_m, lo.y() - margin_m, 0.05);
   f.arena_max_m = Eigen::Vector3d(hi.x() + margin_m, hi.y() + margin_m, max_height_m);

@@ -76,7 +76,7 @@ std::string launch_file_text(const Fleet& f, const std::string& deploy_dir, cons
       }
       item(o, listed("vehicles", mine, [&](const FleetVehicle& v) {
              return "{vehicle_id: " + std::to_string(v.id) + ", rigid_body_name: " + v.rigid_body_name +
-                    ", start_m: " + vec({v.spot_m.x(), v.spot_m.y(), f.start_z_m}) + ", start_yaw_rad: 0.0}";
+                    ", start_m: " + vec({v.stand_m.x(), v.stand_m.y(), f.start_z_m}) + ", start_yaw_rad: 0.0}";
            }));
       if (g > 0) {
         o << "    required: true\n    ready_line: \"NatNet server on\"\n    start_after: {process: recorder, delay_s: 4}\n";
@@ -114,6 +114,10 @@ std::string launch_file_text(const Fleet& f, const std::string& deploy_dir, cons
   for (std::size_t i = 0; i < f.vehicles.size(); ++i) ids += (i ? ", " : "") + std::to_string(f.vehicles[i].id);
   item(o, "--set");
   item(o, ids + "]\"");
+  item(o, "--set");
+  item(o, listed("stands", f.vehicles, [&](const FleetVehicle& v) {
+         return "{vehicle_id: " + std::to_string(v.id) + ", position_m: " + vec({v.stand_m.x(), v.stand_m.y(), f.start_z_m}) + "}";
+       }));
   item(o, "--set");
   item(o, "\"limits.goal_min_m=" + vec({f.arena_min_m.x(), f.arena_min_m.y(), f.arena_min_m.z()}) + "\"");
   item(o, "--set");

@@ -61,7 +61,8 @@ TEST(Fleet, TheShippedGridHasFiftyVehiclesOnTheirSpots) {
   EXPECT_EQ(f.vehicles[10].rigid_body_name, "cf11");
   EXPECT_TRUE(f.vehicles[10].spot_m.isApprox(Eigen::Vector2d(0.0, 0.6)));
   EXPECT_TRUE(f.vehicles[49].spot_m.isApprox(Eigen::Vector2d(5.4, 2.4)));
-  EXPECT_TRUE(f.arena_min_m.isApprox(Eigen::Vector3d(-0.5, -0.5, 0.05)));
+  EXPECT_TRUE(f.vehicles[49].stand_m.isApprox(Eigen::Vector2d(5.4, 2.1)));
+  EXPECT_TRUE(f.arena_min_m.isApprox(Eigen::Vector3d(-0.5, -0.8, 0.05))) << "the stands inside the arena";
   EXPECT_TRUE(f.arena_max_m.isApprox(Eigen::Vector3d(5.9, 2.9, 2.5)));
   EXPECT_EQ(f.link, LinkKind::kEmulated);
 }
@@ -81,6 +82,10 @@ TEST(Fleet, MistakesNameTheKey) {
   EXPECT_NE(error_of("\"cf{id}\"", "\"cf {id}\"").find("'vehicles.rigid_body_name'"), std::string::npos);
   EXPECT_NE(error_of("spacing_m: 0.6", "spacing_m: 0.1").find("'layout.spacing_m'"), std::string::npos);
   EXPECT_NE(error_of("origin_m: [0.0, 0.0, 0.1]", "origin_m: [0.0, 0.0, -0.1]").find("'layout.origin_m'"), std::string::npos);
+  EXPECT_NE(error_of("stand_offset_m: [0.0, -0.3]", "stand_offset_m: [0.0, 0.05]").find("'layout.stand_offset_m': must be 0.15 .. 10 m"),
+            std::string::npos);
+  EXPECT_NE(error_of("stand_offset_m: [0.0, -0.3]", "stand_offset_m: [0.0, -0.3, 0.0]").find("'layout.stand_offset_m': must be a list of 2"),
+            std::string::npos);
   EXPECT_NE(error_of("address_base: E7E7E7E701", "address_base: E7E7").find("'radio.address_base'"), std::string::npos);
   EXPECT_NE(error_of("vehicles_per_radio: 1", "vehicles_per_radio: 16").find("'radio.vehicles_per_radio'"), std::string::npos);
   EXPECT_NE(error_of("emulators: 1", "emulators: 9").find("'radio.emulators'"), std::string::npos);
@@ -105,13 +110,16 @@ TEST(FleetLaunch, TheGeneratedGraphIsWhatEachServiceAccepts) {
   EXPECT_EQ(emulator.crtp_base_port, 19950 + 2 * launch::kPortsPerDomain);
   EXPECT_EQ(emulator.vehicles[49].id, 50);
   EXPECT_EQ(emulator.vehicles[49].rigid_body_name, "cf50");
-  EXPECT_TRUE(emulator.vehicles[49].start_m.isApprox(Eigen::Vector3d(5.4, 2.4, 0.1)));
+  EXPECT_TRUE(emulator.vehicles[49].start_m.isApprox(Eigen::Vector3d(5.4, 2.1, 0.1))) << "on its stand";
 
   const controller::Params controller = controller::load_params(params_of(*lf.find("controller")));
   ASSERT_EQ(controller.vehicle_ids.size(), 50u);
   EXPECT_EQ(controller.vehicle_ids.back(), 50);
   EXPECT_TRUE(controller.limits.goal_max_m.isApprox(f.arena_max_m));
   EXPECT_TRUE(controller.limits.goal_min_m.isApprox(f.arena_min_m));
+  ASSERT_EQ(controller.stands.size(), 50u);
+  EXPECT_EQ(controller.stands[49].vehicle_id, 50);
+  EXPECT_TRUE(controller.stands[49].position_m.isApprox(emulator.vehicles[49].start_m)) << "where the emulator holds it";
 
   config::ParamFile mocap_file = params_of(*lf.find("mocap-bridge"));
   config::Section mocap = mocap_file.root();

@@ -13,7 +13,10 @@
 //   layout:                           a grid, row by row: vehicle i stands at origin + spacing * (i % columns, i / columns)
 //     columns: 10
 //     spacing_m: 0.6                  0.2 .. 10: a Crazyflie 2.1 is 0.13 m across its propellers
-//     origin_m: [0.0, 0.0, 0.1]       the first spot; z is the emulated vehicles' starting height (their stand)
+//     origin_m: [0.0, 0.0, 0.1]       the first spot; z is the height of the vehicles on their stands
+//     stand_offset_m: [0.0, -0.3]     from each spot to its vehicle's stand (x, y; at least 0.15 m away: a bounce above
+//                                     the stand would hit it): the emulated vehicle starts on it, the controller lands it
+//                                     there
 //   arena:                            the flight volume: the controller refuses goals outside it
 //     margin_m: 0.5                   around the grid's spots, 0 .. 10
 //     max_height_m: 2.5               0.1 .. 10
@@ -49,7 +52,8 @@ enum class LinkKind { kEmulated, kCrazyradio };
 struct FleetVehicle {
   int id = 1;
   std::string rigid_body_name;
-  Eigen::Vector2d spot_m = Eigen::Vector2d::Zero();  ///< x, y where it stands and, by default, flies
+  Eigen::Vector2d spot_m = Eigen::Vector2d::Zero();  ///< x, y where it flies by default
+  Eigen::Vector2d stand_m = Eigen::Vector2d::Zero(); ///< x, y of its stand (at Fleet::start_z_m)
   std::string radio_uri;                             ///< crazyradio: its radio:// URI; emulated: empty (ports are the launcher's)
   int emulator = 0;                                  ///< emulated: which emulator (0 .. emulators - 1) flies it
 };
