@@ -114,8 +114,6 @@ grep -Eq "all [0-9]+ offsets between hosts within 20 ms" "$work/clock2.out" || f
 stop_controller
 start_controller "+0.008" step
 sleep 1
-# The emulator's default launch has no stand: the last landing left the vehicle on its side.
-"$bin/pogo" emulator reset --domain "$domain" --wait 15 >/dev/null || fail "emulator reset not taken"
 steps_before=$(grep -c "safe-level" "$work/pogo-controller.log" || true)
 "$bin/pogo" mission --domain "$domain" --hover-s 6 --bounces 1 --timeout 60 >"$work/mission3.out" 2>"$work/mission3.log" &
 mission=$!

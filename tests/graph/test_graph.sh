@@ -56,6 +56,10 @@ py "import json; d=json.loads('''$summary'''); assert d['hover_rms_error_m'] < 0
 # the firmware moves the motors at 500 Hz: +1.5 % measured). The battery was read, and sagged in flight.
 py "import json; d=json.loads('''$summary'''); assert d['energy_source'] == 'truth', d; assert abs(d['telemetry_vs_truth_j']) < 0.02, d; assert 3.5 < d['battery_min_loaded_v'] < d['battery_rest_v'] <= 4.2, d; assert d['battery_end_v'] > d['battery_min_loaded_v'], d; print('telemetry vs truth %+.2f %%; battery %.2f V at rest, %.2f V under load' % (100*d['telemetry_vs_truth_j'], d['battery_rest_v'], d['battery_min_loaded_v']))" \
   || fail "mission's telemetry or battery out of bounds: $summary"
+# The landing ends upright on the stand it took off from (emulator_params.yaml, the controller's stands:), not on its side.
+py "import json; d=json.loads('''$summary''')['landing']; assert d and d['upright'] and abs(d['end_height_m'] - 0.1) < 0.005 and d['end_tilt_deg'] < 1.0 and d['impact_speed_mps'] < 0.3, d; print('landing: upright on its stand, impact %.2f m/s, tilt rate up to %.1f rad/s' % (d['impact_speed_mps'], d['peak_tilt_rate_radps']))" \
+  || fail "the landing did not end upright on the stand: $summary"
+grep -q "  landing: upright at z 0.100 m" "$work/mission.out" || fail "the mission's summary does not say how the landing ended"
 
 # The live graph as discovery shows it (pogo topic list): who writes and reads the data path.
 "$bin/pogo" topic list --domain "$domain" >"$work/topics.out" || fail "pogo topic list failed"
@@ -82,14 +86,14 @@ py "import json; d=json.loads(open('$work/telemetry.out').read().splitlines()[-1
   || fail "telemetry out of bounds: $(cat "$work/telemetry.out")"
 
 # 1b. The same mission as a lab flies it: the vehicle seen through its estimated state, its energy from its own motor
-# PWM (no truth used), from upright on the ground (the landed stick tipped over).
-"$bin/pogo" emulator reset --domain "$domain" --wait 15 >/dev/null || fail "emulator reset not taken"
+# PWM (no truth used), from the stand the first mission landed it on.
 "$bin/pogo" mission --domain "$domain" --source vehicle --bounces 3 --hover-s 3 --timeout 90 --stall 10 >"$work/mission_vehicle.out" \
   2>"$work/mission_vehicle.log" || fail "the mission on the vehicle's own data did not complete: $(tail -3 "$work/mission_vehicle.log")"
 summary="$(tail -1 "$work/mission_vehicle.out")"
 py "import json; d=json.loads('''$summary'''); assert d['energy_source'] == 'telemetry', d; assert d['touchdowns'] == -1, d; assert 0.0 < d['saving_j'] < 0.6, d; assert d['hover_rms_error_m'] < 0.05, d; print('from the vehicle: saving %.1f %% (J), hover %.2f W' % (100*d['saving_j'], d['hover_power_w']))" \
   || fail "mission figures from the vehicle out of bounds: $summary"
 grep -q "flight (energy from the vehicle's motor PWM)" "$work/mission_vehicle.out" || fail "the summary does not say where its energy came from"
+py "import json; d=json.loads('''$summary''')['landing']; assert d and d['upright'], d" || fail "the lab's mission did not land upright: $summary"
 
 # The vehicle's params and log variables through its radio bridge, as cfclient shows them: read, written (answered with
 # the value the vehicle holds), a read-only one refused with the reason.

@@ -106,7 +106,7 @@ FlightResult fly_one(flight::FlightSession& f, const FlightId& id, const Experim
   r.hover_power_w = hover_power.watts();
   r.bounce_power_w = bounce_power.watts();
 
-  f.land(b1.r_m, 30.0);
+  r.landing = f.land(b1.r_m, 30.0);
   const double min_v = f.feed().battery().min_loaded_v;
   if (std::isfinite(min_v)) r.battery_min_loaded_v = min_v;
   return r;

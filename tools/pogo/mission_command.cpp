@@ -84,7 +84,7 @@ report::FlightSummary fly_demo(flight::FlightSession& f, const MissionArgs& a, c
   summary.hover_time_s = h1.t_s - h0.t_s;
 
   std::cerr << who + ": land\n";
-  f.land(goal, 30.0);
+  summary.landing = f.land(goal, 30.0);
   // A second on the ground: the radio's next status window of latencies, and a battery reading at rest.
   f.run_for(1.0);
   summary.latency = report::summarize_latency(f.latencies());

@@ -5,7 +5,8 @@ add_library(pogo_report STATIC
   src/fleet_summary.cpp
   src/flight_report.cpp
   src/summary_markdown.cpp
-  src/telemetry_energy.cpp)
+  src/telemetry_energy.cpp
+  src/landing_meter.cpp)
 target_include_directories(pogo_report PUBLIC include)
 target_link_libraries(pogo_report PUBLIC pogo_graph_types pogo_control pogo_crazyflie pogo_sim)
 

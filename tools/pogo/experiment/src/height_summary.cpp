@@ -31,6 +31,12 @@ std::vector<HeightSummary> summarize(const std::vector<FlightResult>& flights, c
         s.hard_stops = std::max(s.hard_stops, 0) + f.hard_stops;
         if (f.hard_stops > 0) ++s.bottomed_flights;
       }
+      if (f.landing) {
+        ++s.landings;
+        if (f.landing->upright()) ++s.upright_landings;
+        s.max_impact_speed_mps = std::max(s.max_impact_speed_mps, f.landing->impact_speed_mps);
+        s.max_tilt_rate_radps = std::max(s.max_tilt_rate_radps, f.landing->peak_tilt_rate_radps);
+      }
     }
     if (s.flights == 0) continue;
     s.hover_j = sim::stats_of(hover);
@@ -47,12 +53,12 @@ std::vector<HeightSummary> summarize(const std::vector<FlightResult>& flights, c
 void write_table_csv(const std::filesystem::path& path, const std::vector<HeightSummary>& heights) {
   std::ofstream out(path);
   out << "height_m,flights,hover_j,hover_j_ci95,bounce_j,bounce_j_ci95,saving_j,saving_j_ci95,saving_sum,saving_sum_ci95,"
-         "bounces,bounces_ci95,hard_stops,bottomed_flights\n";
+         "bounces,bounces_ci95,hard_stops,bottomed_flights,landings,upright_landings,max_impact_speed_mps,max_tilt_rate_radps\n";
   for (const HeightSummary& h : heights) {
     out << h.height_m << "," << h.flights << "," << h.hover_j.mean << "," << h.hover_j.ci95 << "," << h.bounce_j.mean << ","
         << h.bounce_j.ci95 << "," << h.saving_j.value << "," << h.saving_j.ci95 << "," << h.saving_sum.value << ","
         << h.saving_sum.ci95 << "," << h.bounces.mean << "," << h.bounces.ci95 << "," << h.hard_stops << "," << h.bottomed_flights
-        << "\n";
+        << "," << h.landings << "," << h.upright_landings << "," << h.max_impact_speed_mps << "," << h.max_tilt_rate_radps << "\n";
   }
   out.close();
   if (!out) throw std::runtime_error("cannot write " + path.string());
@@ -68,13 +74,16 @@ std::string render_markdown(const std::vector<HeightSummary>& heights, const Exp
     << " repeat(s) per height; the saving is 1 - E_bounce / E_hover over the flights of a height (each hover paired with "
        "its own bounce), with its 95 % interval over the repeats (n/a below two).\n\n"
     << "![motor power](motor_power.png)\n\n"
-    << "| height [m] | flights | hover [J] | bounce [J] | saving J | saving eq. 7 | bounces | hard stops | hover RMS [mm] |\n"
-    << "|---|---|---|---|---|---|---|---|---|\n";
+    << "| height [m] | flights | hover [J] | bounce [J] | saving J | saving eq. 7 | bounces | hard stops | hover RMS [mm] | "
+       "landings upright | hardest landing |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const HeightSummary& h : heights) {
     o << "| " << num(h.height_m, 2) << " | " << h.flights << " | " << mean_ci(h.hover_j, 2) << " | " << mean_ci(h.bounce_j, 2)
       << " | " << sim::saving_text(h.saving_j) << " | " << sim::saving_text(h.saving_sum) << " | " << mean_ci(h.bounces, 1) << " | "
       << (h.hard_stops >= 0 ? std::to_string(h.hard_stops) + " (in " + std::to_string(h.bottomed_flights) + " of " + std::to_string(h.flights) + " flights)" : "n/a") << " | "
-      << num(1000.0 * h.hover_rms_error_m.mean, 1) << " |\n";
+      << num(1000.0 * h.hover_rms_error_m.mean, 1) << " | " << h.upright_landings << " of " << h.landings << " | "
+      << (h.landings > 0 ? num(h.max_impact_speed_mps, 2) + " m/s, " + num(h.max_tilt_rate_radps, 1) + " rad/s" : std::string("n/a"))
+      << " |\n";
   }
   o << "\n## Against the paper (section VI-B)\n\n"
     << "The paper gives no numbers for its real-robot flights (its Fig. 10 is a plot): each statement is read as the rule "

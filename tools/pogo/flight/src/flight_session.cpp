@@ -27,10 +27,15 @@ std::string seconds(double s) {
 }  // namespace
 
 FlightSession::FlightSession(dds::Participant& p, const SessionOptions& o)
-    : o_(o), participant_(p), own_inputs_(std::make_unique<ReaderInputs>(p)), inputs_(*own_inputs_), goals_(p, o.tool) {}
+    : o_(o),
+      participant_(p),
+      own_inputs_(std::make_unique<ReaderInputs>(p)),
+      inputs_(*own_inputs_),
+      goals_(p, o.tool),
+      stall_(o.stall_s, kHeartbeatMarginS) {}
 
 FlightSession::FlightSession(dds::Participant& p, SessionInputs& inputs, const SessionOptions& o)
-    : o_(o), participant_(p), inputs_(inputs), goals_(p, o.tool) {}
+    : o_(o), participant_(p), inputs_(inputs), goals_(p, o.tool), stall_(o.stall_s, kHeartbeatMarginS) {}
 
 void FlightSession::start() {
   if (o_.source) {
@@ -93,11 +98,21 @@ FlightSample FlightSession::bounce_from_first_drop(const Eigen::Vector3d& goal_m
   return s;
 }
 
-void FlightSession::land(const Eigen::Vector3d& at_m, double within_s) {
+std::optional<report::LandingOutcome> FlightSession::land(const Eigen::Vector3d& at_m, double within_s) {
   goal(graph::GoalMode::kLand, at_m);
   const double until = elapsed() + within_s;
-  for (FlightSample s = next(); !(s.motors_off && s.r_m.z() < 0.05); s = next()) {
-    if (elapsed() > until) throw FlightEnded("the vehicle did not land within " + seconds(within_s) + " s");
+  report::LandingMeter meter;
+  bool down = false;
+  for (;;) {
+    const FlightSample s = next();
+    meter.add({s.t_s, s.r_m, s.v_mps, s.body_up, s.tilt_rate_radps, s.motors_off});
+    // Down: motors off near the floor, or still (on a stand). Then at rest: the fall onto its side, if any, is over.
+    down = down || (s.motors_off && (s.r_m.z() < 0.05 || s.v_mps.norm() < report::LandingMeter::kRestSpeedMps));
+    if (auto o = meter.outcome(); o && down) return o;
+    if (elapsed() > until) {
+      if (!down) throw FlightEnded("the vehicle did not land within " + seconds(within_s) + " s");
+      return std::nullopt;  // down, but still moving (a lab's vehicle that rolls): nothing to report of its end
+    }
   }
 }
 
@@ -155,6 +170,10 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
   if (r.kind != cli::RequestOutcome::Kind::kAccepted) {
     throw FlightEnded(r.describe(std::string(graph::goal_mode_name(mode)) + " goal for vehicle " + std::to_string(o_.vehicle)));
   }
+  // An acceptance with a note (a take-off of a vehicle without a stand: its landing will end on its side).
+  if (const std::string in_force = "in force; "; r.reason.starts_with(in_force)) {
+    std::cerr << o_.tool + ": vehicle " + std::to_string(o_.vehicle) + ": " + r.reason.substr(in_force.size()) + "\n";
+  }
   ours_.insert(r.request_id);
   // From now on a stop the session did not ask for ends the flight, once the controller has flown the goal.
   flight_expected_ = mode == graph::GoalMode::kHover || mode == graph::GoalMode::kBounce;
@@ -164,7 +183,6 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
 bool FlightSession::poll(double wait_s) {
   const InputBatch b = inputs_.take(wait_s);
   drain_side_topics(b);
-  check_graph_alive(b);
   for (const auto& m : b.truth) {
     if (m.vehicle_id() != o_.vehicle) continue;
     const auto t = msg::from_msg(m);
@@ -183,7 +201,7 @@ bool FlightSession::poll(double wait_s) {
       have_ = true;
     }
   }
-  if (have_) last_sample_s_ = elapsed();
+  check_graph_alive(b);  // after the batch's samples: those that waited in the readers while the tool was away count
   return have_;
 }
 
@@ -249,25 +267,17 @@ void FlightSession::drain_side_topics(const InputBatch& b) {
 }
 
 void FlightSession::check_graph_alive(const InputBatch& b) {
-  const double now = elapsed();
+  std::vector<std::string> heard;
   for (const auto& m : b.status) {
     // The recorder is not required: a full disk ends the recording, not the flight. Each instance is watched (a
     // fleet's second emulator, say), named by its service and, when they differ, its process.
     if (m.service().to_string() == graph::kRecorderService) continue;
-    const std::string who = m.instance().to_string() == m.service().to_string() ? m.service().to_string()
-                                                                               : m.service().to_string() + " (" + m.instance().to_string() + ")";
-    heartbeats_[who] = now;
+    heard.push_back(m.instance().to_string() == m.service().to_string() ? m.service().to_string()
+                                                                        : m.service().to_string() + " (" + m.instance().to_string() + ")");
   }
-  for (const auto& [who, at] : heartbeats_) {
-    if (now - at > o_.stall_s + kHeartbeatMarginS) {
-      throw FlightEnded(who + " has sent no status for " + seconds(now - at) + " s: it died or stalled (see the graph's log)",
-                        FlightEnded::Graph::kDead);
-    }
-  }
-  if (last_sample_s_ && now - *last_sample_s_ > o_.stall_s) {
-    throw FlightEnded("no sample from " + std::string(source_name(feed_->source())) + " for " + seconds(now - *last_sample_s_) +
-                      " s: the graph died or stalled", FlightEnded::Graph::kDead);
-  }
+  const double now = elapsed();
+  stall_.took(now, have_, heard);
+  if (auto why = stall_.silent(now, feed_ ? source_name(feed_->source()) : "the vehicle")) throw FlightEnded(*why, FlightEnded::Graph::kDead);
 }
 
 }  // namespace pogo::flight

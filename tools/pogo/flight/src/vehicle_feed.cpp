@@ -22,6 +22,7 @@ std::optional<FlightSample> VehicleFeed::on_truth(const graph::EmulatorTruth& t)
   s.r_m = t.position_m;
   s.v_mps = t.velocity_mps;
   s.body_up = body_up(t.attitude);
+  s.tilt_rate_radps = t.angular_velocity_radps.head<2>().norm();
   s.motors_off = std::all_of(t.rotor_force_n.begin(), t.rotor_force_n.end(), [](double f) { return f < 1e-9; });
   s.energy = {s.t_s, t.energy_sum_newton_s, t.energy_norm_newton_s, t.energy_j};
   if (telemetry_) s.telemetry_energy = energy_.reading();
@@ -40,6 +41,7 @@ std::optional<FlightSample> VehicleFeed::on_state(const graph::VehicleState& st)
   s.r_m = st.position_m;
   s.v_mps = st.velocity_mps;
   s.body_up = body_up(st.attitude);
+  s.tilt_rate_radps = st.angular_velocity_radps.head<2>().norm();
   // A vehicle that logs no motors (has_motors false) says nothing of them: never taken as stopped.
   s.motors_off = telemetry_ && telemetry_->has_motors &&
                  std::all_of(telemetry_->motor_pwm.begin(), telemetry_->motor_pwm.end(), [](auto p) { return p == 0; });

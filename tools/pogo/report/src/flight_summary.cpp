@@ -83,6 +83,7 @@ std::string format_flight_summary(const FlightSummary& s) {
                      "  end-to-end latency (mocap frame at the bridge to CRTP packet out), %zu commands: p50 %.0f us, p99 "
                      "%.0f us, max %.0f us\n",
                      l.samples, l.p50_us, l.p99_us, l.max_us));
+  line(std::snprintf(buf, sizeof buf, "  landing: %s\n", s.landing ? describe(*s.landing).c_str() : "not at rest in time"));
   if (s.battery_rest_v && s.battery_min_loaded_v && s.battery_end_v) {
     line(std::snprintf(buf, sizeof buf, "  battery: %.2f V at rest before take-off, %.2f V lowest under load, %.2f V at the end\n",
                        *s.battery_rest_v, *s.battery_min_loaded_v, *s.battery_end_v));

@@ -2,7 +2,8 @@ add_executable(pogo_report_tests
   test_flight_summary.cpp
   test_fleet_summary.cpp
   test_flight_report.cpp
-  test_telemetry_energy.cpp)
+  test_telemetry_energy.cpp
+  test_landing_meter.cpp)
 # The telemetry energy is checked against the emulated vehicle's truth (test-only dependency).
 target_link_libraries(pogo_report_tests PRIVATE pogo_report pogo_emulator_core GTest::gtest_main)
 target_compile_definitions(pogo_report_tests PRIVATE POGO_DEPLOY_DIR="${CMAKE_SOURCE_DIR}/deploy")

@@ -100,6 +100,7 @@ TEST(Text, IsTheMissionsSummary) {
   s.hover_rms_error_m = 0.0011;
   s.hover_time_s = 8.0;
   s.latency = {1024, 600, 1322, 3359};
+  s.landing = LandingOutcome{0.0, 0.1, 0.1, 0.06};
   EXPECT_EQ(format_flight_summary(s),
             "PogoDrone emulated flight: 5 bounces from 0.30 m in 4.7 s\n"
             "  energy, eq. 7 (integral of sum f_i): bounce 0.899 N s, hover for the same time 1.522 N s: saving 40.9 %\n"
@@ -107,7 +108,10 @@ TEST(Text, IsTheMissionsSummary) {
             "  energy, rotor power model:           bounce 18.00 J, hover for the same time 30.00 J: saving 40.0 %\n"
             "  hover position RMS error: 1.1 mm over 8 s\n"
             "  end-to-end latency (mocap frame at the bridge to CRTP packet out), 1024 commands: p50 600 us, p99 1322 us, "
-            "max 3359 us\n");
+            "max 3359 us\n"
+            "  landing: upright at z 0.100 m (0.0 deg); the body's impact 0.06 m/s, tilt rate up to 0.1 rad/s\n");
+  s.landing.reset();
+  EXPECT_NE(format_flight_summary(s).find("  landing: not at rest in time\n"), std::string::npos);
 }
 
 }  // namespace

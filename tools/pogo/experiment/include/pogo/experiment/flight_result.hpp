@@ -54,6 +54,7 @@ struct FlightResult {
   std::optional<double> battery_start_v;  ///< at rest before take-off
   std::optional<double> battery_min_loaded_v;
   std::string recording;           ///< the flight's MCAP, relative to the experiment's folder
+  std::optional<report::LandingOutcome> landing;  ///< how its landing ended; nullopt: not at rest in time
   std::vector<double> hover_power_w;   ///< PowerTrace bins over the hover window
   std::vector<double> bounce_power_w;  ///< over the bounce window
   double power_bin_s = 0.1;

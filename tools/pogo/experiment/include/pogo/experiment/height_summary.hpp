@@ -21,6 +21,10 @@ struct HeightSummary {
   int hard_stops = -1;          ///< over every flight; -1 when no flight knew (no emulator truth)
   int bottomed_flights = 0;     ///< flights with a hard stop
   sim::Stats hover_rms_error_m;
+  int landings = 0;                     ///< flights whose landing came to rest (measured)
+  int upright_landings = 0;             ///< of them, ending upright
+  double max_impact_speed_mps = 0.0;    ///< the hardest landing's (landing_meter.hpp)
+  double max_tilt_rate_radps = 0.0;
 };
 
 /// One summary per height that has flights, in the order of `heights_m`.

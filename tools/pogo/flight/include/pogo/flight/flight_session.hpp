@@ -19,7 +19,9 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/flight/session_inputs.hpp"
+#include "pogo/flight/stall_watch.hpp"
 #include "pogo/flight/vehicle_feed.hpp"
+#include "pogo/report/landing_meter.hpp"
 #include "pogo/report/flight_summary.hpp"
 #include "pogo/requests/request_client.hpp"
 
@@ -79,8 +81,10 @@ class FlightSession {
   /// Asks for bouncing at `goal_m` and samples until the controller starts the first drop; that sample (a bounce
   /// window of whole cycles starts there).
   FlightSample bounce_from_first_drop(const Eigen::Vector3d& goal_m);
-  /// Lands at `at_m`'s x and y and samples until the vehicle is down with its motors off.
-  void land(const Eigen::Vector3d& at_m, double within_s);
+  /// Lands (on the vehicle's stand when the controller knows one, else at `at_m`'s x and y) and samples until the
+  /// vehicle is down with its motors off and at rest: how the landing ended (nullopt: down but never at rest within
+  /// within_s). Throws FlightEnded when it is not down by then.
+  std::optional<report::LandingOutcome> land(const Eigen::Vector3d& at_m, double within_s);
   /// On the way out of a flight that ended early (a failure, a signal): asks for a landing at the last x, y, even
   /// during shutdown, unless an e-stop or the controller's own landing already holds the vehicle or the graph is dead.
   /// Never throws; returns what happened, for the operator.
@@ -111,8 +115,7 @@ class FlightSession {
   bool flight_expected_ = false;               ///< a hover or bounce goal of ours is in force
   bool flown_ = false;                         ///< the controller has sent kFly since that goal
   std::set<std::uint64_t> ours_;               ///< the goals we asked for (their goals in force are expected)
-  std::map<std::string, double> heartbeats_;   ///< when each service's last status came (elapsed s)
-  std::optional<double> last_sample_s_;
+  StallWatch stall_;
   FlightSample last_{};
   bool have_ = false;
   report::DropCounter drops_;

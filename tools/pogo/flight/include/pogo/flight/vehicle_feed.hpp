@@ -26,6 +26,7 @@ struct FlightSample {
   Eigen::Vector3d r_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_mps = Eigen::Vector3d::Zero();
   double body_up = 1.0;           ///< cosine of the body axis' angle from up
+  double tilt_rate_radps = 0.0;   ///< how fast the body axis turns (the body rate about its x and y axes)
   bool motors_off = true;         ///< truth: every rotor force 0; vehicle: every motor PWM 0 (no telemetry: unknown, false)
   report::EnergyReading energy;   ///< from the source
   std::optional<report::EnergyReading> telemetry_energy;  ///< the telemetry's meters at this sample, when it comes

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pogo/control/bounce_hover_logic.hpp"
+#include "pogo/report/landing_meter.hpp"
 
 namespace pogo::report {
 
@@ -116,6 +117,8 @@ struct FlightSummary {
   std::optional<double> battery_rest_v;
   std::optional<double> battery_min_loaded_v;
   std::optional<double> battery_end_v;
+  /// How the landing ended (landing_meter.hpp); nullopt: the vehicle did not come to rest in time.
+  std::optional<LandingOutcome> landing;
 };
 
 /// The lines `pogo mission` prints ("PogoDrone emulated flight: ..."), each ending in a newline.
