@@ -21,7 +21,8 @@ stale_descent:                  # a vehicle that was flying when its commands we
   landed_height_m: 0.03         # a fresh mocap pose this low (spring touching at 0.018 m): motors off
   rebound_below_m: 0.1          # below this, rising 5 mm above the descent's lowest pose: it touched and bounced, motors off
   pose_timeout_s: 0.1           # older poses do not count
-  max_s: 2.0                    # motors off after this long whatever the poses say (the firmware's own limit)
+  max_s: 2.0                    # motors off after this long for a vehicle no fresh pose shows (the firmware's own
+                                # limit); 3 times this while fresh poses show it in the air (killed as it climbed)
 pose_rate_hz: 100.0             # external poses forwarded at most this often (mocap 60-100 Hz)
 pose_broadcast: false           # true: vehicles on Crazyradios get their poses as packed poses broadcast on their
                                 # dongle's channel, two per packet (mm, compressed quaternion), as Crazyswarm does: for

@@ -31,8 +31,18 @@ row() {  # SCENARIO EXPECTED OBSERVED OK(0/1)
 
 # The graph as a user launches it; the recorder is left out (nothing to record here), and the mocap bridge
 # then waits for its two other readers only (pogo launch tells it what runs).
+# The shipped graph, its services allowed more restarts than the shipped 3: the campaign kills each several times.
+cat >"$work/faults.launch.yaml" <<EOF
+include: $deploy/emulator.yaml
+graph: emulator
+processes:
+  - {name: controller, max_restarts: 10}
+  - {name: estimator, max_restarts: 10}
+  - {name: mocap-bridge, max_restarts: 10}
+  - {name: radio-bridge, max_restarts: 10}
+EOF
 launch_graph() {  # LOG [DOMAIN]
-  "$bin/pogo" launch "$deploy/emulator.yaml" --domain "${2:-$domain}" --skip recorder --color never >"$1" 2>&1 &
+  "$bin/pogo" launch "$work/faults.launch.yaml" --domain "${2:-$domain}" --skip recorder --color never >"$1" 2>&1 &
   pids+=($!)
   graph_pid=$!
 }
@@ -101,26 +111,28 @@ row "100 goals, 40 of them out of range or for unknown vehicles (4 tools at a ti
     "$accepted accepted, $refused refused with a reason, $unanswered unanswered; $logged refusals logged" $ok
 
 # ---- 2-6. each service killed in hover, and the controller mid-bounce ----
-kill_scenario() {  # NAME WHAT EXPECTED MAX_OFF_MS [bounce|relink]
+kill_scenario() {  # NAME WHAT EXPECTED MAX_OFF_MS [bounce|ascent|relink]
   local name="$1" what="$2" expected="$3" max_off="$4" mode="${5:-hover}"
   if ! ready_hover; then row "$what" "$expected" "could not hover first" 1; return; fi
-  local phase=""
-  if [ "$mode" = bounce ]; then
+  local phase="" kill_phases="[1, 2, 3, 4]"
+  # ascent: killed as the vehicle rises off the spring (rebound) or climbs back (ascend), not as it drops.
+  [ "$mode" = ascent ] && kill_phases="[3, 4]"
+  if [ "$mode" = bounce ] || [ "$mode" = ascent ]; then
     pogo goal --mode bounce --z 0.3 --wait 10 >/dev/null 2>&1
     "$bin/pogo" topic echo pogo/command --duration 12 >"$work/commands.json" 2>/dev/null &
     local cmd_pid=$!
   fi
   echo_truth 12 "$work/kill.json"
   sleep 3.5
-  if [ "$mode" = bounce ]; then
-    # Kill as soon as the commands show the drop (any phase but hover), within 4 s.
+  if [ "$mode" = bounce ] || [ "$mode" = ascent ]; then
+    # Kill as soon as the commands show one of the phases (bounce: any but hover), within 4 s.
     local waited
     for waited in $(seq 1 200); do
       python3 -c "
 import json, sys
 lines = [l for l in open('$work/commands.json') if l.strip()]
 try:
-    sys.exit(0 if lines and json.loads(lines[-1])['phase'] != 0 else 1)
+    sys.exit(0 if lines and json.loads(lines[-1])['phase'] in $kill_phases else 1)
 except ValueError:
     sys.exit(1)" && break
       sleep 0.02
@@ -130,7 +142,7 @@ except ValueError:
   local t; t=$(now_ns)
   kill -KILL "$(pid_of "$name")"
   wait $echo_pid
-  if [ "$mode" = bounce ]; then
+  if [ "$mode" = bounce ] || [ "$mode" = ascent ]; then
     wait $cmd_pid
     phase=$(python3 -c "
 import json
@@ -150,23 +162,22 @@ print(names[c[-1]['phase']] if c else 'unknown')")
 import json, sys
 d = json.loads('$after')
 sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)" && ok=0
-  # landing, bounce: the motors must go off at the ground, not in the air (the radio bridge's ground rule sees the
-  # ground or the rebound, below 15 cm). A lost state: off at the predicted or seen touchdown, below 5 cm.
-  if [ "$mode" = landing ] || [ "$mode" = bounce ]; then
-    python3 -c "import json, sys; d=json.loads('$after'); sys.exit(0 if d['z_at_motors_off_m'] is not None and d['z_at_motors_off_m'] < 0.15 else 1)" || ok=1
+  # Whatever the phase, the motors go off at the ground, not in the air: below 5 cm (the radio bridge's ground rule
+  # sees the ground or the rebound after the vehicle came down; a lost state: off at the predicted or seen touchdown).
+  if [ "$mode" = landing ]; then
+    python3 -c "import json, sys; d=json.loads('$after'); sys.exit(0 if d['z_at_motors_off_m'] is not None and d['z_at_motors_off_m'] < 0.05 else 1)" || ok=1
   fi
-  if [ "$name" = estimator ] || [ "$name" = mocap-bridge ]; then
-    python3 -c "import json, sys; d=json.loads('$after'); z=d['z_at_motors_off_m']; sys.exit(0 if z is None or z < 0.05 else 1)" || ok=1
-  fi
+  python3 -c "import json, sys; d=json.loads('$after'); z=d['z_at_motors_off_m']; sys.exit(0 if z is None or z < 0.05 else 1)" || ok=1
   # bounce: killed high in the ascent, the vehicle may still be airborne under the radio bridge's descent when the
   # restarted controller resumes its goal from the goal store; then it must fly on, upright, without the motors
   # ever stopping in the air. The resumed goal is the bounce, so the echo may end anywhere in a bounce (0.19 m in
   # one run): off the ground, below the bounce's apex, upright.
-  [ "$mode" = bounce ] && [ "$off" = "-1" ] && [ "$now" -gt "$before" ] && python3 -c "
+  { [ "$mode" = bounce ] || [ "$mode" = ascent ]; } && [ "$off" = "-1" ] && [ "$now" -gt "$before" ] && python3 -c "
 import json, sys
 d = json.loads('$after')
 sys.exit(0 if 0.0 < d['end_z_m'] < 0.6 and d['max_z_m'] < 0.8 and d['end_tilt_deg'] < 10 else 1)" && ok=0
   [ "$mode" = bounce ] && [ "$phase" = hover ] && ok=1  # not the scenario: the drop was not caught
+  [ "$mode" = ascent ] && [ "$phase" != rebound ] && [ "$phase" != ascend ] && ok=1  # nor here: the ascent was not caught
   local observed="motors off ${off} ms after the kill"
   [ "$off" = "-1" ] && observed="motors never off"
   [ -n "$phase" ] && observed="killed in $phase; $observed"
@@ -174,9 +185,15 @@ sys.exit(0 if 0.0 < d['end_z_m'] < 0.6 and d['max_z_m'] < 0.8 and d['end_tilt_de
   row "$what" "$expected" "$observed" $ok
 }
 kill_scenario controller "pogo-controller killed (SIGKILL) in hover" \
-  "the radio bridge takes over 100 ms after the last command: level descent, motors off when the mocap shows the ground or the rebound off the spring (below 15 cm, within 2.2 s); pogo launch restarts it" 2200 landing
+  "the radio bridge takes over 100 ms after the last command: level descent, motors off when the mocap shows the ground or the rebound off the spring (below 5 cm, within 2.2 s); pogo launch restarts it" 2200 landing
 kill_scenario controller "pogo-controller killed (SIGKILL) mid-bounce" \
-  "the same: the radio bridge lands it (motors off below 15 cm, within 2.2 s), unless the restarted controller resumes the goal while the vehicle is still airborne and it flies on, bouncing upright; restarted" 2200 bounce
+  "the same: the radio bridge lands it (motors off below 5 cm, within 2.2 s), unless the restarted controller resumes the goal while the vehicle is still airborne and it flies on, bouncing upright; restarted" 2200 bounce
+kill_scenario controller "pogo-controller killed (SIGKILL) as the vehicle rises off the spring" \
+  "the radio bridge's level descent: the vehicle climbs on, comes down, and the motors go off at the ground (below 5 cm, within 4 s), unless the restarted controller resumes the goal in the air and it flies on, bouncing upright; restarted" 4000 ascent
+kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) as the vehicle rises off the spring" \
+  "the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at its predicted touchdown (below 5 cm, within 3 s); restarted" 3000 ascent
+kill_scenario estimator "pogo-estimator killed (SIGKILL) as the vehicle rises off the spring" \
+  "the controller's safe level; motors off at the ground (below 5 cm, within 3 s) when the radio bridge's mocap shows it after the vehicle came down, or at the controller's predicted touchdown; restarted" 3000 ascent
 kill_scenario estimator "pogo-estimator killed (SIGKILL) in hover" \
   "the controller's watchdog: safe level (level, sinking); motors off at the ground (below 5 cm, by 1.3 s) when the radio bridge's mocap shows it, or at the controller's predicted touchdown; restarted, and when its states come back in the air the vehicle flies on" 1300 relink
 kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) in hover" \
@@ -186,7 +203,7 @@ kill_scenario radio-bridge "pogo-radio-bridge killed (SIGKILL) in hover" \
 
 # The controller restarted after the kill resumed the stored goal only if the vehicle was still flying.
 resumed=$(grep -c "resumed goal " "$work/graph.log")
-not_resumed=$(grep -c "restored goal not resumed: the vehicle is on the ground" "$work/graph.log")
+not_resumed=$(grep -cE "restored goal not resumed: the vehicle is on (the ground|its stand)" "$work/graph.log")
 ok=1; [ "$resumed" -ge 2 ] && [ "$not_resumed" -ge 1 ] && ok=0
 row "the restarted controllers' goals (goal store)" \
   "each restarted controller resumes the goal in force; a vehicle found on the ground is stopped until a new goal" \

@@ -17,6 +17,7 @@ using graph::CommandKind;
 constexpr double kDegPerRad = 180.0 / M_PI;
 // A rise this large off the lowest pose of a stale descent is a rebound, not mocap noise (sub-millimetre).
 constexpr double kReboundRiseM = 0.005;
+constexpr double kSeenDescentLimit = 3.0;
 
 // A pose may arrive this much of a period early and still be sent: mocap at exactly the limit rate,
 // with jitter, is then not thinned out, while the average rate still never exceeds the limit.
@@ -134,7 +135,7 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
   }
   // A safe level runs on across its commands: the ground rule needs its lowest pose, and once down it stays down.
   if (c.kind != CommandKind::kSafeLevel || last_kind_ != CommandKind::kSafeLevel) {
-    descent_low_m_.reset();
+    descent_.reset();
     level_landed_ = false;
   }
   if (c.kind == CommandKind::kSafeLevel && !level_landed_ && seen_down(now_ns)) {
@@ -189,10 +190,14 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
   if (was_flying && unlocked_) {
     if (!descent_since_ns_) {
       descent_since_ns_ = now_ns;
-      descent_low_m_.reset();
+      descent_.reset();
     }
     const bool down = seen_down(now_ns);
-    const bool bounded = diff_ns(now_ns, *descent_since_ns_) >= graph::to_ns(p_.descent.max_s);
+    // Bounded for a vehicle it cannot see; one its fresh poses show in the air sinks on (up to kSeenDescentLimit times
+    // max_s): killed as it climbed, it rises first, and the bound cut its motors at the top.
+    const std::int64_t descending_ns = diff_ns(now_ns, *descent_since_ns_);
+    const bool seen = pose_z_m_ && diff_ns(now_ns, pose_ns_) <= graph::to_ns(p_.descent.pose_timeout_s);
+    const bool bounded = descending_ns >= graph::to_ns((seen ? kSeenDescentLimit : 1.0) * p_.descent.max_s);
     if (!down && !bounded) {
       graph::ControlCommand level;
       level.kind = CommandKind::kSafeLevel;
@@ -208,7 +213,7 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
     last_kind_ = CommandKind::kStop;  // the descent is over: stop setpoints from now on
   }
   descent_since_ns_.reset();
-  descent_low_m_.reset();
+  descent_.reset();
   unlocked_ = false;
   const bool first = stale_ != Stale::kStopping;
   stale_ = Stale::kStopping;
@@ -221,9 +226,17 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
 bool RadioBridge::seen_down(graph::StampNs now_ns) {
   const bool pose_fresh = pose_z_m_ && diff_ns(now_ns, pose_ns_) <= graph::to_ns(p_.descent.pose_timeout_s);
   if (!pose_fresh) return false;
-  descent_low_m_ = descent_low_m_ ? std::min(*descent_low_m_, *pose_z_m_) : *pose_z_m_;
-  const bool rebounded = *pose_z_m_ < p_.descent.rebound_below_m && *pose_z_m_ > *descent_low_m_ + kReboundRiseM;
-  return *pose_z_m_ <= p_.descent.landed_height_m || rebounded;
+  const double z = *pose_z_m_;
+  // A rise counts as the rebound only after the descent came down: a vehicle whose controller died as it rose off the
+  // spring (or climbed) goes on up first, and stopping it then dropped it from 10 cm.
+  if (!descent_.low_m) {
+    descent_.high_m = descent_.high_m ? std::max(*descent_.high_m, z) : z;
+    if (z < *descent_.high_m - kReboundRiseM) descent_.low_m = z;
+  } else {
+    descent_.low_m = std::min(*descent_.low_m, z);
+  }
+  const bool rebounded = descent_.low_m && z < p_.descent.rebound_below_m && z > *descent_.low_m + kReboundRiseM;
+  return z <= p_.descent.landed_height_m || rebounded;
 }
 
 bool RadioBridge::pose_due(const graph::MocapPose& pose, graph::StampNs now_ns) {

@@ -75,6 +75,35 @@ TEST_F(Descent, ATouchdownBetweenTwoFramesIsSeenByTheRebound) {
   EXPECT_EQ(bridge.counters().descents_landed, 1u);
 }
 
+TEST_F(Descent, KilledAsItRoseOffTheSpringItIsStoppedOnlyOnceItCameDownAgain) {
+  fly_until(kT0);
+  std::int64_t t = kT0 + 100 * kMs;
+  // Rising off the spring, then climbing on its momentum under the level thrust, then sinking back.
+  for (const double z : {0.04, 0.05, 0.06, 0.08, 0.12, 0.2, 0.25, 0.24, 0.2, 0.12, 0.06, 0.035}) {
+    (void)bridge.on_pose(pose_at({0.0, 0.0, z}, t), t);
+    ASSERT_EQ(bridge.tick(t).size(), 1u);
+    ASSERT_EQ(bridge.stale(), RadioBridge::Stale::kDescending) << "motors kept on at " << z << " m";
+    t += 17 * kMs;
+  }
+  (void)bridge.on_pose(pose_at({0.0, 0.0, 0.045}, t), t);  // the touchdown between two frames: rising again
+  EXPECT_EQ(wires(bridge.tick(t)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.counters().descents_landed, 1u);
+}
+
+TEST_F(Descent, AVehicleItSeesInTheAirSinksOnPastMaxS) {
+  fly_until(kT0);
+  const std::int64_t start = kT0 + 100 * kMs;
+  std::int64_t t = start;
+  for (; t < start + 3000 * kMs; t += 10 * kMs) {
+    (void)bridge.on_pose(pose_at({0.0, 0.0, 0.5}, t), t);
+    ASSERT_EQ(bridge.tick(t).size(), 1u);
+    ASSERT_EQ(bridge.stale(), RadioBridge::Stale::kDescending) << (t - start) / kMs << " ms";
+  }
+  // Unseen from here: the bound of max_s, long passed, ends it.
+  EXPECT_EQ(wires(bridge.tick(t + 200 * kMs)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.counters().descents_bounded, 1u);
+}
+
 TEST_F(Descent, TheSameThrustAsASafeLevelCommandOfThatThrust) {
   fly_until(kT0);
   const auto out = bridge.tick(kT0 + 200 * kMs);

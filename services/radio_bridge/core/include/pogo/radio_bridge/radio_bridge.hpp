@@ -24,8 +24,8 @@
 // (judged once the controller's clock offset is known).
 // With no accepted command for command_timeout_s, tick() acts for the missing controller: a vehicle that was
 // flying (last command kFly or kSafeLevel) gets the stale descent, level at stale_descent.thrust_n, until a
-// fresh pose shows it at stale_descent.landed_height_m, or rising off the spring below rebound_below_m (a
-// touchdown between two mocap frames), or max_s has passed; then, and for a vehicle that was
+// fresh pose shows it at stale_descent.landed_height_m, or rising off the spring below rebound_below_m after it came
+// down (a touchdown between two mocap frames), or max_s has passed (three times that while fresh poses show it); then, and for a vehicle that was
 // not flying, stop setpoints: the first at once, then every stop_period_s. So a dead controller's vehicle sinks and stops on the ground instead
 // of falling from its hover height. One ground rule serves both level descents (seen_down()). A bridge that has had
 // no command yet sends nothing for startup_grace_s from its first tick (a restarted bridge under a flying vehicle
@@ -118,7 +118,8 @@ class RadioBridge {
   void pose_sent(graph::StampNs now_ns);
   std::optional<crtp::Packet> flight_setpoint(const graph::ControlCommand& c, LegacyThrust& thrust);
   /// Whether a fresh pose shows a vehicle in a level descent down: at stale_descent.landed_height_m, or rising
-  /// off the spring below rebound_below_m (a touchdown between two mocap frames). Tracks the descent's lowest pose.
+  /// off the spring below rebound_below_m after it came down (a touchdown between two mocap frames). Tracks the
+  /// descent's poses.
   bool seen_down(graph::StampNs now_ns);
 
   Params p_;
@@ -140,7 +141,13 @@ class RadioBridge {
   std::optional<graph::StampNs> next_pose_due_ns_;
   std::optional<graph::StampNs> descent_since_ns_;
   std::optional<double> pose_z_m_;  ///< the newest tracked pose's height
-  std::optional<double> descent_low_m_;  ///< the lowest pose height seen during the level descent
+  /// The poses of a level descent: the highest until it came down kReboundRiseM below it, the lowest since.
+  struct DescentTrack {
+    std::optional<double> high_m;
+    std::optional<double> low_m;
+    void reset() { high_m.reset(); low_m.reset(); }
+  };
+  DescentTrack descent_;
   bool level_landed_ = false;            ///< the controller's safe level has reached the ground: stops until another kind
   graph::StampNs pose_ns_ = 0;
   Stale stale_ = Stale::kFresh;
