@@ -46,8 +46,8 @@ assert c and c[-1]['last_error'].startswith('vehicle 1: landing: battery low'), 
 print('status:', c[-1]['last_error'][:80])" || fail "the controller's status does not carry the battery landing"
 wait_for "the landing" 20 logged pogo-controller "vehicle 1: stopped: landed"
 "$bin/pogo" topic echo pogo/emulator/truth --domain "$domain" --count 1 >"$work/truth.json" 2>&1 || fail "no truth"
-py "import json; d=json.loads(open('$work/truth.json').read().splitlines()[-1]); assert d['position_m'][2] < 0.05 and max(d['rotor_force_n']) == 0, d" \
-  || fail "the vehicle is not down with its motors off: $(cat "$work/truth.json")"
+py "import json; d=json.loads(open('$work/truth.json').read().splitlines()[-1]); assert (d['position_m'][2] < 0.05 or d['on_stand']) and max(d['rotor_force_n']) == 0, d" \
+  || fail "the vehicle is not down (on its stand or the floor) with its motors off: $(cat "$work/truth.json")"
 logged pogo-controller "battery critical" && fail "the critical limit stopped the vehicle before it was down"
 
 # 3. A new take-off on the drained cell is refused, with the voltage and the limit, and the goal tool exits 1.

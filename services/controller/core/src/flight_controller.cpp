@@ -496,11 +496,12 @@ ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_n
 
   airborne_ = true;
   // The dead reckoning starts from the last measured state: the estimator's predictions drift (3 mm and 0.04 m/s
-  // in 0.1 s of frozen mocap, which put the predicted touchdown 30 ms early), while the thrust is the newest.
+  // in 0.1 s of frozen mocap, which put the predicted touchdown 30 ms early), through every thrust commanded since.
   if (s.validity == graph::StateValidity::kValid || !last_flight_) {
-    last_flight_ = LastFlight{now_ns, s.position_m.z(), s.velocity_mps.z(), r(2, 2), limited};
+    last_flight_ = LastFlight{now_ns, s.position_m.z(), s.velocity_mps.z(), r(2, 2), limited, {}};
+  } else {
+    last_flight_->commanded(now_ns, limited, r(2, 2));
   }
-  last_flight_->thrust_n = limited;
   const Regime flying = own_goal_ ? Regime::kSafetyLanding : Regime::kFlying;
   if (regime_ != flying) enter(flying, flying_reason(g));
   ControlCommand c = make(CommandKind::kFly, now_ns, s.time);

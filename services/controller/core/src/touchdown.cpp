@@ -30,19 +30,37 @@ std::optional<double> first_fall_to(double z, double v, double a, double h) {
 
 }  // namespace
 
+void LastFlight::commanded(graph::StampNs at_ns, double thrust, double b3z) {
+  if (then.size() < kMaxThrustSteps) {
+    then.push_back({at_ns, thrust, b3z});
+  } else {
+    then.back() = {then.back().stamp_ns, thrust, b3z};
+  }
+}
+
 std::optional<graph::StampNs> predicted_touchdown_ns(const LastFlight& last, graph::StampNs level_from_ns,
                                                      const SinkModel& m) {
   const double h = m.contact_height_m;
   if (last.z_m <= h) return last.stamp_ns;
-  const double held_s = std::max(0.0, 1e-9 * static_cast<double>(graph::diff_ns(level_from_ns, last.stamp_ns)));
-  const double a_held = last.thrust_n * last.b3_z / m.mass_kg - m.gravity_mps2;
-  if (const auto t = first_fall_to(last.z_m, last.vz_mps, a_held, h); t && *t <= held_s) {
-    return last.stamp_ns + graph::to_ns(*t);
+  double z = last.z_m, v = last.vz_mps;
+  graph::StampNs from = last.stamp_ns;
+  double thrust = last.thrust_n, b3z = last.b3_z;
+  // Each commanded thrust over its stretch, up to the safe level's start.
+  for (std::size_t i = 0; i <= last.then.size(); ++i) {
+    const graph::StampNs until = i < last.then.size() ? std::min(last.then[i].stamp_ns, level_from_ns) : level_from_ns;
+    const double held_s = std::max(0.0, 1e-9 * static_cast<double>(graph::diff_ns(until, from)));
+    const double a = thrust * b3z / m.mass_kg - m.gravity_mps2;
+    if (const auto t = first_fall_to(z, v, a, h); t && *t <= held_s) return from + graph::to_ns(*t);
+    z += v * held_s + 0.5 * a * held_s * held_s;
+    v += a * held_s;
+    from += graph::to_ns(held_s);
+    if (z <= h) return from;  // rounding at the end of a stretch
+    if (i < last.then.size()) {
+      thrust = last.then[i].thrust_n;
+      b3z = last.then[i].b3_z;
+    }
+    if (until >= level_from_ns) break;
   }
-  const double z = last.z_m + last.vz_mps * held_s + 0.5 * a_held * held_s * held_s;
-  const double v = last.vz_mps + a_held * held_s;
-  const graph::StampNs from = last.stamp_ns + graph::to_ns(held_s);
-  if (z <= h) return from;  // rounding at the end of the first stretch
   const double a_level = m.level_thrust_n / m.mass_kg - m.gravity_mps2;
   const auto t = first_fall_to(z, v, a_level, h);
   if (!t) return std::nullopt;

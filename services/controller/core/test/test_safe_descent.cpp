@@ -23,7 +23,12 @@ using test::kS;
 using test::kT0;
 using test::kVehicle;
 
-enum class Loss { kNoStates, kInvalidStates };
+/// kPredictedThenInvalid: as the estimator does when the mocap goes, 0.1 s of predicted states (here exact), then
+/// invalid ones.
+enum class Loss { kNoStates, kInvalidStates, kPredictedThenInvalid };
+/// When the state goes: after 3 s of hover; in the BHC's descent below 0.15 m; as the vehicle climbs off the spring
+/// (the BHC's ascent, above 4 cm and rising).
+enum class LossAt { kHover, kDescent, kAscent };
 
 struct Outcome {
   std::optional<double> first_contact_s;  ///< after the loss
@@ -33,9 +38,9 @@ struct Outcome {
 };
 
 // Hovers (or bounces) at goal_z_m on the plant with the shipped controller; from the loss on, the controller gets
-// no states (its watchdog ticks every ms) or invalid ones. With mid_descent, the loss comes in the BHC's descent
-// below 0.15 m instead of after 3 s of hover.
-Outcome lose_state(double goal_z_m, Loss loss, bool mid_descent) {
+// no states (its watchdog ticks every ms) or invalid ones, at `at`.
+Outcome lose_state(double goal_z_m, Loss loss, LossAt at = LossAt::kHover) {
+  const bool bouncing = at != LossAt::kHover;
   const sim::QuadStudy study = test::shipped_study();
   const double dt_s = study.scenario.dt_s;
   model::QuadPlant plant(study.vehicle, study.scenario.integrator, 1);
@@ -44,14 +49,18 @@ Outcome lose_state(double goal_z_m, Loss loss, bool mid_descent) {
   plant.reset(start);
   test::FirmwareStandIn firmware(study, 0.0);
   FlightController fc(test::shipped(), kVehicle);
-  EXPECT_TRUE(arrives(fc, test::goal_at({0.0, 0.0, goal_z_m}, mid_descent ? GoalMode::kBounce : GoalMode::kHover, kT0)));
+  EXPECT_TRUE(arrives(fc, test::goal_at({0.0, 0.0, goal_z_m}, bouncing ? GoalMode::kBounce : GoalMode::kHover, kT0)));
   graph::ControlCommand last;
   std::optional<long> lost_at;
   Outcome out;
   for (long k = 1; k <= 8000; ++k) {
     const std::int64_t now = kT0 + k * kMs;
     const model::RigidState rs = plant.state();
-    if (!lost_at && (mid_descent ? fc.phase() == control::Phase::kDescend && rs.position_m.z() < 0.15 : k == 3000)) lost_at = k;
+    const bool due = at == LossAt::kHover     ? k == 3000
+                     : at == LossAt::kDescent ? fc.phase() == control::Phase::kDescend && rs.position_m.z() < 0.15
+                                              : fc.phase() == control::Phase::kAscend && rs.position_m.z() > 0.04 &&
+                                                    rs.velocity_mps.z() > 0.0;
+    if (!lost_at && due) lost_at = k;
     graph::VehicleState s;
     s.vehicle_id = kVehicle;
     s.time = {now, now - 3 * kMs, static_cast<std::uint32_t>(k)};
@@ -63,7 +72,10 @@ Outcome lose_state(double goal_z_m, Loss loss, bool mid_descent) {
     std::optional<graph::ControlCommand> c;
     if (!lost_at) {
       c = fc.on_state(s, now);
-    } else if (loss == Loss::kInvalidStates) {
+    } else if (loss == Loss::kPredictedThenInvalid && k - *lost_at < 100) {
+      s.validity = graph::StateValidity::kPredicting;
+      c = fc.on_state(s, now);
+    } else if (loss != Loss::kNoStates) {
       s.validity = graph::StateValidity::kInvalid;
       c = fc.on_state(s, now);
     } else {
@@ -84,28 +96,28 @@ Outcome lose_state(double goal_z_m, Loss loss, bool mid_descent) {
   return out;
 }
 
-void expect_motors_off_at_touchdown(const Outcome& o, double highest_m) {
+// within_s: how close to touchdown_delay_s after the plant's touchdown the motors go off (the prediction's error).
+void expect_motors_off_at_touchdown(const Outcome& o, double highest_m, double within_s = 0.005) {
   ASSERT_TRUE(o.first_contact_s.has_value());
   ASSERT_TRUE(o.motors_off_s.has_value());
   const double delay_s = test::shipped().safety.touchdown_delay_s;
-  // Off within 5 ms of touchdown_delay_s after the plant's touchdown: the prediction is that close.
-  EXPECT_NEAR(*o.motors_off_s, *o.first_contact_s + delay_s, 0.005);
+  EXPECT_NEAR(*o.motors_off_s, *o.first_contact_s + delay_s, within_s);
   EXPECT_LT(o.z_at_motors_off_m, test::shipped().bhc.rest_length_m) << "the spring is compressed";
   EXPECT_LT(o.highest_after_off_m, highest_m) << "only the spring's unpowered rebound";
 }
 
 TEST(SafeDescent, FromAHoverAtPointThreeMetresTheMotorsGoOffAtTouchdown) {
-  const Outcome o = lose_state(0.3, Loss::kNoStates, false);
+  const Outcome o = lose_state(0.3, Loss::kNoStates);
   expect_motors_off_at_touchdown(o, 0.04);
   EXPECT_NEAR(*o.first_contact_s, 0.79, 0.02);  // 50 ms of watchdog, then 0.743 s of sinking
 }
 
 TEST(SafeDescent, InvalidStatesGiveTheSameLanding) {
-  expect_motors_off_at_touchdown(lose_state(0.3, Loss::kInvalidStates, false), 0.04);
+  expect_motors_off_at_touchdown(lose_state(0.3, Loss::kInvalidStates), 0.04);
 }
 
 TEST(SafeDescent, FromOneMetreTheSinkIsLongerThanASecond) {
-  const Outcome o = lose_state(1.0, Loss::kNoStates, false);
+  const Outcome o = lose_state(1.0, Loss::kNoStates);
   expect_motors_off_at_touchdown(o, 0.08);
   EXPECT_GT(*o.motors_off_s, 1.0);
 }
@@ -113,9 +125,31 @@ TEST(SafeDescent, FromOneMetreTheSinkIsLongerThanASecond) {
 TEST(SafeDescent, ALossInTheBouncesDescentStopsAtItsTouchdown) {
   // Falling fast under the descent thrust when the state goes: the touchdown comes within a few frames, and what
   // is left is the spring's rebound of the drop itself.
-  const Outcome o = lose_state(0.3, Loss::kNoStates, true);
+  const Outcome o = lose_state(0.3, Loss::kNoStates, LossAt::kDescent);
   expect_motors_off_at_touchdown(o, 0.12);
   EXPECT_LT(*o.first_contact_s, 0.2);
+}
+
+TEST(SafeDescent, ALossAsTheVehicleClimbsOffTheSpringStopsAtTheTouchdownAfterItComesDown) {
+  // Rising when the state goes: the safe level lets it climb on and come back down, and the motors go off at that
+  // touchdown, not in the air on the way up (the fault campaign's 8.5 cm).
+  // Its 2.2 s of climb and sink are predicted to 8 ms: still inside the spring's compression (a quarter period of
+  // 33 g on 395 N/m is 14 ms).
+  const Outcome o = lose_state(0.3, Loss::kNoStates, LossAt::kAscent);
+  expect_motors_off_at_touchdown(o, 0.12, 0.010);
+  EXPECT_GT(*o.motors_off_s, 1.0) << "it climbed on first";
+  EXPECT_LT(o.z_at_motors_off_m, 0.05);
+}
+
+TEST(SafeDescent, InvalidStatesInTheClimbGiveTheSameLanding) {
+  expect_motors_off_at_touchdown(lose_state(0.3, Loss::kInvalidStates, LossAt::kAscent), 0.12, 0.010);
+}
+
+TEST(SafeDescent, AMocapLossInTheClimbPredictedThenInvalidStopsAtTheTouchdownToo) {
+  // The fault campaign's case: the mocap gone as the vehicle rose at 6 cm, its motors had been cut at 8.5 cm.
+  const Outcome o = lose_state(0.3, Loss::kPredictedThenInvalid, LossAt::kAscent);
+  expect_motors_off_at_touchdown(o, 0.12, 0.010);
+  EXPECT_LT(o.z_at_motors_off_m, 0.05);
 }
 
 }  // namespace
