@@ -16,7 +16,9 @@ natnet:
   up_axis: y                    # y: Motive's default Y-up, converted to Z-up; z: stream is already Z-up
 vrpn:
   server_address: 127.0.0.1
-  port: 3883                    # trackers are the vehicles' rigid_body_name, sensor 0
+  port: 3883                    # trackers are the vehicles' rigid_body_name, sensor vrpn_sensor (default 0, as Motive)
+  rate_hz: 120                  # the trackers' report rate: a frame is what they sent in one period of it
+  up_axis: y                    # y: Motive's default Y-up, converted to Z-up; z: the stream is already Z-up
 vehicles:
   - vehicle_id: 1
     rigid_body_name: cf1

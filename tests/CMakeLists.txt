@@ -32,6 +32,9 @@ pogo_graph_test(graph_security test_security.sh 400)
 # The radio bridge against a firmware without the power manager (the CrazySim SITL's TOCs): what it lacks named once,
 # pogo param and pogo mission refusing with the reason, a required variable failing the connect at a back-off.
 pogo_graph_test(graph_firmware test_firmware.sh 300)
+# The mocap bridge on VRPN against a tracker server written apart (two trackers sent apart, Y-up, a sensor binding, a
+# silent server, malformed reports).
+pogo_graph_test(graph_vrpn test_vrpn.sh 120)
 # pogo experiment heights at reduced size (the graph it launches itself).
 pogo_graph_test(graph_experiment test_experiment.sh 400)
 

@@ -11,6 +11,7 @@
 #include "pogo/dds/trigger.hpp"
 #include "pogo/mocap_bridge/pose_mapper.hpp"
 #include "pogo/mocap_bridge/readers.hpp"
+#include "pogo/mocap_bridge/vrpn_frames.hpp"
 #include "pogo/natnet/client.hpp"
 #include "pogo/msg/convert.hpp"
 #include "pogo/service/rate_limiter.hpp"
@@ -137,20 +138,37 @@ int run_natnet(service::ServiceContext& ctx, natnet::ClientConfig cfg, mocap_bri
   return 0;
 }
 
-proto::Endpoint vrpn_server(config::Section s) {
-  proto::Endpoint e{ipv4(s, "server_address"), static_cast<std::uint16_t>(s.integer_in_range("port", 1, 65535))};
+struct VrpnSettings {
+  proto::Endpoint server;
+  double rate_hz = 120.0;
+  natnet::AxisConversion axis = natnet::AxisConversion::kYUpToZUp;
+};
+
+VrpnSettings vrpn_settings(config::Section s) {
+  VrpnSettings v;
+  v.server = proto::Endpoint{ipv4(s, "server_address"), static_cast<std::uint16_t>(s.integer_in_range("port", 1, 65535))};
+  v.rate_hz = s.in_range("rate_hz", 1.0, 2000.0);
+  v.axis = s.choice("up_axis", {"y", "z"}) == "y" ? natnet::AxisConversion::kYUpToZUp : natnet::AxisConversion::kNone;
   s.finish();
-  return e;
+  return v;
 }
 
-int run_vrpn(service::ServiceContext& ctx, const proto::Endpoint& server, mocap_bridge::PoseMapper& mapper, Publisher& out,
-             double retry_s) {
+// VRPN sends each tracker on its own: the reports of one mocap period make a frame (vrpn_frames.hpp), so no vehicle is
+// published lost because its report came in another read. A server that stays connected but sends nothing for
+// silence_s is reconnected, said in the log and the status; malformed reports are counted (rejected) and logged at most
+// once a second.
+int run_vrpn(service::ServiceContext& ctx, const VrpnSettings& v, mocap_bridge::PoseMapper& mapper, Publisher& out,
+             double silence_s) {
   vrpn::ClientConfig cfg;
-  cfg.server = server;
+  cfg.server = v.server;
+  std::vector<graph::VehicleId> vehicles;
   for (const auto& b : mapper.bindings()) {
     if (b.rigid_body_name.empty()) throw std::invalid_argument("VRPN needs rigid_body_name (the tracker name) for every vehicle");
-    cfg.bindings.push_back({b.rigid_body_name, 0, b.vehicle_id});
+    cfg.bindings.push_back({b.rigid_body_name, b.vrpn_sensor, b.vehicle_id});
+    vehicles.push_back(b.vehicle_id);
   }
+  const auto silence_ns = static_cast<std::int64_t>(silence_s * 1e9);
+  service::RateLimiter malformed_log(1'000'000'000);
   std::uint32_t frame = 0;
   while (!pogo::dds::Shutdown::requested()) {
     const auto now = std::chrono::system_clock::now().time_since_epoch();
@@ -159,21 +177,44 @@ int run_vrpn(service::ServiceContext& ctx, const proto::Endpoint& server, mocap_
     if (!client) {
       ctx.status.error("VRPN: " + client.error().message);
       ctx.log->warn("VRPN {}: {} (retrying)", cfg.server.str(), client.error().message);
-      std::this_thread::sleep_for(std::chrono::duration<double>(retry_s));
+      std::this_thread::sleep_for(std::chrono::duration<double>(silence_s));
       continue;
     }
+    mocap_bridge::VrpnFrames frames(vehicles, 1.0 / v.rate_hz);
+    std::int64_t last_report_ns = pogo::dds::graph_now_ns();
+    std::uint64_t malformed_seen = 0;
+    const auto publish = [&](const std::vector<vrpn::Pose>& poses) {
+      ++ctx.status.samples_in;
+      out.publish(mapper.map(poses, ++frame, pogo::dds::graph_now_ns(), v.axis));
+    };
     while (!pogo::dds::Shutdown::requested()) {
-      auto poses = client->poll(100);
+      auto poses = client->poll(static_cast<int>(std::max(1.0, 1000.0 / v.rate_hz)));
+      const std::int64_t now_ns = pogo::dds::graph_now_ns();
       if (!poses) {
         ctx.log->warn("VRPN {}: {}", cfg.server.str(), poses.error().message);
         break;
       }
-      if (!poses->empty()) {
-        ++ctx.status.samples_in;
-        out.publish(mapper.map(*poses, ++frame, pogo::dds::graph_now_ns()));
+      if (!poses->empty()) last_report_ns = now_ns;
+      for (const auto& f : frames.add(*poses, now_ns)) publish(f);
+      if (auto f = frames.due(now_ns)) publish(*f);
+      if (const std::uint64_t bad = client->stats().bad_pos_quat; bad > malformed_seen) {
+        ctx.status.rejected += bad - malformed_seen;
+        malformed_seen = bad;
+        if (malformed_log.allow(now_ns)) {
+          ctx.log->warn("VRPN {}: {} malformed tracker reports dropped so far (a Pos_Quat of the wrong size or non-finite)",
+                        cfg.server.str(), bad);
+        }
       }
-      ctx.clock.take(pogo::dds::graph_now_ns(), ctx.status);
-      ctx.status.maybe_publish(pogo::dds::graph_now_ns());
+      if (now_ns - last_report_ns > silence_ns) {
+        const std::string what = "VRPN " + cfg.server.str() + ": connected, but no tracker report for " +
+                                 std::to_string(static_cast<double>(now_ns - last_report_ns) * 1e-9).substr(0, 4) +
+                                 " s: reconnecting (are the trackers streaming, are their names the vehicles' rigid_body_name?)";
+        ctx.log->warn("{}", what);
+        ctx.status.error(what);
+        break;
+      }
+      ctx.clock.take(now_ns, ctx.status);
+      ctx.status.maybe_publish(now_ns);
     }
   }
   return 0;
@@ -220,7 +261,7 @@ int run(service::ServiceContext& ctx) {
   }
   // Both sections are validated whichever source is chosen, so that switching is an edit of one key.
   const natnet::ClientConfig natnet = natnet_config(root.section("natnet"));
-  const proto::Endpoint vrpn = vrpn_server(root.section("vrpn"));
+  const VrpnSettings vrpn = vrpn_settings(root.section("vrpn"));
   root.finish();
   wait_for_subscribers(ctx, out, want, wait_s);
   if (source == "natnet") return run_natnet(ctx, natnet, mapper, out, silence_s);

@@ -1,7 +1,7 @@
-add_library(pogo_mocap_bridge_core src/pose_mapper.cpp src/readers.cpp)
+add_library(pogo_mocap_bridge_core src/pose_mapper.cpp src/readers.cpp src/vrpn_frames.cpp)
 target_include_directories(pogo_mocap_bridge_core PUBLIC include)
 target_link_libraries(pogo_mocap_bridge_core PUBLIC pogo_graph_types pogo_natnet pogo_vrpn pogo_config)
 
-add_executable(pogo_mocap_bridge_core_tests test/test_pose_mapper.cpp test/test_readers.cpp)
+add_executable(pogo_mocap_bridge_core_tests test/test_pose_mapper.cpp test/test_readers.cpp test/test_vrpn_frames.cpp)
 target_link_libraries(pogo_mocap_bridge_core_tests PRIVATE pogo_mocap_bridge_core GTest::gtest_main)
 gtest_discover_tests(pogo_mocap_bridge_core_tests DISCOVERY_TIMEOUT 60)

@@ -3,12 +3,8 @@
 namespace pogo::natnet {
 
 Vec3 convert(const Vec3& v, AxisConversion c) {
-  switch (c) {
-    case AxisConversion::kNone: return v;
-    case AxisConversion::kYUpToZUp: return {v.x, -v.z, v.y};
-    case AxisConversion::kZUpToYUp: return {v.x, v.z, -v.y};
-  }
-  return v;
+  const auto [x, y, z] = convert_xyz(v.x, v.y, v.z, c);
+  return {x, y, z};
 }
 
 Quat convert(const Quat& q, AxisConversion c) {

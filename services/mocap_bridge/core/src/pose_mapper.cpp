@@ -71,13 +71,15 @@ std::vector<graph::MocapPose> PoseMapper::map(const natnet::FrameOfData& frame, 
 }
 
 std::vector<graph::MocapPose> PoseMapper::map(const std::vector<vrpn::Pose>& reports, std::uint32_t frame,
-                                         graph::StampNs arrival_ns) {
+                                         graph::StampNs arrival_ns, natnet::AxisConversion axis) {
   std::map<graph::VehicleId, graph::MocapPose> fresh;
   for (const auto& r : reports) {
     graph::MocapPose p;
     p.vehicle_id = static_cast<graph::VehicleId>(r.vehicle_id);
-    p.position_m = Eigen::Vector3d(r.position_m[0], r.position_m[1], r.position_m[2]);
-    p.attitude = Eigen::Quaterniond(r.quat_xyzw[3], r.quat_xyzw[0], r.quat_xyzw[1], r.quat_xyzw[2]);
+    const auto [x, y, z] = natnet::convert_xyz(r.position_m[0], r.position_m[1], r.position_m[2], axis);
+    const auto [qx, qy, qz] = natnet::convert_xyz(r.quat_xyzw[0], r.quat_xyzw[1], r.quat_xyzw[2], axis);
+    p.position_m = Eigen::Vector3d(x, y, z);
+    p.attitude = Eigen::Quaterniond(r.quat_xyzw[3], qx, qy, qz);
     if (!usable(p.position_m, p.attitude)) {
       ++stats_.rejected;
       continue;
@@ -118,6 +120,7 @@ std::vector<Binding> load_bindings(config::Section& section, std::string_view ke
     b.vehicle_id = static_cast<graph::VehicleId>(s.integer_in_range("vehicle_id", 0, 65535));
     if (auto name = s.optional_word("rigid_body_name")) b.rigid_body_name = *name;
     if (s.has("rigid_body_id")) b.rigid_body_id = s.integer_in_range("rigid_body_id", 0, 1 << 30);
+    if (s.has("vrpn_sensor")) b.vrpn_sensor = s.integer_in_range("vrpn_sensor", 0, 1 << 20);
     if (b.rigid_body_name.empty() && b.rigid_body_id < 0) s.fail("rigid_body_name", "missing (or give rigid_body_id)");
     s.finish();
     out.push_back(b);

@@ -11,6 +11,7 @@
 
 #include "pogo/config/param_file.hpp"
 #include "pogo/graph/samples.hpp"
+#include "pogo/natnet/axis.hpp"
 #include "pogo/natnet/frame.hpp"
 #include "pogo/natnet/model_def.hpp"
 #include "pogo/vrpn/tracker_client.hpp"
@@ -21,6 +22,7 @@ struct Binding {
   graph::VehicleId vehicle_id = 0;
   std::string rigid_body_name;  ///< matched against the server's model definitions (preferred)
   int rigid_body_id = -1;       ///< used when the name is empty
+  int vrpn_sensor = 0;          ///< VRPN: the sensor of the tracker rigid_body_name (Motive streams each body as sensor 0)
 };
 
 struct MapperStats {
@@ -40,8 +42,10 @@ class PoseMapper {
   void set_model(const natnet::ModelDef& model);
 
   std::vector<graph::MocapPose> map(const natnet::FrameOfData& frame, graph::StampNs arrival_ns);
-  /// VRPN reports carry the vehicle id already (the client applies the tracker/sensor bindings).
-  std::vector<graph::MocapPose> map(const std::vector<vrpn::Pose>& reports, std::uint32_t frame, graph::StampNs arrival_ns);
+  /// VRPN reports carry the vehicle id already (the client applies the tracker/sensor bindings); axis: the server's
+  /// up axis to Z-up.
+  std::vector<graph::MocapPose> map(const std::vector<vrpn::Pose>& reports, std::uint32_t frame, graph::StampNs arrival_ns,
+                                    natnet::AxisConversion axis = natnet::AxisConversion::kNone);
 
   const MapperStats& stats() const { return stats_; }
   const std::vector<Binding>& bindings() const { return bindings_; }
@@ -56,7 +60,8 @@ class PoseMapper {
   MapperStats stats_;
 };
 
-/// key: [{vehicle_id: 1, rigid_body_name: cf1}, {vehicle_id: 2, rigid_body_id: 7}]
+/// key: [{vehicle_id: 1, rigid_body_name: cf1}, {vehicle_id: 2, rigid_body_id: 7}, {vehicle_id: 3, rigid_body_name: cf3,
+/// vrpn_sensor: 1}]
 std::vector<Binding> load_bindings(config::Section& section, std::string_view key);
 
 }  // namespace pogo::mocap_bridge
