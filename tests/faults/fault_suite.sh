@@ -31,11 +31,17 @@ row() {  # SCENARIO EXPECTED OBSERVED OK(0/1)
 
 # The graph as a user launches it; the recorder is left out (nothing to record here), and the mocap bridge
 # then waits for its two other readers only (pogo launch tells it what runs).
-# The shipped graph, its services allowed more restarts than the shipped 3: the campaign kills each several times.
+# The shipped graph, its services allowed more restarts than the shipped 3 (the campaign kills each several times), and
+# the emulated vehicle given a cell of 1000 mAh: some forty flights on the stock 250 mAh left it below the take-off's
+# battery.takeoff_min_v (3.78 V) by the last rows.
 cat >"$work/faults.launch.yaml" <<EOF
 include: $deploy/emulator.yaml
 graph: emulator
 processes:
+  - name: emulator
+    command: [pogo-emulator, --config, $deploy/emulator_params.yaml, --natnet-port, "\$(port 1510)", --natnet-data-port,
+              "\$(port 1511)", --set, "crtp_base_port=\$(port 19950)", --set, "firmware.client_base_port=\$(port 19850)",
+              --set, battery.capacity_mah=1000]
   - {name: controller, max_restarts: 10}
   - {name: estimator, max_restarts: 10}
   - {name: mocap-bridge, max_restarts: 10}
@@ -167,7 +173,8 @@ sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)"
   if [ "$mode" = landing ]; then
     python3 -c "import json, sys; d=json.loads('$after'); sys.exit(0 if d['z_at_motors_off_m'] is not None and d['z_at_motors_off_m'] < 0.05 else 1)" || ok=1
   fi
-  python3 -c "import json, sys; d=json.loads('$after'); z=d['z_at_motors_off_m']; sys.exit(0 if z is None or z < 0.05 else 1)" || ok=1
+  # (Not the radio bridge's: with it dead the firmware's supervisor cuts the motors where the vehicle is, as designed.)
+  [ "$name" != radio-bridge ] && { python3 -c "import json, sys; d=json.loads('$after'); z=d['z_at_motors_off_m']; sys.exit(0 if z is None or z < 0.05 else 1)" || ok=1; }
   # bounce: killed high in the ascent, the vehicle may still be airborne under the radio bridge's descent when the
   # restarted controller resumes its goal from the goal store; then it must fly on, upright, without the motors
   # ever stopping in the air. The resumed goal is the bounce, so the echo may end anywhere in a bounce (0.19 m in
