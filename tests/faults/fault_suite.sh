@@ -71,7 +71,14 @@ ready_hover() {
   pogo goal --mode land --wait 10 >/dev/null 2>&1 || return 1
   sleep 0.3
   pogo emulator reset --wait 10 >/dev/null 2>&1 || return 1
-  pogo goal --mode hover --z 0.3 --wait 10 >/dev/null 2>&1 || return 1
+  # The firmware's report from before the power cycle (locked by the e-stop) is the newest the controller has for up to
+  # 0.1 s after it (telemetry at 10 Hz): a refusal for it is asked again, as an operator would.
+  local asked
+  for asked in 1 2 3 4 5; do
+    pogo goal --mode hover --z 0.3 --wait 10 >/dev/null 2>&1 && break
+    [ "$asked" -eq 5 ] && return 1
+    sleep 0.3
+  done
   local tries
   for tries in 1 2 3 4 5 6; do
     echo_truth 2.5 "$work/settle.json"

@@ -103,7 +103,9 @@ sleep 1
 py "import json
 rows=[json.loads(l) for l in open('$work/offsets2.json') if l.startswith('{')]
 r=[x for x in rows if x['service']=='pogo-controller' and x['peer']=='pogo-estimator'][-1]
-assert -9e6 < r['offset_ns'] < -7e6, r
+# Within 1 ms of 8 ms, or within the exchange's own bound (half its round trip) on a loaded machine: -6.86 ms was
+# measured over a 2.8 ms round trip while the fault suite ran beside it.
+assert abs(r['offset_ns'] + 8e6) < max(1e6, r['round_trip_ns'] / 2 + 0.25e6), r
 print('clock: controller 8 ms ahead flew; measured %+.2f ms' % (-r['offset_ns']/1e6))" || fail "the 8 ms offset was not measured"
 
 "$bin/pogo" clock --domain "$domain" --duration 6 >"$work/clock2.out" 2>&1 \

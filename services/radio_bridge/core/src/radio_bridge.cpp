@@ -18,6 +18,7 @@ constexpr double kDegPerRad = 180.0 / M_PI;
 // A rise this large off the lowest pose of a stale descent is a rebound, not mocap noise (sub-millimetre).
 constexpr double kReboundRiseM = 0.005;
 constexpr double kSeenDescentLimit = 3.0;
+constexpr int kUnlockCopies = 3;
 
 // A pose may arrive this much of a period early and still be sent: mocap at exactly the limit rate,
 // with jitter, is then not thinned out, while the average rate still never exceeds the limit.
@@ -158,7 +159,9 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
       // itself and answers an arming request as done. A safe level never arms: a vehicle that disarmed itself on the
       // ground, its mocap perhaps the thing lost, is not to be spun up by it.
       if (c.kind == CommandKind::kFly) out = arming(protocol_version_);
-      out.push_back(std::move(*unlock));
+      // Sent kUnlockCopies times: the lock opens on any one of them, and with one lost (a full receive queue in the
+      // firmware, 20 % in the fault campaign) the vehicle had ignored every thrust after it and never lifted.
+      for (int i = 0; i < kUnlockCopies; ++i) out.push_back(*unlock);
       ++counters_.unlocks;
     }
     out.push_back(std::move(*setpoint));

@@ -33,8 +33,9 @@ TEST_F(Bridge, FlyCommandGivesExactRpytBytesAfterTheUnlock) {
   // roll 5 deg = 0x40A00000; pitch -10 deg goes out as +10 = 0x41200000; yaw rate +45 deg/s (counter-
   // clockwise) goes out as -45 = 0xC2340000; PWM 30000 = 0x7530.
   const Bytes rpyt{0x3C, 0x00, 0x00, 0xA0, 0x40, 0x00, 0x00, 0x20, 0x41, 0x00, 0x00, 0x34, 0xC2, 0x30, 0x75};
-  // Armed first, on both ports while the vehicle's protocol version is unknown, then the thrust lock opened.
-  EXPECT_EQ(out, (std::vector<Bytes>{test::kSupervisorArm, test::kPlatformArm, test::kUnlock, rpyt}));
+  // Armed first, on both ports while the vehicle's protocol version is unknown, then the thrust lock opened (three
+  // times: one may be lost).
+  EXPECT_EQ(out, (std::vector<Bytes>{test::kSupervisorArm, test::kPlatformArm, test::kUnlock, test::kUnlock, test::kUnlock, rpyt}));
   EXPECT_EQ(bridge.counters().commands, 1u);
   EXPECT_EQ(bridge.counters().unlocks, 1u);
 }
@@ -42,13 +43,13 @@ TEST_F(Bridge, FlyCommandGivesExactRpytBytesAfterTheUnlock) {
 TEST_F(Bridge, ArmingAndTheEmergencyStopGoToThePortOfTheVehiclesProtocol) {
   bridge.set_protocol_version(7);
   auto out = fly(kT0);
-  ASSERT_EQ(out.size(), 3u);
+  ASSERT_EQ(out.size(), 5u);
   EXPECT_EQ(out[0], test::kPlatformArm) << "before protocol 12 cflib arms on the platform port";
   EXPECT_EQ(send(command(CommandKind::kEmergencyStop, kT0 + kMs), kT0 + kMs), std::vector<Bytes>{test::kLocalizationEmergencyStop});
   RadioBridge current{test::shipped(), test::kVehicle};
   current.set_protocol_version(12);
   out = wires(current.on_command(command(CommandKind::kFly, kT0), kT0));
-  ASSERT_EQ(out.size(), 3u);
+  ASSERT_EQ(out.size(), 5u);
   EXPECT_EQ(out[0], test::kSupervisorArm);
   EXPECT_EQ(wires(current.on_command(command(CommandKind::kEmergencyStop, kT0 + kMs), kT0 + kMs)), test::kEmergencyStops)
       << "the localization port's too: the first protocol-12 builds took only arming on the supervisor port";
@@ -58,7 +59,7 @@ TEST_F(Bridge, ASafeLevelAfterAStopOpensTheThrustLockButNeverArms) {
   bridge.set_protocol_version(7);
   (void)send(command(CommandKind::kStop, kT0), kT0);
   const auto out = send(command(CommandKind::kSafeLevel, kT0 + 10 * kMs, 0.29), kT0 + 10 * kMs);
-  ASSERT_EQ(out.size(), 2u);
+  ASSERT_EQ(out.size(), 4u);
   EXPECT_EQ(out[0], test::kUnlock) << "a vehicle that disarmed itself on the ground is not armed by a safe level";
 }
 
@@ -73,17 +74,18 @@ TEST_F(Bridge, YawRateGoesOutWithTheLegacySign) {
 
 TEST_F(Bridge, UnlockPrecedesTheFirstSetpointAfterStartAndAfterEveryStop) {
   bridge.set_protocol_version(12);
-  EXPECT_EQ(fly(kT0).size(), 3u);
+  EXPECT_EQ(fly(kT0).size(), 5u);
   EXPECT_EQ(fly(kT0 + 10 * kMs).size(), 1u);
   EXPECT_EQ(send(command(CommandKind::kStop, kT0 + 20 * kMs), kT0 + 20 * kMs), std::vector<Bytes>{test::kStop});
   auto again = fly(kT0 + 30 * kMs);
-  ASSERT_EQ(again.size(), 3u);
+  ASSERT_EQ(again.size(), 5u);
   EXPECT_EQ(again[1], test::kUnlock);
+  EXPECT_EQ(again[3], test::kUnlock);
   EXPECT_EQ(send(command(CommandKind::kEmergencyStop, kT0 + 40 * kMs), kT0 + 40 * kMs), test::kEmergencyStops);
-  EXPECT_EQ(fly(kT0 + 50 * kMs).size(), 3u);
+  EXPECT_EQ(fly(kT0 + 50 * kMs).size(), 5u);
   (void)bridge.on_pose(test::pose_at({0.0, 0.0, 0.02}, kT0 + 140 * kMs), kT0 + 140 * kMs);  // on the ground: no descent
   EXPECT_EQ(wires(bridge.tick(kT0 + 150 * kMs)), std::vector<Bytes>{test::kStop});
-  EXPECT_EQ(fly(kT0 + 160 * kMs).size(), 3u) << "the watchdog's stop relocks too";
+  EXPECT_EQ(fly(kT0 + 160 * kMs).size(), 5u) << "the watchdog's stop relocks too";
   EXPECT_EQ(bridge.counters().unlocks, 4u);
 }
 
@@ -164,8 +166,8 @@ TEST_F(Bridge, ACommandsAgeIsJudgedOnThisClockThroughTheControllersOffset) {
 
 TEST_F(Bridge, ThrustClampsAndFloorsAreCounted) {
   auto out = send(command(CommandKind::kFly, kT0, 0.45), kT0);
-  ASSERT_EQ(out.size(), 4u);
-  EXPECT_EQ(Bytes(out[3].end() - 2, out[3].end()), (Bytes{0x60, 0xEA})) << "60000";
+  ASSERT_EQ(out.size(), 6u);
+  EXPECT_EQ(Bytes(out[5].end() - 2, out[5].end()), (Bytes{0x60, 0xEA})) << "60000";
   out = send(command(CommandKind::kFly, kT0, 0.0326), kT0);
   EXPECT_EQ(Bytes(out[0].end() - 2, out[0].end()), (Bytes{0x10, 0x27})) << "the floor, 10000";
   out = send(command(CommandKind::kFly, kT0, 0.0), kT0);
@@ -196,7 +198,7 @@ TEST_F(Bridge, ARestartedBridgeTakesTheLinkBackWithoutStoppingAFlyingVehicle) {
   EXPECT_TRUE(bridge.tick(kT0).empty());
   EXPECT_TRUE(bridge.tick(kT0 + 200 * kMs).empty()) << "the controller not discovered yet";
   const auto out = fly(kT0 + 250 * kMs);
-  ASSERT_EQ(out.size(), 4u) << "the arming and the unlock, then the setpoint";
+  ASSERT_EQ(out.size(), 6u) << "the arming and the unlock, then the setpoint";
   EXPECT_EQ(bridge.counters().stale_stops, 0u) << "never a stop";
 }
 

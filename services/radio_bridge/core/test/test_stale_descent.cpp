@@ -184,9 +184,10 @@ TEST_F(Descent, FlightResumedAfterASafeLevelUnlocksAndFliesAgain) {
   t += 17 * kMs;
   (void)bridge.on_pose(pose_at({0.0, 0.0, 0.05}, t), t);
   const auto out = bridge.on_command(command(CommandKind::kFly, t), t);
-  ASSERT_EQ(out.size(), 4u) << "armed and the thrust lock opened again first";
+  ASSERT_EQ(out.size(), 6u) << "armed and the thrust lock opened again first";
   EXPECT_EQ(thrust_of(out[2]), 0.0f);
-  EXPECT_GT(thrust_of(out[3]), 10000.0f);
+  EXPECT_EQ(thrust_of(out[4]), 0.0f);
+  EXPECT_GT(thrust_of(out[5]), 10000.0f);
   // A new safe level starts a new ground watch: high up it flies level.
   t += 17 * kMs;
   (void)bridge.on_pose(pose_at({0.0, 0.0, 0.3}, t), t);
