@@ -16,7 +16,8 @@
 //                  supervisor port unless the vehicle is known to speak a CRTP protocol before 12 (protocol_version).
 //
 // The firmware ignores legacy thrust until one setpoint with thrust 0 arrives (older firmware also locked it again when
-// its commander stopped); so the first RPYT after start-up and after any stop is preceded by a zero-thrust one, and, for
+// its commander stopped); so the first RPYT after start-up and after any stop is preceded by zero-thrust ones (three: one
+// may be lost in the firmware's full receive queue), and, for
 // a fly command, by an arming request on the vehicle's port (the supervisor port from protocol 12, the platform port
 // before; both until known).
 // A stop or an e-stop is never refused over its unused fields or its age; a fly or safe-level command is
