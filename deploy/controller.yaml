@@ -39,7 +39,9 @@ land:                           # onto the vehicle's stand, or gently onto the f
   approach_height_m: 0.1        # a stand is approached from this far above it
   approach_settle_s: 3.0        # the most the approach waits above the stand for the vehicle to settle over it
   stand_tolerance_m: 0.01       # held: within this of the stand's position (and slower than 0.05 m/s) ...
-  held_s: 0.2                   # ... for this long: motors off. This far below the stand: missed it, onto the floor
+  held_s: 0.2                   # ... for this long: motors off
+  miss_below_m: 0.03            # this far below the stand: it passed beside it, onto the floor (the estimated state
+                                # overshoots the stand by 1 cm as the stand stops the vehicle: that is no miss)
 stands:                         # where each vehicle's stand holds it: its centre of mass there, as mocap shows it sitting
                                 # on it ([] for none: every landing ends on the vehicle's side, said at take-off)
   - {vehicle_id: 1, position_m: [0.0, -0.3, 0.1]}  # the emulator's vehicle 1 starts on its stand there (emulator_params.yaml)

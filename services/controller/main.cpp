@@ -149,9 +149,8 @@ class Controllers {
       publish_in_force(*it->second.goal());
       store_dirty_ = true;  // written once after this wake's requests (persist_requests): a fleet asks 100 at once
       log_transitions();
-      if (d.reason.empty()) return {true, "in force"};
-      ctx_.log->warn("vehicle {}: {}", m.vehicle_id(), d.reason);
-      return {true, "in force; " + d.reason};
+      if (!d.reason.empty()) ctx_.log->warn("vehicle {}: {}", m.vehicle_id(), d.reason);
+      return {true, fc::in_force_reply(d.reason)};
     });
     if (!answer.accepted) ++ctx_.status.rejected;
   }
@@ -290,9 +289,7 @@ class Controllers {
       if (c.stats().transitions == seen) continue;
       seen = c.stats().transitions;
       any = true;
-      // A landing's own stop is the flight ending as asked, not a safety action.
-      const bool landed = c.regime() == fc::Regime::kStopped && c.regime_reason().starts_with("landed");
-      const bool safety = c.regime() != fc::Regime::kFlying && c.regime() != fc::Regime::kIdle && !landed;
+      const bool safety = c.regime() != fc::Regime::kFlying && c.regime() != fc::Regime::kIdle && !c.landed();
       (safety ? ctx_.log->warn("vehicle {}: {}: {}", id, fc::regime_name(c.regime()), c.regime_reason())
               : ctx_.log->info("vehicle {}: {}: {}", id, fc::regime_name(c.regime()), c.regime_reason()));
     }

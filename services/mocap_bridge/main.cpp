@@ -5,6 +5,8 @@
 #include <optional>
 #include <thread>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "pogo/dds/frame_topics.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/topics.hpp"
@@ -58,6 +60,11 @@ std::string ipv4(config::Section& s, std::string_view key) {
   return a;
 }
 
+// up_axis: y (Motive's default Y-up, converted to Z-up) or z; the same key for NatNet and VRPN.
+natnet::AxisConversion up_axis(config::Section& s) {
+  return s.choice("up_axis", {"y", "z"}) == "y" ? natnet::AxisConversion::kYUpToZUp : natnet::AxisConversion::kNone;
+}
+
 natnet::ClientConfig natnet_config(config::Section s) {
   natnet::ClientConfig c;
   c.server_address = ipv4(s, "server_address");
@@ -68,7 +75,7 @@ natnet::ClientConfig natnet_config(config::Section s) {
   c.multicast_group = ipv4(s, "multicast_group");
   c.multicast_interface = ipv4(s, "multicast_interface");
   c.data_port = static_cast<std::uint16_t>(s.integer_in_range("data_port", 1, 65535));
-  c.axis = s.choice("up_axis", {"y", "z"}) == "y" ? natnet::AxisConversion::kYUpToZUp : natnet::AxisConversion::kNone;
+  c.axis = up_axis(s);
   s.finish();
   return c;
 }
@@ -148,7 +155,7 @@ VrpnSettings vrpn_settings(config::Section s) {
   VrpnSettings v;
   v.server = proto::Endpoint{ipv4(s, "server_address"), static_cast<std::uint16_t>(s.integer_in_range("port", 1, 65535))};
   v.rate_hz = s.in_range("rate_hz", 1.0, 2000.0);
-  v.axis = s.choice("up_axis", {"y", "z"}) == "y" ? natnet::AxisConversion::kYUpToZUp : natnet::AxisConversion::kNone;
+  v.axis = up_axis(s);
   s.finish();
   return v;
 }
@@ -206,9 +213,10 @@ int run_vrpn(service::ServiceContext& ctx, const VrpnSettings& v, mocap_bridge::
         }
       }
       if (now_ns - last_report_ns > silence_ns) {
-        const std::string what = "VRPN " + cfg.server.str() + ": connected, but no tracker report for " +
-                                 std::to_string(static_cast<double>(now_ns - last_report_ns) * 1e-9).substr(0, 4) +
-                                 " s: reconnecting (are the trackers streaming, are their names the vehicles' rigid_body_name?)";
+        const std::string what = fmt::format(
+            "VRPN {}: connected, but no tracker report for {:.1f} s: reconnecting (are the trackers streaming, are their "
+            "names the vehicles' rigid_body_name?)",
+            cfg.server.str(), static_cast<double>(now_ns - last_report_ns) * 1e-9);
         ctx.log->warn("{}", what);
         ctx.status.error(what);
         break;

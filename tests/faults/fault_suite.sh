@@ -32,23 +32,20 @@ row() {  # SCENARIO EXPECTED OBSERVED OK(0/1)
 # The graph as a user launches it; the recorder is left out (nothing to record here), and the mocap bridge
 # then waits for its two other readers only (pogo launch tells it what runs).
 # The shipped graph, its services allowed more restarts than the shipped 3 (the campaign kills each several times), and
-# the emulated vehicle given a cell of 1000 mAh: some forty flights on the stock 250 mAh left it below the take-off's
-# battery.takeoff_min_v (3.78 V) by the last rows.
+# (launch_graph) the emulated vehicle given a cell of 1000 mAh: some forty flights on the stock 250 mAh left it below
+# the take-off's battery.takeoff_min_v (3.78 V) by the last rows.
 cat >"$work/faults.launch.yaml" <<EOF
 include: $deploy/emulator.yaml
 graph: emulator
 processes:
-  - name: emulator
-    command: [pogo-emulator, --config, $deploy/emulator_params.yaml, --natnet-port, "\$(port 1510)", --natnet-data-port,
-              "\$(port 1511)", --set, "crtp_base_port=\$(port 19950)", --set, "firmware.client_base_port=\$(port 19850)",
-              --set, battery.capacity_mah=1000]
   - {name: controller, max_restarts: 10}
   - {name: estimator, max_restarts: 10}
   - {name: mocap-bridge, max_restarts: 10}
   - {name: radio-bridge, max_restarts: 10}
 EOF
 launch_graph() {  # LOG [DOMAIN]
-  "$bin/pogo" launch "$work/faults.launch.yaml" --domain "${2:-$domain}" --skip recorder --color never >"$1" 2>&1 &
+  "$bin/pogo" launch "$work/faults.launch.yaml" --domain "${2:-$domain}" --skip recorder --color never \
+    --set "emulator.args+=--set" --set "emulator.args+=battery.capacity_mah=1000" >"$1" 2>&1 &
   pids+=($!)
   graph_pid=$!
 }

@@ -60,7 +60,7 @@ Runner add_goal_command(CLI::App& app) {
     std::ostringstream what;
     what << "goal: vehicle " << a->vehicle << " " << a->mode << " at (" << a->x << ", " << a->y << ", " << a->z << ")";
     (r.kind == RequestOutcome::Kind::kAccepted ? std::cout : std::cerr) << r.describe(what.str()) << "\n";
-    if (r.kind == RequestOutcome::Kind::kAccepted && r.reason.starts_with("in force; ")) std::cerr << "pogo goal: " << r.reason.substr(10) << "\n";
+    if (const std::string note = r.note(); !note.empty()) std::cerr << "pogo goal: " << note << "\n";
     return r.exit_code();
   };
 }

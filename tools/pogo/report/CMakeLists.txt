@@ -6,9 +6,10 @@ add_library(pogo_report STATIC
   src/flight_report.cpp
   src/summary_markdown.cpp
   src/telemetry_energy.cpp
-  src/landing_meter.cpp)
+  src/landing_meter.cpp
+  src/landing_json.cpp)
 target_include_directories(pogo_report PUBLIC include)
-target_link_libraries(pogo_report PUBLIC pogo_graph_types pogo_control pogo_crazyflie pogo_sim)
+target_link_libraries(pogo_report PUBLIC pogo_graph_types pogo_control pogo_crazyflie pogo_sim nlohmann_json::nlohmann_json)
 
 # Reading a recording into the report's samples, and drawing the report's figures: for `pogo report` and
 # `pogo replay` (decodes CDR with the generated types; writes files).

@@ -1,4 +1,6 @@
 #include "pogo/controller/flight_controller.hpp"
+
+#include "printf_string.hpp"
 #include "pogo/config/validated.hpp"
 #include "pogo/graph/stamps.hpp"
 
@@ -24,13 +26,6 @@ using graph::StampNs;
 
 using graph::diff_ns;
 using graph::to_ns;
-
-template <class... Args>
-std::string fmt(const char* format, Args... args) {
-  char buffer[512];
-  std::snprintf(buffer, sizeof(buffer), format, args...);
-  return buffer;
-}
 
 std::string flying_reason(const graph::Goal& g) {
   return fmt("%s goal at (%.2f, %.2f, %.2f)", graph::goal_mode_name(g.mode).data(), g.position_m.x(), g.position_m.y(), g.position_m.z());
@@ -79,9 +74,7 @@ FlightController::FlightController(const Params& params, graph::VehicleId vehicl
 }
 
 bool FlightController::down(const graph::VehicleState& s) const {
-  if (s.position_m.z() <= p_.land.landed_height_m) return true;
-  return p_.land.stand_m && (s.position_m - *p_.land.stand_m).norm() <= p_.land.stand_tolerance_m &&
-         s.velocity_mps.norm() <= Landing::kHeldSpeedMps;
+  return s.position_m.z() <= p_.land.landed_height_m || held_by_stand(p_.land, s);
 }
 
 std::optional<std::string> FlightController::take_notice() {
@@ -370,6 +363,7 @@ ControlCommand FlightController::held(StampNs now_ns, const graph::Provenance& f
 
 ControlCommand FlightController::stop_and_latch(StampNs now_ns, const graph::Provenance& from, std::string reason) {
   enter(Regime::kStopped, std::move(reason));
+  landed_ = false;
   takeoff_pending_ = false;
   liftoff_.reset();
   hold_ = Hold::kStopped;
@@ -427,13 +421,16 @@ ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_n
     if (!landing_) landing_.emplace(p_.land, s, g.position_m);
     const LandStep step = landing_->step(s);
     if (auto missed = landing_->take_missed()) notice_ = "vehicle " + std::to_string(vehicle_) + ": " + *missed;
-    if (step.landed) return stop_and_latch(now_ns, s.time, "landed " + *step.landed);
+    if (step.landed) {
+      ControlCommand stop = stop_and_latch(now_ns, s.time, "landed " + *step.landed);
+      landed_ = true;
+      return stop;
+    }
     target = step.target_m;
   }
 
   // Out of the stand's cup straight up first: a foot dragged sideways out of it would catch its rim.
-  if (takeoff_pending_ && g.mode != GoalMode::kLand && p_.land.stand_m &&
-      (s.position_m - *p_.land.stand_m).norm() <= p_.land.stand_tolerance_m) {
+  if (takeoff_pending_ && g.mode != GoalMode::kLand && held_by_stand(p_.land, s)) {
     departure_m_ = *p_.land.stand_m + Eigen::Vector3d(0.0, 0.0, p_.land.approach_height_m);
   }
   if (departure_m_ && (g.mode == GoalMode::kLand || s.position_m.z() >= departure_m_->z() - p_.land.stand_tolerance_m)) {

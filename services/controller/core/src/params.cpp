@@ -19,6 +19,20 @@ bool nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace
 
+void LandParams::validate() const {
+  require(positive(speed_mps), "land.speed_mps must be positive and finite");
+  require(positive(landed_height_m), "land.landed_height_m must be positive and finite");
+  require(positive(foot_loaded_height_m) && foot_loaded_height_m <= landed_height_m,
+          "land.foot_loaded_height_m must be positive and at most land.landed_height_m");
+  require(positive(touch_height_m), "land.touch_height_m must be positive and finite");
+  require(positive(touch_speed_mps) && touch_speed_mps <= speed_mps, "land.touch_speed_mps must be positive and at most land.speed_mps");
+  require(positive(approach_height_m), "land.approach_height_m must be positive and finite");
+  require(positive(approach_settle_s), "land.approach_settle_s must be positive and finite");
+  require(positive(stand_tolerance_m), "land.stand_tolerance_m must be positive and finite");
+  require(std::isfinite(miss_below_m) && miss_below_m > stand_tolerance_m, "land.miss_below_m must be finite and above land.stand_tolerance_m");
+  require(positive(held_s), "land.held_s must be positive and finite");
+}
+
 void Params::validate() const {
   require(!vehicle_ids.empty(), "vehicles.ids must name at least one vehicle");
   require(!goal_store.path.empty(), "goal_store.path must not be empty");
@@ -120,6 +134,7 @@ Params load_params(const config::ParamFile& file) {
       p.land.approach_height_m = l.in_range("approach_height_m", 0.01, 1.0);
       p.land.approach_settle_s = l.in_range("approach_settle_s", 0.1, 30.0);
       p.land.stand_tolerance_m = l.in_range("stand_tolerance_m", 1e-3, 0.1);
+      p.land.miss_below_m = l.in_range("miss_below_m", 1e-3, 0.5);
       p.land.held_s = l.in_range("held_s", 0.02, 5.0);
       l.finish();
     }

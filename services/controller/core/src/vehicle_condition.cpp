@@ -6,13 +6,13 @@
 #include <stdexcept>
 
 #include "pogo/config/validated.hpp"
+#include "pogo/graph/attitude.hpp"
 
 namespace pogo::controller {
 namespace {
 
 // supervisor.info: bit i answers the supervisor's query i + 1 (crtp supervisor.hpp).
 constexpr std::uint16_t kCanBeArmed = 1u << 0, kCanFly = 1u << 3, kLocked = 1u << 6, kCrashed = 1u << 7;
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 std::string hex(std::uint16_t bits) {
   char b[16];
@@ -37,7 +37,7 @@ void VehicleCondition::on_telemetry(const graph::RadioTelemetry& t, graph::Stamp
 }
 
 void VehicleCondition::on_state(const graph::VehicleState& s, graph::StampNs now_ns) {
-  const double up = (s.attitude.normalized() * Eigen::Vector3d::UnitZ()).z();
+  const double up = graph::body_up_cosine(s.attitude.normalized());
   if (upright(up) && !(up_cosine_ && upright(*up_cosine_))) righted_ns_ = now_ns;
   up_cosine_ = up;
 }
@@ -53,7 +53,7 @@ std::string VehicleCondition::takeoff_refusal(graph::StampNs now_ns) const {
     char b[200];
     std::snprintf(b, sizeof(b), "the vehicle lies on its side (%.0f deg from upright, beyond takeoff.max_tilt_rad %.2f): set it upright "
                                 "on its stand (on the emulator: pogo emulator reset)",
-                  std::acos(std::clamp(*up_cosine_, -1.0, 1.0)) * kRadToDeg, p_.max_tilt_rad);
+                  graph::tilt_deg(*up_cosine_), p_.max_tilt_rad);
     return b;
   }
   if (!fresh(now_ns)) return {};

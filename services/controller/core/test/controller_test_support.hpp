@@ -31,11 +31,28 @@ inline Params shipped() {
   return p;
 }
 
-inline graph::RadioTelemetry battery_at(double vbat_v, std::int64_t stamp_ns,
-                                        graph::PowerState state = graph::PowerState::kBattery) {
+/// A report of the test vehicle at stamp_ns carrying nothing yet.
+inline graph::RadioTelemetry telemetry_at(std::int64_t stamp_ns) {
   graph::RadioTelemetry t;
   t.vehicle_id = kVehicle;
   t.stamp_ns = stamp_ns;
+  return t;
+}
+
+/// What its supervisor (supervisor.info), sys.isTumbled and motors say.
+inline graph::RadioTelemetry supervisor_report(std::int64_t stamp_ns, std::uint16_t supervisor_info, bool tumbled = false) {
+  graph::RadioTelemetry t = telemetry_at(stamp_ns);
+  t.has_supervisor_info = true;
+  t.supervisor_info = supervisor_info;
+  t.has_sys_flags = true;
+  t.is_tumbled = tumbled;
+  t.has_motors = true;
+  return t;
+}
+
+inline graph::RadioTelemetry battery_at(double vbat_v, std::int64_t stamp_ns,
+                                        graph::PowerState state = graph::PowerState::kBattery) {
+  graph::RadioTelemetry t = telemetry_at(stamp_ns);
   t.vbat_v = vbat_v;
   t.has_vbat = true;
   t.has_power_state = true;

@@ -152,6 +152,7 @@ TEST(FlightController, LandRampsTheHeightDownThenStopsUntilANewFlightGoal) {
               p.mass_kg * (p.gravity_mps2 - p.gains.kp_pos_1ps2.z() * 2 * p.land.speed_mps), 1e-12);
   EXPECT_EQ(fly_once(fc, state_at({0.1, 0.2, 0.029}, kT0 + 2025 * kMs)).kind, CommandKind::kFly) << "the foot carries nothing yet";
   EXPECT_EQ(fly_once(fc, state_at({0.1, 0.2, 0.017}, kT0 + 2030 * kMs)).kind, CommandKind::kStop);
+  EXPECT_TRUE(fc.landed()) << "a landing's own stop, not a safety action";
   EXPECT_EQ(fly_once(fc, state_at(at, kT0 + 2040 * kMs)).kind, CommandKind::kStop) << "latched";
   ASSERT_TRUE(arrives(fc, goal_at({0.1, 0.2, 0.0}, GoalMode::kLand, kT0 + 2045 * kMs)));
   EXPECT_EQ(fly_once(fc, state_at(at, kT0 + 2050 * kMs)).kind, CommandKind::kStop) << "land again: still down";

@@ -58,7 +58,10 @@ TEST(Landing, MovingThroughTheStandsPlaceIsNotHeld) {
 TEST(Landing, AVehicleThatMissesItsStandGoesOnToTheFloorAndSaysSoOnce) {
   Landing l(with_stand(), state_at({0.0, 0.0, 0.2}, kT0), {0.0, 0.0, 0.2});
   l.step(state_at({0.0, 0.0, 0.2}, kT0));
-  const LandStep missed = l.step(state_at({0.02, 0.0, 0.085}, kT0 + 3 * test::kS));
+  // The estimated state overshooting the stand by a centimetre as the stand stops the vehicle is no miss.
+  EXPECT_FALSE(l.step(state_at({0.002, 0.0, 0.088}, kT0 + 2900 * kMs)).landed);
+  EXPECT_TRUE(l.onto_stand()) << "1 cm below the stand: still landing onto it";
+  const LandStep missed = l.step(state_at({0.02, 0.0, 0.065}, kT0 + 3 * test::kS));
   EXPECT_FALSE(missed.landed);
   EXPECT_FALSE(l.onto_stand());
   EXPECT_NEAR(missed.target_m.x(), 0.02, 1e-9) << "straight down beside the stand";

@@ -18,7 +18,8 @@ heading: {yaw_gain_1ps: 2.0, max_yaw_rate_radps: 1.5}
 limits: {max_tilt_rad: 0.35, min_thrust_n: 0.0, max_thrust_n: 0.48, goal_min_m: [-3, -3, 0.05],
          goal_max_m: [3, 3, 2.5]}
 land: {speed_mps: 0.2, landed_height_m: 0.03, foot_loaded_height_m: 0.0175, touch_height_m: 0.06, touch_speed_mps: 0.05,
-       approach_height_m: 0.1, approach_settle_s: 3.0, stand_tolerance_m: 0.01, held_s: 0.2}
+       approach_height_m: 0.1, approach_settle_s: 3.0, stand_tolerance_m: 0.01, held_s: 0.2,
+       miss_below_m: 0.03}
 stands: [{vehicle_id: 2, position_m: [0.5, 0.0, 0.1]}]
 safety: {max_state_age_s: 0.05, safe_thrust_n: 0.29, touchdown_delay_s: 0.01, safe_level_s: 3.0, estop_hold_s: 2.0}
 vehicles: {ids: [1, 2]}

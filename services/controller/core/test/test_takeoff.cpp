@@ -22,18 +22,6 @@ graph::VehicleState lying(std::int64_t t) {
   return s;
 }
 
-graph::RadioTelemetry reports(std::int64_t t, std::uint16_t supervisor_info, bool tumbled = false) {
-  graph::RadioTelemetry r;
-  r.vehicle_id = kVehicle;
-  r.stamp_ns = t;
-  r.has_supervisor_info = true;
-  r.supervisor_info = supervisor_info;
-  r.has_sys_flags = true;
-  r.is_tumbled = tumbled;
-  r.has_motors = true;
-  return r;
-}
-
 constexpr std::uint16_t kReady = 0x040E;  // armed, auto-armed, can fly: a stock Crazyflie ready
 
 TEST(Takeoff, AVehicleOnItsSideIsRefusedSayingWhatToDo) {
@@ -61,7 +49,7 @@ TEST(Takeoff, WhatTheFirmwareReportsRefusesATakeOff) {
                         Case{kReady, true, "take-off refused: the vehicle reports itself tumbled"}}) {
     FlightController fc(test::shipped(), kVehicle);
     (void)fc.on_state(state_at(kOnStand, kT0), kT0);
-    fc.on_telemetry(reports(kT0, c.bits, c.tumbled), kT0);
+    fc.on_telemetry(supervisor_report(kT0, c.bits, c.tumbled), kT0);
     const auto d = arrives(fc, goal_at(kGoal, GoalMode::kHover, kT0 + kMs));
     EXPECT_FALSE(d);
     EXPECT_TRUE(starts_with(d.reason, c.starts)) << d.reason;
@@ -70,13 +58,13 @@ TEST(Takeoff, WhatTheFirmwareReportsRefusesATakeOff) {
   for (const std::uint16_t bits : {kReady, std::uint16_t{0x0001}}) {
     FlightController fc(test::shipped(), kVehicle);
     (void)fc.on_state(state_at(kOnStand, kT0), kT0);
-    fc.on_telemetry(reports(kT0, bits), kT0);
+    fc.on_telemetry(supervisor_report(kT0, bits), kT0);
     EXPECT_TRUE(arrives(fc, goal_at(kGoal, GoalMode::kHover, kT0 + kMs))) << bits;
   }
   // A report older than takeoff.max_age_s says nothing.
   FlightController old(test::shipped(), kVehicle);
   (void)old.on_state(state_at(kOnStand, kT0 + 400 * kMs), kT0 + 400 * kMs);
-  old.on_telemetry(reports(kT0, kReady | 0x40), kT0);
+  old.on_telemetry(supervisor_report(kT0, kReady | 0x40), kT0);
   EXPECT_TRUE(arrives(old, goal_at(kGoal, GoalMode::kHover, kT0 + 400 * kMs))) << "a vehicle since power-cycled";
 }
 
@@ -85,14 +73,14 @@ TEST(Takeoff, ReportsFromBeforeTheVehicleCameUprightSayNothing) {
   // crashed, and is 10 ms old. Once a report arrives after the righting, it counts again.
   FlightController fc(test::shipped(), kVehicle);
   (void)fc.on_state(lying(kT0), kT0);
-  fc.on_telemetry(reports(kT0 + kMs, 0x04A4), kT0 + kMs);
+  fc.on_telemetry(supervisor_report(kT0 + kMs, 0x04A4), kT0 + kMs);
   EXPECT_FALSE(arrives(fc, goal_at(kGoal, GoalMode::kHover, kT0 + 2 * kMs)));
   (void)fc.on_state(state_at(kOnStand, kT0 + 5 * kMs), kT0 + 5 * kMs);
   EXPECT_TRUE(arrives(fc, goal_at(kGoal, GoalMode::kHover, kT0 + 10 * kMs)));
   FlightController later(test::shipped(), kVehicle);
   (void)later.on_state(lying(kT0), kT0);
   (void)later.on_state(state_at(kOnStand, kT0 + 5 * kMs), kT0 + 5 * kMs);
-  later.on_telemetry(reports(kT0 + 6 * kMs, kReady | 0x40), kT0 + 6 * kMs);  // set upright by hand, still locked
+  later.on_telemetry(supervisor_report(kT0 + 6 * kMs, kReady | 0x40), kT0 + 6 * kMs);  // set upright by hand, still locked
   const auto d = arrives(later, goal_at(kGoal, GoalMode::kHover, kT0 + 10 * kMs));
   EXPECT_FALSE(d);
   EXPECT_NE(d.reason.find("locked"), std::string::npos) << d.reason;
@@ -107,13 +95,13 @@ TEST(Takeoff, ATakeOffThatDoesNotLiftIsStoppedAndSaidSo) {
   std::optional<graph::ControlCommand> c;
   while (t < kT0 + 2900 * kMs) {
     t += 10 * kMs;
-    fc.on_telemetry(reports(t, kReady | 0x40), t);
+    fc.on_telemetry(supervisor_report(t, kReady | 0x40), t);
     c = fc.on_state(state_at(kOnStand, t), t);
     ASSERT_EQ(c->kind, CommandKind::kFly) << "flown for takeoff.liftoff_within_s";
   }
   for (int k = 0; k < 20 && c->kind == CommandKind::kFly; ++k) {
     t += 10 * kMs;
-    fc.on_telemetry(reports(t, kReady | 0x40), t);
+    fc.on_telemetry(supervisor_report(t, kReady | 0x40), t);
     c = fc.on_state(state_at(kOnStand, t), t);
   }
   EXPECT_EQ(c->kind, CommandKind::kStop);

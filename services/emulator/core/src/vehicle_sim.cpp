@@ -135,9 +135,9 @@ void VehicleSim::meet_stand(const model::RigidState& before) {
   if (plant_.contact().in_contact || plant_.crashed()) return;
   const double rim_z = config_.start_m.z() - vehicle_.pogo.rest_length_m;
   const model::RigidState now = plant_.state();
-  if (!(foot_z_m(before) > rim_z && foot_z_m(now) <= rim_z)) return;
   const Eigen::Vector3d b3 = now.attitude * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d foot = now.position_m - vehicle_.pogo.rest_length_m * b3;
+  if (!(foot_z_m(before) > rim_z && foot.z() <= rim_z)) return;
   const double off_centre_m = (foot.head<2>() - config_.start_m.head<2>()).norm();
   if (off_centre_m > config_.stand.capture_radius_m || b3.z() < std::cos(kMaxCaptureTilt)) {
     ++stats_.stand_misses;

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "pogo/report/landing_json.hpp"
 #include <sstream>
 #include <stdexcept>
 
@@ -84,14 +86,7 @@ void save(const std::filesystem::path& dir, const FlightResult& r) {
   j["battery_start_v"] = optional(r.battery_start_v);
   j["battery_min_loaded_v"] = optional(r.battery_min_loaded_v);
   j["recording"] = r.recording;
-  if (r.landing) {
-    j["landing"] = {{"end_tilt_deg", r.landing->end_tilt_deg},
-                    {"end_height_m", r.landing->end_height_m},
-                    {"impact_speed_mps", r.landing->impact_speed_mps},
-                    {"peak_tilt_rate_radps", r.landing->peak_tilt_rate_radps}};
-  } else {
-    j["landing"] = nullptr;
-  }
+  j["landing"] = report::landing_json(r.landing);
   j["power_bin_s"] = r.power_bin_s;
   j["hover_power_w"] = r.hover_power_w;
   j["bounce_power_w"] = r.bounce_power_w;
@@ -130,10 +125,7 @@ std::optional<FlightResult> load(const std::filesystem::path& dir, const FlightI
     r.battery_min_loaded_v = optional_of(j.at("battery_min_loaded_v"));
     r.recording = j.at("recording").get<std::string>();
     // Results written before landings were measured have no "landing": read as not measured.
-    if (const auto l = j.find("landing"); l != j.end() && !l->is_null()) {
-      r.landing = report::LandingOutcome{l->at("end_tilt_deg").get<double>(), l->at("end_height_m").get<double>(),
-                                         l->at("peak_tilt_rate_radps").get<double>(), l->at("impact_speed_mps").get<double>()};
-    }
+    if (const auto l = j.find("landing"); l != j.end()) r.landing = report::landing_from_json(*l);
     r.power_bin_s = j.at("power_bin_s").get<double>();
     r.hover_power_w = j.at("hover_power_w").get<std::vector<double>>();
     r.bounce_power_w = j.at("bounce_power_w").get<std::vector<double>>();

@@ -1,5 +1,9 @@
 #include "pogo/flight/flight_session.hpp"
 
+#include "seconds_text.hpp"
+
+#include "pogo/graph/attitude.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -17,12 +21,6 @@ constexpr double kGoalAnswerS = 5.0;
 constexpr double kHeartbeatMarginS = 1.5;
 // Upright enough to take off: the body axis within 30 degrees of up.
 constexpr double kMinUprightCos = 0.866;
-
-std::string seconds(double s) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.1f", s);
-  return b;
-}
 
 }  // namespace
 
@@ -106,9 +104,9 @@ std::optional<report::LandingOutcome> FlightSession::land(const Eigen::Vector3d&
   for (;;) {
     const FlightSample s = next();
     meter.add({s.t_s, s.r_m, s.v_mps, s.body_up, s.tilt_rate_radps, s.motors_off});
-    // Down: motors off near the floor, or still (on a stand). Then at rest: the fall onto its side, if any, is over.
+    // At rest (the fall onto its side, if any, over): the outcome. Down but never at rest in time: none.
+    if (auto o = meter.outcome()) return o;
     down = down || (s.motors_off && (s.r_m.z() < 0.05 || s.v_mps.norm() < report::LandingMeter::kRestSpeedMps));
-    if (auto o = meter.outcome(); o && down) return o;
     if (elapsed() > until) {
       if (!down) throw FlightEnded("the vehicle did not land within " + seconds(within_s) + " s");
       return std::nullopt;  // down, but still moving (a lab's vehicle that rolls): nothing to report of its end
@@ -125,7 +123,7 @@ void FlightSession::make_ready(double wait_upright_s) {
   const FlightSample s = next();
   if (upright(s)) return;
   const double up = std::min(s.body_up, feed_->state_body_up().value_or(1.0));  // the worse of the truth and the states
-  const double tilt_deg = std::acos(std::clamp(up, -1.0, 1.0)) * 180.0 / M_PI;
+  const double tilt_deg = graph::tilt_deg(up);
   // An emulator sets its vehicle upright when asked; in a lab none answers, and the operator must.
   msg::EmulatorControl c;
   c.vehicle_id(static_cast<std::uint16_t>(o_.vehicle));
@@ -171,9 +169,7 @@ void FlightSession::goal(graph::GoalMode mode, const Eigen::Vector3d& at_m) {
     throw FlightEnded(r.describe(std::string(graph::goal_mode_name(mode)) + " goal for vehicle " + std::to_string(o_.vehicle)));
   }
   // An acceptance with a note (a take-off of a vehicle without a stand: its landing will end on its side).
-  if (const std::string in_force = "in force; "; r.reason.starts_with(in_force)) {
-    std::cerr << o_.tool + ": vehicle " + std::to_string(o_.vehicle) + ": " + r.reason.substr(in_force.size()) + "\n";
-  }
+  if (const std::string note = r.note(); !note.empty()) std::cerr << o_.tool + ": " + note + "\n";  // it names the vehicle
   ours_.insert(r.request_id);
   // From now on a stop the session did not ask for ends the flight, once the controller has flown the goal.
   flight_expected_ = mode == graph::GoalMode::kHover || mode == graph::GoalMode::kBounce;

@@ -1,17 +1,8 @@
 #include "pogo/flight/stall_watch.hpp"
 
-#include <cstdio>
+#include "seconds_text.hpp"
 
 namespace pogo::flight {
-namespace {
-
-std::string seconds(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", s);
-  return b;
-}
-
-}  // namespace
 
 StallWatch::StallWatch(double stall_s, double heartbeat_margin_s) : stall_s_(stall_s), heartbeat_margin_s_(heartbeat_margin_s) {}
 

@@ -1,20 +1,13 @@
 #include "pogo/flight/summary_json.hpp"
 
+#include "pogo/report/landing_json.hpp"
+
 namespace pogo::flight {
 namespace {
 
 nlohmann::ordered_json optional(const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(); }
 
 }  // namespace
-
-nlohmann::ordered_json landing_json(const std::optional<report::LandingOutcome>& o) {
-  if (!o) return nlohmann::ordered_json();
-  return {{"upright", o->upright()},
-          {"end_tilt_deg", o->end_tilt_deg},
-          {"end_height_m", o->end_height_m},
-          {"impact_speed_mps", o->impact_speed_mps},
-          {"peak_tilt_rate_radps", o->peak_tilt_rate_radps}};
-}
 
 nlohmann::ordered_json summary_json(const report::FlightSummary& s) {
   const report::EnergyComparison& e = s.energy;
@@ -43,7 +36,7 @@ nlohmann::ordered_json summary_json(const report::FlightSummary& s) {
   j["battery_rest_v"] = optional(s.battery_rest_v);
   j["battery_min_loaded_v"] = optional(s.battery_min_loaded_v);
   j["battery_end_v"] = optional(s.battery_end_v);
-  j["landing"] = landing_json(s.landing);
+  j["landing"] = report::landing_json(s.landing);
   return j;
 }
 

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 
+#include "pogo/graph/attitude.hpp"
+
 namespace pogo::flight {
-namespace {
-
-double body_up(const Eigen::Quaterniond& q) { return 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()); }
-
-}  // namespace
+using graph::body_up_cosine;
 
 const char* source_name(Source s) { return s == Source::kTruth ? "the emulator's truth" : "the vehicle's telemetry"; }
 
@@ -21,7 +19,7 @@ std::optional<FlightSample> VehicleFeed::on_truth(const graph::EmulatorTruth& t)
   s.t_s = 1e-9 * static_cast<double>(t.stamp_ns);
   s.r_m = t.position_m;
   s.v_mps = t.velocity_mps;
-  s.body_up = body_up(t.attitude);
+  s.body_up = body_up_cosine(t.attitude);
   s.tilt_rate_radps = t.angular_velocity_radps.head<2>().norm();
   s.motors_off = std::all_of(t.rotor_force_n.begin(), t.rotor_force_n.end(), [](double f) { return f < 1e-9; });
   s.energy = {s.t_s, t.energy_sum_newton_s, t.energy_norm_newton_s, t.energy_j};
@@ -34,13 +32,13 @@ std::optional<FlightSample> VehicleFeed::on_truth(const graph::EmulatorTruth& t)
 std::optional<FlightSample> VehicleFeed::on_state(const graph::VehicleState& st) {
   if (st.vehicle_id != vehicle_) return std::nullopt;
   if (st.validity != graph::StateValidity::kValid && st.validity != graph::StateValidity::kPredicting) return std::nullopt;
-  state_body_up_ = body_up(st.attitude);
+  state_body_up_ = body_up_cosine(st.attitude);
   if (source_ != Source::kVehicle) return std::nullopt;
   FlightSample s;
   s.t_s = 1e-9 * static_cast<double>(st.time.stamp_ns);
   s.r_m = st.position_m;
   s.v_mps = st.velocity_mps;
-  s.body_up = body_up(st.attitude);
+  s.body_up = body_up_cosine(st.attitude);
   s.tilt_rate_radps = st.angular_velocity_radps.head<2>().norm();
   // A vehicle that logs no motors (has_motors false) says nothing of them: never taken as stopped.
   s.motors_off = telemetry_ && telemetry_->has_motors &&

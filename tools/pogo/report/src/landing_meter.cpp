@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pogo/graph/attitude.hpp"
+
 namespace pogo::report {
 
 bool LandingOutcome::upright() const { return end_tilt_deg < LandingMeter::kUprightDeg; }
@@ -30,7 +32,7 @@ std::optional<LandingOutcome> LandingMeter::outcome() const {
   const LandingSample& end = samples_.back();
   LandingOutcome o;
   o.end_height_m = end.r_m.z();
-  o.end_tilt_deg = std::acos(std::clamp(end.body_up, -1.0, 1.0)) * 180.0 / M_PI;
+  o.end_tilt_deg = graph::tilt_deg(end.body_up);
   // From the last sample above the final drop on: the arrival and whatever followed it.
   auto first = samples_.begin();
   for (auto it = samples_.begin(); it != samples_.end(); ++it) {

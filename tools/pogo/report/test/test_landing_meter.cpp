@@ -1,6 +1,7 @@
 // The landing's outcome: at rest only after kRestS still, upright or on its side, and the final drop's speeds.
 #include <gtest/gtest.h>
 
+#include "pogo/report/landing_json.hpp"
 #include "pogo/report/landing_meter.hpp"
 
 namespace pogo::report {
@@ -58,6 +59,21 @@ TEST(LandingMeter, MovingAgainRestartsTheRest) {
   m.add(at(t += 1.0 / 60, 0.1, 0.08, 1.0, 0.0, true));
   for (int i = 0; i < 10; ++i) m.add(at(t += 1.0 / 60, 0.1, 0.0, 1.0, 0.0, true));
   EXPECT_FALSE(m.outcome());
+}
+
+TEST(LandingJson, RoundTripsAndNullIsNotMeasured) {
+  const LandingOutcome o{87.1, 0.001, 18.0, 0.32};
+  const nlohmann::json j = landing_json(o);
+  EXPECT_EQ(j.at("upright"), false);
+  const auto back = landing_from_json(j);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->end_tilt_deg, 87.1);
+  EXPECT_EQ(back->end_height_m, 0.001);
+  EXPECT_EQ(back->peak_tilt_rate_radps, 18.0);
+  EXPECT_EQ(back->impact_speed_mps, 0.32);
+  EXPECT_TRUE(landing_json(std::nullopt).is_null());
+  EXPECT_FALSE(landing_from_json(nlohmann::json()));
+  EXPECT_THROW(landing_from_json(nlohmann::json{{"end_tilt_deg", 1.0}}), nlohmann::json::exception);
 }
 
 }  // namespace

@@ -31,6 +31,10 @@ std::string RequestOutcome::describe(const std::string& what) const {
   return what;
 }
 
+std::string RequestOutcome::note() const {
+  return kind == Kind::kAccepted ? std::string(controller::in_force_note(reason)) : std::string();
+}
+
 std::uint64_t new_request_id() {
   static std::mt19937_64 rng{(static_cast<std::uint64_t>(std::random_device{}()) << 32) ^ std::random_device{}() ^
                              static_cast<std::uint64_t>(::getpid())};

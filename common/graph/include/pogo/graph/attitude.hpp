@@ -14,4 +14,12 @@ inline bool is_unit_quaternion(const Eigen::Quaterniond& q, double tolerance = k
   return q.coeffs().allFinite() && std::abs(q.norm() - 1.0) <= tolerance;
 }
 
+/// The cosine of the body z axis' angle from up (world z), for a unit attitude.
+inline double body_up_cosine(const Eigen::Quaterniond& q) { return 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()); }
+
+/// That angle [deg] from its cosine (clamped: rounding can put a unit attitude's cosine a hair outside [-1, 1]).
+inline double tilt_deg(double body_up_cosine) {
+  return std::acos(body_up_cosine < -1.0 ? -1.0 : (body_up_cosine > 1.0 ? 1.0 : body_up_cosine)) * 180.0 / M_PI;
+}
+
 }  // namespace pogo::graph

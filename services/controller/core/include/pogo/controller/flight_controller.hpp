@@ -103,6 +103,18 @@ inline constexpr const char* kNoClockOffsetYet = "no clock offset measured yet";
 inline bool refused_for_now(std::string_view reason) {
   return reason.find(kNoBatteryReadingYet) != std::string_view::npos || reason.find(kNoClockOffsetYet) != std::string_view::npos;
 }
+/// A goal's accepted reply reads "in force", or "in force; NOTE" when the acceptance carries a note (a take-off of a
+/// vehicle without a stand): written by the service, read by the tools (in_force_note).
+inline constexpr std::string_view kInForce = "in force";
+inline std::string in_force_reply(const std::string& note) {
+  return note.empty() ? std::string(kInForce) : std::string(kInForce) + "; " + note;
+}
+/// The note of an accepted reply, or empty.
+inline std::string_view in_force_note(std::string_view reply) {
+  return reply.size() > kInForce.size() + 2 && reply.starts_with(kInForce) && reply.substr(kInForce.size(), 2) == "; "
+             ? reply.substr(kInForce.size() + 2)
+             : std::string_view();
+}
 /// The service whose states the controller flies on, whose clock offset its age check uses.
 inline constexpr std::string_view kStateSource = graph::kEstimatorService;
 
@@ -159,6 +171,8 @@ class FlightController {
   /// The regime after the last call, and why it was entered (for the logs).
   Regime regime() const { return regime_; }
   const std::string& regime_reason() const { return regime_reason_; }
+  /// Whether the latest stop was a landing's own: the flight ended as asked, not a safety action.
+  bool landed() const { return regime_ == Regime::kStopped && landed_; }
   const std::optional<graph::Goal>& goal() const { return goal_; }
   control::Phase phase() const { return logic_.phase(); }
   const Params& params() const { return p_; }
@@ -210,6 +224,7 @@ class FlightController {
   std::optional<Landing> landing_;
   std::optional<Eigen::Vector3d> departure_m_;  ///< a take-off from the stand climbs to here first
   std::optional<std::string> notice_;  ///< for take_notice()
+  bool landed_ = false;                ///< the latest stop_and_latch was a landing's (landed())
   BatteryGuard battery_;
   VehicleCondition condition_;
   bool takeoff_pending_ = false;    ///< an accepted take-off whose first flight command is still to come

@@ -8,7 +8,7 @@
 // vehicle is within stand_tolerance_m of that point's x and y (or approach_settle_s after the setpoint got there) it
 // falls at touch_speed_mps, on below the stand, so that the stand, not the rotors, carries the vehicle at the end. Held:
 // states within stand_tolerance_m of the stand's position, slower than kHeldSpeedMps, for held_s: then the motors may
-// go off. A vehicle more than stand_tolerance_m below the stand has missed it: the landing goes on onto the floor,
+// go off. A vehicle more than miss_below_m below the stand has missed it: the landing goes on onto the floor,
 // said once (missed()).
 //
 // Onto the floor (no stand, or missed): the setpoint falls at speed_mps to touch_height_m, then at touch_speed_mps, at
@@ -34,11 +34,18 @@ struct LandParams {
   double touch_speed_mps = 0.05;     ///< the last centimetres onto the foot, or into the stand
   double approach_height_m = 0.1;    ///< a stand is approached from this far above it
   double approach_settle_s = 3.0;    ///< the most the approach waits over the stand for the vehicle to settle
-  double stand_tolerance_m = 0.01;   ///< held within this of the stand's position; this far below it, missed
+  double stand_tolerance_m = 0.01;   ///< held within this of the stand's position
+  double miss_below_m = 0.03;        ///< this far below the stand, the vehicle passed beside it (missed)
   double held_s = 0.2;               ///< held this long: the motors go off
   std::optional<Eigen::Vector3d> stand_m;  ///< the vehicle's stand (this controller's vehicle), if it has one
-  void validate() const;
+  void validate() const;  ///< std::invalid_argument naming land.<key> (the stand is checked where stands: is read)
 };
+
+/// The vehicle slower than this may count as held by its stand [m/s].
+inline constexpr double kHeldSpeedMps = 0.05;
+
+/// Whether the state shows the vehicle sitting on its stand: within stand_tolerance_m of it, slower than kHeldSpeedMps.
+bool held_by_stand(const LandParams& p, const graph::VehicleState& s);
 
 /// What the landing wants now: where the position law is to take the vehicle, or that it is down (motors off).
 struct LandStep {
@@ -48,9 +55,6 @@ struct LandStep {
 
 class Landing {
  public:
-  /// The vehicle may count as held once it moves slower than this [m/s].
-  static constexpr double kHeldSpeedMps = 0.05;
-
   /// Begins at `from` (the state the landing began on); `at_m`: the goal's x and y (used for the floor).
   Landing(const LandParams& p, const graph::VehicleState& from, const Eigen::Vector3d& at_m);
 
@@ -63,6 +67,8 @@ class Landing {
   enum class Phase { kApproach, kOntoStand, kFloor };
   static double seconds(graph::StampNs from_ns, graph::StampNs to_ns);
   void to_floor(const graph::VehicleState& s, double from_z_m);
+  /// The setpoint's height t_s into the current phase, coming down onto a support at support_z_m.
+  double descent_z(double t_s, double support_z_m) const;
 
   LandParams p_;
   Phase phase_;

@@ -8,7 +8,5 @@
 namespace pogo::flight {
 
 nlohmann::ordered_json summary_json(const report::FlightSummary& s);
-/// How a landing ended, or null when the vehicle did not come to rest in time.
-nlohmann::ordered_json landing_json(const std::optional<report::LandingOutcome>& o);
 
 }  // namespace pogo::flight

@@ -28,6 +28,8 @@ struct RequestOutcome {
   int exit_code() const;
   /// One line for the terminal, e.g. "refused by pogo-controller: goal z 100 m is above ...".
   std::string describe(const std::string& what) const;
+  /// What an acceptance says beyond the goal being in force (a take-off of a vehicle without a stand), or empty.
+  std::string note() const;
 };
 
 /// A fresh 64-bit request id (random; 0 is never used: it means "no id").
