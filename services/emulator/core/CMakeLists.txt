@@ -12,6 +12,7 @@ add_library(pogo_emulator_core
   src/firmware_description.cpp
   src/firmware_toc.cpp
   src/onboard_memory.cpp
+  src/accelerometer.cpp
   src/crazyflie.cpp
   src/vehicle_sim.cpp
   src/mocap.cpp
@@ -25,6 +26,7 @@ add_executable(pogo_emulator_core_tests
   test/test_commander.cpp
   test/test_supervisor.cpp
   test/test_crazyflie.cpp
+  test/test_accelerometer.cpp
   test/test_battery.cpp
   test/test_onboard_telemetry.cpp
   test/test_vehicle_sim.cpp

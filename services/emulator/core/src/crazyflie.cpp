@@ -68,9 +68,8 @@ Crazyflie::Crazyflie(const model::QuadParams& vehicle, const AttitudeGains& gain
       log_(firmware_log_variables(*firmware.description)),
       params_(firmware_params(*firmware.description), with_battery_thresholds(std::move(non_volatile.params), *firmware.description, battery)),
       memory_(std::move(non_volatile.eeprom)),
-      gravity_mps2_(vehicle.gravity_mps2),
+      accelerometer_(vehicle.gravity_mps2),
       boot_ns_(boot_ns) {
-  specific_force_mps2_ = Eigen::Vector3d(0.0, 0.0, gravity_mps2_);
   apply_params();  // stored values act from boot
 }
 
@@ -118,7 +117,7 @@ OnboardState Crazyflie::onboard_state() const {
     s.position_m[static_cast<std::size_t>(i)] = truth_.position_m[i];
     s.velocity_mps[static_cast<std::size_t>(i)] = truth_.velocity_mps[i];
     s.rate_dps[static_cast<std::size_t>(i)] = truth_.angular_velocity_radps[i] * kRadToDeg;
-    s.acc_g[static_cast<std::size_t>(i)] = specific_force_mps2_[i] / gravity_mps2_;
+    s.acc_g[static_cast<std::size_t>(i)] = accelerometer_.reading_g()[i];
   }
   s.quaternion_xyzw = {truth_.attitude.x(), truth_.attitude.y(), truth_.attitude.z(), truth_.attitude.w()};
   s.tester_write_errors = memory_.tester_write_errors();
@@ -261,7 +260,7 @@ std::vector<crtp::Packet> Crazyflie::receive(const crtp::Packet& packet, StampNs
 
 const MotorOutput& Crazyflie::tick(StampNs now_ns, const model::RigidState& truth, const Eigen::Vector3d& specific_force_mps2) {
   truth_ = truth;
-  specific_force_mps2_ = specific_force_mps2;
+  accelerometer_.sample(specific_force_mps2);
   SupervisorInputs in;
   in.motors_above_idle = std::any_of(motors_.pwm.begin(), motors_.pwm.end(), [&](auto pwm) { return pwm > idle_pwm_; });
   in.setpoint_ns = commander_.stamp_ns();

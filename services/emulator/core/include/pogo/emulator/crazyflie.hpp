@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "pogo/crtp/packet.hpp"
+#include "pogo/emulator/accelerometer.hpp"
 #include "pogo/emulator/attitude_controller.hpp"
 #include "pogo/emulator/battery.hpp"
 #include "pogo/emulator/commander.hpp"
@@ -126,8 +127,7 @@ class Crazyflie {
   OnboardParams params_;
   OnboardMemory memory_;
   model::RigidState truth_;
-  Eigen::Vector3d specific_force_mps2_ = Eigen::Vector3d::Zero();
-  double gravity_mps2_;
+  Accelerometer accelerometer_;
   StampNs boot_ns_;
   std::uint32_t idle_pwm_ = 0;
   bool stop_param_ = false;

@@ -39,7 +39,7 @@ struct OnboardState {
   std::array<double, 3> velocity_mps{};       ///< world
   std::array<double, 4> quaternion_xyzw{0.0, 0.0, 0.0, 1.0};  ///< body to world
   std::array<double, 3> rate_dps{};           ///< body, as gyro.x/y/z
-  std::array<double, 3> acc_g{0.0, 0.0, 1.0}; ///< the specific force in the body frame, in g, as acc.x/y/z
+  std::array<double, 3> acc_g{0.0, 0.0, 1.0}; ///< the specific force in the body frame, in g, as acc.x/y/z (filtered: accelerometer.hpp)
   double tester_write_errors = 0.0;           ///< memTst.errCntW
 };
 
