@@ -1,6 +1,6 @@
 # The smallest firmware the stack flies with: only the log variables and params the emulator simulates or acts on,
 # with the types, flags and defaults of a stock Crazyflie 2.1 (see crazyflie21.yaml, whose sources these are). A connect
-# from scratch reads 20 TOC items instead of about 530: for benchmarks of large emulated fleets, not for meeting a
+# from scratch reads 25 TOC items instead of about 530: for benchmarks of large emulated fleets, not for meeting a
 # client with what a real vehicle serves. Format: services/emulator/core/include/pogo/emulator/firmware_description.hpp.
 log:  # [group.name, type] in TOC order: the item ids are the positions
   - [supervisor.info, uint16_t]
@@ -15,6 +15,7 @@ log:  # [group.name, type] in TOC order: the item ids are the positions
   - [stabilizer.pitch, float]
   - [stabilizer.yaw, float]
   - [stabilizer.thrust, float]
+  - [acc.z, float]              # the touchdown the safe level feels (crazyflie/felt_touchdown.hpp)
   - [pm.vbat, float]
   - [pm.vbatMV, uint16_t]
   - [pm.state, int8_t]

@@ -22,7 +22,7 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr std::size_t kProblemChars = 256;  // RadioLinkStatus.connect_problem's bound
 
 // Where a log variable's value goes in the sample.
-enum Field : int { kM1, kM2, kM3, kM4, kRoll, kPitch, kYaw, kThrust, kVbat, kPmState, kBatteryLevel, kCanFly, kIsFlying, kIsTumbled, kSupervisorInfo };
+enum Field : int { kM1, kM2, kM3, kM4, kRoll, kPitch, kYaw, kThrust, kAccZ, kVbat, kPmState, kBatteryLevel, kCanFly, kIsFlying, kIsTumbled, kSupervisorInfo };
 
 struct Wanted {
   const char* name;
@@ -31,7 +31,7 @@ struct Wanted {
 };
 
 // The telemetry's variables in groups a sample field depends on whole; each group in one block, in packet order
-// (8 + 16 and 4 + 1 + 1 + 3 + 2 bytes, within the 26 of a block).
+// (8 + 16 + 2 and 4 + 1 + 1 + 3 + 2 bytes, within the 26 of a block).
 struct Group {
   std::vector<Wanted> members;
   std::uint8_t block;
@@ -45,6 +45,8 @@ const std::vector<Group>& groups() {
       {{{"stabilizer.roll", V::kFloat, kRoll}, {"stabilizer.pitch", V::kFloat, kPitch}, {"stabilizer.yaw", V::kFloat, kYaw}},
        TelemetryClient::kMotorsBlock, &graph::RadioTelemetry::has_attitude},
       {{{"stabilizer.thrust", V::kFloat, kThrust}}, TelemetryClient::kMotorsBlock, &graph::RadioTelemetry::has_thrust},
+      // A half float fills the block's 26 bytes: 0.004 g steps at 4 g, for the touchdown the safe level feels.
+      {{{"acc.z", V::kFp16, kAccZ}}, TelemetryClient::kMotorsBlock, &graph::RadioTelemetry::has_acc_z},
       {{{"pm.vbat", V::kFloat, kVbat}}, TelemetryClient::kPowerBlock, &graph::RadioTelemetry::has_vbat},
       {{{"pm.state", V::kInt8, kPmState}}, TelemetryClient::kPowerBlock, &graph::RadioTelemetry::has_power_state},
       {{{"pm.batteryLevel", V::kUint8, kBatteryLevel}}, TelemetryClient::kPowerBlock, &graph::RadioTelemetry::has_battery_level},
@@ -65,6 +67,7 @@ void set_field(graph::RadioTelemetry& s, int field, double v) {
     case kPitch: s.pitch_rad = -v * kDegToRad; break;  // the firmware logs the legacy, inverted pitch
     case kYaw: s.yaw_rad = v * kDegToRad; break;
     case kThrust: s.thrust_pwm = v; break;
+    case kAccZ: s.acc_z_g = v; break;
     case kVbat: s.vbat_v = v; break;
     case kPmState:
       s.power_state = graph::enum_from_int<graph::PowerState>(static_cast<long long>(v)).value_or(graph::PowerState::kBattery);

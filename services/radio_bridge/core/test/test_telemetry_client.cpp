@@ -135,10 +135,11 @@ TEST(TelemetryClient, ConnectsWritesParamsAndStreamsBothBlocks) {
   EXPECT_TRUE(t.can_fly);
   EXPECT_FALSE(t.is_flying);
   EXPECT_EQ(t.motor_pwm[0], 0);
-  for (bool has : {t.has_vbat, t.has_power_state, t.has_battery_level, t.has_motors, t.has_attitude, t.has_thrust, t.has_sys_flags,
-                   t.has_supervisor_info}) {
+  for (bool has : {t.has_vbat, t.has_power_state, t.has_battery_level, t.has_motors, t.has_attitude, t.has_thrust, t.has_acc_z,
+                   t.has_sys_flags, t.has_supervisor_info}) {
     EXPECT_TRUE(has);
   }
+  EXPECT_EQ(t.acc_z_g, 1.0) << "at rest, exact in a half float";
   EXPECT_TRUE(t.supervisor_info & crtp::supervisor_bit(crtp::SupervisorQuery::kIsArmed));
   // Consecutive motor blocks 10 ms apart on the vehicle's clock.
   EXPECT_EQ(b.samples[b.samples.size() - 1].log_timestamp_ms - b.samples[b.samples.size() - 2].log_timestamp_ms, 10u);

@@ -11,7 +11,8 @@
 //   reading params   telemetry.read_params (a table of every param's value is cflib's connect, 205 reads a vehicle:
 //                    here the rest are read when a tool asks, request_param())
 //   creating blocks  two log blocks, started:
-//     motors: motor.m1..m4 (as uint16), stabilizer.roll/pitch/yaw/thrust (float)           every motors_period_ms
+//     motors: motor.m1..m4 (as uint16), stabilizer.roll/pitch/yaw/thrust (float), acc.z (as FP16)
+//                                                                                            every motors_period_ms
 //     power:  pm.vbat (float), pm.state (int8), pm.batteryLevel, sys.canfly/isFlying/isTumbled (uint8),
 //             supervisor.info (uint16)                                                       every power_period_ms
 // A variable the vehicle's firmware does not have is left out, with the rest of its group (the four motors, the three
