@@ -52,6 +52,12 @@ safety:
                                 # (a quarter period of 33 g on 395 N/m is 14 ms), so the rebound is unpowered (3 cm)
   safe_level_s: 3.0             # motors off after this long wherever the vehicle is (from the goal box's 2.5 m the
                                 # predicted touchdown comes at about 2.2 s); at most 10 s
+  impact_g: 2.0                 # the vehicle's acc.z (its telemetry, every 10 ms) this high in the safe level: the foot
+                                # landed, motors off (the radio bridge's stale_descent.impact_g acts on it first)
+  felt_wait_s: 1.0              # with acc.z in the telemetry, the predicted touchdown waits this much longer for the
+                                # felt one (the prediction is then only the backup for an impact not felt): dead
+                                # reckoning misses by ~30 ms after a 1 s sink (3 cm at 1 m/s), by more than 0.5 s after
+                                # a climb and sink on rotors 3 % stronger than modelled; at most 3 s
   estop_hold_s: 2.0             # an e-stop ignores goals stamped sooner after it; at most 60 s
 battery:                        # from the vehicle's telemetry (pm.vbat, pm.state; battery_guard.hpp)
   enabled: true                 # false only for a graph without the radio bridge's telemetry

@@ -15,14 +15,17 @@ command_timeout_s: 0.1          # no fresh command for this long: the stale desc
 stop_period_s: 0.1              # stop setpoints then every 0.1 s: the firmware's watchdog levels a flying vehicle after
                                 # 0.5 s without setpoints and locks it after 2 s; 15 vehicles on one radio send 150 a second
 stale_descent:                  # a vehicle that was flying when its commands went stale (controller dead or stalled);
-                                # its ground rule (landed_height_m, rebound_below_m, pose_timeout_s) also ends the
-                                # controller's safe level: stop setpoints from the first pose at the ground
+                                # its ground rule (landed_height_m, rebound_below_m, pose_timeout_s, impact_g) also ends
+                                # the controller's safe level: stop setpoints from the first pose at the ground or the
+                                # first impact the vehicle feels
   thrust_n: 0.29                # level at this thrust (~0.9 of the weight, as the controller's safe level): it sinks
   landed_height_m: 0.03         # a fresh mocap pose this low (spring touching at 0.018 m): motors off
   rebound_below_m: 0.1          # below this, rising 5 mm above the descent's lowest pose: it touched and bounced, motors off
   pose_timeout_s: 0.1           # older poses do not count
   max_s: 2.0                    # motors off after this long for a vehicle no fresh pose shows (the firmware's own
                                 # limit); 3 times this while fresh poses show it in the air (killed as it climbed)
+  impact_g: 2.0                 # the vehicle's acc.z (telemetry, every 10 ms) this high: the foot landed, motors off,
+                                # with no pose needed (a sink at 0.9 of the weight reads 0.9 g; a landing 2.5-6 g)
 pose_rate_hz: 100.0             # external poses forwarded at most this often (mocap 60-100 Hz)
 pose_broadcast: false           # true: vehicles on Crazyradios get their poses as packed poses broadcast on their
                                 # dongle's channel, two per packet (mm, compressed quaternion), as Crazyswarm does: for

@@ -65,6 +65,7 @@ struct Vehicle {
   std::uint64_t reconnects_seen = 0;   // connects started again after a silence, as last logged
   std::uint64_t landed_seen = 0;          // stale descents that reached the ground, as last logged
   std::uint64_t level_landed_seen = 0;    // the controller's safe levels that reached the ground, as last logged
+  rb::RadioBridge::Stale stale_logged = rb::RadioBridge::Stale::kFresh;  // the watchdog's state, as last logged
   std::int64_t due_ns = 0;                // its housekeeping (ticks, downlink, telemetry, status) is due
   std::optional<std::int64_t> last_sent_ns = std::nullopt;  // its newest command's packets went out
   std::uint64_t telemetry_dropped_seen = 0;
@@ -173,6 +174,34 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       }
     }
     return all;
+  };
+
+  // The watchdog's changes and the level descents' ends, once each (after a tick or an impact the vehicle felt).
+  const auto log_descents = [&](VehicleId id, Vehicle& v) {
+    const auto before = v.stale_logged;
+    const auto after = v.core.stale();
+    const auto& k = v.core.counters();
+    if (after != before) {
+      v.stale_logged = after;
+      if (after == rb::RadioBridge::Stale::kDescending) {
+        ctx.log->warn("vehicle {}: no fresh command for command_timeout_s {} s while flying: descending level at {} N until "
+                      "the mocap shows it at the ground or the vehicle feels its touchdown (at most {} s)",
+                      id, params.command_timeout_s, params.descent.thrust_n, params.descent.max_s);
+      } else if (after == rb::RadioBridge::Stale::kStopping) {
+        ctx.log->warn("vehicle {}: stop setpoints ({})", id,
+                      before != rb::RadioBridge::Stale::kDescending ? std::string("no fresh command")
+                      : k.descents_landed > v.landed_seen           ? "the stale descent reached the ground: " + v.core.ground_reason()
+                                                                    : std::string("the stale descent ran out of time"));
+      } else {
+        ctx.log->info("vehicle {}: fresh commands again", id);
+      }
+      v.landed_seen = k.descents_landed;
+    }
+    if (k.safe_levels_landed != v.level_landed_seen) {
+      v.level_landed_seen = k.safe_levels_landed;
+      ctx.log->warn("vehicle {}: the controller's safe level reached the ground ({}): stop setpoints until it sends another "
+                    "kind of command", id, v.core.ground_reason());
+    }
   };
 
   // Whose commands a vehicle takes: one controller only (command_owner.hpp).
@@ -333,30 +362,8 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       }
       v.due_ns = now + kSweepNs;
       std::uint64_t downlink = 0;
-      const auto before = v.core.stale();
       send(v, v.core.tick(now));
-      const auto after = v.core.stale();
-      if (after != before) {
-        const auto& k = v.core.counters();
-        if (after == rb::RadioBridge::Stale::kDescending) {
-          ctx.log->warn("vehicle {}: no fresh command for command_timeout_s {} s while flying: descending level at {} N until "
-                        "the mocap shows it at the ground (at most {} s)",
-                        id, params.command_timeout_s, params.descent.thrust_n, params.descent.max_s);
-        } else if (after == rb::RadioBridge::Stale::kStopping) {
-          ctx.log->warn("vehicle {}: stop setpoints ({})", id,
-                        before == rb::RadioBridge::Stale::kDescending
-                            ? (k.descents_landed > v.landed_seen ? "the stale descent reached the ground" : "the stale descent ran out of time")
-                            : "no fresh command");
-        } else {
-          ctx.log->info("vehicle {}: fresh commands again", id);
-        }
-        v.landed_seen = k.descents_landed;
-      }
-      if (v.core.counters().safe_levels_landed != v.level_landed_seen) {
-        v.level_landed_seen = v.core.counters().safe_levels_landed;
-        ctx.log->warn("vehicle {}: the controller's safe level reached the ground (a fresh mocap pose at or below {} m, or "
-                      "off the spring): stop setpoints until it sends another kind of command", id, params.descent.landed_height_m);
-      }
+      log_descents(id, v);
       if (v.core.refused() != v.refused_seen) {
         ctx.status.rejected += v.core.refused() - v.refused_seen;
         v.refused_seen = v.core.refused();
@@ -380,7 +387,11 @@ int run(pogo::service::ServiceContext& ctx, const Options& options) {
       if (params.telemetry.enabled) {
         send(v, v.telemetry.tick(now));
         param_service.after(id, v.telemetry, now);
-        while (const auto sample = v.telemetry.take_sample()) sweep_telemetry.push_back(*sample);
+        while (const auto sample = v.telemetry.take_sample()) {
+          send(v, v.core.on_telemetry(*sample, now));  // an impact ends a level descent now, not at the next sweep
+          sweep_telemetry.push_back(*sample);
+        }
+        log_descents(id, v);
         if (v.telemetry.dropped_samples() != v.telemetry_dropped_seen) {
           ctx.status.error("vehicle " + std::to_string(id) + ": " + std::to_string(v.telemetry.dropped_samples() - v.telemetry_dropped_seen) +
                            " telemetry samples dropped (more than " + std::to_string(rb::TelemetryClient::kMaxQueued) + " waited)");

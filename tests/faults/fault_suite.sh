@@ -196,19 +196,19 @@ sys.exit(0 if 0.0 < d['end_z_m'] < 0.6 and d['max_z_m'] < 0.8 and d['end_tilt_de
   row "$what" "$expected" "$observed" $ok
 }
 kill_scenario controller "pogo-controller killed (SIGKILL) in hover" \
-  "the radio bridge takes over 100 ms after the last command: level descent, motors off when the mocap shows the ground or the rebound off the spring (below 5 cm, within 2.2 s); pogo launch restarts it" 2200 landing
+  "the radio bridge takes over 100 ms after the last command: level descent, motors off when the mocap shows the ground or the rebound off the spring, or the vehicle feels its touchdown (below 5 cm, within 2.2 s); pogo launch restarts it" 2200 landing
 kill_scenario controller "pogo-controller killed (SIGKILL) mid-bounce" \
   "the same: the radio bridge lands it (motors off below 5 cm, within 2.2 s), unless the restarted controller resumes the goal while the vehicle is still airborne and it flies on, bouncing upright; restarted" 2200 bounce
 kill_scenario controller "pogo-controller killed (SIGKILL) as the vehicle rises off the spring" \
   "the radio bridge's level descent: the vehicle climbs on, comes down, and the motors go off at the ground (below 5 cm, within 4 s), unless the restarted controller resumes the goal in the air and it flies on, bouncing upright; restarted" 4000 ascent
 kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) as the vehicle rises off the spring" \
-  "the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at its predicted touchdown (below 5 cm, within 3 s); restarted" 3000 ascent
+  "the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at the touchdown the vehicle's accelerometer feels (the radio bridge, from its telemetry; below 5 cm, within 3 s); restarted" 3000 ascent
 kill_scenario estimator "pogo-estimator killed (SIGKILL) as the vehicle rises off the spring" \
-  "the controller's safe level; motors off at the ground (below 5 cm, within 3 s) when the radio bridge's mocap shows it after the vehicle came down, or at the controller's predicted touchdown; restarted" 3000 ascent
+  "the controller's safe level; motors off at the ground (below 5 cm, within 3 s) when the radio bridge's mocap shows it after the vehicle came down or the vehicle feels it; restarted" 3000 ascent
 kill_scenario estimator "pogo-estimator killed (SIGKILL) in hover" \
-  "the controller's watchdog: safe level (level, sinking); motors off at the ground (below 5 cm, by 1.3 s) when the radio bridge's mocap shows it, or at the controller's predicted touchdown; restarted, and when its states come back in the air the vehicle flies on" 1300 relink
+  "the controller's watchdog: safe level (level, sinking); motors off at the ground (below 5 cm, by 1.3 s) when the radio bridge's mocap shows it or the vehicle feels it; restarted, and when its states come back in the air the vehicle flies on" 1300 relink
 kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) in hover" \
-  "the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at its predicted touchdown (below 5 cm, by 1.4 s); restarted" 1400
+  "the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at the touchdown the vehicle feels (below 5 cm, by 1.4 s); restarted" 1400
 kill_scenario radio-bridge "pogo-radio-bridge killed (SIGKILL) in hover" \
   "the emulated firmware's supervisor levels it at 0.5 s and locks it at 2 s (motors off until a power cycle), unless the bridge, restarted after 1 s, takes the link back first and the vehicle hovers on" 2300 relink
 
@@ -259,7 +259,7 @@ mocap_scenario() {  # ACTION WHAT
   local ok=1
   local zoff; zoff=$(python3 -c "import json; d=json.loads('$after'); print(d['z_at_motors_off_m'] if d['z_at_motors_off_m'] is not None else 9)")
   [ $code -eq 0 ] && python3 -c "import sys; sys.exit(0 if 0 <= $off <= 2500 and $zoff < 0.05 else 1)" && ok=0
-  row "$2" "acknowledged by the emulator; state invalid after 0.1 s of prediction, the controller's safe level, motors off at its predicted touchdown (below 5 cm, within 2.5 s of pogo emulator returning acknowledged)" \
+  row "$2" "acknowledged by the emulator; state invalid after 0.1 s of prediction, the controller's safe level, motors off at the touchdown the vehicle feels (below 5 cm, within 2.5 s of pogo emulator returning acknowledged)" \
       "$(echo "$answer" | head -1); motors off ${off} ms after the tool returned, at ${zoff} m" $ok
 }
 mocap_scenario freeze-mocap "mocap frozen (the same pose repeated) in hover"

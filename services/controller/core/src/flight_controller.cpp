@@ -68,6 +68,7 @@ FlightController::FlightController(const Params& params, graph::VehicleId vehicl
       max_state_age_ns_(to_ns(p_.safety.max_state_age_s)),
       safe_level_ns_(to_ns(p_.safety.safe_level_s)),
       estop_hold_ns_(to_ns(p_.safety.estop_hold_s)),
+      felt_(p_.safety.impact_g),
       battery_(p_.battery),
       condition_(p_.takeoff) {
   p_.land.stand_m = stand_of(p_, vehicle_);
@@ -185,6 +186,7 @@ GoalDecision FlightController::on_goal(const graph::Goal& request, StampNs now_n
       hold_since_ns_ = g.stamp_ns;
       airborne_ = false;
       fallback_since_ns_.reset();
+      felt_.disarm();
       last_flight_.reset();
       touchdown_ns_.reset();
       landing_.reset();
@@ -238,6 +240,10 @@ void FlightController::on_telemetry(const graph::RadioTelemetry& t, StampNs now_
   }
   battery_.on_telemetry(t, now_ns);
   condition_.on_telemetry(t, now_ns);
+  if (t.has_acc_z && std::isfinite(t.acc_z_g)) {
+    acc_seen_ns_ = now_ns;
+    felt_.on_sample(t.acc_z_g, now_ns);
+  }
 }
 
 std::optional<graph::Goal> FlightController::take_own_goal() {
@@ -370,6 +376,7 @@ ControlCommand FlightController::stop_and_latch(StampNs now_ns, const graph::Pro
   hold_since_ns_ = now_ns;
   airborne_ = false;
   fallback_since_ns_.reset();
+  felt_.disarm();
   last_flight_.reset();
   touchdown_ns_.reset();
   landing_.reset();
@@ -390,14 +397,23 @@ ControlCommand FlightController::fallback(StampNs now_ns, const graph::Provenanc
       const SinkModel sink{p_.mass_kg, p_.gravity_mps2, p_.safety.safe_thrust_n, p_.bhc.rest_length_m};
       touchdown_ns_ = predicted_touchdown_ns(*last_flight_, now_ns, sink);
     }
+    felt_.arm(now_ns);
     logic_.reset();  // whatever bounce phase was running, flight resumes from HOVER
     enter(Regime::kSafeLevel, touchdown_ns_ ? fmt("%s; touchdown predicted in %.3f s (from z %.3f m, v_z %.2f m/s)", why,
                                                   1e-9 * static_cast<double>(diff_ns(*touchdown_ns_, now_ns)),
                                                   last_flight_->z_m, last_flight_->vz_mps)
                                             : std::string(why));
   }
-  if (touchdown_ns_ && diff_ns(now_ns, *touchdown_ns_) >= to_ns(p_.safety.touchdown_delay_s)) {
-    return stop_and_latch(now_ns, from, fmt("safe level: motors off at the predicted touchdown (%s)", regime_reason_.c_str()));
+  if (const auto g = felt_.felt_g()) {
+    return stop_and_latch(now_ns, from, fmt("safe level: motors off at the touchdown the vehicle felt (acc.z %.1f g; %s)", *g,
+                                            regime_reason_.c_str()));
+  }
+  // While the vehicle reports acc.z, its felt touchdown comes first: the prediction waits felt_wait_s longer for it.
+  const bool feels = acc_seen_ns_ && diff_ns(now_ns, *acc_seen_ns_) <= max_state_age_ns_;
+  const double delay_s = p_.safety.touchdown_delay_s + (feels ? p_.safety.felt_wait_s : 0.0);
+  if (touchdown_ns_ && diff_ns(now_ns, *touchdown_ns_) >= to_ns(delay_s)) {
+    return stop_and_latch(now_ns, from, fmt("safe level: motors off at the predicted touchdown%s (%s)",
+                                            feels ? " and nothing felt" : "", regime_reason_.c_str()));
   }
   if (diff_ns(now_ns, *fallback_since_ns_) >= safe_level_ns_) {
     return stop_and_latch(now_ns, from, fmt("safe level ran out after safety.safe_level_s %g s (%s)", p_.safety.safe_level_s,
@@ -413,6 +429,7 @@ ControlCommand FlightController::fly(const graph::VehicleState& s, StampNs now_n
     return stop_and_latch(now_ns, s.time, fmt("safe level: the state is back and shows the vehicle down (z %.3f m)", s.position_m.z()));
   }
   fallback_since_ns_.reset();
+  felt_.disarm();
   const graph::Goal& g = *goal_;
   Eigen::Vector3d target = g.position_m;
   if (g.mode == GoalMode::kLand) {

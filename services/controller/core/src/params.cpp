@@ -75,6 +75,9 @@ void Params::validate() const {
           "safety.safe_thrust_n must be below the weight (vehicle.mass_kg x vehicle.gravity_mps2), so the safe level sinks");
   require(nonneg(safety.touchdown_delay_s) && safety.touchdown_delay_s <= 0.1, "safety.touchdown_delay_s must be in [0, 0.1] s");
   require(nonneg(safety.safe_level_s) && safety.safe_level_s <= 10.0, "safety.safe_level_s must be in [0, 10] s");
+  require(std::isfinite(safety.impact_g) && safety.impact_g > 1.0 && safety.impact_g <= 16.0,
+          "safety.impact_g must be in (1, 16] g (1 g is the reading at rest)");
+  require(nonneg(safety.felt_wait_s) && safety.felt_wait_s <= 3.0, "safety.felt_wait_s must be in [0, 3] s");
   require(nonneg(safety.estop_hold_s) && safety.estop_hold_s <= 60.0, "safety.estop_hold_s must be in [0, 60] s");
   battery.validate();
   takeoff.validate();
@@ -151,6 +154,8 @@ Params load_params(const config::ParamFile& file) {
       p.safety.safe_thrust_n = s.nonneg("safe_thrust_n");
       p.safety.touchdown_delay_s = s.in_range("touchdown_delay_s", 0.0, 0.1);
       p.safety.safe_level_s = s.in_range("safe_level_s", 0.0, 10.0);
+      p.safety.impact_g = s.in_range("impact_g", 1.0, 16.0);
+      p.safety.felt_wait_s = s.in_range("felt_wait_s", 0.0, 3.0);
       p.safety.estop_hold_s = s.in_range("estop_hold_s", 0.0, 60.0);
       s.finish();
     }

@@ -21,7 +21,8 @@ land: {speed_mps: 0.2, landed_height_m: 0.03, foot_loaded_height_m: 0.0175, touc
        approach_height_m: 0.1, approach_settle_s: 3.0, stand_tolerance_m: 0.01, held_s: 0.2,
        miss_below_m: 0.03}
 stands: [{vehicle_id: 2, position_m: [0.5, 0.0, 0.1]}]
-safety: {max_state_age_s: 0.05, safe_thrust_n: 0.29, touchdown_delay_s: 0.01, safe_level_s: 3.0, estop_hold_s: 2.0}
+safety: {max_state_age_s: 0.05, safe_thrust_n: 0.29, touchdown_delay_s: 0.01, safe_level_s: 3.0, estop_hold_s: 2.0,
+         impact_g: 2.0, felt_wait_s: 1.0}
 vehicles: {ids: [1, 2]}
 goal_store: {path: auto, resume_within_s: 10}
 battery: {enabled: true, require_telemetry: true, max_age_s: 1.0, filter_s: 1.0, takeoff_min_v: 3.8, land_below_v: 3.3,
@@ -94,6 +95,9 @@ TEST(FlightControlParams, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(load_error("safety.touchdown_delay_s=1").find("key 'safety.touchdown_delay_s'"), std::string::npos);
   EXPECT_NE(load_error("safety.safe_level_s=100").find("key 'safety.safe_level_s'"), std::string::npos);
   EXPECT_NE(load_error("safety.estop_hold_s=1000").find("key 'safety.estop_hold_s'"), std::string::npos);
+  EXPECT_NE(load_error("safety.impact_g=0.5").find("key 'safety.impact_g'"), std::string::npos);
+  EXPECT_NE(load_error("safety.impact_g=1").find("safety.impact_g must be in (1, 16] g"), std::string::npos);  // 1 g: at rest
+  EXPECT_NE(load_error("safety.felt_wait_s=5").find("key 'safety.felt_wait_s'"), std::string::npos);
   EXPECT_NE(load_error("vehicles.ids=[]").find("key 'vehicles.ids': must be a non-empty list"), std::string::npos);
   EXPECT_NE(load_error("vehicles.ids=[1, 1]").find("got 1 twice"), std::string::npos);
   EXPECT_NE(load_error("vehicles.ids=[70000]").find("key 'vehicles.ids'"), std::string::npos);

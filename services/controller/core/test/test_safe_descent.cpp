@@ -9,6 +9,7 @@
 
 #include "closed_loop_test_support.hpp"
 #include "controller_test_support.hpp"
+#include "pogo/emulator/accelerometer.hpp"
 #include "pogo/model/quad_plant.hpp"
 
 namespace pogo::controller {
@@ -37,9 +38,16 @@ struct Outcome {
   double highest_after_off_m = 0.0;
 };
 
+/// What the vehicle is beside the controller's model of it.
+struct Vehicle {
+  double thrust_scale = 1.0;   ///< the rotors give this much of what the firmware commands (a thrust curve off, a sagging cell)
+  bool reports_acc = false;    ///< acc.z in its telemetry every 10 ms, as the firmware filters it (emulator::Accelerometer)
+  bool numb = false;           ///< ... but reading 0.9 g whatever happens (an impact the filter or the link lost)
+};
+
 // Hovers (or bounces) at goal_z_m on the plant with the shipped controller; from the loss on, the controller gets
 // no states (its watchdog ticks every ms) or invalid ones, at `at`.
-Outcome lose_state(double goal_z_m, Loss loss, LossAt at = LossAt::kHover) {
+Outcome lose_state(double goal_z_m, Loss loss, LossAt at = LossAt::kHover, Vehicle vehicle = {}) {
   const bool bouncing = at != LossAt::kHover;
   const sim::QuadStudy study = test::shipped_study();
   const double dt_s = study.scenario.dt_s;
@@ -48,6 +56,7 @@ Outcome lose_state(double goal_z_m, Loss loss, LossAt at = LossAt::kHover) {
   start.position_m = {0.0, 0.0, goal_z_m};
   plant.reset(start);
   test::FirmwareStandIn firmware(study, 0.0);
+  emulator::Accelerometer accelerometer(study.vehicle.gravity_mps2);
   FlightController fc(test::shipped(), kVehicle);
   EXPECT_TRUE(arrives(fc, test::goal_at({0.0, 0.0, goal_z_m}, bouncing ? GoalMode::kBounce : GoalMode::kHover, kT0)));
   graph::ControlCommand last;
@@ -82,6 +91,12 @@ Outcome lose_state(double goal_z_m, Loss loss, LossAt at = LossAt::kHover) {
       c = fc.tick(now);
     }
     if (c) last = *c;
+    if (vehicle.reports_acc && k % 10 == 0) {
+      graph::RadioTelemetry t = test::telemetry_at(now);
+      t.has_acc_z = true;
+      t.acc_z_g = vehicle.numb ? 0.9 : accelerometer.reading_g().z();
+      fc.on_telemetry(t, now);
+    }
     const double since_s = lost_at ? static_cast<double>(k - *lost_at) * 1e-3 : -1.0;
     if (lost_at && plant.contact().in_contact && !out.first_contact_s) out.first_contact_s = since_s;
     if (lost_at && last.kind == CommandKind::kStop) {
@@ -91,7 +106,12 @@ Outcome lose_state(double goal_z_m, Loss loss, LossAt at = LossAt::kHover) {
       }
       out.highest_after_off_m = std::max(out.highest_after_off_m, rs.position_m.z());
     }
-    plant.step(firmware.rotors(rs, last, dt_s), dt_s);
+    plant.step(vehicle.thrust_scale * firmware.rotors(rs, last, dt_s), dt_s);
+    // What the accelerometer feels: every force but gravity, in the body frame (as the emulator's vehicle_sim).
+    const model::QuadContact& contact = plant.contact();
+    const Eigen::Matrix3d to_body = plant.state().attitude.conjugate().toRotationMatrix();
+    accelerometer.sample(to_body * ((contact.ground_force_n + contact.drag_n) / study.vehicle.mass_kg) +
+                         Eigen::Vector3d(0.0, 0.0, plant.rotor_forces_n().sum() / study.vehicle.mass_kg));
   }
   return out;
 }
@@ -150,6 +170,52 @@ TEST(SafeDescent, AMocapLossInTheClimbPredictedThenInvalidStopsAtTheTouchdownToo
   const Outcome o = lose_state(0.3, Loss::kPredictedThenInvalid, LossAt::kAscent);
   expect_motors_off_at_touchdown(o, 0.12, 0.010);
   EXPECT_LT(o.z_at_motors_off_m, 0.05);
+}
+
+// A vehicle whose rotors give 3 % more or less than the controller's model: after a climb and a second's sink the
+// dead reckoning misses the touchdown by tens of ms, the motors off in the air or in the rebound; the touchdown the
+// vehicle feels (acc.z in its telemetry) puts them off at the ground whatever the model's error.
+Outcome climb_loss(double thrust_scale, bool reports_acc) {
+  return lose_state(0.3, Loss::kPredictedThenInvalid, LossAt::kAscent, {thrust_scale, reports_acc});
+}
+
+TEST(SafeDescent, WithAThrustModelOffByThreePercentTheDeadReckoningMissesTheTouchdown) {
+  for (const double scale : {0.97, 1.03}) {
+    const Outcome o = climb_loss(scale, false);
+    ASSERT_TRUE(o.first_contact_s && o.motors_off_s) << scale;
+    EXPECT_GT(std::abs(*o.motors_off_s - *o.first_contact_s), 0.04) << scale << ": the prediction alone is off";
+  }
+}
+
+TEST(SafeDescent, TheTouchdownTheVehicleFeelsStopsTheMotorsAtTheGroundWhateverTheModelsError) {
+  for (const double scale : {0.97, 1.0, 1.03}) {
+    const Outcome o = climb_loss(scale, true);
+    ASSERT_TRUE(o.first_contact_s && o.motors_off_s) << scale;
+    EXPECT_GT(*o.motors_off_s, *o.first_contact_s) << scale << ": not before the foot landed";
+    EXPECT_LT(*o.motors_off_s, *o.first_contact_s + 0.025) << scale << ": within a log block and the controller's tick";
+    EXPECT_LT(o.z_at_motors_off_m, 0.03) << scale;
+    EXPECT_LT(o.highest_after_off_m, 0.05) << scale;
+  }
+}
+
+TEST(SafeDescent, AnImpactNotFeltLeavesThePredictionAsTheBackupLater) {
+  // From a hover: predicted at 0.79 s; with acc.z reported and no impact in it, the prediction waits felt_wait_s. The
+  // vehicle hops on its spring at 0.9 of the weight meanwhile (each hop an impact a working accelerometer feels), so
+  // this backup stops it low but not at the ground: the price of trusting the felt touchdown over the prediction.
+  const Outcome o = lose_state(0.3, Loss::kNoStates, LossAt::kHover, {1.0, true, true});
+  ASSERT_TRUE(o.first_contact_s && o.motors_off_s);
+  const auto& safety = test::shipped().safety;
+  EXPECT_NEAR(*o.motors_off_s, *o.first_contact_s + safety.touchdown_delay_s + safety.felt_wait_s, 0.01);
+  EXPECT_LT(o.z_at_motors_off_m, 0.08);
+}
+
+TEST(SafeDescent, FeltImpactsWaitForTheSafeLevelsOwnDescent) {
+  // Lost in the rebound (the spring still pushing, acc.z well above 2 g): that is not the touchdown; the vehicle climbs
+  // on and comes down, and the motors go off at that touchdown.
+  const Outcome o = lose_state(0.3, Loss::kNoStates, LossAt::kAscent, {1.0, true});
+  ASSERT_TRUE(o.first_contact_s && o.motors_off_s);
+  EXPECT_GT(*o.motors_off_s, 1.0) << "it climbed on first";
+  EXPECT_LT(*o.motors_off_s, *o.first_contact_s + 0.025);
 }
 
 }  // namespace

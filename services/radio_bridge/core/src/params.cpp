@@ -50,6 +50,8 @@ void Params::validate() const {
   require(positive(descent.rebound_below_m) && descent.rebound_below_m >= descent.landed_height_m,
           "stale_descent.rebound_below_m must be at least stale_descent.landed_height_m");
   require(positive(descent.pose_timeout_s), "stale_descent.pose_timeout_s must be positive");
+  require(std::isfinite(descent.impact_g) && descent.impact_g > 1.0 && descent.impact_g <= 16.0,
+          "stale_descent.impact_g must be in (1, 16] g (1 g is the reading at rest)");
   require(nonneg(descent.max_s) && descent.max_s <= 2.0,
           "stale_descent.max_s must be in [0, 2] (the firmware itself stops the motors after 2 s without setpoints)");
   telemetry.validate();
@@ -92,6 +94,7 @@ Params load_params(const config::ParamFile& file) {
       p.descent.rebound_below_m = d.positive("rebound_below_m");
       p.descent.pose_timeout_s = d.positive("pose_timeout_s");
       p.descent.max_s = d.in_range("max_s", 0.0, 2.0);
+      p.descent.impact_g = d.in_range("impact_g", 1.0, 16.0);
       d.finish();
     }
     {

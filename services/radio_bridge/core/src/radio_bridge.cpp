@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "pogo/config/validated.hpp"
 #include "pogo/crtp/codec.hpp"
@@ -76,7 +77,8 @@ RadioBridge::RadioBridge(const Params& params, graph::VehicleId vehicle)
       curve_(p_.curve),
       timeout_ns_(graph::to_ns(p_.command_timeout_s)),
       stop_period_ns_(graph::to_ns(p_.stop_period_s)),
-      pose_period_ns_(graph::to_ns(1.0 / p_.pose_rate_hz)) {}
+      pose_period_ns_(graph::to_ns(1.0 / p_.pose_rate_hz)),
+      felt_(p_.descent.impact_g) {}
 
 bool RadioBridge::fresh(graph::StampNs now_ns) const {
   return last_command_ns_ && diff_ns(now_ns, *last_command_ns_) < timeout_ns_;
@@ -136,10 +138,11 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
   }
   // A safe level runs on across its commands: the ground rule needs its lowest pose, and once down it stays down.
   if (c.kind != CommandKind::kSafeLevel || last_kind_ != CommandKind::kSafeLevel) {
-    descent_.reset();
+    begin_descent(now_ns);
+    if (c.kind != CommandKind::kSafeLevel) felt_.disarm();  // no descent in force: nothing to feel the end of
     level_landed_ = false;
   }
-  if (c.kind == CommandKind::kSafeLevel && !level_landed_ && seen_down(now_ns)) {
+  if (c.kind == CommandKind::kSafeLevel && !level_landed_ && down(now_ns)) {
     level_landed_ = true;
     ++counters_.safe_levels_landed;
   }
@@ -193,15 +196,15 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
   if (was_flying && unlocked_) {
     if (!descent_since_ns_) {
       descent_since_ns_ = now_ns;
-      descent_.reset();
+      begin_descent(now_ns);
     }
-    const bool down = seen_down(now_ns);
+    const bool landed = down(now_ns);
     // Bounded for a vehicle it cannot see; one its fresh poses show in the air sinks on (up to kSeenDescentLimit times
     // max_s): killed as it climbed, it rises first, and the bound cut its motors at the top.
     const std::int64_t descending_ns = diff_ns(now_ns, *descent_since_ns_);
     const bool seen = pose_z_m_ && diff_ns(now_ns, pose_ns_) <= graph::to_ns(p_.descent.pose_timeout_s);
     const bool bounded = descending_ns >= graph::to_ns((seen ? kSeenDescentLimit : 1.0) * p_.descent.max_s);
-    if (!down && !bounded) {
+    if (!landed && !bounded) {
       graph::ControlCommand level;
       level.kind = CommandKind::kSafeLevel;
       level.thrust_n = p_.descent.thrust_n;
@@ -212,7 +215,7 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
         return {std::move(*setpoint)};
       }
     }
-    ++(down ? counters_.descents_landed : counters_.descents_bounded);
+    ++(landed ? counters_.descents_landed : counters_.descents_bounded);
     last_kind_ = CommandKind::kStop;  // the descent is over: stop setpoints from now on
   }
   descent_since_ns_.reset();
@@ -224,6 +227,40 @@ std::vector<crtp::Packet> RadioBridge::tick(graph::StampNs now_ns) {
   last_stop_ns_ = now_ns;
   ++counters_.stale_stops;
   return {*encoded(crtp::StopSetpoint{})};  // no fields: encoding cannot fail
+}
+
+void RadioBridge::begin_descent(graph::StampNs now_ns) {
+  descent_.reset();
+  felt_.arm(now_ns);
+}
+
+bool RadioBridge::down(graph::StampNs now_ns) {
+  const bool seen = seen_down(now_ns);  // first: it tracks the descent's poses
+  char text[96];
+  if (seen) {
+    std::snprintf(text, sizeof text, "a fresh mocap pose at %.3f m", *pose_z_m_);
+    ground_reason_ = text;
+  } else if (const auto g = felt_.felt_g()) {
+    std::snprintf(text, sizeof text, "the vehicle's accelerometer felt the touchdown (acc.z %.1f g)", *g);
+    ground_reason_ = text;
+    ++counters_.impacts_felt;
+  }
+  return seen || felt_.felt_g();
+}
+
+std::vector<crtp::Packet> RadioBridge::on_telemetry(const graph::RadioTelemetry& t, graph::StampNs now_ns) {
+  if (t.vehicle_id != vehicle_ || !t.has_acc_z) return {};
+  if (felt_.felt_g() || !felt_.on_sample(t.acc_z_g, now_ns)) return {};
+  // Felt just now: end the descent in force at once rather than at the next command or sweep.
+  if (last_kind_ == CommandKind::kSafeLevel && fresh(now_ns) && !level_landed_ && down(now_ns)) {
+    level_landed_ = true;
+    ++counters_.safe_levels_landed;
+    ++counters_.safe_level_stops;
+    unlocked_ = false;
+    return {*encoded(crtp::StopSetpoint{})};  // no fields: encoding cannot fail
+  }
+  if (stale_ == Stale::kDescending) return tick(now_ns);
+  return {};
 }
 
 bool RadioBridge::seen_down(graph::StampNs now_ns) {

@@ -17,7 +17,7 @@ pose_rate_hz: 100.0
 pose_broadcast: false
 owner_release_s: 0.5
 startup_grace_s: 0.4
-stale_descent: {thrust_n: 0.29, landed_height_m: 0.03, rebound_below_m: 0.1, pose_timeout_s: 0.1, max_s: 2.0}
+stale_descent: {thrust_n: 0.29, landed_height_m: 0.03, rebound_below_m: 0.1, pose_timeout_s: 0.1, max_s: 2.0, impact_g: 2.0}
 telemetry: {enabled: true, toc_cache_dir: ~/toc, motors_period_ms: 10, power_period_ms: 100, request_timeout_s: 0.2,
             max_retries: 10, params: {powerDist.idleThrust: 1000, pm.lowVoltage: 3.3}, read_params: [pm.criticalLowVoltage],
             require: [pm.vbat]}
@@ -72,6 +72,8 @@ TEST(RadioBridgeParams, TelemetryParamsAreReadInOrderAndChecked) {
 }
 
 TEST(RadioBridgeParams, ErrorsNameTheFileAndTheKey) {
+  EXPECT_NE(load_error("stale_descent.impact_g=0.5").find("key 'stale_descent.impact_g'"), std::string::npos);
+  EXPECT_NE(load_error("stale_descent.impact_g=1").find("stale_descent.impact_g must be in (1, 16] g"), std::string::npos);
   EXPECT_EQ(load_error("thrust_floor.pwm=500"),
             "radio_bridge.yaml: key 'thrust_floor.pwm': must be in [1000, 60000], got 500");
   EXPECT_EQ(load_error("thrust_floor.pwm=10000.5"),

@@ -26,6 +26,14 @@ struct Descent : ::testing::Test {
       (void)bridge.on_pose(pose_at({0.0, 0.0, 0.3}, u), u);
     }
   }
+  /// The vehicle's motors block with acc.z (or without it), as the telemetry client gives it.
+  static graph::RadioTelemetry felt(double acc_z_g, bool has = true) {
+    graph::RadioTelemetry t;
+    t.vehicle_id = test::kVehicle;
+    t.acc_z_g = acc_z_g;
+    t.has_acc_z = has;
+    return t;
+  }
   static float thrust_of(const crtp::Packet& packet) {
     const auto sp = crtp::decode<crtp::RpytSetpoint>(packet);
     EXPECT_TRUE(sp.ok());
@@ -162,6 +170,54 @@ TEST_F(Descent, TheControllersSafeLevelStopsAtTheGround) {
   // Its commands stale now: stops, not a stale descent (the motors are off already).
   EXPECT_EQ(wires(bridge.tick(t + 200 * kMs)), std::vector<Bytes>{test::kStop});
   EXPECT_EQ(bridge.counters().descent_setpoints, 0u);
+}
+
+TEST_F(Descent, TheControllersSafeLevelStopsAtTheImpactTheVehicleFeelsWithNoPose) {
+  // The mocap gone with the state: only the vehicle's accelerometer can tell the touchdown.
+  fly_until(kT0);
+  std::int64_t t = kT0 + 17 * kMs;
+  const std::int64_t level_from = t;
+  for (; t < level_from + 600 * kMs; t += 10 * kMs) {
+    ASSERT_EQ(bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t).size(), 1u);
+    // Still ringing from the bounce the state was lost in: not this descent's touchdown.
+    const double acc = t < level_from + 40 * kMs ? 3.5 : 0.9;
+    EXPECT_TRUE(bridge.on_telemetry(felt(acc), t + 5 * kMs).empty()) << (t - level_from) / kMs << " ms";
+    EXPECT_TRUE(bridge.on_telemetry(felt(6.0, false), t + 5 * kMs).empty()) << "a block without acc.z says nothing";
+  }
+  EXPECT_EQ(bridge.counters().safe_levels_landed, 0u);
+  EXPECT_EQ(wires(bridge.on_telemetry(felt(4.2), t)), std::vector<Bytes>{test::kStop}) << "at once, not at the next command";
+  EXPECT_EQ(bridge.counters().safe_levels_landed, 1u);
+  EXPECT_EQ(bridge.counters().impacts_felt, 1u);
+  EXPECT_EQ(bridge.ground_reason(), "the vehicle's accelerometer felt the touchdown (acc.z 4.2 g)");
+  EXPECT_EQ(wires(bridge.on_command(command(CommandKind::kSafeLevel, t + kMs, 0.29), t + kMs)), std::vector<Bytes>{test::kStop});
+}
+
+TEST_F(Descent, TheStaleDescentStopsAtTheImpactTheVehicleFeels) {
+  fly_until(kT0);
+  const std::int64_t last = kT0;
+  std::int64_t t = last + 100 * kMs;
+  ASSERT_EQ(bridge.tick(t).size(), 1u);
+  ASSERT_EQ(bridge.stale(), RadioBridge::Stale::kDescending);
+  for (t += 10 * kMs; t < last + 700 * kMs; t += 10 * kMs) {
+    EXPECT_TRUE(bridge.on_telemetry(felt(0.9), t).empty());
+    EXPECT_EQ(bridge.tick(t).size(), 1u) << "level while it sinks";
+  }
+  EXPECT_EQ(wires(bridge.on_telemetry(felt(2.5), t)), std::vector<Bytes>{test::kStop});
+  EXPECT_EQ(bridge.stale(), RadioBridge::Stale::kStopping);
+  EXPECT_EQ(bridge.counters().descents_landed, 1u);
+  EXPECT_EQ(bridge.counters().descents_bounded, 0u);
+}
+
+TEST_F(Descent, AnImpactInFlightIsNoDescentsEnd) {
+  // Bouncing under the controller's fly commands: the spring's impacts end nothing, and a later safe level starts afresh.
+  fly_until(kT0);
+  EXPECT_TRUE(bridge.on_telemetry(felt(8.0), kT0 + 100 * kMs).empty());
+  std::int64_t t = kT0 + 120 * kMs;
+  (void)bridge.on_command(command(CommandKind::kFly, t), t);
+  t += 17 * kMs;
+  ASSERT_EQ(bridge.on_command(command(CommandKind::kSafeLevel, t, 0.29), t).size(), 1u);
+  EXPECT_EQ(bridge.on_command(command(CommandKind::kSafeLevel, t + 100 * kMs, 0.29), t + 100 * kMs).size(), 1u);
+  EXPECT_EQ(bridge.counters().safe_levels_landed, 0u);
 }
 
 TEST_F(Descent, ASafeLevelThatBouncesBetweenTwoFramesStopsOnTheRebound) {

@@ -17,8 +17,10 @@
 //              arrival (its stamp brought onto this clock by the estimator's measured offset), or no goal yet:
 //              never a command from old data. An airborne vehicle (one that
 //              was sent kFly since the last stop) gets kSafeLevel (level at safe_thrust_n, which sinks it)
-//              from the first bad sample until touchdown_delay_s after the touchdown predicted from the last
-//              state flown on (touchdown.hpp), or safe_level_s at most, then kStop (latched): the motors go
+//              from the first bad sample until the vehicle's accelerometer feels the foot land (acc.z in its
+//              telemetry at safety.impact_g: crazyflie/felt_touchdown.hpp) or touchdown_delay_s after the touchdown
+//              predicted from the last state flown on (touchdown.hpp; felt_wait_s later while the telemetry carries
+//              acc.z), or safe_level_s at most, then kStop (latched): the motors go
 //              off with the spring compressed, not in the air after its rebound. A vehicle that is not
 //              airborne gets kStop at once, so motors do not spin up on the ground at start-up. A good
 //              sample inside the safe level resumes flight, with the BHC restarted in HOVER, unless it
@@ -65,6 +67,7 @@
 #include "pogo/controller/params.hpp"
 #include "pogo/controller/touchdown.hpp"
 #include "pogo/controller/vehicle_condition.hpp"
+#include "pogo/crazyflie/felt_touchdown.hpp"
 #include "pogo/graph/samples.hpp"
 #include "pogo/graph/service_names.hpp"
 
@@ -146,7 +149,7 @@ class FlightController {
   /// the reason (and counts it).
   GoalDecision on_goal(const graph::Goal& goal, graph::StampNs now_ns);
 
-  /// The vehicle's own telemetry (battery), read as the latest value, arrived at now_ns.
+  /// The vehicle's own telemetry (battery, condition, acc.z), read as the latest value, arrived at now_ns.
   void on_telemetry(const graph::RadioTelemetry& t, graph::StampNs now_ns);
 
   /// A measure of another service's clock against this one's (pogo/clock/offset, as the service published it); the
@@ -218,6 +221,8 @@ class FlightController {
   std::optional<graph::StampNs> fallback_since_ns_;
   std::optional<LastFlight> last_flight_;           ///< the last state flown on, for the safe level's dead reckoning
   std::optional<graph::StampNs> touchdown_ns_;      ///< the safe level's predicted touchdown
+  crazyflie::FeltTouchdown felt_;                   ///< the safe level's touchdown as the vehicle feels it
+  std::optional<graph::StampNs> acc_seen_ns_;       ///< when telemetry with acc.z last arrived
   bool airborne_ = false;
   std::optional<graph::StampNs> last_state_stamp_ns_;
   std::optional<graph::StampNs> last_answer_ns_;

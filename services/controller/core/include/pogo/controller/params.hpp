@@ -48,6 +48,11 @@ struct SafetyParams {
   double safe_thrust_n = 0.29;           ///< level, below the weight: a slow sink
   double touchdown_delay_s = 0.01;       ///< motors off this long after the predicted touchdown; at most 0.1 s
   double safe_level_s = 3.0;             ///< motors off after this long wherever the vehicle is; at most 10 s
+  double impact_g = 2.0;                 ///< the vehicle's acc.z (telemetry) this high in the safe level: it landed, motors off
+  /// With acc.z in the vehicle's telemetry (no older than max_state_age_s), the predicted touchdown waits this much
+  /// longer for the one the vehicle feels (then only the backup for an impact not felt): dead reckoning misses by some
+  /// 30 ms after a second's sink, by more than 0.5 s after a climb on rotors 3 % off the model; at most 3 s.
+  double felt_wait_s = 1.0;
   double estop_hold_s = 2.0;             ///< goals stamped sooner after an e-stop cannot release it; at most 60 s
 };
 

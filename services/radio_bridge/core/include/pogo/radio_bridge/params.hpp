@@ -20,6 +20,9 @@ struct StaleDescent {
   double rebound_below_m = 0.1;
   double pose_timeout_s = 0.1;     ///< an older pose does not count
   double max_s = 2.0;              ///< motors off after this long in any case
+  /// The vehicle's acc.z (its telemetry) this high in a level descent: the foot landed, motors off, with no pose
+  /// needed (crazyflie/felt_touchdown.hpp).
+  double impact_g = 2.0;
 };
 
 struct Params {

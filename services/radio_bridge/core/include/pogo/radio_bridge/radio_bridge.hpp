@@ -7,8 +7,8 @@
 //   kFly           legacy RPYT: roll and pitch in degrees (the codec applies the firmware's pitch sign),
 //                  the yaw rate in deg/s with the legacy sign (the firmware negates it: see kYawRateWireSign),
 //                  thrust through the measured curve (legacy_thrust).
-//   kSafeLevel     legacy RPYT, level, at the command's thrust, until a fresh pose shows the vehicle down (the
-//                  ground rule of the stale descent below); from then on, and until a command of another kind
+//   kSafeLevel     legacy RPYT, level, at the command's thrust, until a fresh pose shows the vehicle down or the
+//                  vehicle's accelerometer feels its foot land (the ground rule of the stale descent below); from then on, and until a command of another kind
 //                  arrives, stop setpoints. So the controller's safe level (its state lost, the mocap still here)
 //                  ends with the motors off at touchdown instead of flying the spring's rebound.
 //   kStop          the generic stop setpoint.
@@ -26,7 +26,8 @@
 // With no accepted command for command_timeout_s, tick() acts for the missing controller: a vehicle that was
 // flying (last command kFly or kSafeLevel) gets the stale descent, level at stale_descent.thrust_n, until a
 // fresh pose shows it at stale_descent.landed_height_m, or rising off the spring below rebound_below_m after it came
-// down (a touchdown between two mocap frames), or max_s has passed (three times that while fresh poses show it); then, and for a vehicle that was
+// down (a touchdown between two mocap frames), or its telemetry's acc.z reaches impact_g (on_telemetry: the touchdown the
+// vehicle feels, with no pose needed), or max_s has passed (three times that while fresh poses show it); then, and for a vehicle that was
 // not flying, stop setpoints: the first at once, then every stop_period_s. So a dead controller's vehicle sinks and stops on the ground instead
 // of falling from its hover height. One ground rule serves both level descents (seen_down()). A bridge that has had
 // no command yet sends nothing for startup_grace_s from its first tick (a restarted bridge under a flying vehicle
@@ -37,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "pogo/crazyflie/felt_touchdown.hpp"
 #include "pogo/crtp/localization.hpp"
 #include "pogo/crtp/packet.hpp"
 #include "pogo/graph/samples.hpp"
@@ -62,9 +64,10 @@ struct Counters {
   std::uint64_t unlocks = 0;             ///< arming and zero-thrust setpoints sent to open the thrust lock
   std::uint64_t stale_stops = 0;         ///< stop setpoints tick() sent for want of a fresh command
   std::uint64_t descent_setpoints = 0;   ///< level setpoints of the stale descent
-  std::uint64_t descents_landed = 0;     ///< stale descents ended by a pose at the ground
+  std::uint64_t descents_landed = 0;     ///< stale descents ended at the ground (a pose or an impact felt)
+  std::uint64_t impacts_felt = 0;        ///< of both, those the vehicle's accelerometer ended
   std::uint64_t descents_bounded = 0;    ///< stale descents ended by stale_descent.max_s
-  std::uint64_t safe_levels_landed = 0;  ///< the controller's safe levels ended by a pose at the ground
+  std::uint64_t safe_levels_landed = 0;  ///< the controller's safe levels ended at the ground (a pose or an impact felt)
   std::uint64_t safe_level_stops = 0;    ///< stop setpoints sent for safe-level commands after that
   std::uint64_t poses_forwarded = 0;
   std::uint64_t poses_rate_limited = 0;
@@ -90,6 +93,11 @@ class RadioBridge {
   std::optional<crtp::PackedPoseItem> on_pose_item(const graph::MocapPose& pose, graph::StampNs now_ns, std::uint8_t packed_id);
   /// Stop setpoints while no command is fresh (at once, then every stop_period_s); nothing otherwise.
   std::vector<crtp::Packet> tick(graph::StampNs now_ns);
+  /// The vehicle's own report (its acc.z, when it logs it): in a level descent, an impact ends it at once with a stop
+  /// setpoint; otherwise nothing.
+  std::vector<crtp::Packet> on_telemetry(const graph::RadioTelemetry& t, graph::StampNs now_ns);
+  /// What ended the last level descent at the ground, for the log ("" before any).
+  const std::string& ground_reason() const { return ground_reason_; }
   /// After a command's packets left the link at sent_ns: its latency from the mocap frame goes into the next
   /// link_status.
   void on_sent(const graph::ControlCommand& command, graph::StampNs sent_ns);
@@ -122,6 +130,10 @@ class RadioBridge {
   /// off the spring below rebound_below_m after it came down (a touchdown between two mocap frames). Tracks the
   /// descent's poses.
   bool seen_down(graph::StampNs now_ns);
+  /// seen_down, or an impact felt since the descent began; says which in ground_reason_.
+  bool down(graph::StampNs now_ns);
+  /// A level descent begins (or, for another kind of command, none is in force).
+  void begin_descent(graph::StampNs now_ns);
 
   Params p_;
   graph::VehicleId vehicle_;
@@ -150,6 +162,8 @@ class RadioBridge {
   };
   DescentTrack descent_;
   bool level_landed_ = false;            ///< the controller's safe level has reached the ground: stops until another kind
+  crazyflie::FeltTouchdown felt_;
+  std::string ground_reason_;
   graph::StampNs pose_ns_ = 0;
   Stale stale_ = Stale::kFresh;
   LinkSummariser link_;
