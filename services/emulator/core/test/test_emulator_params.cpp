@@ -87,7 +87,7 @@ TEST(EmulatorParams, ReadsEveryKey) {
   EXPECT_NE(vehicle_config(p, 0, plant).seed, vehicle_config(p, 1, plant).seed);
   EXPECT_EQ(p.firmware.protocol_version, 12);
   EXPECT_FALSE(p.firmware.auto_arm);
-  EXPECT_EQ(p.firmware.description->log.size(), 16u);
+  EXPECT_EQ(p.firmware.description->log.size(), 17u);  // minimal.yaml
   EXPECT_EQ(p.vehicles[1].client_port, 30001);
   EXPECT_DOUBLE_EQ(p.receive_loss, 0.2);
   EXPECT_EQ(vehicle_config(p, 1, plant).firmware.protocol_version, 12);
