@@ -121,8 +121,10 @@ row "100 goals, 40 of them out of range or for unknown vehicles (4 tools at a ti
     "$accepted accepted, $refused refused with a reason, $unanswered unanswered; $logged refusals logged" $ok
 
 # ---- 2-6. each service killed in hover, and the controller mid-bounce ----
-kill_scenario() {  # NAME WHAT EXPECTED MAX_OFF_MS [bounce|ascent|relink]
-  local name="$1" what="$2" expected="$3" max_off="$4" mode="${5:-hover}"
+kill_scenario() {  # NAME WHAT EXPECTED MAX_OFF_MS [bounce|ascent|relink] [SIGNAL]
+  # SIGNAL STOP: the service stalls instead (pogo launch kills and restarts it only after 3 s): a loss with no restart
+  # that could catch the vehicle in the air first, so the stop itself is what the row sees.
+  local name="$1" what="$2" expected="$3" max_off="$4" mode="${5:-hover}" sig="${6:-KILL}"
   if ! ready_hover; then row "$what" "$expected" "could not hover first" 1; return; fi
   local phase="" kill_phases="[1, 2, 3, 4]"
   # ascent: killed as the vehicle rises off the spring (rebound) or climbs back (ascend), not as it drops.
@@ -150,7 +152,7 @@ except ValueError:
   fi
   local before; before=$(grep -cE "\] +$name started" "$work/graph.log")
   local t; t=$(now_ns)
-  kill -KILL "$(pid_of "$name")"
+  kill -"$sig" "$(pid_of "$name")"
   wait $echo_pid
   if [ "$mode" = bounce ] || [ "$mode" = ascent ]; then
     wait $cmd_pid
@@ -187,6 +189,7 @@ sys.exit(0 if abs(d['end_z_m'] - 0.3) < 0.05 and d['end_tilt_deg'] < 10 else 1)"
 import json, sys
 d = json.loads('$after')
 sys.exit(0 if 0.0 < d['end_z_m'] < 0.6 and d['max_z_m'] < 0.8 and d['end_tilt_deg'] < 10 else 1)" && ok=0
+  [ "$sig" = STOP ] && [ "$off" = "-1" ] && ok=1  # stalled: nothing restarted in time to fly it on
   [ "$mode" = bounce ] && [ "$phase" = hover ] && ok=1  # not the scenario: the drop was not caught
   [ "$mode" = ascent ] && [ "$phase" != rebound ] && [ "$phase" != ascend ] && ok=1  # nor here: the ascent was not caught
   local observed="motors off ${off} ms after the kill"
@@ -203,6 +206,8 @@ kill_scenario controller "pogo-controller killed (SIGKILL) as the vehicle rises 
   "the radio bridge's level descent: the vehicle climbs on, comes down, and the motors go off at the ground (below 5 cm, within 4 s), unless the restarted controller resumes the goal in the air and it flies on, bouncing upright; restarted" 4000 ascent
 kill_scenario mocap-bridge "pogo-mocap-bridge killed (SIGKILL) as the vehicle rises off the spring" \
   "the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at the touchdown the vehicle's accelerometer feels (the radio bridge, from its telemetry; below 5 cm, within 3 s); restarted" 3000 ascent
+kill_scenario mocap-bridge "pogo-mocap-bridge stalled (SIGSTOP) as the vehicle rises off the spring" \
+  "no pose and no restart for 3 s: the estimator predicts 0.1 s, then invalid; the controller's safe level, motors off at the touchdown the vehicle feels (below 5 cm, within 3 s); pogo launch kills the stalled bridge after 3 s and restarts it" 3000 ascent STOP
 kill_scenario estimator "pogo-estimator killed (SIGKILL) as the vehicle rises off the spring" \
   "the controller's safe level; motors off at the ground (below 5 cm, within 3 s) when the radio bridge's mocap shows it after the vehicle came down or the vehicle feels it; restarted" 3000 ascent
 kill_scenario estimator "pogo-estimator killed (SIGKILL) in hover" \
