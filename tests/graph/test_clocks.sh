@@ -115,7 +115,10 @@ grep -Eq "all [0-9]+ offsets between hosts within 20 ms" "$work/clock2.out" || f
 # 3. A step of the controller's host clock in mid-hover: logged, not followed, the flight goes on.
 stop_controller
 start_controller "+0.008" step
-sleep 1
+# libfaketime applies the file's offset from its first re-read (FAKETIME_CACHE_DURATION, 1 s): until then the controller's
+# clock is stepped under it once, and a take-off at that moment met states it judged stale (a safe level on the stand, the
+# mission failed). That start-up step is not the scenario: the step below, in mid-hover, is.
+sleep 3
 steps_before=$(grep -c "safe-level" "$work/pogo-controller.log" || true)
 "$bin/pogo" mission --domain "$domain" --hover-s 6 --bounces 1 --timeout 60 >"$work/mission3.out" 2>"$work/mission3.log" &
 mission=$!
