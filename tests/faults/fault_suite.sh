@@ -192,9 +192,11 @@ sys.exit(0 if 0.0 < d['end_z_m'] < 0.6 and d['max_z_m'] < 0.8 and d['end_tilt_de
   [ "$sig" = STOP ] && [ "$off" = "-1" ] && ok=1  # stalled: nothing restarted in time to fly it on
   [ "$mode" = bounce ] && [ "$phase" = hover ] && ok=1  # not the scenario: the drop was not caught
   [ "$mode" = ascent ] && [ "$phase" != rebound ] && [ "$phase" != ascend ] && ok=1  # nor here: the ascent was not caught
-  local observed="motors off ${off} ms after the kill"
+  local deed=kill done=killed
+  [ "$sig" = STOP ] && deed=stop done=stalled
+  local observed="motors off ${off} ms after the $deed"
   [ "$off" = "-1" ] && observed="motors never off"
-  [ -n "$phase" ] && observed="killed in $phase; $observed"
+  [ -n "$phase" ] && observed="$done in $phase; $observed"
   observed="$observed$(python3 -c "import json; d=json.loads('$after'); print(' at %.2f m' % d['z_at_motors_off_m'] if d['z_at_motors_off_m'] is not None else '')"); $(python3 -c "import json; d=json.loads('$after'); print('highest %.2f m, ended at %.2f m tilted %.0f deg' % (d['max_z_m'], d['end_z_m'], d['end_tilt_deg']))"); restarted by pogo launch: $([ "$now" -gt "$before" ] && echo yes || echo no)"
   row "$what" "$expected" "$observed" $ok
 }

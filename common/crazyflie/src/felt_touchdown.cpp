@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace pogo::crazyflie {
 
 FeltTouchdown::FeltTouchdown(double impact_g) : impact_g_(impact_g) {

@@ -335,6 +335,11 @@ void QuadPlant::update_contact_report(const Input& u) {
   }
 }
 
+Eigen::Vector3d QuadPlant::specific_force_mps2(const RigidState& now) const {
+  const Eigen::Matrix3d to_body = now.attitude.conjugate().toRotationMatrix();
+  return to_body * ((contact_.ground_force_n + contact_.drag_n) / p_.mass_kg) + Eigen::Vector3d(0.0, 0.0, rotors_.sum() / p_.mass_kg);
+}
+
 RigidState QuadPlant::state() const {
   const Flight s = in_contact_ ? flight_from_contact(contact_state_) : flight_;
   RigidState out;

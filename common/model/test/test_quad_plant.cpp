@@ -1,6 +1,7 @@
 // Physics of the 3-D plant.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "pogo/model/quad_plant.hpp"
@@ -103,6 +104,25 @@ TEST(QuadPlant, HoverThrustHoldsStill) {
   for (int k = 0; k < 2000; ++k) plant.step(Eigen::Vector4d::Constant(quarter), 1e-3);
   EXPECT_NEAR(plant.state().position_m.z(), 0.5, 1e-9);
   EXPECT_NEAR(plant.state().angular_velocity_radps.norm(), 0.0, 1e-12);
+  // What its accelerometer feels: the rotors' weight along the body axis, 1 g.
+  EXPECT_NEAR((plant.specific_force_mps2(plant.state()) - Eigen::Vector3d(0.0, 0.0, p.gravity_mps2)).norm(), 0.0, 1e-9);
+}
+
+TEST(QuadPlant, TheSpecificForceIsEveryForceButGravityInTheBodyFrame) {
+  const model::QuadParams p = test::quiet_quad();
+  QuadPlant plant(p, Integrator::kRk4, 1);
+  // (Hovering it is 1 g: HoverThrustHoldsStill.) Falling with the motors off: nothing.
+  plant.reset(at({0.0, 0.0, 0.5}));
+  plant.step(kOff, 1e-3);
+  EXPECT_NEAR(plant.specific_force_mps2(plant.state()).norm(), 0.0, 1e-12);
+  // Dropped onto the spring: the ground pushes, well above 1 g at the deepest.
+  plant.reset(at({0.0, 0.0, 0.1}));
+  double peak = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    plant.step(kOff, 1e-3);
+    peak = std::max(peak, plant.specific_force_mps2(plant.state()).z());
+  }
+  EXPECT_GT(peak, 3.0 * p.gravity_mps2);
 }
 
 TEST(QuadPlant, RotorDragSlowsASidewaysGlideAtTheRateOfFoerstersModel) {

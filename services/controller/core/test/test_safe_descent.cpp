@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "closed_loop_test_support.hpp"
@@ -107,11 +108,7 @@ Outcome lose_state(double goal_z_m, Loss loss, LossAt at = LossAt::kHover, Vehic
       out.highest_after_off_m = std::max(out.highest_after_off_m, rs.position_m.z());
     }
     plant.step(vehicle.thrust_scale * firmware.rotors(rs, last, dt_s), dt_s);
-    // What the accelerometer feels: every force but gravity, in the body frame (as the emulator's vehicle_sim).
-    const model::QuadContact& contact = plant.contact();
-    const Eigen::Matrix3d to_body = plant.state().attitude.conjugate().toRotationMatrix();
-    accelerometer.sample(to_body * ((contact.ground_force_n + contact.drag_n) / study.vehicle.mass_kg) +
-                         Eigen::Vector3d(0.0, 0.0, plant.rotor_forces_n().sum() / study.vehicle.mass_kg));
+    accelerometer.sample(plant.specific_force_mps2(plant.state()));  // as the emulated Crazyflie's
   }
   return out;
 }
@@ -184,6 +181,10 @@ TEST(SafeDescent, WithAThrustModelOffByThreePercentTheDeadReckoningMissesTheTouc
     const Outcome o = climb_loss(scale, false);
     ASSERT_TRUE(o.first_contact_s && o.motors_off_s) << scale;
     EXPECT_GT(std::abs(*o.motors_off_s - *o.first_contact_s), 0.04) << scale << ": the prediction alone is off";
+    // README's figures: against the touchdown the safe level would have met (the felt run's, which flies on to it).
+    const Outcome felt = climb_loss(scale, true);
+    std::printf("safe descent: rotors at %.2f of the model: the prediction alone stops %+.3f s from the touchdown, at %.3f m\n",
+                scale, *o.motors_off_s - felt.first_contact_s.value_or(NAN), o.z_at_motors_off_m);
   }
 }
 
@@ -195,6 +196,8 @@ TEST(SafeDescent, TheTouchdownTheVehicleFeelsStopsTheMotorsAtTheGroundWhateverTh
     EXPECT_LT(*o.motors_off_s, *o.first_contact_s + 0.025) << scale << ": within a log block and the controller's tick";
     EXPECT_LT(o.z_at_motors_off_m, 0.03) << scale;
     EXPECT_LT(o.highest_after_off_m, 0.05) << scale;
+    std::printf("safe descent: rotors at %.2f of the model: the felt touchdown stops %.0f ms after it, at %.3f m\n", scale,
+                1e3 * (*o.motors_off_s - *o.first_contact_s), o.z_at_motors_off_m);
   }
 }
 

@@ -102,14 +102,9 @@ void VehicleSim::advance_to(StampNs now_ns) {
 
 void VehicleSim::step() {
   const model::RigidState truth = plant_.state();
-  // What the accelerometer feels: every force but gravity, in the body frame (the stand carries the weight).
-  const Eigen::Matrix3d to_body = truth.attitude.conjugate().toRotationMatrix();
-  Eigen::Vector3d specific_force = to_body * Eigen::Vector3d(0.0, 0.0, vehicle_.gravity_mps2);
-  if (!on_stand_) {
-    const model::QuadContact& c = plant_.contact();
-    specific_force = to_body * ((c.ground_force_n + c.drag_n) / vehicle_.mass_kg) +
-                     Eigen::Vector3d(0.0, 0.0, rotor_force_n_.sum() / vehicle_.mass_kg);
-  }
+  // What the accelerometer feels: on the stand, the stand carrying the weight; else the plant's forces but gravity.
+  const Eigen::Vector3d specific_force = on_stand_ ? Eigen::Vector3d(truth.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, vehicle_.gravity_mps2))
+                                                   : plant_.specific_force_mps2(truth);
   Eigen::Vector4d command = crazyflie_.tick(now_ns_, truth, specific_force).force_n;
   for (int i = 0; i < 4; ++i) {
     if (faults_.motor_failed[static_cast<std::size_t>(i)]) command[i] = 0.0;

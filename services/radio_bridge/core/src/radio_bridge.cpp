@@ -137,15 +137,15 @@ std::vector<crtp::Packet> RadioBridge::on_command(const graph::ControlCommand& c
     }
   }
   // A safe level runs on across its commands: the ground rule needs its lowest pose, and once down it stays down.
-  if (c.kind != CommandKind::kSafeLevel || last_kind_ != CommandKind::kSafeLevel) {
+  if (c.kind != CommandKind::kSafeLevel) {
+    descent_.reset();
+    felt_.disarm();  // no descent in force: nothing to feel the end of
+    level_landed_ = false;
+  } else if (last_kind_ != CommandKind::kSafeLevel) {
     begin_descent(now_ns);
-    if (c.kind != CommandKind::kSafeLevel) felt_.disarm();  // no descent in force: nothing to feel the end of
     level_landed_ = false;
   }
-  if (c.kind == CommandKind::kSafeLevel && !level_landed_ && down(now_ns)) {
-    level_landed_ = true;
-    ++counters_.safe_levels_landed;
-  }
+  if (c.kind == CommandKind::kSafeLevel) (void)level_reached_ground(now_ns);
   std::vector<crtp::Packet> out;
   bool unlocked_after = false;
   LegacyThrust thrust;
@@ -234,6 +234,13 @@ void RadioBridge::begin_descent(graph::StampNs now_ns) {
   felt_.arm(now_ns);
 }
 
+bool RadioBridge::level_reached_ground(graph::StampNs now_ns) {
+  if (level_landed_ || !down(now_ns)) return false;
+  level_landed_ = true;
+  ++counters_.safe_levels_landed;
+  return true;
+}
+
 bool RadioBridge::down(graph::StampNs now_ns) {
   const bool seen = seen_down(now_ns);  // first: it tracks the descent's poses
   char text[96];
@@ -252,9 +259,7 @@ std::vector<crtp::Packet> RadioBridge::on_telemetry(const graph::RadioTelemetry&
   if (t.vehicle_id != vehicle_ || !t.has_acc_z) return {};
   if (felt_.felt_g() || !felt_.on_sample(t.acc_z_g, now_ns)) return {};
   // Felt just now: end the descent in force at once rather than at the next command or sweep.
-  if (last_kind_ == CommandKind::kSafeLevel && fresh(now_ns) && !level_landed_ && down(now_ns)) {
-    level_landed_ = true;
-    ++counters_.safe_levels_landed;
+  if (last_kind_ == CommandKind::kSafeLevel && fresh(now_ns) && level_reached_ground(now_ns)) {
     ++counters_.safe_level_stops;
     unlocked_ = false;
     return {*encoded(crtp::StopSetpoint{})};  // no fields: encoding cannot fail

@@ -37,8 +37,6 @@ class FeltTouchdown {
   /// The reading that was the impact, if one was felt since the descent began.
   std::optional<double> felt_g() const { return felt_g_; }
 
-  double impact_g() const { return impact_g_; }
-
  private:
   double impact_g_;
   std::optional<std::int64_t> from_ns_;

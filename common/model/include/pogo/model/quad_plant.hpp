@@ -60,6 +60,9 @@ class QuadPlant {
   RigidState state() const;
   const QuadContact& contact() const { return contact_; }
   const Rotors& rotor_forces_n() const { return rotors_; }
+  /// What an accelerometer on the body feels: every force but gravity (rotors, ground, drag) over the mass, in the body
+  /// frame [m/s^2]. `now` is state() (which the caller has already: it is not free in contact).
+  Eigen::Vector3d specific_force_mps2(const RigidState& now) const;
   int touchdowns() const { return touchdowns_; }
   /// The downward speed of the centre of mass at the latest touchdown, as the foot was pinned [m/s].
   double last_touchdown_speed_mps() const { return touchdown_speed_mps_; }

@@ -132,8 +132,10 @@ class RadioBridge {
   bool seen_down(graph::StampNs now_ns);
   /// seen_down, or an impact felt since the descent began; says which in ground_reason_.
   bool down(graph::StampNs now_ns);
-  /// A level descent begins (or, for another kind of command, none is in force).
+  /// A level descent begins: its poses tracked, an impact felt from now on.
   void begin_descent(graph::StampNs now_ns);
+  /// The controller's safe level, not yet down, is down now (down()): from now on stop setpoints; counted.
+  bool level_reached_ground(graph::StampNs now_ns);
 
   Params p_;
   graph::VehicleId vehicle_;
