@@ -40,7 +40,10 @@ set(codegen_dir ${CMAKE_CURRENT_SOURCE_DIR}/codegen)
 set(codegen_outputs ${CMAKE_BINARY_DIR}/idl_plain/pogo/graph/samples.hpp ${CMAKE_BINARY_DIR}/idl_plain/pogo/graph/service_names.hpp ${gen_root}/pogo/msg/convert.hpp
     ${gen_root}/pogo/msg/convert.cpp ${gen_root}/pogo/msg/json.hpp ${gen_root}/pogo/msg/json.cpp
     ${gen_root}/pogo/dds/topics.hpp ${gen_root}/pogo/dds/graph.hpp ${gen_root}/pogo/dds/frame_pairs.hpp ${gen_root}/pogo/dds/key_layouts.hpp
-    ${gen_root}/pogo/msg/examples.hpp ${gen_root}/pogo/msg/examples.cpp ${gen_root}/pogo/schemas/schemas.cpp)
+    ${gen_root}/pogo/msg/examples.hpp ${gen_root}/pogo/msg/examples.cpp ${gen_root}/pogo/schemas/schemas.cpp
+    ${CMAKE_BINARY_DIR}/idl_plain/pogo/foxglove/msg.hpp ${gen_root}/pogo/foxglove/msg.cpp)
+# Foxglove's own schemas (module foxglove): not topics of the graph, the derived channels' types.
+file(GLOB foxglove_idl_paths CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/*.idl)
 # generate.py rewrites only the files whose text changed, so that an IDL edit recompiles only what it changes; the
 # stamp records that it ran, so an edit that changes no output (a comment) does not rerun it on every build.
 set(codegen_stamp ${CMAKE_CURRENT_BINARY_DIR}/generate.stamp)
@@ -53,10 +56,11 @@ add_custom_command(
   BYPRODUCTS ${codegen_outputs}
   COMMAND ${Python3_EXECUTABLE} ${codegen_dir}/generate.py --idl ${CMAKE_CURRENT_SOURCE_DIR}
           --topics ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt --graph ${CMAKE_CURRENT_SOURCE_DIR}/graph.txt --plain-out ${CMAKE_BINARY_DIR}/idl_plain --out ${gen_root}
+          --foxglove-idl ${CMAKE_CURRENT_SOURCE_DIR}/foxglove
   COMMAND ${CMAKE_COMMAND} -E touch ${codegen_stamp}
-  DEPENDS ${idl_paths} ${CMAKE_CURRENT_BINARY_DIR}/idl_files.txt ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt
+  DEPENDS ${idl_paths} ${foxglove_idl_paths} ${CMAKE_CURRENT_BINARY_DIR}/idl_files.txt ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt
           ${CMAKE_CURRENT_SOURCE_DIR}/graph.txt ${codegen_dir}/generate.py
-          ${codegen_dir}/idl_model.py ${codegen_dir}/emit_examples.py ${codegen_dir}/emit_schemas.py
+          ${codegen_dir}/idl_model.py ${codegen_dir}/emit_examples.py ${codegen_dir}/emit_schemas.py ${codegen_dir}/emit_foxglove.py
   COMMENT "generate.py: the plain samples, converters, JSON and topic table from idl/"
   VERBATIM)
 add_custom_target(pogo_idl_generated DEPENDS ${codegen_stamp})
@@ -82,6 +86,13 @@ add_test(NAME readme_topic_table
          COMMAND ${Python3_EXECUTABLE} ${codegen_dir}/readme_table.py --idl ${CMAKE_CURRENT_SOURCE_DIR}
                  --topics ${CMAKE_CURRENT_SOURCE_DIR}/topics.txt --graph ${CMAKE_CURRENT_SOURCE_DIR}/graph.txt
                  --readme ${CMAKE_SOURCE_DIR}/docs/design.md --check)
+
+# Foxglove's schemas as plain structs with their CDR encoders and schema texts (the live view's and the recorder's
+# derived channels: frame transforms, scenes, log lines); links no DDS.
+add_library(pogo_foxglove_msg ${gen_root}/pogo/foxglove/msg.cpp)
+add_dependencies(pogo_foxglove_msg pogo_idl_generated)
+target_include_directories(pogo_foxglove_msg PUBLIC ${CMAKE_BINARY_DIR}/idl_plain)
+target_link_libraries(pogo_foxglove_msg PUBLIC pogo_foxglove)
 
 # The same files as self-contained IDL texts for recordings (MCAP "omgidl" schemas); links no DDS.
 add_subdirectory(schemas)

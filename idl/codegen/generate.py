@@ -13,6 +13,8 @@ source of every topic type:
   pogo/schemas/schemas.cpp every topic type's self-contained IDL text, for recordings (emit_schemas.py)
   pogo/dds/graph.hpp       the graph of idl/graph.txt (kGraph), for the endpoint checks and the security roles
   pogo/graph/service_names.hpp  the services' names (kEstimatorService, ...), under --plain-out
+  pogo/foxglove/msg.hpp/cpp Foxglove's own schemas of --foxglove-idl (idl/foxglove/) with their CDR encoders, for the
+                           derived channels of the live view and the recorder (emit_foxglove.py)
 
   generate.py --idl DIR --topics FILE --plain-out DIR --out DIR   (samples.hpp under --plain-out, so that the
                                                                   cores' include path holds no DDS header)
@@ -23,6 +25,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import emit_examples  # noqa: E402
+import emit_foxglove  # noqa: E402
 import emit_schemas  # noqa: E402
 import idl_model  # noqa: E402
 from idl_model import cpp_enumerator, enumerator_label  # noqa: E402
@@ -487,6 +490,7 @@ def main():
     idl_model.add_declaration_options(parser)
     parser.add_argument("--plain-out", required=True)
     parser.add_argument("--out", required=True)
+    parser.add_argument("--foxglove-idl", help="Foxglove's schemas (module foxglove), for the derived channels")
     a = parser.parse_args()
     try:
         model, topics, participants = idl_model.load_declaration(a)
@@ -505,6 +509,8 @@ def main():
             Path(a.out) / "pogo/msg/examples.cpp": emit_examples.emit_source(model),
             Path(a.out) / "pogo/schemas/schemas.cpp": emit_schemas.emit_source(model, a.idl),
         }
+        if a.foxglove_idl:
+            files.update(emit_foxglove.emit(idl_model.load(a.foxglove_idl), a.foxglove_idl, a.plain_out, a.out))
     except idl_model.IdlError as e:
         print(f"generate.py: {e}", file=sys.stderr)
         return 1
