@@ -22,3 +22,8 @@ add_executable(pogo_dds_tests test/test_raw_writer.cpp test/test_dds.cpp)
 target_link_libraries(pogo_dds_tests PRIVATE pogo_dds pogo_msgs_examples GTest::gtest_main)
 target_compile_definitions(pogo_dds_tests PRIVATE POGO_IDL_DIR="${CMAKE_SOURCE_DIR}/idl")
 pogo_add_network_test(pogo_dds_tests)
+
+# The 3-D view fed from raw samples (the live view's and the recorder's derived channels): decoding only, no endpoints.
+add_library(pogo_view_feed src/view_feed.cpp)
+target_include_directories(pogo_view_feed PUBLIC include)
+target_link_libraries(pogo_view_feed PUBLIC pogo_view pogo_msgs_convert)

@@ -5,7 +5,9 @@
 // finds its channels at once): with none it has no reader, and costs the graph nothing (a fleet's topics are thousands
 // of samples a second). Trigger: data on any topic (one WaitSet over them
 // all); the watchdog (0.1 s) follows the clients and discovery, so a topic whose writers are gone is unadvertised within
-// it. The WebSocket side runs on its own thread (websocket_server.hpp).
+// it. The WebSocket side runs on its own thread (websocket_server.hpp). Besides the graph's topics it offers the 3-D
+// panel's derived channels in Foxglove's own schemas (pogo/view/transforms, pogo/view/scene: pogo::view), made from
+// pogo/state and pogo/goal while pogo/state has writers.
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <chrono>
 #include <memory>
@@ -19,6 +21,7 @@
 #include "pogo/dds/raw_reader.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
+#include "pogo/dds/view_feed.hpp"
 #include "pogo/foxglove_bridge/hub.hpp"
 #include "pogo/foxglove_bridge/params.hpp"
 #include "pogo/graph/service_names.hpp"
@@ -53,6 +56,25 @@ std::string instance_of(const Tap& t, const dds::RawSample& s) {
   return hash ? std::string(hash->begin(), hash->end()) : std::string();
 }
 
+// A derived channel: advertised while its source topic is.
+struct Derived {
+  fb::ChannelSpec spec;
+  std::string_view source_topic;
+  std::optional<fb::ChannelId> channel;
+};
+
+std::vector<Derived> make_derived(const std::vector<std::pair<std::string, double>>& rate_limits_hz) {
+  std::vector<Derived> derived;
+  for (const auto& v : pogo::view::view_channels()) {
+    fb::ChannelSpec spec{std::string(v.channel.topic), std::string(v.channel.schema->name), std::string(v.channel.schema->idl_text)};
+    for (const auto& [topic, hz] : rate_limits_hz) {
+      if (topic == spec.topic) spec.max_rate_hz = hz;
+    }
+    derived.push_back({std::move(spec), v.source_topic, std::nullopt});
+  }
+  return derived;
+}
+
 std::vector<Tap> make_taps(dds::Participant& participant, dds::Trigger& trigger) {
   std::vector<Tap> taps;
   for (const auto& t : dds::kAllTopics) {
@@ -77,7 +99,9 @@ int run(pogo::service::ServiceContext& ctx) {
   pogo::config::Section root = ctx.params.root();
   std::vector<std::string> topics;
   for (const auto& t : dds::kAllTopics) topics.emplace_back(t.name);
-  fb::BridgeParams params = fb::load_bridge_params(root, topics);
+  std::vector<std::string> channel_topics = topics;
+  for (const auto& v : pogo::view::view_channels()) channel_topics.emplace_back(v.channel.topic);
+  fb::BridgeParams params = fb::load_bridge_params(root, channel_topics);
   root.finish();
   const auto graph = pogo::config::this_graph(ctx.domain_id);
   params.hub.session_id = std::to_string(dds::graph_now_ns());
@@ -87,9 +111,12 @@ int run(pogo::service::ServiceContext& ctx) {
 
   dds::Trigger trigger;
   std::vector<Tap> taps;  // while a client is connected, and kLingerNs after
+  std::vector<Derived> derived = make_derived(params.rate_limits_hz);
+  std::optional<dds::ViewFeed> view;  // with the taps: a reader joining again draws from its own samples
   std::optional<std::int64_t> idle_since_ns;
   const auto open_taps = [&] {
     taps = make_taps(ctx.participant, trigger);
+    view.emplace(params.view);
     for (auto& t : taps) {
       for (const auto& [topic, hz] : params.rate_limits_hz) {
         if (topic == t.topic) t.spec.max_rate_hz = hz;
@@ -102,7 +129,12 @@ int run(pogo::service::ServiceContext& ctx) {
       if (t.channel) hub.remove_channel(t.topic);
       trigger.detach(t.reader->data_condition());
     }
+    for (auto& d : derived) {
+      if (d.channel) hub.remove_channel(d.spec.topic);
+      d.channel.reset();
+    }
     taps.clear();
+    view.reset();
     idle_since_ns.reset();
     ctx.log->info("no client for 10 s: reading none of the graph's topics");
   };
@@ -133,9 +165,27 @@ int run(pogo::service::ServiceContext& ctx) {
           t.channel.reset();
           ctx.log->debug("{}: unadvertised (no writer left)", t.topic);
         }
+        for (auto& d : derived) {
+          if (d.source_topic != t.topic) continue;
+          if (live && !d.channel) d.channel = hub.add_channel(d.spec);
+          if (!live && d.channel) {
+            hub.remove_channel(d.spec.topic);
+            d.channel.reset();
+          }
+        }
+        const bool feeds_view = dds::ViewFeed::feeds(t.topic);
         for (const auto& s : t.reader->take_all()) {
           ++ctx.status.samples_in;
           if (t.channel) ctx.status.samples_out += hub.publish(*t.channel, s.source_stamp_ns, s.cdr, w.now_ns, instance_of(t, s));
+          if (!feeds_view) continue;
+          const auto rejected_before = view->rejected();
+          const auto messages = view->on_sample(t.topic, s.cdr);
+          ctx.status.rejected += view->rejected() - rejected_before;  // not drawn: no sample of its type, or not finite
+          for (const auto& m : messages) {
+            for (const auto& d : derived) {
+              if (d.channel && d.spec.topic == m.topic) ctx.status.samples_out += hub.publish(*d.channel, m.stamp_ns, m.cdr, w.now_ns, m.instance);
+            }
+          }
         }
       }
     }

@@ -8,7 +8,9 @@ CLIENT.json: the client's one line of JSON. ECHO.tsv: a line per topic, the topi
 `pogo topic echo TOPIC -n 1` printed. Checks: the server's info; the graph's topics advertised as cdr/omgidl, every
 message decoded, the 60 Hz topics at their rate; each echoed topic decoded with the same fields in the same order;
 the latched goal in force decoded to the very values echo printed; the mission's goal requests unadvertised once it
-ended. Exit 0 when all hold, 1 naming each that does not.
+ended; the 3-D panel's derived channels in Foxglove's schemas, the vehicle's frame where its state is and its scene
+with its body, stick (at a length between its stop and its free length), goal and trail. Exit 0 when all hold, 1
+naming each that does not.
 """
 import json
 import math
@@ -70,6 +72,38 @@ def fields(v):
     return None
 
 
+def check_view(topics, echoes, seconds):
+    """The derived channels against the vehicle's last state as echo printed it (landed, still: the same place)."""
+    expected = {"pogo/view/transforms": "foxglove::FrameTransforms", "pogo/view/scene": "foxglove::SceneUpdate"}
+    for t, schema in expected.items():
+        if topics.get(t, {}).get("schema") != schema:
+            return fail(f"{t}: advertised as {topics.get(t, {}).get('schema')!r}, not {schema} (the 3-D panel needs it)")
+    n = topics["pogo/view/transforms"]["messages"]
+    if seconds and n < 30 * (seconds - 1):
+        fail(f"pogo/view/transforms: {n} messages in {seconds:.0f} s, short of the states' 60 Hz")
+    if "pogo/state" not in echoes:
+        return fail("pogo/state: not echoed, nothing to place the vehicle's frame against")
+    state = json.loads(echoes["pogo/state"])
+    frames = topics["pogo/view/transforms"]["last"]["transforms"]
+    mine = [f for f in frames if f["child_frame_id"] == f"vehicle/{state['vehicle_id']}"]
+    if len(mine) != 1 or mine[0]["parent_frame_id"] != "world":
+        return fail(f"pogo/view/transforms: no world to vehicle/{state['vehicle_id']} frame in {frames!r}")
+    t = mine[0]["translation"]
+    off = math.dist([t["x"], t["y"], t["z"]], state["position_m"])
+    if off > 0.002:
+        fail(f"pogo/view/transforms: vehicle/{state['vehicle_id']} at {t}, {off * 1000:.1f} mm from its state {state['position_m']}")
+    entities = {e["id"]: e for e in topics["pogo/view/scene"]["last"]["entities"]}
+    body = entities.get(f"vehicle/{state['vehicle_id']}")
+    if not body or body["frame_id"] != f"vehicle/{state['vehicle_id']}" or not body["frame_locked"]:
+        return fail(f"pogo/view/scene: no body locked to vehicle/{state['vehicle_id']}: {sorted(entities)}")
+    stick = [c for c in body["cylinders"] if c["size"]["x"] < 0.01]
+    if len(stick) != 1 or not 0.004 <= stick[0]["size"]["z"] <= 0.01788 + 1e-9:
+        fail(f"pogo/view/scene: the stick {stick!r} is not one cylinder between its stop and its free length")
+    for e in (f"goal/{state['vehicle_id']}", f"trail/{state['vehicle_id']}"):
+        if e not in entities:
+            fail(f"pogo/view/scene: no {e} entity after the mission: {sorted(entities)}")
+
+
 def main():
     if len(sys.argv) != 3:
         print(__doc__, file=sys.stderr)
@@ -92,7 +126,7 @@ def main():
     for t, s in topics.items():
         if s["failures"]:
             fail(f"{t}: {s['failures']} messages did not decode")
-        if not s["schema"].startswith("pogo::msg::"):
+        if not t.startswith("pogo/view/") and not s["schema"].startswith("pogo::msg::"):
             fail(f"{t}: schema name {s['schema']!r}, not the IDL's scoped name")
     seconds = float(client.get("seconds", 0)) or None
     for t in ["pogo/mocap/pose", "pogo/state", "pogo/command"]:
@@ -112,6 +146,7 @@ def main():
             fail(f"{topic}: fields {fields(got)} from the client, {fields(echoed)} from echo")
         if topic in ("pogo/goal", "pogo/radio/params"):  # latched, unchanged since: the very values
             same(got, echoed, topic)
+    check_view(topics, dict(echoes), seconds)
     req = topics.get("pogo/goal/request", {})
     if req and req.get("unadvertised", 0) < 1:
         fail("pogo/goal/request: still advertised after the mission, its only writer, ended")

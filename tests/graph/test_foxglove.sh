@@ -4,7 +4,8 @@
 # channel, decodes each message with Foxglove's readers (tests/interop/foxglove_client.mjs); what it decoded is checked
 # against `pogo topic echo` (tests/graph/check_foxglove.py, shown to fail on a changed value). A client offering no
 # Foxglove subprotocol is refused; garbage from a client is answered with statuses, a thousand connects and
-# disconnects and clients beyond the limit cost the others nothing.
+# disconnects and clients beyond the limit cost the others nothing. The 3-D panel's derived channels (pogo/view/*, Foxglove's own
+# schemas) put the vehicle's frame where its state is.
 # Usage: test_foxglove.sh BIN_DIR DEPLOY_DIR
 set -euo pipefail
 bin="$1"
@@ -65,7 +66,7 @@ wait "$mission" || fail "the mission failed during the live view"
 wait "$client" || { cat "$work/client.err" >&2; fail "the Foxglove client failed"; }
 
 : >"$work/echo.tsv"
-for topic in pogo/state pogo/goal pogo/radio/params; do
+for topic in pogo/state pogo/goal pogo/radio/params; do  # pogo/state: where the 3-D panel's frame must be
   printf '%s\t%s\n' "$topic" "$(pogo topic echo "$topic" -n 1 --duration 5)" >>"$work/echo.tsv"
 done
 python3 "$here/check_foxglove.py" "$work/client.json" "$work/echo.tsv" || fail "the live view does not match pogo topic echo"
@@ -81,6 +82,23 @@ if python3 "$here/check_foxglove.py" "$work/client.json" "$work/damaged.tsv" 2>"
   fail "check_foxglove.py accepted a changed goal"
 fi
 echo "as it must, check_foxglove.py rejects a changed value: $(head -1 "$work/damaged.err")"
+# ... and a vehicle's frame 1 cm from where its state puts it.
+python3 - "$work/echo.tsv" "$work/damaged_state.tsv" <<'PY'
+import json, sys
+out = []
+for line in open(sys.argv[1]).read().splitlines():
+    topic, sample = line.split("\t", 1)
+    if topic == "pogo/state":
+        s = json.loads(sample)
+        s["position_m"][2] += 0.01
+        sample = json.dumps(s)
+    out.append(topic + "\t" + sample)
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+if python3 "$here/check_foxglove.py" "$work/client.json" "$work/damaged_state.tsv" 2>"$work/damaged_state.err"; then
+  fail "check_foxglove.py accepted a vehicle's frame 1 cm from its state"
+fi
+grep -q "pogo/view/transforms" "$work/damaged_state.err" || fail "the moved state failed for another reason: $(cat "$work/damaged_state.err")"
 
 # A client that offers no Foxglove subprotocol is refused at the handshake.
 if node "$POGO_FOXGLOVE_CLIENT" "$url" 2 --subprotocol chat.v1 >/dev/null 2>"$work/refused.err"; then

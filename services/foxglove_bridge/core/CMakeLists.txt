@@ -3,7 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(pogo_foxglove_bridge_core src/hub.cpp src/params.cpp)
 target_include_directories(pogo_foxglove_bridge_core PUBLIC include)
-target_link_libraries(pogo_foxglove_bridge_core PUBLIC pogo_foxglove pogo_config)
+target_link_libraries(pogo_foxglove_bridge_core PUBLIC pogo_foxglove pogo_config pogo_view)
 
 add_executable(pogo_foxglove_bridge_core_tests test/test_hub.cpp test/test_params.cpp)
 target_link_libraries(pogo_foxglove_bridge_core_tests PRIVATE pogo_foxglove_bridge_core nlohmann_json::nlohmann_json GTest::gtest_main)

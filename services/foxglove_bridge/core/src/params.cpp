@@ -22,12 +22,13 @@ BridgeParams load_bridge_params(config::Section root, const std::vector<std::str
   config::Section limits = clients.section("rate_limits_hz");
   for (const auto& topic : limits.keys()) {
     if (std::find(known_topics.begin(), known_topics.end(), topic) == known_topics.end()) {
-      limits.fail(topic, "is not a topic of the graph (pogo topic list --table)");
+      limits.fail(topic, "is not a topic of the graph (pogo topic list --table) nor a derived channel");
     }
     p.rate_limits_hz.emplace_back(topic, limits.in_range(topic, 0.1, 10000.0));
   }
   limits.finish();
   clients.finish();
+  p.view = view::load_view_params(root.section("view"));
   return p;  // every field HubParams::validate checks was range-checked above, naming its key
 }
 

@@ -16,6 +16,11 @@ clients:
   drop_notice_interval_s: 1.0
   rate_limits_hz:
     pogo/radio/telemetry: 30
+view:
+  stick_rest_length_m: 0.01788
+  stick_min_length_m: 0.004
+  trail_s: 2.0
+  world_frame: world
 )";
 
 BridgeParams load(const std::string& yaml) {
@@ -53,7 +58,8 @@ TEST(FoxgloveBridgeParams, AGoodFileLoads) {
 }
 
 TEST(FoxgloveBridgeParams, TheShippedFileServesLoopbackOnFoxglovesPort) {
-  const auto p = load_bridge_params(config::ParamFile::load(POGO_FOXGLOVE_BRIDGE_YAML).root(), {"pogo/radio/telemetry"});
+  const auto p = load_bridge_params(config::ParamFile::load(POGO_FOXGLOVE_BRIDGE_YAML).root(),
+                                    {"pogo/radio/telemetry", "pogo/view/scene"});
   EXPECT_EQ(p.address, "127.0.0.1");  // a wider bind exposes the graph unauthenticated: never the shipped default
   EXPECT_EQ(p.port, 8765);
   EXPECT_NO_THROW(p.hub.validate());
@@ -66,7 +72,11 @@ TEST(FoxgloveBridgeParams, MissingUnknownAndOutOfRangeKeysAreNamed) {
   expect_error(with("queue_bytes: 4194304", "queue_bytes: 100"), "clients.queue_bytes");
   expect_error(with("max_clients: 16", "max_clients: 0"), "clients.max_clients");
   expect_error(with("drop_notice_interval_s: 1.0", "drop_notice_interval_s: 0"), "clients.drop_notice_interval_s");
-  expect_error(std::string(kGood) + "  colour: red\n", "clients.colour");
+  expect_error(with("  rate_limits_hz:", "  colour: red\n  rate_limits_hz:"), "clients.colour");
+  expect_error(std::string(kGood) + "  colour: red\n", "view.colour");
+  expect_error(with("stick_min_length_m: 0.004", "stick_min_length_m: 0.02"), "view.stick_min_length_m");
+  expect_error(with("trail_s: 2.0", "trail_s: 100"), "view.trail_s");
+  expect_error(with("world_frame: world\n", ""), "view.world_frame");
   expect_error(with("pogo/radio/telemetry: 30", "pogo/radio/telemetri: 30"), "clients.rate_limits_hz.pogo/radio/telemetri");
   expect_error(with("pogo/radio/telemetry: 30", "pogo/radio/telemetry: 0"), "clients.rate_limits_hz.pogo/radio/telemetry");
 }

@@ -9,6 +9,7 @@
 
 #include "pogo/config/param_file.hpp"
 #include "pogo/foxglove_bridge/hub.hpp"
+#include "pogo/view/view_params.hpp"
 
 namespace pogo::foxglove_bridge {
 
@@ -19,10 +20,12 @@ struct BridgeParams {
   HubParams hub;
   /// clients.rate_limits_hz: the most samples a second of each instance of a topic go to the clients.
   std::vector<std::pair<std::string, double>> rate_limits_hz;
+  /// view: what the derived channels (the 3-D panel's frames and scenes) draw.
+  view::ViewParams view;
 };
 
-/// Reads `server:` and `clients:` of the file's root section; a rate limit for a topic not in known_topics is an error
-/// naming it.
+/// Reads `server:`, `clients:` and `view:` of the file's root section; a rate limit for a topic not in known_topics (the
+/// graph's and the derived channels') is an error naming it.
 BridgeParams load_bridge_params(config::Section root, const std::vector<std::string>& known_topics);
 
 }  // namespace pogo::foxglove_bridge
