@@ -20,11 +20,12 @@ clients:
   # fleet's telemetry (100 Hz per vehicle) is the bulk of what a client is sent.
   rate_limits_hz:
     pogo/radio/telemetry: 30
-    pogo/view/scene: 30       # each vehicle's drawing with its trail (~4 kB); its frame moves it at 60 Hz, this redraws the stick
 # The 3-D panel's derived channels (pogo/view/transforms: world to vehicle/N from pogo/state; pogo/view/scene: each
 # vehicle's body, stick, goal and trail): what the graph's samples do not say of the drawing.
 view:
   stick_rest_length_m: 0.01788  # as the controller's bhc.rest_length_m: the stick is drawn at z / (b3 . e3), at most this
   stick_min_length_m: 0.004     # ... and at least this (bhc.min_length_m, the plunger's stop)
   trail_s: 2.0                  # each vehicle's trail: its last 2 s
+  scene_rate_hz: 30             # each vehicle's drawing with its trail (~4 kB) at most this often; its frame moves
+                                # it at every state (60 Hz)
   world_frame: world            # the mocap's frame, the 3-D panel's display frame

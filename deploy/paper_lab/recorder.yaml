@@ -15,3 +15,12 @@ recorder:
   # Stored whole in the recording's metadata, relative to this file; pogo replay picks them by file name
   # (estimator.yaml, controller.yaml).
   metadata_files: [../estimator.yaml, controller.yaml, mocap_bridge.yaml, radio_bridge.yaml]
+# The 3-D panel's views, recorded beside the states they are drawn from (pogo/view/transforms, pogo/view/scene:
+# Foxglove's schemas), so the recording opens in Foxglove's and Lichtblick's 3-D panel; as deploy/foxglove_bridge.yaml.
+view:
+  stick_rest_length_m: 0.01788  # the controller's bhc.rest_length_m: the stick is drawn at z / (b3 . e3), at most this
+  stick_min_length_m: 0.004     # ... and at least this (bhc.min_length_m)
+  trail_s: 2.0
+  scene_rate_hz: 30             # each vehicle's drawing with its trail (~4 kB) at most this often; its frame moves
+                                # it at every state (60 Hz)
+  world_frame: world

@@ -38,6 +38,7 @@ Options options;
 int run(pogo::service::ServiceContext& ctx) {
   pogo::config::Section root = ctx.params.root();
   const auto params = pogo::recorder::load_recording_params(root.section("recorder"));
+  const auto view = pogo::view::load_view_params(root.section("view"));
   root.finish();
   const std::string name = options.name.empty() ? pogo::recorder::default_name() : options.name;
   fs::create_directories(options.out_dir);
@@ -45,12 +46,15 @@ int run(pogo::service::ServiceContext& ctx) {
       params, pogo::recorder::unused_base(options.out_dir, name, params.splits()),
       [](std::string_view type) -> std::optional<std::string_view> {
         if (const auto* s = pogo::schemas::find(type)) return s->idl_text;
+        for (const auto& v : pogo::view::view_channels()) {
+          if (v.channel.schema->name == type) return v.channel.schema->idl_text;
+        }
         return std::nullopt;
       },
       pogo::recorder::run_metadata(ctx.params, params, name, dds::graph_now_ns()), "pogodrone " POGO_VERSION " pogo-recorder");
 
   dds::Trigger trigger;
-  pogo::recorder::RawTaps taps(ctx.participant, recording, trigger);
+  pogo::recorder::RawTaps taps(ctx.participant, recording, trigger, view);
   ctx.log->info("recording {} topics to {}", taps.size(), recording.files().back().string());
 
   const double cpu0 = pogo::service::process_cpu_seconds();

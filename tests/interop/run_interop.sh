@@ -23,6 +23,9 @@ flight="$work/../graph/flight.mcap"
 if [ -f "$flight" ]; then
   node "$POGO_CHECK_MCAP" "$flight" >/dev/null || { echo "FAIL: the recorded flight $flight" >&2; status=1; }
   echo "the recorded emulator flight ($(stat -c %s "$flight") bytes) reads and decodes with the reference reader"
+  # ... with the 3-D panel's views drawn by the recorder in Foxglove's own schemas (what the panel looks for by name).
+  views="$("$(dirname "$generator")/pogo" info "$flight" | grep -cE "pogo/view/(transforms .*foxglove::FrameTransforms|scene .*foxglove::SceneUpdate) ")" || true
+  [ "$views" = 2 ] || { echo "FAIL: the recorded flight has not both of pogo/view/transforms and pogo/view/scene in Foxglove's schemas" >&2; status=1; }
 else
   echo "note: no recorded flight at $flight (run the graph_integration test first)"
 fi

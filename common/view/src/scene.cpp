@@ -179,7 +179,10 @@ foxglove::msg::SceneUpdate SceneBuilder::scene(const graph::VehicleState& state)
 std::vector<ViewMessage> SceneBuilder::on_state(const graph::VehicleState& state) {
   Track& track = tracks_[state.vehicle_id];
   const std::int64_t stamp = state.time.stamp_ns;
-  if (!track.trail.empty() && stamp < track.trail.back().first) track.trail.clear();
+  if (!track.trail.empty() && stamp < track.trail.back().first) {
+    track.trail.clear();
+    track.last_scene_ns.reset();
+  }
   if (state.position_m.allFinite()) track.trail.emplace_back(stamp, state.position_m);
   const auto window_ns = static_cast<std::int64_t>(p_.trail_s * 1e9);
   while (!track.trail.empty() && stamp - track.trail.front().first > window_ns) track.trail.pop_front();
@@ -194,7 +197,13 @@ std::vector<ViewMessage> SceneBuilder::on_state(const graph::VehicleState& state
   t.rotation = {state.attitude.x(), state.attitude.y(), state.attitude.z(), state.attitude.w()};
   std::vector<ViewMessage> out;
   out.push_back({kTransformsTopic, stamp, fm::encode(transforms), instance});
-  out.push_back({kSceneTopic, stamp, fm::encode(scene(state)), instance});
+  // An eighth of the interval early still counts: the states' stamps jitter, and 30 Hz of 60 Hz states must stay every
+  // second state, not drift to every third.
+  const auto interval_ns = static_cast<std::int64_t>(1e9 / p_.scene_rate_hz * 7.0 / 8.0);
+  if (!track.last_scene_ns || stamp - *track.last_scene_ns >= interval_ns || stamp < *track.last_scene_ns) {
+    track.last_scene_ns = stamp;
+    out.push_back({kSceneTopic, stamp, fm::encode(scene(state)), instance});
+  }
   return out;
 }
 

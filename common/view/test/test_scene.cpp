@@ -22,6 +22,7 @@ view::ViewParams params() {
   p.stick_rest_length_m = 0.018;
   p.stick_min_length_m = 0.004;
   p.trail_s = 1.0;
+  p.scene_rate_hz = 1000.0;
   return p;
 }
 
@@ -100,6 +101,20 @@ TEST(Scene, TheTrailKeepsTheLastSecondsByStampAndRestartsWhenTimeGoesBack) {
   EXPECT_DOUBLE_EQ(trail->lines[0].points.back().z, 0.12);
   b.on_state(state(1, 5, {0, 0, 0.2}));  // a replay from its start
   EXPECT_EQ(entity(b.scene(state(1, 5, {0, 0, 0.2})), "trail/1"), nullptr);
+}
+
+TEST(Scene, EachVehiclesSceneIsDrawnAtMostAtTheSceneRateItsFrameAtEveryState) {
+  auto p = params();
+  p.scene_rate_hz = 20.0;  // every 50 ms: every third state at 60 Hz
+  view::SceneBuilder b(p);
+  int scenes = 0, frames = 0, other = 0;
+  for (int i = 0; i < 60; ++i) {
+    for (const auto& m : b.on_state(state(1, i * 16'666'667LL, {0, 0, 0.3}))) (m.topic == view::kSceneTopic ? scenes : frames)++;
+    for (const auto& m : b.on_state(state(2, i * 16'666'667LL, {0, 0, 0.3}))) other += m.topic == view::kSceneTopic;
+  }
+  EXPECT_EQ(frames, 60);
+  EXPECT_EQ(scenes, 20);
+  EXPECT_EQ(other, 20);  // each vehicle its own
 }
 
 TEST(Scene, ANonFinitePositionIsLeftOutOfTheTrail) {

@@ -20,6 +20,7 @@ view:
   stick_rest_length_m: 0.01788
   stick_min_length_m: 0.004
   trail_s: 2.0
+  scene_rate_hz: 30
   world_frame: world
 )";
 
@@ -59,7 +60,7 @@ TEST(FoxgloveBridgeParams, AGoodFileLoads) {
 
 TEST(FoxgloveBridgeParams, TheShippedFileServesLoopbackOnFoxglovesPort) {
   const auto p = load_bridge_params(config::ParamFile::load(POGO_FOXGLOVE_BRIDGE_YAML).root(),
-                                    {"pogo/radio/telemetry", "pogo/view/scene"});
+                                    {"pogo/radio/telemetry", "pogo/view/transforms"});
   EXPECT_EQ(p.address, "127.0.0.1");  // a wider bind exposes the graph unauthenticated: never the shipped default
   EXPECT_EQ(p.port, 8765);
   EXPECT_NO_THROW(p.hub.validate());

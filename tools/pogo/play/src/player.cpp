@@ -99,6 +99,13 @@ ChannelPlan plan_channel(const mcap::FileInfo& info, const mcap::Channel& c, con
   return p;
 }
 
+/// A channel in one of Foxglove's own schemas: a view the recorder derived from the graph's samples (pogo/view/*), not
+/// the graph's data. A live view draws it again from the played states, so it is not played.
+bool derived_view(const mcap::FileInfo& info, const mcap::Channel& c) {
+  const auto schema = info.schemas.find(c.schema_id);
+  return schema != info.schemas.end() && schema->second.name.starts_with("foxglove::");
+}
+
 struct Publication {
   ChannelPlan plan;
   std::unique_ptr<pogo::dds::RawWriter> writer;
@@ -141,6 +148,11 @@ PlayReport play(const PlayerConfig& config, std::ostream& log) {
   std::map<std::string, const ChannelPlan*> by_played_topic;
   for (const auto& [id, c] : info.channels) {
     if (!selection.selects(c.topic)) continue;
+    if (derived_view(info, c)) {
+      log << "pogo play: " << c.topic << ": a view the recorder drew (" << info.schemas.at(c.schema_id).name
+          << "), not played: a live view draws it from the played states\n";
+      continue;
+    }
     const ChannelPlan& plan = plans.emplace(id, plan_channel(info, c, remap)).first->second;
     const auto [other, fresh] = by_played_topic.emplace(plan.played_topic, &plan);
     if (!fresh && other->second->type_name != plan.type_name) {

@@ -475,6 +475,30 @@ TEST(PogoPlay, MisuseIsAOneLineErrorNamingTheProblem) {
   const Done r = pogo_play(d, {json, "--topics", "pogo/goal", "--remap", "pogo/goal=" + unique("goal")});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(summary_count(r.out, unique("goal")), 1) << r.out;
+
+  // A view the recorder drew in Foxglove's schemas (pogo/view/*) is not the graph's data: said, and not played.
+  const std::string views = d.file("views.mcap");
+  {
+    mcap::Writer w = std::move(mcap::Writer::open(views, mcap::WriterOptions{})).value();
+    const std::uint16_t s = *w.add_schema("pogo::msg::Goal", "omgidl", schemas::find("pogo::msg::Goal")->idl_text);
+    const std::uint16_t goal = *w.add_channel(s, "pogo/goal", "cdr");
+    const std::uint16_t fs = *w.add_schema("foxglove::SceneUpdate", "omgidl", "module foxglove { struct SceneUpdate { long n; }; };");
+    const std::uint16_t scene = *w.add_channel(fs, "pogo/view/scene", "cdr");
+    const std::vector<std::uint8_t> update = {0, 1, 0, 0, 0, 0, 0, 0};
+    ASSERT_TRUE(w.write(scene, 0, kFirstLogNs, kFirstLogNs, update).ok());
+    msg::Goal g;
+    g.vehicle_id(1);
+    msg::GoalPubSubType type;
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
+    ASSERT_TRUE(type.serialize(&g, &payload));
+    ASSERT_TRUE(w.write(goal, 0, kFirstLogNs + 1000, kFirstLogNs, {payload.data, payload.length}).ok());
+    ASSERT_TRUE(w.close().ok());
+  }
+  const Done v = pogo_play(d, {views, "--remap", "pogo/goal=" + unique("goal2")});
+  EXPECT_EQ(v.code, 0) << v.err;
+  EXPECT_EQ(summary_count(v.out, unique("goal2")), 1) << v.out;
+  EXPECT_NE((v.out + v.err).find("pogo/view/scene: a view the recorder drew (foxglove::SceneUpdate), not played"), std::string::npos)
+      << v.out << v.err;
 }
 
 TEST(PogoPlay, ACutRecordingPlaysWhatIsReadableWithAWarning) {

@@ -61,7 +61,8 @@ class SceneBuilder {
 
   /// The goal in force for its vehicle: drawn with the vehicle's next scenes.
   void on_goal(const graph::Goal& goal);
-  /// The vehicle's transform and scene. A state older than the vehicle's last (a replay restarted) clears its trail.
+  /// The vehicle's transform, and its scene when scene_rate_hz allows (the first state, then at most one per interval).
+  /// A state older than the vehicle's last (a replay restarted) starts it again: its trail cleared, its scene drawn.
   std::vector<ViewMessage> on_state(const graph::VehicleState& state);
 
   /// The scene of one vehicle as it is sent (for tests and the recorder's checks).
@@ -71,6 +72,7 @@ class SceneBuilder {
   struct Track {
     std::deque<std::pair<std::int64_t, Eigen::Vector3d>> trail;  ///< (stamp, position), oldest first
     std::optional<graph::Goal> goal;
+    std::optional<std::int64_t> last_scene_ns;
   };
   ViewParams p_;
   std::map<std::uint16_t, Track> tracks_;
