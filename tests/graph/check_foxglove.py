@@ -9,7 +9,8 @@ CLIENT.json: the client's one line of JSON. ECHO.tsv: a line per topic, the topi
 message decoded, the 60 Hz topics at their rate; each echoed topic decoded with the same fields in the same order;
 the latched goal in force decoded to the very values echo printed; the mission's goal requests unadvertised once it
 ended; the 3-D panel's derived channels in Foxglove's schemas, the vehicle's frame where its state is and its scene
-with its body, stick (at a length between its stop and its free length), goal and trail. Exit 0 when all hold, 1
+with its body, stick (at a length between its stop and its free length), goal and trail; the services' log lines once
+each as Foxglove's Log. Exit 0 when all hold, 1
 naming each that does not.
 """
 import json
@@ -74,7 +75,8 @@ def fields(v):
 
 def check_view(topics, echoes, seconds):
     """The derived channels against the vehicle's last state as echo printed it (landed, still: the same place)."""
-    expected = {"pogo/view/transforms": "foxglove::FrameTransforms", "pogo/view/scene": "foxglove::SceneUpdate"}
+    expected = {"pogo/view/transforms": "foxglove::FrameTransforms", "pogo/view/scene": "foxglove::SceneUpdate",
+                "pogo/view/log": "foxglove::Log"}
     for t, schema in expected.items():
         if topics.get(t, {}).get("schema") != schema:
             return fail(f"{t}: advertised as {topics.get(t, {}).get('schema')!r}, not {schema} (the 3-D panel needs it)")
@@ -99,6 +101,12 @@ def check_view(topics, echoes, seconds):
     stick = [c for c in body["cylinders"] if c["size"]["x"] < 0.01]
     if len(stick) != 1 or not 0.004 <= stick[0]["size"]["z"] <= 0.01788 + 1e-9:
         fail(f"pogo/view/scene: the stick {stick!r} is not one cylinder between its stop and its free length")
+    log = topics["pogo/view/log"]
+    raw_log = topics.get("pogo/log", {})
+    if log["messages"] < 1 or log["messages"] != raw_log.get("messages"):
+        fail(f"pogo/view/log: {log['messages']} lines, pogo/log {raw_log.get('messages')}: each line once in the Log panel")
+    elif log["last"]["message"] != raw_log["last"]["text"] or log["last"]["name"] != raw_log["last"]["instance"]:
+        fail(f"pogo/view/log: the last line {log['last']!r} is not pogo/log's {raw_log['last']!r}")
     for e in (f"goal/{state['vehicle_id']}", f"trail/{state['vehicle_id']}"):
         if e not in entities:
             fail(f"pogo/view/scene: no {e} entity after the mission: {sorted(entities)}")

@@ -3,12 +3,15 @@
 #include "pogo/dds/cdr_codec.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/msg/GoalPubSubTypes.h"
+#include "pogo/msg/ServiceLogPubSubTypes.h"
 #include "pogo/msg/VehicleStatePubSubTypes.h"
 #include "pogo/msg/convert.hpp"
 
 namespace pogo::dds {
 
-bool ViewFeed::feeds(std::string_view topic) { return topic == kStateTopic.name || topic == kGoalTopic.name; }
+bool ViewFeed::feeds(std::string_view topic) {
+  return topic == kStateTopic.name || topic == kGoalTopic.name || topic == kLogTopic.name;
+}
 
 std::vector<view::ViewMessage> ViewFeed::on_sample(std::string_view topic, std::span<const std::uint8_t> cdr) {
   if (topic == kStateTopic.name) {
@@ -19,6 +22,15 @@ std::vector<view::ViewMessage> ViewFeed::on_sample(std::string_view topic, std::
       return {};
     }
     return builder_.on_state(*state);
+  }
+  if (topic == kLogTopic.name) {
+    const auto wire = decode_cdr<msg::ServiceLogPubSubType>(cdr);
+    const auto line = wire ? msg::from_msg(*wire) : std::nullopt;
+    if (!line) {
+      ++rejected_;
+      return {};
+    }
+    return {view::log_line(*line)};
   }
   if (topic == kGoalTopic.name) {
     const auto wire = decode_cdr<msg::GoalPubSubType>(cdr);

@@ -134,10 +134,27 @@ fm::SceneEntity goal_entity(const graph::VehicleState& s, const graph::Goal& g, 
 }  // namespace
 
 std::span<const ViewChannelSource> view_channels() {
-  static const std::array<ViewChannelSource, 2> kChannels{{
+  static const std::array<ViewChannelSource, 3> kChannels{{
       {{kTransformsTopic, &fm::kFrameTransformsSchema}, "pogo/state"},
-      {{kSceneTopic, &fm::kSceneUpdateSchema}, "pogo/state"}}};
+      {{kSceneTopic, &fm::kSceneUpdateSchema}, "pogo/state"},
+      {{kLogTopic, &fm::kLogSchema}, "pogo/log"}}};
   return kChannels;
+}
+
+ViewMessage log_line(const graph::ServiceLog& line) {
+  fm::Log log;
+  log.timestamp = time_of(line.stamp_ns);
+  switch (line.severity) {
+    case graph::LogSeverity::kDebug: log.level = fm::LogLevel::kDebug; break;
+    case graph::LogSeverity::kInfo: log.level = fm::LogLevel::kInfo; break;
+    case graph::LogSeverity::kWarning: log.level = fm::LogLevel::kWarning; break;
+    case graph::LogSeverity::kError: log.level = fm::LogLevel::kError; break;
+    case graph::LogSeverity::kCritical: log.level = fm::LogLevel::kFatal; break;
+  }
+  log.message = line.text;
+  log.name = line.instance;
+  log.file = line.service;
+  return {kLogTopic, line.stamp_ns, fm::encode(log), line.instance};
 }
 
 std::string vehicle_frame(std::uint16_t vehicle_id) { return "vehicle/" + std::to_string(vehicle_id); }

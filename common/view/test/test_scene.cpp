@@ -127,6 +127,26 @@ TEST(Scene, ANonFinitePositionIsLeftOutOfTheTrail) {
   EXPECT_EQ(trail->lines[0].points.size(), 2u);
 }
 
+TEST(Scene, ALogLineIsTheLogPanelsWithItsProcessAndStamp) {
+  graph::ServiceLog line;
+  line.instance = "controller";
+  line.service = "pogo-controller";
+  line.stamp_ns = 3'000'000'007;
+  line.severity = graph::LogSeverity::kCritical;
+  line.text = "x";
+  const auto m = view::log_line(line);
+  EXPECT_EQ(m.topic, view::kLogTopic);
+  EXPECT_EQ(m.stamp_ns, 3'000'000'007);
+  EXPECT_EQ(m.instance, "controller");
+  foxglove::msg::Log expected;
+  expected.timestamp = {3, 7};
+  expected.level = foxglove::msg::LogLevel::kFatal;
+  expected.message = "x";
+  expected.name = "controller";
+  expected.file = "pogo-controller";
+  EXPECT_EQ(m.cdr, foxglove::msg::encode(expected));
+}
+
 TEST(Scene, ParamsOutOfRangeAreRefusedNamingTheField) {
   auto p = params();
   p.stick_min_length_m = 0.02;

@@ -12,6 +12,7 @@
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/config/install_paths.hpp"
+#include "pogo/service/log_forwarder.hpp"
 
 namespace pogo::service {
 
@@ -130,7 +131,11 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     std::cerr << spec.name << ": error: " << e.what() << " (see --help)\n";
     return 2;
   }
-  auto log = spdlog::stderr_color_mt(spec.name);
+  // Every line to stderr (pogo launch collects it) and, from info up, to pogo/log once the participant exists.
+  LogForwarder forwarder(instance_name(instance, spec.name), spec.name);
+  auto log = std::make_shared<spdlog::logger>(
+      spec.name, spdlog::sinks_init_list{std::make_shared<spdlog::sinks::stderr_color_sink_mt>(), forwarder.sink()});
+  spdlog::register_logger(log);
   log->set_level(spdlog::level::from_str(level));
   log->set_pattern("%H:%M:%S.%e %^%l%$ %v");
   try {
@@ -140,11 +145,12 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     dds::Participant participant(dds_config);
     const std::string instance_id = instance_name(instance, spec.name);
     StatusReporter status(participant, spec.name, instance_id, started_ns, spec.raw_endpoints);
+    forwarder.open(participant, spec.raw_endpoints);
     // The recorder's participant reads every topic raw, which typed endpoints of the clock topics would clash with.
     const auto clock = spec.raw_endpoints ? ClockSync::disabled()
                                           : std::make_unique<ClockSync>(participant, spec.name, log,
                                                                         static_cast<std::int64_t>(clock_warn_s * 1e9));
-    ServiceContext ctx{spec.name, params, participant, log, status, *clock, dds_config.domain_id, instance_id};
+    ServiceContext ctx{spec.name, params, participant, log, status, *clock, dds_config.domain_id, instance_id, &forwarder};
     log->info("started (config {}, domain {})", config_file, dds_config.domain_id);
     const int code = spec.run(ctx);
     log->info("stopped");

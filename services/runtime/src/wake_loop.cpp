@@ -1,12 +1,16 @@
 #include "pogo/service/wake_loop.hpp"
 
 #include "pogo/dds/graph_clock.hpp"
+#include "pogo/service/log_forwarder.hpp"
 
 namespace pogo::service {
 
 std::vector<graph::ClockOffset> begin_wake(ServiceContext& ctx, std::int64_t now_ns) { return ctx.clock.take(now_ns, ctx.status); }
 
-void end_wake(ServiceContext& ctx, std::int64_t now_ns) { ctx.status.maybe_publish(now_ns); }
+void end_wake(ServiceContext& ctx, std::int64_t now_ns) {
+  ctx.status.maybe_publish(now_ns);
+  if (ctx.logs != nullptr) ctx.status.write_failures += ctx.logs->send();
+}
 
 bool run_wakes(ServiceContext& ctx, dds::Trigger& trigger, const WakeLoop& loop) {
   Wake w;

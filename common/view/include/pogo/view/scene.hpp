@@ -1,7 +1,7 @@
 #pragma once
 // The graph as Foxglove's 3-D panel draws it, from the graph's own samples: a frame per vehicle (world to
 // vehicle/N, from its state), and a scene per vehicle (its body, its pogo stick at its current length, the goal in
-// force with its height, a short trail). Shared by the live view (pogo-foxglove-bridge) and the recorder, so a
+// force with its height, a short trail), and the services' log lines for the Log panel. Shared by the live view (pogo-foxglove-bridge) and the recorder, so a
 // recording opens in the 3-D panel as the live graph shows. Pure: no DDS, no clock; time is the states' stamps.
 //
 // The stick's length is what the controller infers contact from: the centre of mass's height over the stick's
@@ -47,6 +47,9 @@ struct ViewMessage {
   std::vector<std::uint8_t> cdr;
   std::string instance;
 };
+
+/// A service's log line as the Log panel shows it (name: the process), on kLogTopic, stamped when it was logged.
+ViewMessage log_line(const graph::ServiceLog& line);
 
 /// The frame a vehicle's body is drawn in: "vehicle/N".
 std::string vehicle_frame(std::uint16_t vehicle_id);

@@ -19,6 +19,8 @@
 
 namespace pogo::service {
 
+class LogForwarder;
+
 class StatusReporter {
  public:
   /// raw: publish through a raw writer, for a process whose participant reads pogo/status raw (the
@@ -64,6 +66,7 @@ struct ServiceContext {
   ClockSync& clock;
   int domain_id = 0;  ///< the graph's DDS domain (--domain, else $POGO_DOMAIN, else 0)
   std::string instance;  ///< this process among the service's (instance_name); the key of its */frame samples
+  LogForwarder* logs = nullptr;  ///< the log lines queued for pogo/log, sent at the end of each wake (end_wake)
 };
 
 struct ServiceSpec {
