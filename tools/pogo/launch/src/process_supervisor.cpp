@@ -240,7 +240,7 @@ struct Proc {
   pid_t pid = -1;  ///< also its process group
   Stream out, err;
   std::optional<RestartPolicy> policy;  ///< what its ends lead to (restart_policy.hpp)
-  std::optional<Clock::time_point> stopped_since;  ///< seen stopped (SIGSTOP, a tracer) since then
+  std::optional<Clock::time_point> stopped_since;  ///< seen stopped (SIGSTOP, ^Z) since then
   bool ready = false;  ///< ready at least once: what start_after waits for
   bool ready_this_run = false;
 };
@@ -339,8 +339,10 @@ class ProcessSupervisor {
     std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
     const auto close = text.rfind(')');  // the name in parentheses may itself hold spaces and parentheses
     if (close == std::string::npos || close + 2 >= text.size()) return false;
-    const char state = text[close + 2];
-    return state == 'T' || state == 't';
+    // 'T' only: a job-control stop (SIGSTOP, ^Z). 't' is a tracer's stop, which a process under strace (the loopback
+    // guard traces every process of a graph test) is in at each of its syscalls: on a loaded host a 1 kHz emulator was
+    // seen in it at every look for 3 s and killed. A traced process that is stopped is its tracer's to resume.
+    return text[close + 2] == 'T';
   }
 
   int index_of(const std::string& name) const {
