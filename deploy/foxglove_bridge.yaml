@@ -29,3 +29,15 @@ view:
   scene_rate_hz: 30             # each vehicle's drawing with its trail (~4 kB) at most this often; its frame moves
                                 # it at every state (60 Hz)
   world_frame: world            # the mocap's frame, the 3-D panel's display frame
+# Goals and emergency stops from the view: off. When on, the server offers clientPublish (JSON) on pogo/goal/request:
+# in Foxglove's or Lichtblick's Publish panel, topic pogo/goal/request, schema pogo::msg::Goal, a message such as
+# {"vehicle_id": 1, "mode": "GOAL_HOVER", "position_m": {"x": 0, "y": 0, "z": 0.3}} or
+# {"vehicle_id": 1, "mode": "GOAL_EMERGENCY_STOP"}. Each takes the path of `pogo goal`: the controller accepts or refuses
+# it with the reason, which that client is shown as a status. Anyone who reaches the port can then fly the vehicles:
+# keep server.address on loopback. In a secured graph the bridge then authenticates as pogo-foxglove-control, the one
+# identity allowed to write goals (pogo-foxglove-bridge, the default, is read-only).
+control:
+  enabled: false
+  vehicles: [1]                 # the vehicles the view may command
+  repeat_s: 0.5                 # a goal is sent again this often until the controller answers (as pogo goal)
+  answer_timeout_s: 3.0         # no answer by then: "no controller answered"

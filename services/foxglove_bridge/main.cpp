@@ -7,23 +7,38 @@
 // all); the watchdog (0.1 s) follows the clients and discovery, so a topic whose writers are gone is unadvertised within
 // it. The WebSocket side runs on its own thread (websocket_server.hpp). Besides the graph's topics it offers the 3-D
 // panel's derived channels in Foxglove's own schemas (pogo/view/transforms, pogo/view/scene: pogo::view), made from
-// pogo/state and pogo/goal while pogo/state has writers.
+// pogo/state and pogo/goal while pogo/state has writers. With control.enabled, goals a client publishes (JSON, on
+// pogo/goal/request) take the path of `pogo goal` (goal_desk.hpp), answered to that client as statuses; the bridge then
+// runs as the identity pogo-foxglove-control, the one the graph lets write goals.
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <unistd.h>
+
 #include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <random>
+
+#include <spdlog/fmt/ranges.h>
 
 #include "pogo/config/graph_identity.hpp"
+#include "pogo/dds/cdr_codec.hpp"
 #include "pogo/dds/graph_clock.hpp"
+#include "pogo/dds/key_layouts.hpp"
+#include "pogo/dds/raw_writer.hpp"
 #include "pogo/dds/profile_qos.hpp"
 #include "pogo/dds/raw_key.hpp"
 #include "pogo/dds/raw_reader.hpp"
 #include "pogo/dds/topics.hpp"
 #include "pogo/dds/trigger.hpp"
 #include "pogo/dds/view_feed.hpp"
+#include "pogo/foxglove_bridge/goal_desk.hpp"
 #include "pogo/foxglove_bridge/hub.hpp"
+#include "pogo/msg/CommandReplyPubSubTypes.h"
+#include "pogo/msg/GoalPubSubTypes.h"
+#include "pogo/msg/convert.hpp"
 #include "pogo/foxglove_bridge/params.hpp"
+#include "pogo/graph/goal_modes.hpp"
 #include "pogo/graph/service_names.hpp"
 #include "pogo/schemas/schemas.hpp"
 #include "pogo/service/cpu_time.hpp"
@@ -54,6 +69,51 @@ std::string instance_of(const Tap& t, const dds::RawSample& s) {
   if ((!t.spec.latched && t.spec.max_rate_hz == 0.0) || !t.key.keyed()) return {};
   const auto hash = dds::key_hash(t.key, s.cdr);
   return hash ? std::string(hash->begin(), hash->end()) : std::string();
+}
+
+constexpr std::string_view kControlIdentity = "pogo-foxglove-control";
+
+// The goals from the view: written on pogo/goal/request as pogo goal writes them, answered on pogo/reply. Both
+// endpoints live as long as the bridge (not only while a client is connected, as the taps do): a reader made when a
+// goal is sent would match the controller's writer only after discovery, seconds on a loaded host, and miss the answer.
+// Raw endpoints: the bridge's participant reads these types raw.
+class GoalLine {
+ public:
+  GoalLine(dds::Participant& p, dds::Trigger& trigger, pogo::service::ServiceContext& ctx) : ctx_(ctx) {
+    const auto key = dds::key_layout_of(dds::kGoalRequestTopic.type);
+    if (!key) throw std::logic_error("no key layout for " + std::string(dds::kGoalRequestTopic.type));
+    writer_ = std::make_unique<dds::RawWriter>(p, std::string(dds::kGoalRequestTopic.name), std::string(dds::kGoalRequestTopic.type),
+                                               *key, std::string(dds::kGoalRequestTopic.profile));
+    replies_ = std::make_unique<dds::RawReader>(p, std::string(dds::kReplyTopic.name), std::string(dds::kReplyTopic.type), false,
+                                                std::string(dds::kReplyTopic.profile));
+    trigger.attach(replies_->data_condition());
+  }
+  void write(const pogo::graph::Goal& g) {
+    if (!writer_->write(dds::encode_cdr<pogo::msg::GoalPubSubType>(pogo::msg::to_msg(g)))) ++ctx_.status.write_failures;
+  }
+  /// The replies since the last call (a reply that does not decode is counted as rejected).
+  std::vector<pogo::graph::CommandReply> replies() {
+    std::vector<pogo::graph::CommandReply> out;
+    for (const auto& s : replies_->take_all()) {
+      const auto wire = dds::decode_cdr<pogo::msg::CommandReplyPubSubType>(s.cdr);
+      if (auto reply = wire ? pogo::msg::from_msg(*wire) : std::nullopt) {
+        out.push_back(std::move(*reply));
+      } else {
+        ++ctx_.status.rejected;
+      }
+    }
+    return out;
+  }
+
+ private:
+  pogo::service::ServiceContext& ctx_;
+  std::unique_ptr<dds::RawWriter> writer_;
+  std::unique_ptr<dds::RawReader> replies_;
+};
+
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("?");
 }
 
 // A derived channel: advertised while its source topic is.
@@ -103,13 +163,30 @@ int run(pogo::service::ServiceContext& ctx) {
   for (const auto& v : pogo::view::view_channels()) channel_topics.emplace_back(v.channel.topic);
   fb::BridgeParams params = fb::load_bridge_params(root, channel_topics);
   root.finish();
+  dds::Trigger trigger;
+  std::optional<GoalLine> goals;
+  if (params.control.enabled) {
+    try {
+      goals.emplace(ctx.participant, trigger, ctx);
+      ctx.log->warn("control.enabled: goals and emergency stops from the view go to the controller (vehicles {}); anyone who "
+                    "reaches the port can fly them", fmt::join(params.control.vehicles, ", "));
+    } catch (const std::exception& e) {
+      // A secured graph refuses the writer to an identity without the grant: the view stays read-only, and says why.
+      params.control.enabled = params.hub.client_publish = false;
+      ctx.log->error("control.enabled, but the graph refuses this bridge's goals: {}; serving read-only", e.what());
+      ctx.status.error(std::string("control refused: ") + e.what());
+    }
+  }
+  params.hub.publish_topics = {std::string(dds::kGoalRequestTopic.name)};
+  fb::GoalDesk desk(params.control);
+  const std::string via = std::string(pogo::graph::kFoxgloveBridgeService) + " (pid " + std::to_string(getpid()) + " on " + host_name() + ")";
+  std::mt19937_64 request_ids{std::random_device{}()};
   const auto graph = pogo::config::this_graph(ctx.domain_id);
   params.hub.session_id = std::to_string(dds::graph_now_ns());
   params.hub.metadata = {{"domain", std::to_string(ctx.domain_id)}, {"graph", graph.graph_id.empty() ? "none" : graph.graph_id}};
   fb::Hub hub(params.hub);
   std::mutex mutex;
 
-  dds::Trigger trigger;
   std::vector<Tap> taps;  // while a client is connected, and kLingerNs after
   std::vector<Derived> derived = make_derived(params.rate_limits_hz);
   std::optional<dds::ViewFeed> view;  // with the taps: a reader joining again draws from its own samples
@@ -188,6 +265,32 @@ int run(pogo::service::ServiceContext& ctx) {
           }
         }
       }
+      if (goals) {
+        for (const auto& p : hub.take_published()) {
+          auto r = desk.take(p.client, std::string_view(reinterpret_cast<const char*>(p.payload.data()), p.payload.size()), w.now_ns,
+                             request_ids(), via);
+          if (const auto* why = std::get_if<std::string>(&r)) {
+            hub.tell(p.client, false, "goal refused by the bridge: " + *why, w.now_ns);
+            ctx.log->info("client {}: goal refused by the bridge: {}", p.client, *why);
+            continue;
+          }
+          const auto& g = std::get<pogo::graph::Goal>(r);
+          ctx.log->info("client {}: goal {} for vehicle {} sent to the controller (request {:016x})", p.client,
+                        pogo::graph::goal_mode_name(g.mode), g.vehicle_id, g.request_id);
+          goals->write(g);
+        }
+        for (const auto& reply : goals->replies()) {
+          if (const auto outcome = desk.on_reply(reply)) {
+            hub.tell(outcome->client, outcome->accepted, outcome->message, w.now_ns);
+            ctx.log->info("client {}: {}", outcome->client, outcome->message);
+          }
+        }
+        for (const auto& g : desk.due(w.now_ns)) goals->write(g);
+        for (const auto& o : desk.expired(w.now_ns)) {
+          hub.tell(o.client, false, o.message, w.now_ns);
+          ctx.log->warn("client {}: {}", o.client, o.message);
+        }
+      }
     }
     server.flush();
     return true;
@@ -207,5 +310,9 @@ int main(int argc, char** argv) {
   return pogo::service::service_main(argc, argv,
                                      {std::string(pogo::graph::kFoxgloveBridgeService),
                                       "the running graph live in Foxglove and Lichtblick (Foxglove WebSocket protocol)",
-                                      "foxglove_bridge.yaml", {}, run, /*raw_endpoints=*/true});
+                                      "foxglove_bridge.yaml", {}, run, /*raw_endpoints=*/true,
+                                      [](const pogo::config::ParamFile& p) {
+                                        return std::string(p.root().section("control").boolean("enabled") ? kControlIdentity
+                                                                                                          : pogo::graph::kFoxgloveBridgeService);
+                                      }});
 }

@@ -111,7 +111,8 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
   dds_config.identity = spec.name;
   dds_config.declared_as = spec.name;
   app.add_option("--secure", dds_config.security_dir, "DDS Security folder (pogo security init; default: $POGO_SECURE, else off)");
-  app.add_option("--identity", dds_config.identity, "the identity of that folder to authenticate as")->capture_default_str();
+  CLI::Option* identity_option =
+      app.add_option("--identity", dds_config.identity, "the identity of that folder to authenticate as")->capture_default_str();
   std::string instance;
   app.add_option("--instance", instance,
                  "this process's name in pogo/status, telling two of one service apart (default: $POGO_PROCESS_NAME, set by pogo "
@@ -141,6 +142,10 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
   try {
     config::ParamFile params = config::ParamFile::load(config_file);
     params.set_all(overrides);
+    if (spec.declared_identity) {
+      dds_config.declared_as = spec.declared_identity(params);
+      if (identity_option->count() == 0) dds_config.identity = dds_config.declared_as;
+    }
     dds_config.domain_id = dds::resolve_domain(dds_config.domain_id);
     dds::Participant participant(dds_config);
     const std::string instance_id = instance_name(instance, spec.name);

@@ -74,7 +74,8 @@ std::optional<ClientId> Hub::connect() {
   if (clients_.size() >= p_.max_clients) return std::nullopt;
   const ClientId id = next_client_++;
   Client& c = clients_[id];
-  enqueue(c, {text_frame(fg::encode_server_info({p_.name, capabilities(), {}, p_.metadata, p_.session_id}))}, 0);
+  const std::vector<std::string> encodings = p_.client_publish ? std::vector<std::string>{"json"} : std::vector<std::string>{};
+  enqueue(c, {text_frame(fg::encode_server_info({p_.name, capabilities(), encodings, p_.metadata, p_.session_id}))}, 0);
   if (!channels_.empty()) {
     std::vector<fg::Channel> all;
     all.reserve(channels_.size());
@@ -99,8 +100,14 @@ void Hub::on_text(ClientId client, std::string_view text, std::int64_t now_ns) {
     for (const auto& sub : s->subscriptions) subscribe(c, sub, now_ns);
   } else if (const auto* u = std::get_if<fg::Unsubscribe>(&*m)) {
     for (const auto id : u->subscription_ids) unsubscribe(c, id, now_ns);
-  } else if (std::holds_alternative<fg::ClientAdvertise>(*m) || std::holds_alternative<fg::ClientUnadvertise>(*m)) {
-    refuse(c, "publishing from the client is not offered by this server (no clientPublish capability)", now_ns);
+  } else if (!p_.client_publish && (std::holds_alternative<fg::ClientAdvertise>(*m) || std::holds_alternative<fg::ClientUnadvertise>(*m))) {
+    refuse(c, "publishing from the client is not offered by this server (no clientPublish capability: control.enabled is off)", now_ns);
+  } else if (const auto* a = std::get_if<fg::ClientAdvertise>(&*m)) {
+    for (const auto& channel : a->channels) advertise(c, channel, now_ns);
+  } else if (const auto* gone = std::get_if<fg::ClientUnadvertise>(&*m)) {
+    for (const auto id : gone->channel_ids) {
+      if (c.advertised.erase(id) == 0) refuse(c, "unadvertise: channel " + std::to_string(id) + " was not advertised by this client", now_ns);
+    }
   } else {
     refuse(c, "op " + std::get<fg::OtherOp>(*m).op + " needs a capability this server does not offer", now_ns);
   }
@@ -109,10 +116,40 @@ void Hub::on_text(ClientId client, std::string_view text, std::int64_t now_ns) {
 void Hub::on_binary(ClientId client, std::span<const std::uint8_t> frame, std::int64_t now_ns) {
   const auto it = clients_.find(client);
   if (it == clients_.end()) return;
+  Client& c = it->second;
   const auto m = fg::decode_client_binary(frame);
-  refuse(it->second,
-         m ? "binary client messages (publishing, service calls) are not offered by this server" : "binary frame refused: " + m.error().message,
-         now_ns);
+  if (!m) return refuse(c, "binary frame refused: " + m.error().message, now_ns);
+  const auto* data = std::get_if<fg::ClientMessageData>(&*m);
+  if (data == nullptr) return refuse(c, "service calls are not offered by this server (no services capability)", now_ns);
+  if (!p_.client_publish) return refuse(c, "publishing from the client is not offered by this server (no clientPublish capability: control.enabled is off)", now_ns);
+  const auto channel = c.advertised.find(data->channel_id);
+  if (channel == c.advertised.end()) {
+    return refuse(c, "message on channel " + std::to_string(data->channel_id) + ", which this client has not advertised", now_ns);
+  }
+  published_.push_back({client, channel->second, data->payload});
+}
+
+std::vector<std::string> Hub::capabilities() const {
+  return p_.client_publish ? std::vector<std::string>{"clientPublish"} : std::vector<std::string>{};
+}
+
+void Hub::tell(ClientId client, bool ok, const std::string& message, std::int64_t now_ns) {
+  const auto it = clients_.find(client);
+  if (it == clients_.end()) return;
+  status(it->second, ok ? fg::StatusLevel::kInfo : fg::StatusLevel::kError, message, now_ns);
+}
+
+void Hub::advertise(Client& c, const fg::ClientChannel& channel, std::int64_t now_ns) {
+  const std::string what = "advertise channel " + std::to_string(channel.id) + " (" + channel.topic + ")";
+  if (std::find(p_.publish_topics.begin(), p_.publish_topics.end(), channel.topic) == p_.publish_topics.end()) {
+    std::string topics;
+    for (const auto& t : p_.publish_topics) topics += (topics.empty() ? "" : ", ") + t;
+    return refuse(c, what + ": a client may publish only on " + topics, now_ns);
+  }
+  if (channel.encoding != "json") return refuse(c, what + ": encoding '" + channel.encoding + "', this server takes json", now_ns);
+  if (c.advertised.count(channel.id) != 0) return refuse(c, what + ": the id is already advertised by this client", now_ns);
+  if (c.advertised.size() >= 16) return refuse(c, what + ": a client may advertise at most 16 channels", now_ns);
+  c.advertised[channel.id] = channel.topic;
 }
 
 std::size_t Hub::publish(ChannelId channel, std::int64_t source_stamp_ns, std::span<const std::uint8_t> cdr, std::int64_t now_ns,

@@ -29,6 +29,13 @@ BridgeParams load_bridge_params(config::Section root, const std::vector<std::str
   limits.finish();
   clients.finish();
   p.view = view::load_view_params(root.section("view"));
+  config::Section control = root.section("control");
+  p.control.enabled = control.boolean("enabled");
+  for (const int v : control.distinct_integers_in_range("vehicles", 0, 65535)) p.control.vehicles.push_back(static_cast<std::uint16_t>(v));
+  p.control.repeat_s = control.in_range("repeat_s", 0.05, 10.0);
+  p.control.answer_timeout_s = control.in_range("answer_timeout_s", p.control.repeat_s, 60.0);
+  control.finish();
+  p.hub.client_publish = p.control.enabled;
   return p;  // every field HubParams::validate checks was range-checked above, naming its key
 }
 

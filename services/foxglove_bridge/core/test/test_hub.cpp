@@ -321,3 +321,83 @@ TEST(FoxgloveHub, ARateLimitedChannelForwardsAtMostItsRateOfEachInstance) {
 
 }  // namespace
 }  // namespace pogo::foxglove_bridge
+
+namespace pogo::foxglove_bridge {
+namespace {
+
+HubParams publishing() {
+  HubParams p = params();
+  p.client_publish = true;
+  p.publish_topics = {"pogo/goal/request"};
+  return p;
+}
+
+std::vector<std::uint8_t> message_data(std::uint32_t channel, const std::string& text) {
+  return fg::encode_client_binary(fg::ClientMessageData{channel, std::vector<std::uint8_t>(text.begin(), text.end())});
+}
+
+std::string advertise_text(std::uint32_t id, const std::string& topic, const std::string& encoding = "json") {
+  return fg::encode_client_text(fg::ClientAdvertise{{{id, topic, encoding, "pogo::msg::Goal", std::nullopt, std::nullopt}}});
+}
+
+TEST(HubPublishing, OffByDefaultEveryPublishIsRefusedAndNoCapabilityOffered) {
+  Hub hub(params());
+  const ClientId c = *hub.connect();
+  hub.on_text(c, advertise_text(1, "pogo/goal/request"), 0);
+  hub.on_binary(c, message_data(1, "{}"), 0);
+  const auto d = drain(hub, c);
+  EXPECT_EQ(d.texts.front().at("capabilities"), json::array());
+  EXPECT_FALSE(d.texts.front().contains("supportedEncodings"));
+  ASSERT_EQ(d.statuses().size(), 2u);
+  for (const auto& s : d.statuses()) EXPECT_NE(s.at("message").get<std::string>().find("control.enabled is off"), std::string::npos);
+  EXPECT_TRUE(hub.take_published().empty());
+}
+
+TEST(HubPublishing, WhenOnOnlyTheGoalTopicInJsonOnAnAdvertisedChannelIsHandedOn) {
+  Hub hub(publishing());
+  const ClientId c = *hub.connect();
+  const ClientId other = *hub.connect();
+  const auto info = drain(hub, c).texts.front();
+  EXPECT_EQ(info.at("capabilities"), json::array({"clientPublish"}));
+  EXPECT_EQ(info.at("supportedEncodings"), json::array({"json"}));
+  hub.on_text(c, advertise_text(1, "pogo/goal/request"), 0);
+  hub.on_text(c, advertise_text(2, "pogo/emulator/control"), 0);      // not a topic the view may publish
+  hub.on_text(c, advertise_text(3, "pogo/goal/request", "cdr"), 0);   // not json
+  hub.on_text(c, advertise_text(1, "pogo/goal/request"), 0);          // the id again
+  hub.on_binary(c, message_data(1, R"({"vehicle_id": 1})"), 0);
+  hub.on_binary(c, message_data(2, "{}"), 0);                         // refused above: not advertised
+  hub.on_binary(other, message_data(1, "{}"), 0);                     // another client's channel id
+  const auto published = hub.take_published();
+  ASSERT_EQ(published.size(), 1u);
+  EXPECT_EQ(published[0].client, c);
+  EXPECT_EQ(published[0].topic, "pogo/goal/request");
+  EXPECT_EQ(std::string(published[0].payload.begin(), published[0].payload.end()), R"({"vehicle_id": 1})");
+  const auto statuses = drain(hub, c).statuses();
+  ASSERT_EQ(statuses.size(), 4u);
+  EXPECT_NE(statuses[0].at("message").get<std::string>().find("may publish only on pogo/goal/request"), std::string::npos);
+  EXPECT_NE(statuses[1].at("message").get<std::string>().find("this server takes json"), std::string::npos);
+  EXPECT_NE(statuses[2].at("message").get<std::string>().find("already advertised"), std::string::npos);
+  EXPECT_NE(statuses[3].at("message").get<std::string>().find("has not advertised"), std::string::npos);
+  EXPECT_EQ(drain(hub, other).statuses().size(), 1u);
+  hub.on_text(c, fg::encode_client_text(fg::ClientUnadvertise{{1}}), 0);
+  hub.on_binary(c, message_data(1, "{}"), 0);
+  EXPECT_TRUE(hub.take_published().empty());
+}
+
+TEST(HubPublishing, TellSaysItToThatClientOnlyAtItsLevel) {
+  Hub hub(publishing());
+  const ClientId a = *hub.connect(), b = *hub.connect();
+  drain(hub, a);
+  drain(hub, b);
+  hub.tell(a, true, "goal accepted", 0);
+  hub.tell(a, false, "goal refused", 0);
+  hub.tell(99, true, "nobody", 0);
+  const auto s = drain(hub, a).statuses();
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].at("level"), 0);
+  EXPECT_EQ(s[1].at("level"), 2);
+  EXPECT_TRUE(drain(hub, b).statuses().empty());
+}
+
+}  // namespace
+}  // namespace pogo::foxglove_bridge

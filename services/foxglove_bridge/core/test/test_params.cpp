@@ -22,6 +22,11 @@ view:
   trail_s: 2.0
   scene_rate_hz: 30
   world_frame: world
+control:
+  enabled: false
+  vehicles: [1]
+  repeat_s: 0.5
+  answer_timeout_s: 3.0
 )";
 
 BridgeParams load(const std::string& yaml) {
@@ -64,6 +69,8 @@ TEST(FoxgloveBridgeParams, TheShippedFileServesLoopbackOnFoxglovesPort) {
   EXPECT_EQ(p.address, "127.0.0.1");  // a wider bind exposes the graph unauthenticated: never the shipped default
   EXPECT_EQ(p.port, 8765);
   EXPECT_NO_THROW(p.hub.validate());
+  EXPECT_FALSE(p.control.enabled);  // goals from a browser only when a lab turns them on
+  EXPECT_FALSE(p.hub.client_publish);
 }
 
 TEST(FoxgloveBridgeParams, MissingUnknownAndOutOfRangeKeysAreNamed) {
@@ -74,7 +81,11 @@ TEST(FoxgloveBridgeParams, MissingUnknownAndOutOfRangeKeysAreNamed) {
   expect_error(with("max_clients: 16", "max_clients: 0"), "clients.max_clients");
   expect_error(with("drop_notice_interval_s: 1.0", "drop_notice_interval_s: 0"), "clients.drop_notice_interval_s");
   expect_error(with("  rate_limits_hz:", "  colour: red\n  rate_limits_hz:"), "clients.colour");
-  expect_error(std::string(kGood) + "  colour: red\n", "view.colour");
+  expect_error(with("  world_frame: world\n", "  world_frame: world\n  colour: red\n"), "view.colour");
+  expect_error(std::string(kGood) + "  colour: red\n", "control.colour");
+  expect_error(with("enabled: false", "enabled: maybe"), "control.enabled");
+  expect_error(with("vehicles: [1]", "vehicles: []"), "control.vehicles");
+  expect_error(with("answer_timeout_s: 3.0", "answer_timeout_s: 0.1"), "control.answer_timeout_s");
   expect_error(with("stick_min_length_m: 0.004", "stick_min_length_m: 0.02"), "view.stick_min_length_m");
   expect_error(with("trail_s: 2.0", "trail_s: 100"), "view.trail_s");
   expect_error(with("world_frame: world\n", ""), "view.world_frame");

@@ -76,6 +76,10 @@ struct ServiceSpec {
   std::function<void(CLI::App&)> add_options;  ///< service-specific options (may be empty)
   std::function<int(ServiceContext&)> run;
   bool raw_endpoints = false;  ///< the service reads topics raw (see StatusReporter)
+  /// The identity idl/graph.txt declares for this run, from its parameters (empty function: `name`): the endpoints it
+  /// may make, and the DDS Security identity it authenticates as unless --identity names another. A service whose
+  /// parameters widen what it writes (the live view with control.enabled) runs as a wider identity only then.
+  std::function<std::string(const config::ParamFile&)> declared_identity = {};
 };
 
 /// Parses the command line, sets everything up and runs spec.run; returns the process exit code.

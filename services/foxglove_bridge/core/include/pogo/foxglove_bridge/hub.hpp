@@ -15,6 +15,9 @@
 //    gone; a client's subscriptions to it end with it.
 // 5. A client that subscribes to a latched channel first gets its last sample of every instance.
 // 6. A rate-limited channel forwards at most max_rate_hz samples of each instance a second, by their source stamps.
+// 7. Publishing from a client (clientPublish) is offered only when client_publish is on, on publish_topics only, in
+//    JSON; what a client publishes on a channel it advertised is handed to the service (take_published), which alone
+//    decides what becomes of it and tells the client (tell).
 
 #include <cstdint>
 #include <deque>
@@ -42,6 +45,8 @@ struct HubParams {
   std::size_t queue_bytes = 4 << 20;                       ///< per client
   std::int64_t drop_notice_interval_ns = 1'000'000'000;    ///< how often a client is told of its losses
   std::size_t max_clients = 16;
+  bool client_publish = false;              ///< offer clientPublish (the bridge's control.enabled)
+  std::vector<std::string> publish_topics;  ///< the topics a client may advertise (pogo/goal/request)
   /// Throws std::invalid_argument naming the field.
   void validate() const;
 };
@@ -63,6 +68,13 @@ struct ChannelSpec {
 struct Frame {
   bool text = false;
   std::vector<std::uint8_t> bytes;
+};
+
+/// What a client published on a channel it advertised.
+struct Published {
+  ClientId client = 0;
+  std::string topic;
+  std::vector<std::uint8_t> payload;  ///< as the client sent it (JSON)
 };
 
 struct ClientStats {
@@ -111,8 +123,13 @@ class Hub {
   /// Samples not forwarded because of their channel's rate limit, since the start.
   std::uint64_t rate_limited() const { return rate_limited_; }
 
-  /// The capabilities this server offers (serverInfo): none yet (no client publishing, no parameters, no time).
-  static std::vector<std::string> capabilities() { return {}; }
+  /// The capabilities this server offers (serverInfo): clientPublish when client_publish is on; no parameters, no
+  /// services, no server time.
+  std::vector<std::string> capabilities() const;
+  /// What clients published since the last call, in order.
+  std::vector<Published> take_published() { return std::exchange(published_, {}); }
+  /// Says something to one client as a status (info, or error when !ok); no-op for a client gone.
+  void tell(ClientId client, bool ok, const std::string& message, std::int64_t now_ns);
 
  private:
   struct Queued {
@@ -129,6 +146,7 @@ class Hub {
     std::size_t queued_statuses = 0;
     std::uint64_t drops_unsaid = 0;
     std::optional<std::int64_t> last_notice_ns;
+    std::map<std::uint32_t, std::string> advertised;  ///< the client's publishing channels: id -> topic
     ClientStats stats;
   };
   struct Latest {
@@ -153,6 +171,7 @@ class Hub {
   void unsubscribe(Client& c, std::uint32_t subscription, std::int64_t now_ns);
   bool drop_one(Client& c);
   void purge(Client& c, std::uint32_t subscription);
+  void advertise(Client& c, const foxglove::ClientChannel& channel, std::int64_t now_ns);
 
   HubParams p_;
   std::map<ChannelId, ChannelEntry> channels_;
@@ -161,6 +180,7 @@ class Hub {
   std::map<ClientId, Client> clients_;
   ClientId next_client_ = 1;
   std::uint64_t rate_limited_ = 0;
+  std::vector<Published> published_;
 };
 
 }  // namespace pogo::foxglove_bridge

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pogo/config/param_file.hpp"
+#include "pogo/foxglove_bridge/goal_desk.hpp"
 #include "pogo/foxglove_bridge/hub.hpp"
 #include "pogo/view/view_params.hpp"
 
@@ -22,9 +23,11 @@ struct BridgeParams {
   std::vector<std::pair<std::string, double>> rate_limits_hz;
   /// view: what the derived channels (the 3-D panel's frames and scenes) draw.
   view::ViewParams view;
+  /// control: goals and e-stops from the view (off unless enabled).
+  ControlParams control;
 };
 
-/// Reads `server:`, `clients:` and `view:` of the file's root section; a rate limit for a topic not in known_topics (the
+/// Reads `server:`, `clients:`, `view:` and `control:` of the file's root section; a rate limit for a topic not in known_topics (the
 /// graph's and the derived channels') is an error naming it.
 BridgeParams load_bridge_params(config::Section root, const std::vector<std::string>& known_topics);
 
