@@ -2,7 +2,7 @@
 # generated from (format: tools/pogo/fleet/include/pogo/fleet/fleet.hpp). Every key is required.
 #   pogo fleet generate deploy/fleets/grid_50.yaml --out grid_50.launch.yaml
 #   pogo launch grid_50.launch.yaml &
-#   pogo mission --vehicles all          (each vehicle hovers and bounces above its own spot)
+#   pogo mission --vehicles all --fleet deploy/fleets/grid_50.yaml   (each vehicle hovers and bounces above its own spot)
 # For the lab: radio.link crazyradio and mocap.server_address the Motive PC's (deploy/fleets/lab_4.yaml).
 fleet: grid-50
 vehicles:

@@ -95,8 +95,7 @@ class GoalLine {
   std::vector<pogo::graph::CommandReply> replies() {
     std::vector<pogo::graph::CommandReply> out;
     for (const auto& s : replies_->take_all()) {
-      const auto wire = dds::decode_cdr<pogo::msg::CommandReplyPubSubType>(s.cdr);
-      if (auto reply = wire ? pogo::msg::from_msg(*wire) : std::nullopt) {
+      if (auto reply = dds::decode_plain<pogo::msg::CommandReplyPubSubType>(s.cdr)) {
         out.push_back(std::move(*reply));
       } else {
         ++ctx_.status.rejected;
@@ -144,8 +143,11 @@ std::vector<Tap> make_taps(dds::Participant& participant, dds::Trigger& trigger)
     const auto qos = dds::reader_qos(participant, std::string(t.profile), deadline_ns);
     const bool best_effort = qos.reliability().kind == eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
     const bool latched = qos.durability().kind == eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    // The recorder's deep history: a fleet's burst of per-vehicle samples between two wakes is not overwritten (keep
+    // last 1 per vehicle let the bridge read 1,500 of a 50-vehicle fleet's 18,000 samples a second); the only thinning
+    // is clients.rate_limits_hz, by design, and a slow client's own queue.
     auto reader = std::make_unique<dds::RawReader>(participant, std::string(t.name), std::string(t.type), schema->keyed,
-                                                   std::string(t.profile));
+                                                   dds::deep_history_profile(t.profile));
     trigger.attach(reader->data_condition());
     const auto key = dds::key_layout_from_idl(schema->idl_text, t.type);
     taps.push_back({std::string(t.name),

@@ -14,6 +14,7 @@
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/foxglove/client_messages.hpp"
 #include "pogo/foxglove/server_messages.hpp"
+#include "pogo/foxglove_bridge/latency_histogram.hpp"
 
 namespace pogo::foxglove_bridge {
 
@@ -22,6 +23,7 @@ namespace http = beast::http;
 namespace websocket = beast::websocket;
 namespace net = boost::asio;
 namespace dds = pogo::dds;
+namespace fg = pogo::foxglove;
 using tcp = net::ip::tcp;
 
 namespace {
@@ -198,6 +200,10 @@ class WebSocketServer::Impl::Session : public std::enable_shared_from_this<Sessi
       end(ec);
       return;
     }
+    // From the sample's source stamp to its frame handed to the kernel: what the client waits, less its network.
+    if (const auto stamp = current_->text ? std::nullopt : fg::message_data_timestamp(current_->bytes)) {
+      latency_.add(dds::graph_now_ns() - static_cast<std::int64_t>(*stamp));
+    }
     write_next();
   }
 
@@ -212,8 +218,10 @@ class WebSocketServer::Impl::Session : public std::enable_shared_from_this<Sessi
     }
     const bool normal = ec == websocket::error::closed || ec == net::error::eof || ec == net::error::connection_reset ||
                         ec == net::error::operation_aborted;
-    server_->log->info("{}: client {} {} ({} frames sent, {} messages dropped, {} messages refused)", peer_, *id_,
-                       normal ? "disconnected" : "dropped: " + ec.message(), st.frames_sent, st.messages_dropped, st.refused);
+    server_->log->info("{}: client {} {} ({} frames sent, {} messages dropped, {} messages refused; {} messages sent {:.2f} ms p50, "
+                       "{:.2f} ms p99 after their source stamps)", peer_, *id_, normal ? "disconnected" : "dropped: " + ec.message(),
+                       st.frames_sent, st.messages_dropped, st.refused, latency_.count(), latency_.quantile_ns(0.5) / 1e6,
+                       latency_.quantile_ns(0.99) / 1e6);
   }
 
   websocket::stream<beast::tcp_stream> ws_;
@@ -225,6 +233,7 @@ class WebSocketServer::Impl::Session : public std::enable_shared_from_this<Sessi
   beast::flat_buffer in_;
   std::optional<ClientId> id_;
   std::optional<Frame> current_;
+  LatencyHistogram latency_;
   bool writing_ = false;
   bool ended_ = false;
 };

@@ -20,7 +20,7 @@ pogo_reference_reader() {
     return 1
   fi
   mkdir -p "$dir"
-  cp "$here/package.json" "$here/check_mcap.mjs" "$here/damage_mcap.mjs" "$here/foxglove_client.mjs" "$here/foxglove_churn.mjs" "$here/foxglove_publish.mjs" "$dir/"
+  cp "$here/package.json" "$here/check_mcap.mjs" "$here/damage_mcap.mjs" "$here/foxglove_client.mjs" "$here/foxglove_churn.mjs" "$here/foxglove_publish.mjs" "$here/foxglove_load.mjs" "$dir/"
   if ! cmp -s "$here/package-lock.json" "$dir/.installed-package-lock.json" || [ ! -d "$dir/node_modules" ]; then
     cp "$here/package-lock.json" "$dir/package-lock.json"
     echo "reference reader: npm ci into $dir" >&2

@@ -5,6 +5,7 @@
 // state and its own motor PWM (pogo/flight/vehicle_feed.hpp).
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -16,6 +17,7 @@
 #include "pogo/report/fleet_summary.hpp"
 #include "pogo/flight/summary_json.hpp"
 #include "pogo/flight/vehicle_params.hpp"
+#include "pogo/fleet/fleet.hpp"
 
 namespace pogo::cli {
 namespace {
@@ -32,6 +34,7 @@ struct MissionArgs {
   double stall_s = 1.0;
   std::string source = "auto";
   std::string vehicle_params;
+  std::string fleet;  ///< a fleet description: each vehicle flies above its spot in it (not above its stand)
 };
 
 flight::SessionOptions mission_session(const MissionArgs& a, int vehicle) {
@@ -125,6 +128,15 @@ int fly_fleet(const MissionArgs& a) {
     vehicles = flight::discover_vehicles(participant);
     if (vehicles.empty()) throw std::runtime_error("no vehicle's state came: is the graph running (pogo launch)?");
   }
+  // Above its spot of the description, or else above where it stands: a vehicle that starts on its stand would bounce
+  // on the stand, which holds its foot above the floor the controller expects the spring to meet.
+  std::map<int, Eigen::Vector2d> spots;
+  if (!a.fleet.empty()) {
+    for (const auto& v : fleet::load_fleet(config::ParamFile::load(a.fleet, "fleet description")).vehicles) spots[v.id] = v.spot_m;
+    for (const int v : vehicles) {
+      if (!spots.count(v)) throw std::invalid_argument("--fleet " + a.fleet + ": vehicle " + std::to_string(v) + " is not in it");
+    }
+  }
   std::cerr << "mission: flying " << vehicles.size() << " vehicles\n";
   flight::FleetInputs inputs(participant, vehicles);
   std::vector<report::FleetRow> rows(vehicles.size());
@@ -140,8 +152,12 @@ int fly_fleet(const MissionArgs& a) {
           f.start();
           f.make_ready();
           MissionArgs mine = a;
-          const flight::FlightSample at = f.next();
-          mine.at_m = {at.r_m.x(), at.r_m.y()};
+          if (const auto spot = spots.find(row.vehicle); spot != spots.end()) {
+            mine.at_m = {spot->second.x(), spot->second.y()};
+          } else {
+            const flight::FlightSample at = f.next();
+            mine.at_m = {at.r_m.x(), at.r_m.y()};
+          }
           row.flown = fly_demo(f, mine, who);
         } catch (const flight::FlightEnded& e) {
           row.failure = e.what();
@@ -184,6 +200,11 @@ static Runner add_mission_command(CLI::App& app) {
       ->expected(2)
       ->check(CLI::Range(-10.0, 10.0))
       ->capture_default_str();
+  sub->add_option("--fleet", a->fleet,
+                  "with --vehicles: the fleet's description (pogo fleet generate's input); each vehicle flies above its spot in it "
+                  "(without: above where it stands, which for a vehicle on its stand is the stand)")
+      ->needs(fleet)
+      ->check(CLI::ExistingFile);
   sub->add_option("--height", a->height_m, "hover and drop height [m]")->check(CLI::Range(0.1, 2.0))->capture_default_str();
   sub->add_option("--hover-s", a->hover_s, "seconds of steady hover measured")->check(CLI::Range(1.0, 120.0))->capture_default_str();
   sub->add_option("--bounces", a->bounces, "bounces to fly")->check(CLI::Range(1, 100))->capture_default_str();

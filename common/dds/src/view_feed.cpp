@@ -14,31 +14,21 @@ bool ViewFeed::feeds(std::string_view topic) {
 }
 
 std::vector<view::ViewMessage> ViewFeed::on_sample(std::string_view topic, std::span<const std::uint8_t> cdr) {
+  const auto rejected = [&] {
+    ++rejected_;
+    return std::vector<view::ViewMessage>{};
+  };
   if (topic == kStateTopic.name) {
-    const auto wire = decode_cdr<msg::VehicleStatePubSubType>(cdr);
-    const auto state = wire ? msg::from_msg(*wire) : std::nullopt;
-    if (!state) {
-      ++rejected_;
-      return {};
-    }
-    return builder_.on_state(*state);
+    const auto state = decode_plain<msg::VehicleStatePubSubType>(cdr);
+    return state ? builder_.on_state(*state) : rejected();
   }
   if (topic == kLogTopic.name) {
-    const auto wire = decode_cdr<msg::ServiceLogPubSubType>(cdr);
-    const auto line = wire ? msg::from_msg(*wire) : std::nullopt;
-    if (!line) {
-      ++rejected_;
-      return {};
-    }
-    return {view::log_line(*line)};
+    const auto line = decode_plain<msg::ServiceLogPubSubType>(cdr);
+    return line ? std::vector<view::ViewMessage>{view::log_line(*line)} : rejected();
   }
   if (topic == kGoalTopic.name) {
-    const auto wire = decode_cdr<msg::GoalPubSubType>(cdr);
-    const auto goal = wire ? msg::from_msg(*wire) : std::nullopt;
-    if (!goal) {
-      ++rejected_;
-      return {};
-    }
+    const auto goal = decode_plain<msg::GoalPubSubType>(cdr);
+    if (!goal) return rejected();
     builder_.on_goal(*goal);
   }
   return {};

@@ -6,10 +6,13 @@
 # per size, the fleet's rates and losses, and a figure of cost and latency against N.
 #
 #   tests/benchmarks/latency/in_loopback_netns.sh tests/benchmarks/scale/bench_scale.sh build/bin deploy
-#       [--vehicles 1,10,50,100] [--hover-s 8] [--bounces 5] [--emulators 1] [--churn] [--out DIR]
+#       [--vehicles 1,10,50,100] [--hover-s 8] [--bounces 5] [--emulators 1] [--churn] [--live-clients K --reader DIR] [--out DIR]
 #   (deploy/pogo bench-scale runs it so)
 #   --emulators K: each fleet split over K emulators, each with its mocap bridge (radio.emulators of the description).
 #   --churn: while the fleet flies, 8 tools (pogo topic echo) join and leave together, 3 rounds: nothing may starve.
+#   --live-clients K: K Foxglove clients (tests/interop/foxglove_load.mjs, from --reader DIR) subscribed to every channel
+#       of the live view from before the mission to its end; each one's counts in n<N>/clients.jsonl, the bridge's
+#       latency per client in n<N>/graph.log (deploy/pogo bench-live compares a run with them and one without).
 set -euo pipefail
 bin="$(cd "$1" && pwd)"
 deploy="$(cd "$2" && pwd)"
@@ -19,6 +22,8 @@ hover_s=8
 bounces=5
 churn=0
 emulators=1
+live_clients=0
+reader=""
 out=""
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -27,10 +32,13 @@ while [ $# -gt 0 ]; do
     --bounces) bounces="$2"; shift 2 ;;
     --churn) churn=1; shift ;;
     --emulators) emulators="$2"; shift 2 ;;
+    --live-clients) live_clients="$2"; shift 2 ;;
+    --reader) reader="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     *) echo "bench_scale: unknown option $1" >&2; exit 2 ;;
   esac
 done
+[ "$live_clients" = 0 ] || [ -f "$reader/foxglove_load.mjs" ] || { echo "bench_scale: --live-clients needs --reader DIR with foxglove_load.mjs" >&2; exit 2; }
 [ -n "$out" ] || out="$(mktemp -d /tmp/pogo-scale-XXXXXX)"
 mkdir -p "$out"
 : >"$out/results.jsonl"
@@ -71,8 +79,18 @@ FLEET
     --set "radio-bridge.args+=--hop-trace=$dir/hop_trace.csv" >"$dir/graph.log" 2>&1 &
   launch_pid=$!
   sleep 3
+  clients=()
+  if [ "$live_clients" -gt 0 ]; then
+    for _ in $(seq 1 100); do grep -q "foxglove-bridge.*serving the graph's" "$dir/graph.log" && break; sleep 0.2; done
+    : >"$dir/clients.jsonl"
+    for k in $(seq 1 "$live_clients"); do
+      node "$reader/foxglove_load.mjs" "ws://127.0.0.1:$((8765 + 128 * domain))" >>"$dir/clients.jsonl" 2>"$dir/client_$k.err" &
+      clients+=($!)
+    done
+  fi
   # Each line of the mission's log stamped when it came (the window is found from them).
-  "$bin/pogo" mission --vehicles all --domain "$domain" --hover-s "$hover_s" --bounces "$bounces" --timeout 300 >"$dir/mission.out" \
+  "$bin/pogo" mission --vehicles all --fleet "$dir/fleet.yaml" --domain "$domain" --hover-s "$hover_s" --bounces "$bounces" \
+    --timeout 300 >"$dir/mission.out" \
     2> >(while IFS= read -r line; do echo "$(now_ns) $line"; done >"$dir/mission.err") &
   mission_pid=$!
   : >"$dir/cpu.log"
@@ -96,6 +114,11 @@ FLEET
   mission_code=$?
   set -e
   wait "$sampler" 2>/dev/null || true
+  if [ ${#clients[@]} -gt 0 ]; then
+    kill -INT "${clients[@]}" 2>/dev/null || true
+    wait "${clients[@]}" 2>/dev/null || true
+    sleep 1  # the bridge logs each client's figures as it sees it leave
+  fi
   kill -INT "$launch_pid" 2>/dev/null || true
   wait "$launch_pid" 2>/dev/null || true
   launch_pid=""

@@ -51,6 +51,17 @@ std::vector<std::uint8_t> encode_message_data(std::uint32_t subscription_id, std
   return w.take();
 }
 
+std::optional<std::uint64_t> message_data_timestamp(std::span<const std::uint8_t> frame) {
+  proto::ByteReader r(frame);
+  std::uint8_t op = 0;
+  std::uint32_t subscription = 0;
+  std::uint64_t timestamp = 0;
+  if (!r.le(op) || op != static_cast<std::uint8_t>(ServerOpcode::kMessageData) || !r.le(subscription) || !r.le(timestamp)) {
+    return std::nullopt;
+  }
+  return timestamp;
+}
+
 proto::Result<ServerBinary> decode_server_binary(std::span<const std::uint8_t> frame) {
   proto::ByteReader r(frame);
   std::uint8_t op = 0;

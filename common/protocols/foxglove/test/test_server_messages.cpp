@@ -84,3 +84,20 @@ TEST(FoxgloveServerMessages, BinaryDecoderRefusesWhatIsShortOrUnknown) {
 
 }  // namespace
 }  // namespace pogo::foxglove
+
+namespace pogo::foxglove {
+namespace {
+
+TEST(ServerMessages, AMessageDatasTimestampIsReadWithoutItsPayload) {
+  const std::vector<std::uint8_t> payload{1, 2, 3};
+  EXPECT_EQ(message_data_timestamp(encode_message_data(7, 123456789012345ULL, payload)), 123456789012345ULL);
+  const auto frame = encode_message_data(7, 5, payload);
+  EXPECT_FALSE(message_data_timestamp(std::span(frame).first(12)));  // shorter than its header
+  std::vector<std::uint8_t> other = frame;
+  other[0] = 0x02;  // another opcode
+  EXPECT_FALSE(message_data_timestamp(other));
+  EXPECT_FALSE(message_data_timestamp({}));
+}
+
+}  // namespace
+}  // namespace pogo::foxglove

@@ -4,6 +4,8 @@
 #include <pthread.h>
 #include <sched.h>
 #include <gtest/gtest.h>
+
+#include "pogo/dds/cdr_codec.hpp"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -465,10 +467,7 @@ TEST(PogoPlay, MisuseIsAOneLineErrorNamingTheProblem) {
     ASSERT_TRUE(w.write(log, 0, kFirstLogNs, kFirstLogNs, text).ok());
     msg::Goal g;
     g.vehicle_id(1);
-    msg::GoalPubSubType type;
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
-    ASSERT_TRUE(type.serialize(&g, &payload));
-    ASSERT_TRUE(w.write(goal, 0, kFirstLogNs + 1000, kFirstLogNs, {payload.data, payload.length}).ok());
+    ASSERT_TRUE(w.write(goal, 0, kFirstLogNs + 1000, kFirstLogNs, dds::encode_cdr<msg::GoalPubSubType>(g)).ok());
     ASSERT_TRUE(w.close().ok());
   }
   expect_error({json}, 2, "channel 'app/log': message encoding 'json' is not cdr");
@@ -488,10 +487,7 @@ TEST(PogoPlay, MisuseIsAOneLineErrorNamingTheProblem) {
     ASSERT_TRUE(w.write(scene, 0, kFirstLogNs, kFirstLogNs, update).ok());
     msg::Goal g;
     g.vehicle_id(1);
-    msg::GoalPubSubType type;
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
-    ASSERT_TRUE(type.serialize(&g, &payload));
-    ASSERT_TRUE(w.write(goal, 0, kFirstLogNs + 1000, kFirstLogNs, {payload.data, payload.length}).ok());
+    ASSERT_TRUE(w.write(goal, 0, kFirstLogNs + 1000, kFirstLogNs, dds::encode_cdr<msg::GoalPubSubType>(g)).ok());
     ASSERT_TRUE(w.close().ok());
   }
   const Done v = pogo_play(d, {views, "--remap", "pogo/goal=" + unique("goal2")});

@@ -41,8 +41,10 @@ TEST(Roles, OnlyTheOwnersWriteWhatFliesAVehicle) {
   EXPECT_EQ(command_writers, std::set<std::string>{"pogo-controller"});
   EXPECT_EQ(pose_writers, std::set<std::string>{"pogo-mocap-bridge"});
   EXPECT_EQ(goal_writers, std::set<std::string>{"pogo-controller"});
-  EXPECT_EQ(request_writers, (std::set<std::string>{"tool-goal", "tool-mission", "tool-experiment", "tool-bench"}));
+  // pogo-foxglove-control: the live view with control.enabled; its read-only twin may not.
+  EXPECT_EQ(request_writers, (std::set<std::string>{"tool-goal", "tool-mission", "tool-experiment", "tool-bench", "pogo-foxglove-control"}));
   EXPECT_FALSE(publishes("tool-topic", "pogo/goal/request"));
+  EXPECT_FALSE(publishes("pogo-foxglove-bridge", "pogo/goal/request"));
   EXPECT_FALSE(publishes("pogo-recorder", "pogo/command"));
   EXPECT_FALSE(publishes("tool-play", "pogo/state")) << "a played state could be taken for the live one";
   EXPECT_TRUE(publishes("tool-play", "replay/pogo/state"));

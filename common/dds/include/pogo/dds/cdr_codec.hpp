@@ -8,6 +8,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace pogo::dds {
@@ -36,6 +37,16 @@ std::optional<typename PubSubType::type> decode_cdr(std::span<const std::uint8_t
     return std::nullopt;
   }
   return sample;
+}
+
+/// The plain sample of CDR bytes: decode_cdr, then from_msg (pogo/msg/convert.hpp, which the caller includes; found by
+/// argument-dependent lookup). nullopt for bytes that are no sample of the type, or a sample from_msg refuses
+/// (non-finite, a quaternion off unit norm, an enum out of range).
+template <class PubSubType>
+auto decode_plain(std::span<const std::uint8_t> bytes) -> decltype(from_msg(std::declval<const typename PubSubType::type&>())) {
+  const auto wire = decode_cdr<PubSubType>(bytes);
+  if (!wire) return std::nullopt;
+  return from_msg(*wire);
 }
 
 }  // namespace pogo::dds

@@ -5,6 +5,7 @@
 // the decoders are for clients (tests, benchmarks) and are total.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -71,5 +72,8 @@ struct TimeMessage {
 using ServerBinary = std::variant<MessageData, TimeMessage>;
 /// A binary frame from a server; an opcode this side does not read is kUnknownType.
 proto::Result<ServerBinary> decode_server_binary(std::span<const std::uint8_t> frame);
+/// A Message Data frame's timestamp without copying its payload (the server's own accounting of what it sent);
+/// nullopt for any other frame.
+std::optional<std::uint64_t> message_data_timestamp(std::span<const std::uint8_t> frame);
 
 }  // namespace pogo::foxglove
