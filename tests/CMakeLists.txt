@@ -42,6 +42,17 @@ pogo_graph_test(graph_demo test_demo.sh 300)
 # mcap_interop's, in its folder), checked against pogo topic echo.
 pogo_graph_test(graph_foxglove test_foxglove.sh 300)
 set_tests_properties(graph_foxglove PROPERTIES FIXTURES_REQUIRED reference_reader)
+# The live view in headless Chromium: a page decodes pogo/state with Foxglove's readers over the browser's own
+# WebSocket while the graph flies (bundled by esbuild from the reference reader's packages); its screenshot is kept
+# here as graph/foxglove_page.png.
+pogo_graph_test(graph_foxglove_page test_foxglove_page.sh 300)
+set_tests_properties(graph_foxglove_page PROPERTIES FIXTURES_REQUIRED reference_reader)
+# Goals and e-stops from the live view: off in the shipped file, the path of pogo goal when control.enabled, read-only
+# as the bridge's own identity in a secured graph.
+pogo_graph_test(graph_foxglove_control test_foxglove_control.sh 300)
+set_tests_properties(graph_foxglove_control PROPERTIES FIXTURES_REQUIRED reference_reader)
+# The shipped Foxglove layout (deploy/foxglove/) against the graph it shows; the checker shown to fail on damage.
+add_test(NAME foxglove_layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/test_layout.sh ${CMAKE_SOURCE_DIR})
 # pogo experiment heights at reduced size (the graph it launches itself).
 pogo_graph_test(graph_experiment test_experiment.sh 400)
 

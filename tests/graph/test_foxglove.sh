@@ -67,7 +67,8 @@ wait "$client" || { cat "$work/client.err" >&2; fail "the Foxglove client failed
 
 : >"$work/echo.tsv"
 for topic in pogo/state pogo/goal pogo/radio/params; do  # pogo/state: where the 3-D panel's frame must be
-  printf '%s\t%s\n' "$topic" "$(pogo topic echo "$topic" -n 1 --duration 5)" >>"$work/echo.tsv"
+  # A latched sample comes once discovery is done: seconds on a loaded host under the guard.
+  printf '%s\t%s\n' "$topic" "$(pogo topic echo "$topic" -n 1 --duration 15)" >>"$work/echo.tsv"
 done
 python3 "$here/check_foxglove.py" "$work/client.json" "$work/echo.tsv" || fail "the live view does not match pogo topic echo"
 grep -Eq "client 1 disconnected \([0-9]+ frames sent, 0 messages dropped" "$work/graph.log" ||

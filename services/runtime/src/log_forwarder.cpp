@@ -1,5 +1,8 @@
 #include "pogo/service/log_forwarder.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include "pogo/dds/cdr_codec.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/key_layouts.hpp"
@@ -54,12 +57,14 @@ void LogQueue::push(std::int64_t stamp_ns, graph::LogSeverity severity, std::str
   lines_.push_back({stamp_ns, severity, std::string(cut(text, kMaxText))});
 }
 
-std::vector<graph::ServiceLog> LogQueue::take(const std::string& instance, const std::string& service) {
+std::vector<graph::ServiceLog> LogQueue::take(const std::string& instance, const std::string& service, std::size_t most) {
   std::deque<Line> lines;
   std::uint64_t first = 0, dropped = 0;
   {
     std::lock_guard lock(mutex_);
-    lines.swap(lines_);
+    const auto n = static_cast<std::ptrdiff_t>(std::min(most, lines_.size()));
+    lines.assign(std::make_move_iterator(lines_.begin()), std::make_move_iterator(lines_.begin() + n));
+    lines_.erase(lines_.begin(), lines_.begin() + n);
     first = sequence_;
     sequence_ += lines.size();
     dropped = dropped_;
@@ -96,7 +101,7 @@ void LogForwarder::open(dds::Participant& p, bool raw) {
 std::uint64_t LogForwarder::send() {
   if (!typed_ && !raw_) return 0;
   std::uint64_t refused = 0;
-  for (const auto& line : queue_->take(instance_, service_)) {
+  for (const auto& line : queue_->take(instance_, service_, kMaxPerSend)) {
     const auto m = msg::to_msg(line);
     const bool ok = typed_ ? typed_->write(m) : raw_->write(dds::encode_cdr<msg::ServiceLogPubSubType>(m));
     refused += ok ? 0 : 1;

@@ -33,6 +33,18 @@ TEST(LogQueue, AFullQueueDropsTheOldestAndSaysHowManyWithTheNumbersGap) {
   EXPECT_EQ(lines.back().serial, LogQueue::kMaxQueued + 5);
 }
 
+TEST(LogQueue, ATakeOfAFewLeavesTheRestForTheNextInOrder) {
+  LogQueue q;
+  for (int i = 0; i < 5; ++i) q.push(i, graph::LogSeverity::kInfo, std::to_string(i));
+  const auto first = q.take("i", "s", 3);
+  ASSERT_EQ(first.size(), 3u);
+  EXPECT_EQ(first.back().text, "2");
+  const auto rest = q.take("i", "s", 3);
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_EQ(rest.front().text, "3");
+  EXPECT_EQ(rest.front().serial, 4u);
+}
+
 TEST(LogQueue, ALongLineIsCutAtItsBoundOnACharactersStart) {
   LogQueue q;
   std::string text(LogQueue::kMaxText - 1, 'a');

@@ -285,9 +285,11 @@ void FlightSession::drain_side_topics(const InputBatch& b) {
 void FlightSession::check_graph_alive(const InputBatch& b) {
   std::vector<std::string> heard;
   for (const auto& m : b.status) {
-    // The recorder is not required: a full disk ends the recording, not the flight. Each instance is watched (a
-    // fleet's second emulator, say), named by its service and, when they differ, its process.
-    if (m.service().to_string() == graph::kRecorderService) continue;
+    // The recorder and the live view are not required: a full disk ends the recording, a viewer's stall its view, not
+    // the flight. Each instance is watched (a fleet's second emulator, say), named by its service and, when they
+    // differ, its process.
+    const std::string service = m.service().to_string();
+    if (service == graph::kRecorderService || service == graph::kFoxgloveBridgeService) continue;
     heard.push_back(m.instance().to_string() == m.service().to_string() ? m.service().to_string()
                                                                         : m.service().to_string() + " (" + m.instance().to_string() + ")");
   }

@@ -30,8 +30,9 @@ class LogQueue {
   static constexpr std::size_t kMaxText = 1023;  ///< ServiceLog.text is a string<1024>
 
   void push(std::int64_t stamp_ns, graph::LogSeverity severity, std::string_view text);
-  /// Every queued line, oldest first, numbered; each carries the lines dropped before it so far.
-  std::vector<graph::ServiceLog> take(const std::string& instance, const std::string& service);
+  /// The oldest queued lines, at most `most`, numbered; each carries the lines dropped before it so far.
+  std::vector<graph::ServiceLog> take(const std::string& instance, const std::string& service,
+                                      std::size_t most = kMaxQueued);
 
  private:
   struct Line {
@@ -55,8 +56,12 @@ class LogForwarder {
   std::shared_ptr<spdlog::sinks::sink> sink();
   /// From here on, queued lines are sent (raw: through a raw writer, for a participant that reads pogo/log raw).
   void open(dds::Participant& p, bool raw);
-  /// Sends what was queued; returns how many lines the middleware refused.
+  /// Sends what was queued, at most kMaxPerSend lines (the rest wait for the next wake); returns how many lines the
+  /// middleware refused.
   std::uint64_t send();
+  /// No more lines a wake than the topic's writer history (the event profile's keep last 16): a burst of lines (a
+  /// thousand clients connecting) that overran it made each write wait for acknowledgements, and the service stall.
+  static constexpr std::size_t kMaxPerSend = 16;
 
  private:
   std::string instance_;
