@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <mutex>
 #include <random>
 #include <sstream>
 
@@ -31,8 +32,13 @@ std::string RequestOutcome::describe(const std::string& what) const {
 }
 
 std::uint64_t new_request_id() {
+  // One generator for the process, drawn under a lock: a fleet's sessions ask from a thread each, and two threads that
+  // drew at once got the same id; the controller answered the second vehicle's take-off with the first's acceptance
+  // (a repeated request) and never flew it.
+  static std::mutex mutex;
   static std::mt19937_64 rng{(static_cast<std::uint64_t>(std::random_device{}()) << 32) ^ std::random_device{}() ^
                              static_cast<std::uint64_t>(::getpid())};
+  std::lock_guard lock(mutex);
   std::uint64_t id = 0;
   while (id == 0) id = rng();
   return id;
