@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iterator>
 
+#include <spdlog/details/null_mutex.h>
+
 #include "pogo/dds/cdr_codec.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/key_layouts.hpp"
@@ -12,7 +14,8 @@
 namespace pogo::service {
 namespace {
 
-class QueueSink final : public spdlog::sinks::base_sink<std::mutex> {
+// The queue holds its own lock (the forwarder takes from it on the service's thread): the sink needs none.
+class QueueSink final : public spdlog::sinks::base_sink<spdlog::details::null_mutex> {
  public:
   explicit QueueSink(std::shared_ptr<LogQueue> queue) : queue_(std::move(queue)) {}
 
