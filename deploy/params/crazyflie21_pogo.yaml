@@ -8,6 +8,7 @@ vehicle:
   rotor_force_max_n: 0.12       # per rotor, stock 2.1 propellers
   motor_time_constant_s: 0.0     # off; the Crazyflie's measured command-to-thrust lag is 0.065 s (Foerster 2015, "System
                                 # Identification of the Crazyflie 2.0 Nano Quadrocopter", ETH, eq. 3.16; an upper bound)
+  thrust_scale: 1.0             # real force over the thrust curve's at the same PWM; 1: as the curve (facts.md section 3)
   rotor_drag_kgprad: [0.0, 0.0, 0.0]  # off; measured: [9.1785e-7, 9.1785e-7, 10.311e-7] (Foerster 2015, eq. 4.8: F = -K sum(omega) v_body,
                                 # identified in 2-4 m/s wind; below 2 m/s an extrapolation)
   thrust_coefficient_npradps2: 1.9e-8  # f / omega^2 at hover, from Foerster 2015 eqs. 3.3-3.4 (0.0687 N at 1901 rad/s)

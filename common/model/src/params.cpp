@@ -60,6 +60,8 @@ void QuadParams::validate() const {
   require(nonneg(motor_time_constant_s), "vehicle.motor_time_constant_s", "must be non-negative and finite");
   for (int i = 0; i < 3; ++i) require(nonneg(rotor_drag_kgprad[i]), "vehicle.rotor_drag_kgprad", "must be non-negative and finite");
   require(pos(thrust_coefficient_npradps2), "vehicle.thrust_coefficient_npradps2", "must be positive and finite");
+  require(std::isfinite(thrust_scale) && thrust_scale >= 0.5 && thrust_scale <= 2.0, "vehicle.thrust_scale",
+          "must be in [0.5, 2]");
   pogo.validate();
   noise.validate();
   power.validate();

@@ -270,7 +270,9 @@ void QuadPlant::step(const Rotors& command_n, double dt_s) {
     update_contact_report(Input{0.0, Eigen::Vector3d::Zero(), 0.0});
     return;
   }
-  rotor_noise_.produce(rotors_, command_n, p_.rotor_force_max_n, p_.motor_time_constant_s, dt_s, rng_);
+  // The real force (thrust_scale times the command) goes through the noise, the limit and the lag.
+  const Rotors real_n = p_.thrust_scale * command_n;
+  rotor_noise_.produce(rotors_, real_n, p_.rotor_force_max_n, p_.motor_time_constant_s, dt_s, rng_);
   const Input u = input_of(rotors_);
   remaining_ = dt_s;
   for (int events = 0; remaining_ > 0.0 && !crashed_ && events <= kMaxEventsPerStep; ++events) {

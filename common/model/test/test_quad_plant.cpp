@@ -108,6 +108,30 @@ TEST(QuadPlant, HoverThrustHoldsStill) {
   EXPECT_NEAR((plant.specific_force_mps2(plant.state()) - Eigen::Vector3d(0.0, 0.0, p.gravity_mps2)).norm(), 0.0, 1e-9);
 }
 
+TEST(QuadPlant, TheThrustScaleMultipliesTheCommand) {
+  // The rotors give thrust_scale times their command: at 1.1 a command of m g / 1.1 holds, at 1.0 one of m g.
+  for (const double scale : {1.0, 1.1}) {
+    model::QuadParams p = test::quiet_quad();
+    p.thrust_scale = scale;
+    QuadPlant plant(p, Integrator::kRk4, 1);
+    plant.reset(at({0.0, 0.0, 0.5}));
+    const double quarter = 0.25 * p.mass_kg * p.gravity_mps2 / scale;
+    for (int k = 0; k < 2000; ++k) plant.step(Eigen::Vector4d::Constant(quarter), 1e-3);
+    EXPECT_NEAR(plant.state().position_m.z(), 0.5, 1e-9) << "scale " << scale;
+    EXPECT_NEAR(plant.rotor_forces_n().sum(), p.mass_kg * p.gravity_mps2, 1e-15) << "the real force, scale " << scale;
+  }
+  // The unscaled hover command on a 1.1 plant climbs: 10 % over the weight is 0.1 g up, 0.2 m in 2 s.
+  model::QuadParams p = test::quiet_quad();
+  p.thrust_scale = 1.1;
+  QuadPlant plant(p, Integrator::kRk4, 1);
+  plant.reset(at({0.0, 0.0, 0.5}));
+  for (int k = 0; k < 2000; ++k) plant.step(Eigen::Vector4d::Constant(0.25 * p.mass_kg * p.gravity_mps2), 1e-3);
+  EXPECT_NEAR(plant.state().position_m.z(), 0.5 + 0.5 * 0.1 * p.gravity_mps2 * 4.0, 1e-6);
+  // The limit acts on the real force: a command at the limit gives the limit, not 1.1 times it.
+  plant.step(Eigen::Vector4d::Constant(p.rotor_force_max_n), 1e-3);
+  EXPECT_EQ(plant.rotor_forces_n(), Eigen::Vector4d::Constant(p.rotor_force_max_n));
+}
+
 TEST(QuadPlant, TheSpecificForceIsEveryForceButGravityInTheBodyFrame) {
   const model::QuadParams p = test::quiet_quad();
   QuadPlant plant(p, Integrator::kRk4, 1);

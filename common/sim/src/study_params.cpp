@@ -142,6 +142,7 @@ QuadStudy load_quad_study(const config::ParamFile& file) {
         out.motor_time_constant_s = v.nonneg("motor_time_constant_s");
         out.rotor_drag_kgprad = v.vec3_nonneg("rotor_drag_kgprad");
         out.thrust_coefficient_npradps2 = v.positive("thrust_coefficient_npradps2");
+        out.thrust_scale = v.in_range("thrust_scale", 0.5, 2.0);
       },
       [](Section& c, control::GeometricGains& out) {
         out.kp_pos_1ps2 = c.vec3_nonneg("kp_pos_1ps2");

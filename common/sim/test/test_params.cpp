@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 
 #include "pogo/config/param_file.hpp"
@@ -93,6 +94,34 @@ TEST(Params, A3dStepThatCannotResolveTheContactIsAnErrorAtLoad) {
     FAIL() << "a 1e6 N/m stick loaded at 1 ms";
   } catch (const ParamError& e) {
     EXPECT_NE(std::string(e.what()).find("stiff.yaml: scenario.dt_s = 0.001 s does not resolve"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Params, AThrustScaleOutsideItsRangeIsNamed) {
+  std::ifstream in(sim::params_dir() / "crazyflie21_pogo.yaml");
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  EXPECT_EQ(test::quad_study().vehicle.thrust_scale, 1.0);
+  try {
+    sim::load_quad_study(ParamFile::from_string(replace(text, "thrust_scale: 1.0", "thrust_scale: 0.3"), "scaled.yaml"));
+    FAIL() << "a thrust scale of 0.3 loaded";
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("scaled.yaml: key 'vehicle.thrust_scale': must be in [0.5, 2], got 0.3"), std::string::npos)
+        << e.what();
+  }
+  try {
+    sim::load_quad_study(ParamFile::from_string(replace(text, "  thrust_scale: 1.0", "  #"), "unscaled.yaml"));
+    FAIL() << "a 3-D plant file without thrust_scale loaded";
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'vehicle.thrust_scale': missing"), std::string::npos) << e.what();
+  }
+  // The model's own check, for a plant built without a file.
+  model::QuadParams p = test::quad_study().vehicle;
+  p.thrust_scale = 0.3;
+  try {
+    p.validate();
+    FAIL() << "QuadParams with a thrust scale of 0.3 validated";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("vehicle.thrust_scale"), std::string::npos) << e.what();
   }
 }
 

@@ -112,9 +112,10 @@ void VehicleSim::step() {
     if (faults_.motor_failed[static_cast<std::size_t>(i)]) command[i] = 0.0;
   }
   const double weight_n = vehicle_.mass_kg * vehicle_.gravity_mps2;
-  if (on_stand_ && command.sum() > weight_n) on_stand_ = false;
+  // On the stand the rotors give what they give in flight: thrust_scale times the curve's force (plant_ applies it).
+  if (on_stand_ && vehicle_.thrust_scale * command.sum() > weight_n) on_stand_ = false;
   if (on_stand_) {
-    rotor_force_n_ = command;  // spinning on the stand: the energy is spent all the same
+    rotor_force_n_ = vehicle_.thrust_scale * command;  // spinning on the stand: the energy is spent all the same
   } else {
     plant_.step(command, kStepS);
     rotor_force_n_ = plant_.rotor_forces_n();

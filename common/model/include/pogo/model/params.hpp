@@ -67,6 +67,10 @@ struct QuadParams {
   /// axis [kg/rad = N / ((rad/s) (m/s))]; zero: none.
   Eigen::Vector3d rotor_drag_kgprad = Eigen::Vector3d::Zero();
   double thrust_coefficient_npradps2 = 1.9e-8;  ///< f = k_f omega^2, for the rotor speeds the drag needs
+  /// The rotors' real force over the force the plant's input says (the emulator: the measured PWM-to-thrust curve's at
+  /// that PWM; `pogo sim`: the controller's commanded rotor force); applied before the lag, the noise and the
+  /// rotor_force_max_n limit, which act on the real force; 1: as commanded [-].
+  double thrust_scale = 1.0;
   PogoParams pogo;
   NoiseParams noise;
   RotorPowerParams power;
