@@ -16,7 +16,7 @@ TEST(Verbs, EveryVerbIsRegisteredOnceInHelpOrder) {
   std::vector<std::string> names;
   for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   EXPECT_EQ(names, (std::vector<std::string>{"sim", "sweep", "launch", "goal", "topic", "service", "mocap", "mission", "experiment", "param", "log",
-                                             "emulator", "info", "play", "report", "replay", "clock", "security", "fleet"}));
+                                             "emulator", "info", "play", "report", "identify", "replay", "clock", "security", "fleet"}));
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ constexpr int kCycleSavingJCol = 28;
 constexpr int kBouncesCol = 30;
 constexpr int kCrashesCol = 47;
 
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const std::filesystem::path& p) { return gnuplot_quoted(p.string()); }
 
 std::string header(const std::filesystem::path& png, int width, int height) {
   std::ostringstream g;
@@ -33,6 +33,12 @@ std::string header(const std::filesystem::path& png, int width, int height) {
 }
 
 }  // namespace
+
+std::string gnuplot_quoted(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
 
 void run_gnuplot(const std::string& script) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {

@@ -41,12 +41,7 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-/// A path inside single quotes for gnuplot ('' is a quote there).
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
+std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 
 /// Panels against time share the recording's time axis and left margin, so they line up.
 std::string preamble(const std::string& png, int width, int height, double duration_s) {

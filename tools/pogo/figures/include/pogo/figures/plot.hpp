@@ -15,6 +15,9 @@ namespace pogo::cli {
 /// Runs a gnuplot script; throws std::runtime_error if gnuplot is missing or fails.
 void run_gnuplot(const std::string& script);
 
+/// A path or text inside single quotes for a gnuplot script ('' is a quote there).
+std::string gnuplot_quoted(const std::string& s);
+
 /// Mean and 95 % interval of both modes against the factor, one panel per energy metric (eq. 7, norm, J).
 /// `data` holds the columns that write_factor_table() writes.
 void plot_factor(sim::Factor factor, const std::filesystem::path& data, const std::filesystem::path& png,
