@@ -11,10 +11,13 @@
 // pogo/goal/request) take the path of `pogo goal` (goal_desk.hpp), answered to that client as statuses; the bridge then
 // runs as the identity pogo-foxglove-control, the one the graph lets write goals.
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <unistd.h>
+
 #include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <random>
 
 #include <spdlog/fmt/ranges.h>
 
@@ -34,7 +37,6 @@
 #include "pogo/msg/CommandReplyPubSubTypes.h"
 #include "pogo/msg/GoalPubSubTypes.h"
 #include "pogo/msg/convert.hpp"
-#include "pogo/requests/request_client.hpp"
 #include "pogo/foxglove_bridge/params.hpp"
 #include "pogo/graph/goal_modes.hpp"
 #include "pogo/graph/service_names.hpp"
@@ -86,11 +88,8 @@ class GoalLine {
                                                 std::string(dds::kReplyTopic.profile));
     trigger.attach(replies_->data_condition());
   }
-  /// false (counted) when the middleware refused the sample.
-  bool write(const pogo::graph::Goal& g) {
-    const bool ok = writer_->write(dds::encode_cdr<pogo::msg::GoalPubSubType>(pogo::msg::to_msg(g)));
-    if (!ok) ++ctx_.status.write_failures;
-    return ok;
+  void write(const pogo::graph::Goal& g) {
+    if (!writer_->write(dds::encode_cdr<pogo::msg::GoalPubSubType>(pogo::msg::to_msg(g)))) ++ctx_.status.write_failures;
   }
   /// The replies since the last call (a reply that does not decode is counted as rejected).
   std::vector<pogo::graph::CommandReply> replies() {
@@ -111,21 +110,9 @@ class GoalLine {
   std::unique_ptr<dds::RawReader> replies_;
 };
 
-double rate_limit_hz(const fb::BridgeParams& p, std::string_view topic) {
-  for (const auto& [t, hz] : p.rate_limits_hz) {
-    if (t == topic) return hz;
-  }
-  return 0.0;
-}
-
-// A channel advertised while its topic has writers (live), unadvertised when they are gone.
-void follow(fb::Hub& hub, bool live, const fb::ChannelSpec& spec, std::optional<fb::ChannelId>& channel) {
-  if (live && !channel) {
-    channel = hub.add_channel(spec);
-  } else if (!live && channel) {
-    hub.remove_channel(spec.topic);
-    channel.reset();
-  }
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("?");
 }
 
 // A derived channel: advertised while its source topic is.
@@ -135,11 +122,13 @@ struct Derived {
   std::optional<fb::ChannelId> channel;
 };
 
-std::vector<Derived> make_derived(const fb::BridgeParams& params) {
+std::vector<Derived> make_derived(const std::vector<std::pair<std::string, double>>& rate_limits_hz) {
   std::vector<Derived> derived;
   for (const auto& v : pogo::view::view_channels()) {
     fb::ChannelSpec spec{std::string(v.channel.topic), std::string(v.channel.schema->name), std::string(v.channel.schema->idl_text)};
-    spec.max_rate_hz = rate_limit_hz(params, spec.topic);
+    for (const auto& [topic, hz] : rate_limits_hz) {
+      if (topic == spec.topic) spec.max_rate_hz = hz;
+    }
     derived.push_back({std::move(spec), v.source_topic, std::nullopt});
   }
   return derived;
@@ -192,7 +181,8 @@ int run(pogo::service::ServiceContext& ctx) {
   }
   params.hub.publish_topics = {std::string(dds::kGoalRequestTopic.name)};
   fb::GoalDesk desk(params.control);
-  const std::string via = pogo::cli::requester_name(std::string(pogo::graph::kFoxgloveBridgeService));
+  const std::string via = std::string(pogo::graph::kFoxgloveBridgeService) + " (pid " + std::to_string(getpid()) + " on " + host_name() + ")";
+  std::mt19937_64 request_ids{std::random_device{}()};
   const auto graph = pogo::config::this_graph(ctx.domain_id);
   params.hub.session_id = std::to_string(dds::graph_now_ns());
   params.hub.metadata = {{"domain", std::to_string(ctx.domain_id)}, {"graph", graph.graph_id.empty() ? "none" : graph.graph_id}};
@@ -200,13 +190,17 @@ int run(pogo::service::ServiceContext& ctx) {
   std::mutex mutex;
 
   std::vector<Tap> taps;  // while a client is connected, and kLingerNs after
-  std::vector<Derived> derived = make_derived(params);
+  std::vector<Derived> derived = make_derived(params.rate_limits_hz);
   std::optional<dds::ViewFeed> view;  // with the taps: a reader joining again draws from its own samples
   std::optional<std::int64_t> idle_since_ns;
   const auto open_taps = [&] {
     taps = make_taps(ctx.participant, trigger);
     view.emplace(params.view);
-    for (auto& t : taps) t.spec.max_rate_hz = rate_limit_hz(params, t.topic);
+    for (auto& t : taps) {
+      for (const auto& [topic, hz] : params.rate_limits_hz) {
+        if (topic == t.topic) t.spec.max_rate_hz = hz;
+      }
+    }
     ctx.log->info("a client is connected: reading the graph's {} topics", taps.size());
   };
   const auto close_taps = [&] {
@@ -242,37 +236,50 @@ int run(pogo::service::ServiceContext& ctx) {
       }
       for (auto& t : taps) {
         const bool live = t.reader->matched_writers() > 0;
-        follow(hub, live, t.spec, t.channel);
+        if (live && !t.channel) {
+          t.channel = hub.add_channel(t.spec);
+          ctx.log->debug("{}: advertised as channel {}", t.topic, *t.channel);
+        } else if (!live && t.channel) {
+          hub.remove_channel(t.topic);
+          t.channel.reset();
+          ctx.log->debug("{}: unadvertised (no writer left)", t.topic);
+        }
         for (auto& d : derived) {
-          if (d.source_topic == t.topic) follow(hub, live, d.spec, d.channel);
+          if (d.source_topic != t.topic) continue;
+          if (live && !d.channel) d.channel = hub.add_channel(d.spec);
+          if (!live && d.channel) {
+            hub.remove_channel(d.spec.topic);
+            d.channel.reset();
+          }
         }
         const bool feeds_view = dds::ViewFeed::feeds(t.topic);
         for (const auto& s : t.reader->take_all()) {
           ++ctx.status.samples_in;
           if (t.channel) ctx.status.samples_out += hub.publish(*t.channel, s.source_stamp_ns, s.cdr, w.now_ns, instance_of(t, s));
           if (!feeds_view) continue;
-          for (const auto& m : view->on_sample(t.topic, s.cdr)) {
+          const auto rejected_before = view->rejected();
+          const auto messages = view->on_sample(t.topic, s.cdr);
+          ctx.status.rejected += view->rejected() - rejected_before;  // not drawn: no sample of its type, or not finite
+          for (const auto& m : messages) {
             for (const auto& d : derived) {
               if (d.channel && d.spec.topic == m.topic) ctx.status.samples_out += hub.publish(*d.channel, m.stamp_ns, m.cdr, w.now_ns, m.instance);
             }
           }
         }
-        if (view) ctx.status.rejected += view->take_rejected();  // not drawn: no sample of its type, or not finite
       }
       if (goals) {
         for (const auto& p : hub.take_published()) {
           auto r = desk.take(p.client, std::string_view(reinterpret_cast<const char*>(p.payload.data()), p.payload.size()), w.now_ns,
-                             pogo::cli::new_request_id(), via);
+                             request_ids(), via);
           if (const auto* why = std::get_if<std::string>(&r)) {
             hub.tell(p.client, false, "goal refused by the bridge: " + *why, w.now_ns);
             ctx.log->info("client {}: goal refused by the bridge: {}", p.client, *why);
             continue;
           }
           const auto& g = std::get<pogo::graph::Goal>(r);
-          // Asked, not yet taken: the controller's answer is what the client is told (or, in time, that none came).
-          ctx.log->info("client {}: goal {} for vehicle {} {} pogo/goal/request (request {:016x}); waiting for the controller's answer",
-                        p.client, pogo::graph::goal_mode_name(g.mode), g.vehicle_id,
-                        goals->write(g) ? "written on" : "refused by the middleware on", g.request_id);
+          ctx.log->info("client {}: goal {} for vehicle {} sent to the controller (request {:016x})", p.client,
+                        pogo::graph::goal_mode_name(g.mode), g.vehicle_id, g.request_id);
+          goals->write(g);
         }
         for (const auto& reply : goals->replies()) {
           if (const auto outcome = desk.on_reply(reply)) {

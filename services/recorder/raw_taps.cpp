@@ -46,11 +46,14 @@ bool RawTaps::drain(Recording& recording, service::ServiceContext& ctx) {
 
 bool RawTaps::record_views(Recording& recording, const Pending& p, service::ServiceContext& ctx) {
   if (!dds::ViewFeed::feeds(p.from->topic)) return true;
+  const auto rejected_before = view_.rejected();
   const auto messages = view_.on_sample(p.from->topic, p.sample.cdr);
-  ctx.status.rejected += view_.take_rejected();  // recorded as it came, but not drawn
+  ctx.status.rejected += view_.rejected() - rejected_before;  // recorded as it came, but not drawn
   for (const auto& m : messages) {
     if (!recording.wants(m.topic)) continue;
-    const auto s = recording.record(m.topic, m.schema->name, m.cdr, m.stamp_ns, p.sample.reception_stamp_ns);
+    const auto channel = std::find_if(view::view_channels().begin(), view::view_channels().end(),
+                                      [&](const view::ViewChannelSource& c) { return c.channel.topic == m.topic; });
+    const auto s = recording.record(m.topic, channel->channel.schema->name, m.cdr, m.stamp_ns, p.sample.reception_stamp_ns);
     if (!s) {
       ctx.log->error("{}", s.error().message);
       ctx.status.error(s.error().message);

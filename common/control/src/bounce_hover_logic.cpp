@@ -48,7 +48,8 @@ Decision BounceHoverLogic::update(const Observation& obs, const Eigen::Vector3d&
     phase_ = Phase::kHover;
     return Decision{phase_, true};
   }
-  const double spring_length = inferred_spring_length_m(obs.position_m.z(), obs.body_axis_up);
+  const double spring_length =
+      obs.body_axis_up > 0.0 ? obs.position_m.z() / obs.body_axis_up : std::numeric_limits<double>::infinity();
   const bool touching = spring_length <= p_.rest_length_m;
   const bool notebook = p_.reengage == Reengage::kTouchdown;
   bool position = true;

@@ -1,7 +1,5 @@
 #include "pogo/view/scene.hpp"
 
-#include "pogo/control/bounce_hover_logic.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -156,15 +154,15 @@ ViewMessage log_line(const graph::ServiceLog& line) {
   log.message = line.text;
   log.name = line.instance;
   log.file = line.service;
-  return {kLogTopic, &fm::kLogSchema, line.stamp_ns, fm::encode(log), line.instance};
+  return {kLogTopic, line.stamp_ns, fm::encode(log), line.instance};
 }
 
 std::string vehicle_frame(std::uint16_t vehicle_id) { return "vehicle/" + std::to_string(vehicle_id); }
 
 double stick_length_m(const graph::VehicleState& s, const ViewParams& p) {
-  const double length = control::inferred_spring_length_m(s.position_m.z(), (s.attitude * Eigen::Vector3d::UnitZ()).z());
-  if (std::isnan(length)) return p.stick_rest_length_m;  // no finite height: drawn free
-  return std::clamp(length, p.stick_min_length_m, p.stick_rest_length_m);  // on its side (infinite): free
+  const double up = (s.attitude * Eigen::Vector3d::UnitZ()).z();  // b3 . e3
+  if (!(up > 0.2) || !std::isfinite(s.position_m.z())) return p.stick_rest_length_m;  // on its side: free
+  return std::clamp(s.position_m.z() / up, p.stick_min_length_m, p.stick_rest_length_m);
 }
 
 SceneBuilder::SceneBuilder(ViewParams params) : p_(std::move(params)) { p_.validate(); }
@@ -215,13 +213,13 @@ std::vector<ViewMessage> SceneBuilder::on_state(const graph::VehicleState& state
   t.translation = {state.position_m.x(), state.position_m.y(), state.position_m.z()};
   t.rotation = {state.attitude.x(), state.attitude.y(), state.attitude.z(), state.attitude.w()};
   std::vector<ViewMessage> out;
-  out.push_back({kTransformsTopic, &fm::kFrameTransformsSchema, stamp, fm::encode(transforms), instance});
+  out.push_back({kTransformsTopic, stamp, fm::encode(transforms), instance});
   // An eighth of the interval early still counts: the states' stamps jitter, and 30 Hz of 60 Hz states must stay every
   // second state, not drift to every third.
   const auto interval_ns = static_cast<std::int64_t>(1e9 / p_.scene_rate_hz * 7.0 / 8.0);
   if (!track.last_scene_ns || stamp - *track.last_scene_ns >= interval_ns || stamp < *track.last_scene_ns) {
     track.last_scene_ns = stamp;
-    out.push_back({kSceneTopic, &fm::kSceneUpdateSchema, stamp, fm::encode(scene(state)), instance});
+    out.push_back({kSceneTopic, stamp, fm::encode(scene(state)), instance});
   }
   return out;
 }

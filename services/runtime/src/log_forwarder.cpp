@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <iterator>
 
-#include <spdlog/details/null_mutex.h>
-
 #include "pogo/dds/cdr_codec.hpp"
 #include "pogo/dds/graph_clock.hpp"
 #include "pogo/dds/key_layouts.hpp"
@@ -14,8 +12,7 @@
 namespace pogo::service {
 namespace {
 
-// The queue holds its own lock (the forwarder takes from it on the service's thread): the sink needs none.
-class QueueSink final : public spdlog::sinks::base_sink<spdlog::details::null_mutex> {
+class QueueSink final : public spdlog::sinks::base_sink<std::mutex> {
  public:
   explicit QueueSink(std::shared_ptr<LogQueue> queue) : queue_(std::move(queue)) {}
 

@@ -133,8 +133,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     return 2;
   }
   // Every line to stderr (pogo launch collects it) and, from info up, to pogo/log once the participant exists.
-  const std::string instance_id = instance_name(instance, spec.name);
-  LogForwarder forwarder(instance_id, spec.name);
+  LogForwarder forwarder(instance_name(instance, spec.name), spec.name);
   auto log = std::make_shared<spdlog::logger>(
       spec.name, spdlog::sinks_init_list{std::make_shared<spdlog::sinks::stderr_color_sink_mt>(), forwarder.sink()});
   spdlog::register_logger(log);
@@ -149,6 +148,7 @@ int service_main(int argc, char** argv, const ServiceSpec& spec) {
     }
     dds_config.domain_id = dds::resolve_domain(dds_config.domain_id);
     dds::Participant participant(dds_config);
+    const std::string instance_id = instance_name(instance, spec.name);
     StatusReporter status(participant, spec.name, instance_id, started_ns, spec.raw_endpoints);
     forwarder.open(participant, spec.raw_endpoints);
     // The recorder's participant reads every topic raw, which typed endpoints of the clock topics would clash with.

@@ -15,7 +15,6 @@
 // ("touchdown" re-engagement) resumes it one sample after the spring first touches, or at once on
 // bottoming out at l_min.
 
-#include <limits>
 #include <Eigen/Core>
 #include <cstdint>
 
@@ -48,12 +47,6 @@ struct Decision {
   Phase phase = Phase::kHover;
   bool position_control = true;  ///< false: attitude-only with the descend thrust
 };
-
-/// The spring's length as the motion capture shows it: the centre of mass's height along the body axis, z / (b3 . e3);
-/// infinite when the body axis does not point up (no contact can be inferred).
-inline double inferred_spring_length_m(double height_m, double body_axis_up) {
-  return body_axis_up > 0.0 ? height_m / body_axis_up : std::numeric_limits<double>::infinity();
-}
 
 class BounceHoverLogic {
  public:

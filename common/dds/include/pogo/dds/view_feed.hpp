@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "pogo/view/scene.hpp"
@@ -22,8 +21,7 @@ class ViewFeed {
   std::vector<view::ViewMessage> on_sample(std::string_view topic, std::span<const std::uint8_t> cdr);
   /// Whether a topic feeds the view (its samples are worth handing to on_sample).
   static bool feeds(std::string_view topic);
-  /// Samples not drawn since the last call (no sample of their type, or one from_msg refuses).
-  std::uint64_t take_rejected() { return std::exchange(rejected_, 0); }
+  std::uint64_t rejected() const { return rejected_; }
 
  private:
   view::SceneBuilder builder_;

@@ -43,7 +43,6 @@ std::span<const ViewChannelSource> view_channels();
 /// names the vehicle (or service) it is of, for per-instance rate limits.
 struct ViewMessage {
   std::string_view topic;
-  const foxglove::msg::Schema* schema = nullptr;  ///< the channel's (view_channels)
   std::int64_t stamp_ns = 0;
   std::vector<std::uint8_t> cdr;
   std::string instance;
